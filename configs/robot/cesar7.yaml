@@ -1,0 +1,22 @@
+# Seven-DOF redundant arm (CESAR type), SPEC §2.4. Standard DH; rows [alpha, a, d, theta_offset].
+kind: dh
+name: cesar7
+convention: standard
+dh:
+  - [90, 0.0, 0.0, 0]
+  - [-90, 0.0, 0.356, 0]
+  - [90, 0.029, -0.635, 0]
+  - [0, 0.508, 0.0, 0]
+  - [-90, 0.0, 0.0, 0]
+  - [90, 0.0, 0.0, 0]
+  - [0, 0.0, 0.0, 0]
+joint_types: [R, R, R, R, R, R, R]
+lower: [-180, -180, -180, -180, -180, -180, -180]   # project choice
+upper: [180, 180, 180, 180, 180, 180, 180]
+max_velocity: [90, 90, 90, 90, 180, 180, 180]
+max_acceleration: [450, 450, 450, 450, 900, 900, 900]
+position_joints: 4
+seed: [91.21, -10.99, 16.35, 13.71, 0.5796, -89.81, -63.14]   # the study's previous configuration
+workpieces:
+  plate: {center: [0.3, 0.3, -0.6], normal: [0, 0, 1], first_side: [1, 0, 0]}
+  stepped_shaft: {scale: 1.0, offset: [0.0, 0.0, -1.0]}

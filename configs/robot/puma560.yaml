@@ -1,0 +1,21 @@
+# PUMA-560, SPEC §2.2. Modified (Craig) DH; rows [alpha_{i-1}, a_{i-1}, d_i, theta_offset].
+kind: dh
+name: puma560
+convention: modified
+dh:
+  - [0, 0.0, 0.0, 0]
+  - [-90, 0.0, 0.0, 0]
+  - [0, 0.4318, 0.127, 0]
+  - [-90, 0.02032, 0.4318, 0]
+  - [90, 0.0, 0.0, 0]
+  - [-90, 0.0, 0.0, 0]
+joint_types: [R, R, R, R, R, R]
+lower: [-160, -225, -45, -110, -100, -266]
+upper: [160, 45, 225, 170, 100, 266]
+max_velocity: [150, 150, 150, 300, 300, 300]   # deg/s, project choice
+max_acceleration: [750, 750, 750, 1500, 1500, 1500]
+position_joints: 3
+seed: [0, -45, 135, 0, 0, 0]
+workpieces:
+  plate: {center: [0.5, 0.0, -0.1], normal: [1, 0, 0], first_side: [0, 0, 1]}
+  stepped_shaft: {scale: 1.0, offset: [0.0, 0.0, 0.0]}

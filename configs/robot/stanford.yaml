@@ -1,0 +1,21 @@
+# Stanford arm, SPEC §2.3. Standard DH; rows [alpha, a, d, theta_offset]; joint 3 prismatic.
+kind: dh
+name: stanford
+convention: standard
+dh:
+  - [-90, 0.0, 0.0, 0]
+  - [90, 0.0, 0.1524, 0]
+  - [0, 0.0, 0.0, 0]
+  - [-90, 0.0, 0.0, 0]
+  - [90, 0.0, 0.0, 0]
+  - [0, 0.0, 0.0, 0]
+joint_types: [R, R, P, R, R, R]
+lower: [-170, -170, 0.127, -170, -90, -170]   # d3 limits from SPEC; the rest a project choice
+upper: [170, 170, 0.635, 170, 90, 170]
+max_velocity: [90, 90, 0.5, 180, 180, 180]
+max_acceleration: [450, 450, 2.5, 900, 900, 900]
+position_joints: 3
+seed: [90, 45, 0.4, 0, 0, 0]
+workpieces:
+  plate: {center: [0.0, 0.45, 0.2], normal: [0, 1, 0], first_side: [0, 0, 1]}
+  stepped_shaft: {scale: 0.85, offset: [0.0, 0.0, 0.0]}

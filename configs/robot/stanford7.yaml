@@ -1,0 +1,23 @@
+# Seven-DOF Stanford arm with a prismatic base, SPEC §2.5 (project choice: d0 along base z, then
+# the Stanford arm of SPEC §2.3). Standard DH; rows [alpha, a, d, theta_offset].
+kind: dh
+name: stanford7
+convention: standard
+dh:
+  - [0, 0.0, 0.0, 0]
+  - [-90, 0.0, 0.0, 0]
+  - [90, 0.0, 0.1524, 0]
+  - [0, 0.0, 0.0, 0]
+  - [-90, 0.0, 0.0, 0]
+  - [90, 0.0, 0.0, 0]
+  - [0, 0.0, 0.0, 0]
+joint_types: [P, R, R, P, R, R, R]
+lower: [-0.5, -170, -170, 0.127, -170, -90, -170]
+upper: [0.5, 170, 170, 0.635, 170, 90, 170]
+max_velocity: [0.5, 90, 90, 0.5, 180, 180, 180]
+max_acceleration: [2.5, 450, 450, 2.5, 900, 900, 900]
+position_joints: 4
+seed: [0.0, 90, 135, 0.3, 0, 0, 0]
+workpieces:
+  plate: {center: [0.0, 0.45, 0.2], normal: [0, 1, 0], first_side: [0, 0, 1]}
+  stepped_shaft: {scale: 0.85, offset: [0.0, 0.0, 0.0]}

@@ -1,0 +1,119 @@
+"""Build a :class:`~pipeline.robot.model.RobotModel` from its config (``configs/robot/*.yaml``).
+
+DH config keys (angles in degrees, lengths in m):
+
+- ``kind: dh``, ``convention: standard | modified``
+- ``dh``: rows ``[alpha, a, d, theta]`` (θ is the offset of an R joint, d of a P joint)
+- ``joint_types``: e.g. ``[R, R, P, R, R, R]``
+- ``lower``/``upper``: limits per joint (deg for R, m for P)
+- optional ``max_velocity``, ``max_acceleration`` (deg/s, deg/s² or m/s, m/s²), ``joint_names``,
+  ``base`` / ``tool`` (4×4 in m) .
+
+URDF robots (``kind: urdf``) are built by :mod:`pipeline.robot.urdf`.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import Any
+
+import numpy as np
+
+from ..errors import ConfigError
+from ..validate import as_float_array
+from .dh import CONVENTIONS, DHTable
+from .model import RobotModel
+from .pinocchio_dh import build_pinocchio_model
+
+
+def _joint_types(cfg: Mapping[str, Any], n: int) -> str:
+    types = cfg.get("joint_types")
+    if types is None:
+        return "R" * n
+    types = [str(t).upper() for t in types]
+    bad = [t for t in types if t not in ("R", "P")]
+    if bad or len(types) != n:
+        raise ConfigError(
+            f"robot.joint_types: expected {n} entries of R (revolute) or P (prismatic), "
+            f"got {list(cfg.get('joint_types'))}."
+        )
+    return "".join(types)
+
+
+def _per_joint(cfg: Mapping[str, Any], key: str, n: int, default: float,
+               revolute: np.ndarray) -> np.ndarray:
+    """A per-joint vector in SI from config units (deg for R joints), ``default`` if absent."""
+    raw = cfg.get(key)
+    if raw is None:
+        return np.full(n, default)
+    vals = as_float_array([default if v is None else v for v in raw], f"robot.{key}", (n,)) \
+        if not np.isscalar(raw) else np.full(n, float(raw))
+    return np.where(revolute & np.isfinite(vals), np.radians(vals), vals)
+
+
+def _transform(cfg: Mapping[str, Any], key: str) -> np.ndarray:
+    raw = cfg.get(key)
+    if raw is None:
+        return np.eye(4)
+    t = as_float_array(raw, f"robot.{key}", (4, 4))
+    r = t[:3, :3]
+    if not np.allclose(r.T @ r, np.eye(3), atol=1e-9) or not np.allclose(t[3], [0, 0, 0, 1]):
+        raise ConfigError(f"robot.{key}: not a rigid transform (rotation part must be orthonormal, "
+                          "last row 0 0 0 1).")
+    return t
+
+
+def dh_robot_from_config(cfg: Mapping[str, Any]) -> RobotModel:
+    """Build a DH robot; raises :class:`ConfigError` naming the bad key."""
+    name = str(cfg.get("name", "robot"))
+    convention = str(cfg.get("convention", "standard"))
+    if convention not in CONVENTIONS:
+        raise ConfigError(f"robot.convention: {convention!r} is not one of {list(CONVENTIONS)}.")
+    rows = cfg.get("dh")
+    if rows is None or len(rows) == 0:
+        raise ConfigError("robot.dh: missing DH table; give rows [alpha_deg, a_m, d_m, theta_deg].")
+    for k, row in enumerate(rows):
+        if np.ndim(row) != 1 or len(row) != 4:
+            raise ConfigError(f"robot.dh[{k}]: expected 4 numbers [alpha_deg, a_m, d_m, theta_deg], "
+                              f"got {row!r}.")
+    table = as_float_array(rows, "robot.dh", (None, 4))
+    n = table.shape[0]
+    types = _joint_types(cfg, n)
+    revolute = np.array([t == "R" for t in types])
+    dh = DHTable(convention, np.radians(table[:, 0]), table[:, 1].copy(), table[:, 2].copy(),
+                 np.radians(table[:, 3]), types)
+    lower = _per_joint(cfg, "lower", n, -np.inf, revolute)
+    upper = _per_joint(cfg, "upper", n, np.inf, revolute)
+    bad = np.nonzero(lower > upper)[0]
+    if bad.size:
+        i = int(bad[0])
+        raise ConfigError(f"robot.lower/upper: joint {i + 1} has lower limit > upper limit "
+                          f"({cfg['lower'][i]} > {cfg['upper'][i]}); swap or correct them.")
+    max_vel = _per_joint(cfg, "max_velocity", n, np.inf, revolute)
+    max_acc = _per_joint(cfg, "max_acceleration", n, np.inf, revolute)
+    for key, v in (("max_velocity", max_vel), ("max_acceleration", max_acc)):
+        if np.any(v <= 0):
+            raise ConfigError(f"robot.{key}: rate limits must be > 0, got {cfg.get(key)}.")
+    names = cfg.get("joint_names") or [f"joint{i + 1}" for i in range(n)]
+    if len(names) != n:
+        raise ConfigError(f"robot.joint_names: expected {n} names, got {len(names)}.")
+    base = _transform(cfg, "base")
+    tool = _transform(cfg, "tool")
+    pin_model, frame_ids = build_pinocchio_model(dh, tuple(map(str, names)), lower, upper,
+                                                 max_vel, base)
+    return RobotModel(name=name, joint_types=types, joint_names=tuple(map(str, names)),
+                      lower=lower, upper=upper, max_velocity=max_vel, max_acceleration=max_acc,
+                      dh=dh, base=base, tool=tool, pin_model=pin_model, link_frame_ids=frame_ids,
+                      source=str(cfg.get("source", f"config:{name}")))
+
+
+def robot_from_config(cfg: Mapping[str, Any]) -> RobotModel:
+    """Build the robot of a ``robot`` config group entry (DH or URDF)."""
+    kind = str(cfg.get("kind", "dh"))
+    if kind == "dh":
+        return dh_robot_from_config(cfg)
+    if kind == "urdf":
+        from .urdf import urdf_robot_from_config
+
+        return urdf_robot_from_config(cfg)
+    raise ConfigError(f"robot.kind: {kind!r} is not 'dh' or 'urdf'.")

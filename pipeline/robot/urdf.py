@@ -1,0 +1,109 @@
+"""URDF robots through Pinocchio.
+
+``robot.source`` is a file path or ``example_robot_data:NAME``. The ``example-robot-data`` 6.x
+wheel ships its URDFs as data under ``cmeel.prefix/share/example-robot-data/robots/`` and has no
+importable module, so names are resolved there (``NAME.urdf``, then ``NAME_robot.urdf``); nothing
+is downloaded at run time.
+
+The chain is the set of joints that move ``robot.tool_frame`` (default: the model's last frame);
+every other joint (grippers, fingers) is locked at its neutral value with
+``pinocchio.buildReducedModel``. Only 1-DOF revolute and prismatic joints are accepted.
+"""
+
+from __future__ import annotations
+
+import importlib.metadata
+import os
+from collections.abc import Mapping
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pinocchio as pin
+
+from ..errors import ConfigError, ModelError
+from .model import RobotModel
+
+_ERD_PREFIX = "example_robot_data:"
+
+
+def example_robot_data_dir() -> Path:
+    """The ``robots/`` folder of the installed example-robot-data wheel."""
+    try:
+        dist = importlib.metadata.distribution("example-robot-data")
+    except importlib.metadata.PackageNotFoundError:
+        raise ConfigError("robot.source: example_robot_data is not installed; "
+                          "`pip install example-robot-data` or give a URDF file path.") from None
+    root = Path(dist.locate_file("cmeel.prefix/share/example-robot-data/robots"))
+    if not root.is_dir():
+        raise ConfigError(f"robot.source: example-robot-data has no robots folder at {root}.")
+    return root
+
+
+def resolve_urdf(source: str) -> Path:
+    """The URDF file of ``source`` (a path or ``example_robot_data:NAME``)."""
+    if source.startswith(_ERD_PREFIX):
+        name = source[len(_ERD_PREFIX):]
+        root = example_robot_data_dir()
+        for pattern in (f"{name}.urdf", f"{name}_robot.urdf"):
+            hits = sorted(root.rglob(pattern))
+            if hits:
+                return hits[0]
+        known = sorted({p.stem.removesuffix("_robot") for p in root.rglob("*.urdf")})
+        raise ConfigError(f"robot.source: example_robot_data has no robot {name!r}. "
+                          f"Known names: {', '.join(known)}.")
+    path = Path(os.path.expanduser(source))
+    if not path.is_file():
+        raise ConfigError(f"robot.source: URDF file {source!r} does not exist; give an existing "
+                          "file path or example_robot_data:NAME (e.g. example_robot_data:ur5).")
+    return path
+
+
+_TYPE_OF = {"RX": "R", "RY": "R", "RZ": "R", "RevoluteUnaligned": "R",
+            "PX": "P", "PY": "P", "PZ": "P", "PrismaticUnaligned": "P"}
+
+
+def _joint_type(joint_model: Any, name: str) -> str:
+    short = joint_model.shortname().removeprefix("JointModel")
+    if short not in _TYPE_OF:
+        raise ModelError(f"URDF joint {name!r} is of type {short}; flexarm supports 1-DOF revolute "
+                         "and prismatic joints only (use a revolute joint with limits instead of "
+                         "a continuous one).")
+    return _TYPE_OF[short]
+
+
+def urdf_robot_from_config(cfg: Mapping[str, Any]) -> RobotModel:
+    """Load a URDF robot; ``cfg`` keys: ``source``, optional ``tool_frame``, ``name``."""
+    source = cfg.get("source")
+    if not source:
+        raise ConfigError("robot.source: missing; give a URDF path or example_robot_data:NAME.")
+    path = resolve_urdf(str(source))
+    try:
+        full = pin.buildModelFromUrdf(str(path))
+    except Exception as exc:  # Pinocchio raises plain RuntimeError/ValueError on parse errors
+        raise ConfigError(f"robot.source: {path} does not parse as URDF ({exc}).") from None
+    tool_name = cfg.get("tool_frame") or full.frames[len(full.frames) - 1].name
+    if not full.existFrame(str(tool_name)):
+        raise ConfigError(f"robot.tool_frame: {tool_name!r} is not a frame of {path.name}.")
+    tool_frame = full.frames[full.getFrameId(str(tool_name))]
+    chain = set(full.supports[tool_frame.parentJoint]) - {0}
+    locked = [j for j in range(1, full.njoints) if j not in chain]
+    model = pin.buildReducedModel(full, locked, pin.neutral(full)) if locked else full
+    names = tuple(model.names[1:])
+    types = "".join(_joint_type(model.joints[j], names[j - 1]) for j in range(1, model.njoints))
+    if model.nq != len(types):
+        raise ModelError(f"URDF {path.name}: joints with more than one coordinate are unsupported.")
+    frame_ids = (0,) + tuple(model.getFrameId(n, pin.FrameType.JOINT) for n in names)
+    tool_in_model = model.frames[model.getFrameId(str(tool_name))]
+    tool = (model.frames[frame_ids[-1]].placement.inverse() * tool_in_model.placement).homogeneous
+    if tool_in_model.parentJoint != model.njoints - 1:
+        raise ModelError(f"robot.tool_frame {tool_name!r} is not carried by the last chain joint.")
+    lower = np.array(model.lowerPositionLimit, dtype=float)
+    upper = np.array(model.upperPositionLimit, dtype=float)
+    vel = np.array(model.velocityLimit, dtype=float)
+    vel[vel <= 0] = np.inf
+    return RobotModel(name=str(cfg.get("name") or path.stem), joint_types=types, joint_names=names,
+                      lower=lower, upper=upper, max_velocity=vel,
+                      max_acceleration=np.full(len(types), np.inf), dh=None, base=np.eye(4),
+                      tool=np.asarray(tool), pin_model=model, link_frame_ids=frame_ids,
+                      source=str(path))
