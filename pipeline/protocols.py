@@ -151,7 +151,10 @@ class ReducedModel:
 
 @runtime_checkable
 class Reduction(Protocol):
-    """Reduce K, M (N×N, free DOF) to ``n_retained`` coordinates."""
+    """Reduce K, M (N×N, free DOF) to the plugin's ``n_retained`` coordinates."""
 
-    def reduce(self, K: np.ndarray, M: np.ndarray) -> ReducedModel:
+    def reduce(self, K: np.ndarray, M: np.ndarray,
+               interface: np.ndarray | None = None) -> ReducedModel:
+        """Reduce; ``interface`` (optional DOF indices) are the physical DOF a component-mode
+        method must keep (e.g. the DOF of the nodes where links meet or loads act)."""
         ...
