@@ -1,0 +1,83 @@
+"""Build :class:`TaskSamples` from a task config (the ``task`` group, SPEC §3).
+
+``task_from_config(cfg, workpieces)`` picks the builder by ``cfg["name"]``. Config units are m,
+s and degrees; the samples are SI. Workpiece placements (plate, stepped shaft) come from
+``cfg["placement"]`` when it is a mapping (the task YAML interpolates
+``${robot.workpieces.<name>}``), else from ``workpieces`` (the robot config's ``workpieces``
+mapping). Reachability is not checked here (IK does that).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Mapping
+from typing import Any
+
+from ..errors import ConfigError
+from .config_values import plain
+from .general import grid_task, pose_task, waypoints_task
+from .plate import plate_task
+from .samples import TaskSamples
+from .stepped_shaft import stepped_shaft_task
+
+TaskBuilder = Callable[[Mapping[str, Any], Mapping[str, Any] | None], TaskSamples]
+
+TASK_BUILDERS: dict[str, TaskBuilder] = {
+    "plate": plate_task,
+    "stepped_shaft": stepped_shaft_task,
+    "pose": pose_task,
+    "grid": grid_task,
+    "waypoints": waypoints_task,
+}
+
+#: The task names (the options of the ``task`` config group).
+TASK_NAMES: tuple[str, ...] = tuple(TASK_BUILDERS)
+
+_TIMED_STAGES = ("task", "kinematics", "modal", "reduction", "transient", "constrained")
+_STATIC_STAGES = ("task", "kinematics", "modal", "reduction")
+
+#: Stages each task supports, in pipeline order. Untimed tasks (pose, grid) have no motion,
+#: hence no transient response and no stacked velocity system (``constrained``).
+TASK_STAGES: dict[str, tuple[str, ...]] = {
+    "plate": _TIMED_STAGES,
+    "stepped_shaft": _TIMED_STAGES,
+    "waypoints": _TIMED_STAGES,
+    "pose": _STATIC_STAGES,
+    "grid": _STATIC_STAGES,
+}
+
+
+def _task_name(cfg: Mapping[str, Any]) -> str:
+    name = cfg.get("name")
+    if name not in TASK_BUILDERS:
+        raise ConfigError(
+            f"task.name: unknown task {name!r}; the known tasks are {', '.join(TASK_NAMES)} "
+            f"(select one with task=<name>)."
+        )
+    return str(name)
+
+
+def supported_stages(cfg_or_name: Mapping[str, Any] | str) -> tuple[str, ...]:
+    """The stages (pipeline order) a task supports, from its name or its config."""
+    name = cfg_or_name if isinstance(cfg_or_name, str) else _task_name(plain(cfg_or_name))
+    return TASK_STAGES[_task_name({"name": name})]
+
+
+def task_from_config(cfg: Mapping[str, Any],
+                     workpieces: Mapping[str, Any] | None = None) -> TaskSamples:
+    """The samples of the task ``cfg`` (a mapping or OmegaConf node with ``name`` and the task's
+    keys, see configs/task/*.yaml).
+
+    Args:
+        cfg: the ``task`` config node.
+        workpieces: the robot config's ``workpieces`` mapping (used when ``cfg`` has no
+            resolved ``placement``), or None.
+
+    Raises:
+        ConfigError: unknown task name, unknown key, missing/NaN/inf/wrongly shaped value,
+            non-orthonormal rotation, dt ≤ 0 or dt > duration, duration ≤ 0, empty grid axis.
+    """
+    cfg = plain(cfg)
+    if not isinstance(cfg, Mapping):
+        raise ConfigError(f"task: expected a mapping with a name, got {cfg!r}; use task=<name>.")
+    workpieces = plain(workpieces)
+    return TASK_BUILDERS[_task_name(cfg)](cfg, workpieces)
