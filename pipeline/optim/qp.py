@@ -1,0 +1,409 @@
+"""The project's own dense convex QP solver: a dual active-set method (Goldfarb–Idnani), compiled.
+
+Problem::
+
+    minimise  ½ xᵀ H x + fᵀ x
+    s.t.      A_eq x = b_eq,   A_ub x ≤ b_ub,   lb ≤ x ≤ ub      (lb/ub may be ∓inf)
+
+Method (dual active set, Goldfarb & Idnani 1983, written for tiny dense problems): start from the
+unconstrained minimum −H⁻¹f, add the equality rows, then repeatedly add the most violated
+inequality p. Each step solves the KKT system of the working set N (columns = active normals)
+with the new normal n_p on the right-hand side: ``r = (NᵀH⁻¹N)⁻¹NᵀH⁻¹n_p``, ``z = H⁻¹(n_p − N r)``;
+the primal point moves by −t z, the active multipliers by −t r, the new multiplier grows by t.
+A full step (t = violation / zᵀn_p) makes p active; a shorter step (a multiplier of the working
+set reaches zero first) drops that row and retries p. Dual feasibility holds throughout, so no
+phase 1 is needed; the iterate is optimal as soon as no row is violated. For n ≤ 10 and a few
+dozen rows every step is a few hundred flops (explicit H⁻¹, small Cholesky of NᵀH⁻¹N).
+
+H must be positive definite for the core. :func:`solve_qp` also accepts positive
+*semi*-definite H with proximal-point outer iterations (min f(x) + ρ/2‖x − x_k‖², x_k ← x), which
+converge to a solution of the unregularised problem.
+
+:func:`gi_solve` is the compiled core (callable from other ``@njit`` code, e.g. the rate kernels);
+:func:`solve_qp` is the checked Python entry point returning a :class:`QPResult`.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from numba import njit
+
+OPTIMAL, ITERATION_LIMIT, INFEASIBLE, NOT_CONVEX = 0, 1, 2, 3
+STATUS_NAMES = ("optimal", "iteration_limit", "infeasible", "not_convex")
+
+_TOL_DEP = 1e-12   # n_pᵀz below this fraction of n_pᵀH⁻¹n_p: n_p depends on the working set
+
+
+# --------------------------------------------------------------------------- small dense kernels
+@njit(cache=True)
+def cholesky_inplace(A, k):
+    """Lower Cholesky factor of the leading k×k block of A, in place; False if not PD."""
+    for j in range(k):
+        s = A[j, j]
+        for m in range(j):
+            s -= A[j, m] * A[j, m]
+        if not s > 0.0:
+            return False
+        d = np.sqrt(s)
+        A[j, j] = d
+        for i in range(j + 1, k):
+            s = A[i, j]
+            for m in range(j):
+                s -= A[i, m] * A[j, m]
+            A[i, j] = s / d
+    return True
+
+
+@njit(cache=True)
+def cholesky_solve_inplace(L, k, y):
+    """Solve (L Lᵀ) x = y for the leading k×k factor L; y (≥k,) is overwritten by x."""
+    for i in range(k):
+        s = y[i]
+        for m in range(i):
+            s -= L[i, m] * y[m]
+        y[i] = s / L[i, i]
+    for i in range(k - 1, -1, -1):
+        s = y[i]
+        for m in range(i + 1, k):
+            s -= L[m, i] * y[m]
+        y[i] = s / L[i, i]
+
+
+@njit(cache=True)
+def spd_inverse(H, Hinv):
+    """Hinv ← H⁻¹ for a symmetric positive-definite H (n, n); False if H is not PD."""
+    n = H.shape[0]
+    L = H.copy()
+    if not cholesky_inplace(L, n):
+        return False
+    e = np.empty(n)
+    for j in range(n):
+        e[:] = 0.0
+        e[j] = 1.0
+        cholesky_solve_inplace(L, n, e)
+        Hinv[:, j] = e
+    return True
+
+
+# --------------------------------------------------------------------------- the dual active set
+@njit(cache=True)
+def gi_solve(Hinv, f, C, d, n_eq, x, lam, max_iter, tol):
+    """Goldfarb–Idnani dual active-set core.
+
+    Args:
+        Hinv: (n, n) inverse of the positive-definite Hessian.
+        f: (n,) linear term.
+        C: (mc, n) constraint rows; rows 0…n_eq−1 are equalities ``C x = d``, the rest ``C x ≤ d``.
+        d: (mc,) right-hand sides.
+        n_eq: number of leading equality rows.
+        x: (n,) output: the solution (the last iterate if not optimal).
+        lam: (mc,) output: multipliers (≥ 0 for inequalities; 0 for inactive rows).
+        max_iter: limit on added/dropped rows (≤ 0: automatic, 10·(mc + n) + 50).
+        tol: feasibility tolerance, relative to 1 + |d_i| and the row norm.
+
+    Returns:
+        (status, iterations): status OPTIMAL, ITERATION_LIMIT or INFEASIBLE.
+    """
+    n = Hinv.shape[0]
+    mc = C.shape[0]
+    if max_iter <= 0:
+        max_iter = 10 * (mc + n) + 50
+    # x = −H⁻¹ f
+    for i in range(n):
+        s = 0.0
+        for j in range(n):
+            s -= Hinv[i, j] * f[j]
+        x[i] = s
+    lam[:] = 0.0
+    scale = np.empty(mc)
+    for i in range(mc):
+        nrm = 0.0
+        for j in range(n):
+            nrm = max(nrm, abs(C[i, j]))
+        scale[i] = tol * max(1.0, abs(d[i])) * max(1.0, nrm)
+    active = np.empty(n, dtype=np.int64)   # at most n independent active rows
+    u = np.zeros(n + 1)                    # multipliers of the working set
+    HiN = np.empty((n, n))                 # H⁻¹ N
+    S = np.empty((n, n))                   # NᵀH⁻¹N, then its Cholesky factor
+    Hnp = np.empty(n)
+    r = np.empty(n)
+    z = np.empty(n)
+    is_active = np.zeros(mc, dtype=np.bool_)
+    k = 0
+    it = 0
+    status = OPTIMAL
+    p = 0
+    while True:
+        # ---- choose the row to add: equalities first (in order), then the most violated
+        if p < n_eq:
+            if k == n:  # more equalities than unknowns: check the rest for consistency
+                viol = 0.0
+                for i in range(p, n_eq):
+                    viol = max(viol, abs(C[i] @ x - d[i]) - scale[i])
+                status = OPTIMAL if viol <= 0.0 else INFEASIBLE
+                if status == INFEASIBLE:
+                    break
+                p = n_eq
+                continue
+            cand = p
+            p += 1
+        else:
+            cand = -1
+            worst = 0.0
+            for i in range(n_eq, mc):
+                if is_active[i]:
+                    continue
+                s = 0.0
+                for j in range(n):
+                    s += C[i, j] * x[j]
+                v = (s - d[i]) / (scale[i] / tol)
+                if s - d[i] > scale[i] and v > worst:
+                    worst = v
+                    cand = i
+            if cand < 0:
+                status = OPTIMAL
+                break
+        is_eq = cand < n_eq
+        u_p = 0.0
+        # ---- add cand, dropping working rows until it becomes active
+        while True:
+            it += 1
+            if it > max_iter:
+                status = ITERATION_LIMIT
+                break
+            for i in range(n):
+                s = 0.0
+                for j in range(n):
+                    s += Hinv[i, j] * C[cand, j]
+                Hnp[i] = s
+            # HiN, S = NᵀH⁻¹N, r = S⁻¹ NᵀH⁻¹n_p, z = H⁻¹n_p − HiN r
+            for a in range(k):
+                row = active[a]
+                for i in range(n):
+                    s = 0.0
+                    for j in range(n):
+                        s += Hinv[i, j] * C[row, j]
+                    HiN[i, a] = s
+            for a in range(k):
+                row = active[a]
+                for b in range(k):
+                    s = 0.0
+                    for j in range(n):
+                        s += C[row, j] * HiN[j, b]
+                    S[a, b] = s
+                s = 0.0
+                for j in range(n):
+                    s += C[row, j] * Hnp[j]
+                r[a] = s
+            if k > 0:
+                cholesky_inplace(S, k)
+                cholesky_solve_inplace(S, k, r)
+            for i in range(n):
+                s = Hnp[i]
+                for a in range(k):
+                    s -= HiN[i, a] * r[a]
+                z[i] = s
+            zn = 0.0
+            npHnp = 0.0
+            viol = -d[cand]
+            for j in range(n):
+                zn += z[j] * C[cand, j]
+                npHnp += Hnp[j] * C[cand, j]
+                viol += C[cand, j] * x[j]
+            # dual step limit: an active inequality multiplier reaching zero
+            sign = 1.0
+            if is_eq and viol < 0.0:
+                sign = -1.0   # an equality may need the opposite direction
+            t1 = np.inf
+            drop = -1
+            for a in range(k):
+                if active[a] < n_eq:
+                    continue
+                ra = sign * r[a]
+                if ra > 1e-14 * (1.0 + abs(u[a])) and u[a] / ra < t1:
+                    t1 = u[a] / ra
+                    drop = a
+            dependent = zn <= _TOL_DEP * npHnp
+            if dependent:
+                if is_eq and abs(viol) <= scale[cand]:
+                    break   # a redundant equality: skip it
+                if drop < 0:
+                    status = INFEASIBLE
+                    break
+                t = t1
+            else:
+                t2 = abs(viol) / zn
+                t = min(t1, t2)
+            for i in range(n):
+                x[i] -= sign * t * z[i]
+            for a in range(k):
+                u[a] -= sign * t * r[a]
+            u_p += sign * t
+            if not dependent and t2 <= t1:
+                active[k] = cand
+                u[k] = u_p
+                is_active[cand] = True
+                k += 1
+                break
+            # partial step: drop the blocking row and retry cand
+            is_active[active[drop]] = False
+            for a in range(drop, k - 1):
+                active[a] = active[a + 1]
+                u[a] = u[a + 1]
+            k -= 1
+        if status != OPTIMAL:
+            break
+    for a in range(k):
+        lam[active[a]] = u[a]
+    return status, it
+
+
+@njit(cache=True)
+def box_rows(lb, ub, A_ub, b_ub, A_eq, b_eq):
+    """Stack equalities, finite bounds and general rows into (C, d, n_eq) for :func:`gi_solve`."""
+    n = lb.shape[0]
+    n_eq = A_eq.shape[0]
+    nb = 0
+    for i in range(n):
+        if ub[i] < np.inf:
+            nb += 1
+        if lb[i] > -np.inf:
+            nb += 1
+    mc = n_eq + nb + A_ub.shape[0]
+    C = np.zeros((mc, n))
+    d = np.empty(mc)
+    for i in range(n_eq):
+        C[i] = A_eq[i]
+        d[i] = b_eq[i]
+    row = n_eq
+    for i in range(n):
+        if ub[i] < np.inf:
+            C[row, i] = 1.0
+            d[row] = ub[i]
+            row += 1
+        if lb[i] > -np.inf:
+            C[row, i] = -1.0
+            d[row] = -lb[i]
+            row += 1
+    for i in range(A_ub.shape[0]):
+        C[row] = A_ub[i]
+        d[row] = b_ub[i]
+        row += 1
+    return C, d, n_eq
+
+
+@njit(cache=True)
+def qp_solve(H, f, A_ub, b_ub, A_eq, b_eq, lb, ub, prox, max_outer, max_iter, tol):
+    """Compiled entry: min ½xᵀHx + fᵀx under equalities, inequalities and bounds.
+
+    ``prox`` > 0 adds proximal outer iterations (H + prox·I, f − prox·x_k) for PSD H; ``prox`` = 0
+    requires H positive definite. Returns (status, x (n,), multipliers (mc,), iterations).
+    """
+    n = H.shape[0]
+    C, d, n_eq = box_rows(lb, ub, A_ub, b_ub, A_eq, b_eq)
+    lam = np.zeros(C.shape[0])
+    x = np.zeros(n)
+    for i in range(n):
+        if lb[i] > ub[i]:
+            return INFEASIBLE, x, lam, 0
+    Hr = H.copy()
+    for i in range(n):
+        Hr[i, i] += prox
+    Hinv = np.empty((n, n))
+    if not spd_inverse(Hr, Hinv):
+        return NOT_CONVEX, x, lam, 0
+    fk = f.copy()
+    xk = np.zeros(n)
+    total = 0
+    status = OPTIMAL
+    for outer in range(max(1, max_outer) if prox > 0.0 else 1):
+        for i in range(n):
+            fk[i] = f[i] - prox * xk[i]
+        status, it = gi_solve(Hinv, fk, C, d, n_eq, x, lam, max_iter, tol)
+        total += it
+        if status != OPTIMAL:
+            break
+        step = 0.0
+        size = 1.0
+        for i in range(n):
+            step = max(step, abs(x[i] - xk[i]))
+            size = max(size, abs(x[i]))
+            xk[i] = x[i]
+        if step <= 1e-14 * size:
+            break
+    return status, x, lam, total
+
+
+# --------------------------------------------------------------------------- Python entry point
+@dataclass
+class QPResult:
+    """Outcome of :func:`solve_qp`.
+
+    Attributes:
+        x: (n,) the solution (the last iterate when not optimal).
+        fun: ½xᵀHx + fᵀx.
+        status: OPTIMAL, ITERATION_LIMIT, INFEASIBLE or NOT_CONVEX.
+        iterations: rows added or dropped, summed over the proximal outer iterations.
+        multipliers: (mc,) multipliers of the stacked rows [equalities; finite bounds (ub then lb
+            per variable); A_ub rows].
+    """
+
+    x: np.ndarray
+    fun: float
+    status: int
+    iterations: int
+    multipliers: np.ndarray
+
+    @property
+    def status_name(self) -> str:
+        return STATUS_NAMES[self.status]
+
+    @property
+    def success(self) -> bool:
+        return self.status == OPTIMAL
+
+
+def _rows(A, b, n: int, name: str) -> tuple[np.ndarray, np.ndarray]:
+    if A is None or np.size(A) == 0:
+        return np.zeros((0, n)), np.zeros(0)
+    A = np.ascontiguousarray(np.atleast_2d(np.asarray(A, dtype=float)))
+    b = np.ascontiguousarray(np.atleast_1d(np.asarray(b, dtype=float)))
+    if A.shape[1] != n or b.shape != (A.shape[0],):
+        raise ValueError(f"{name}: A must be (k, {n}) and b (k,), got {A.shape} and {b.shape}")
+    return A, b
+
+
+def solve_qp(H, f, A_ub=None, b_ub=None, A_eq=None, b_eq=None, lb=None, ub=None,
+             prox: float | None = None, max_outer: int = 500, max_iter: int = 0,
+             tol: float = 1e-10) -> QPResult:
+    """Solve min ½xᵀHx + fᵀx s.t. A_ub x ≤ b_ub, A_eq x = b_eq, lb ≤ x ≤ ub with :func:`gi_solve`.
+
+    Args:
+        H: (n, n) symmetric positive (semi-)definite. f: (n,).
+        A_ub (p, n), b_ub (p,); A_eq (q, n), b_eq (q,): may be None.
+        lb, ub: (n,) bounds (default −inf / +inf).
+        prox: proximal weight for PSD H; None: 0 if H is well positive definite
+            (λ_min > 1e-9·λ_max), else 1e-6·max(1, λ_max).
+        max_outer: proximal outer iterations (only with prox > 0).
+        max_iter: active-set changes per outer iteration (0: automatic).
+        tol: relative feasibility tolerance.
+    """
+    H = np.ascontiguousarray(np.atleast_2d(np.asarray(H, dtype=float)))
+    f = np.ascontiguousarray(np.atleast_1d(np.asarray(f, dtype=float)))
+    n = f.shape[0]
+    if H.shape != (n, n):
+        raise ValueError(f"H must be ({n}, {n}), got {H.shape}")
+    H = 0.5 * (H + H.T)
+    Aub, bub = _rows(A_ub, b_ub, n, "A_ub/b_ub")
+    Aeq, beq = _rows(A_eq, b_eq, n, "A_eq/b_eq")
+    lo = np.full(n, -np.inf) if lb is None else np.broadcast_to(np.asarray(lb, float), (n,)).copy()
+    hi = np.full(n, np.inf) if ub is None else np.broadcast_to(np.asarray(ub, float), (n,)).copy()
+    if prox is None:
+        eig = np.linalg.eigvalsh(H) if n else np.ones(1)
+        prox = 0.0 if eig[0] > 1e-9 * max(eig[-1], 0.0) else 1e-6 * max(1.0, float(eig[-1]))
+    status, x, lam, it = qp_solve(H, f, Aub, bub, Aeq, beq, lo, hi, float(prox), int(max_outer),
+                                  int(max_iter), float(tol))
+    return QPResult(x=x, fun=float(0.5 * x @ H @ x + f @ x), status=int(status),
+                    iterations=int(it), multipliers=lam)
