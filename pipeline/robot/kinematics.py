@@ -73,7 +73,7 @@ def point_jacobian(robot: RobotModel, data: KinematicsData, q: np.ndarray, link:
     f = robot.link_frame_ids[link]
     pin.computeJointJacobians(model, d, q)
     pin.updateFramePlacements(model, d)
-    jac = np.array(pin.getFrameJacobian(model, d, f, _LWA))
+    jac = np.array(pin.getFrameJacobian(model, d, f, _LWA)).reshape(6, robot.n)
     r = d.oMf[f].rotation @ np.asarray(point, float)
     jac[:3] += np.cross(jac[3:].T, r).T  # v_p = v_o + ω × r
     return jac

@@ -1,0 +1,65 @@
+# flexarm — `make run` and `make test` are all a new user needs (they create .venv and install).
+PYTHON ?= python3
+VENV   ?= .venv
+BIN    := $(VENV)/bin
+PIP    := $(BIN)/python -m pip
+STAMP  := $(VENV)/.installed-test
+BENCH_STAMP := $(VENV)/.installed-bench
+ARGS   ?=
+
+.PHONY: install run test test-all bench bench-quick verify tables figures report clean help
+
+help:
+	@echo "make run      set up .venv and run the default job (T3R3 on the plate task)"
+	@echo "make test     set up .venv and run the test suite"
+	@echo "make bench    run every benchmark (figures in runs/bench/*.json)"
+	@echo "make verify   FE verification suite (closed forms, Newmark checks)"
+	@echo "make tables / figures   regenerate the reference study's tables / figures into runs/report/"
+	@echo "make clean    remove caches and run outputs (keeps .venv)"
+
+$(BIN)/python:
+	$(PYTHON) -m venv $(VENV)
+	$(PIP) install -q --upgrade pip
+
+$(STAMP): pyproject.toml constraints.txt | $(BIN)/python
+	$(PIP) install -q -c constraints.txt -e ".[test]"
+	@touch $@
+
+$(BENCH_STAMP): $(STAMP)
+	$(PIP) install -q -c constraints.txt -e ".[test,bench]"
+	@touch $@
+
+install: $(STAMP)
+
+run: install
+	$(BIN)/flexarm $(ARGS)
+
+test: install
+	$(BIN)/python -m pytest $(ARGS)
+
+test-all: install
+	$(BIN)/python -m pytest -m "" $(ARGS)
+
+bench: $(BENCH_STAMP)
+	@for b in benchmarks/bench_*.py; do \
+	  m=$$(basename $$b .py); echo "=== $$m"; \
+	  $(BIN)/python -m benchmarks.$$m $(ARGS) || exit 1; done
+
+bench-quick: $(BENCH_STAMP)
+	@$(MAKE) --no-print-directory bench ARGS=--quick
+
+verify: install
+	$(BIN)/python -m pipeline.fe.verify
+
+tables: install
+	$(BIN)/python -m pipeline.report tables
+
+figures: install
+	$(BIN)/python -m pipeline.report figures
+
+report: tables figures
+
+clean:
+	rm -rf .pytest_cache .hypothesis comparison.csv
+	find . -path ./$(VENV) -prune -o -name __pycache__ -type d -exec rm -rf {} +
+	find runs -mindepth 1 -not -name README.md -delete 2>/dev/null || true

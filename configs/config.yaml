@@ -1,0 +1,42 @@
+# flexarm — the primary config. Groups and keys are a contract (ARCHITECTURE.md).
+# Units at the config level: m and degrees; everything stored is SI.
+defaults:
+  - robot: t3r3
+  - task: plate
+  - ik: sla
+  - rates: qp
+  - linsolver: skyline_ldlt
+  - reduction: none
+  - optional structure: ${robot}   # the FE data of the robot's links, when it has one
+  - optional experiment: null
+  - _self_
+
+# Which stages run, in pipeline order: task, kinematics, modal, reduction, transient, constrained.
+# null = every stage the selected task, robot and structure support.
+stages: null
+
+modal:
+  n_modes: 6
+  max_configs: null      # null = every task sample; an int subsamples long tasks evenly
+
+transient:
+  dt: 0.01495            # s, Newmark time step (the study's)
+  n_steps: null          # null = as many steps as fit in the task duration
+  beta: 0.25             # average acceleration (the study writes alpha)
+  gamma: 0.5
+  damping: null          # e.g. {modes: [1, 2], ratios: [0.02, 0.02]} (Rayleigh)
+  update_matrices: true  # re-assemble M(q), K(q) at every step
+  gravity: true
+  inertia: true
+  load_fit_degree: null  # the study's option: fit the loads by a polynomial in time
+
+progress: true           # progress bars on stderr for long stages
+
+hydra:
+  run:
+    dir: runs/${now:%Y-%m-%d}/${now:%H-%M-%S}
+  sweep:
+    dir: runs/multirun/${now:%Y-%m-%d}/${now:%H-%M-%S}
+    subdir: ${hydra.job.num}
+  job:
+    chdir: false

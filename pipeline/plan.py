@@ -1,0 +1,133 @@
+"""Check a run before it starts: build the robot, the task, the plugins and the stage list.
+
+Everything a user can get wrong in the config is detected here, before any stage runs, so a
+rejected run leaves no result file at all (ARCHITECTURE.md, "Result store").
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+from dataclasses import dataclass
+from typing import Any
+
+from .errors import ConfigError
+from .protocols import LinearSolver, Reduction
+from .registry import available, instantiate_plugin
+from .robot.build import robot_from_config
+from .robot.model import RobotModel
+from .tasks.samples import TaskSamples
+
+STAGE_ORDER = ("task", "kinematics", "modal", "reduction", "transient", "constrained")
+NOT_YET_AVAILABLE = {"constrained": "the LP/Karmarkar issue (SPEC §7)"}
+
+
+@dataclass
+class Plan:
+    """A checked run: the models, plugins and the ordered stage list."""
+
+    robot: RobotModel
+    samples: TaskSamples
+    stages: tuple[str, ...]
+    ik: Any = None
+    ik_options: Any = None
+    rates: Any = None
+    rate_options: Any = None
+    linsolver: Any = None
+    reduction: Any = None
+    reduction_name: str = "none"
+
+
+def _find_non_finite(node: Any, path: str = "") -> str | None:
+    """Dotted key of the first NaN/inf number in a config tree, or None."""
+    if isinstance(node, Mapping):
+        for k, v in node.items():
+            hit = _find_non_finite(v, f"{path}.{k}" if path else str(k))
+            if hit:
+                return hit
+    elif isinstance(node, (list, tuple)):
+        for i, v in enumerate(node):
+            hit = _find_non_finite(v, f"{path}[{i}]")
+            if hit:
+                return hit
+    elif isinstance(node, float) and not math.isfinite(node):
+        return path
+    return None
+
+
+def _choice(cfg: Mapping[str, Any], group: str) -> str:
+    return str(cfg.get("_choices", {}).get(group) or cfg.get(group, {}).get("name") or "")
+
+
+def resolve_stages(cfg: Mapping[str, Any], samples: TaskSamples) -> tuple[str, ...]:
+    """The stages to run: ``cfg.stages`` checked against what the task/structure allow, or all
+    supported stages (in pipeline order) when ``stages`` is null."""
+    has_structure = bool(cfg.get("structure"))
+    reduction_name = _choice(cfg, "reduction") or "none"
+    supported = {"task": True, "kinematics": True, "modal": has_structure,
+                 "reduction": has_structure, "transient": has_structure and samples.timed,
+                 "constrained": False}
+    why_not = {"modal": "the robot has no structure config (add structure=NAME; available: "
+                        f"{', '.join(available('structure'))})",
+               "reduction": "the robot has no structure config",
+               "transient": "it needs a structure config and a timed task (plate, stepped_shaft, "
+                            "waypoints)" if not has_structure or not samples.timed else ""}
+    requested = cfg.get("stages")
+    if requested is None:
+        default = [s for s in STAGE_ORDER if supported[s] and s not in NOT_YET_AVAILABLE]
+        if reduction_name == "none":
+            default.remove("reduction") if "reduction" in default else None
+        return tuple(default)
+    if isinstance(requested, str):
+        requested = [requested]
+    unknown = [s for s in requested if s not in STAGE_ORDER]
+    if unknown:
+        raise ConfigError(f"stages: unknown stage(s) {unknown}; the stages are "
+                          f"{list(STAGE_ORDER)} (in this order).")
+    for s in requested:
+        if s in NOT_YET_AVAILABLE:
+            raise ConfigError(f"stages: the {s!r} stage is not available in this version (it "
+                              f"arrives with {NOT_YET_AVAILABLE[s]}); remove it from stages.")
+        if not supported[s]:
+            raise ConfigError(f"stages: {s!r} cannot run for task={samples.name}: {why_not[s]}.")
+    ordered = [s for s in STAGE_ORDER if s in requested]
+    needs = {"kinematics": ["task"], "modal": ["kinematics"], "reduction": ["kinematics"],
+             "transient": ["kinematics"]}
+    for s in ordered:
+        missing = [n for n in needs.get(s, []) if n not in ordered]
+        if missing:
+            raise ConfigError(f"stages: {s!r} needs {missing} before it; add them, e.g. "
+                              f"stages=[{','.join(sorted(set(ordered) | set(missing), key=STAGE_ORDER.index))}].")
+    return tuple(ordered)
+
+
+def make_plan(cfg: Mapping[str, Any]) -> Plan:
+    """Check ``cfg`` (a resolved plain dict) and build everything a run needs.
+
+    Raises:
+        ConfigError: any bad input, with a message naming the key and the fix.
+    """
+    bad = _find_non_finite({k: v for k, v in cfg.items() if k != "hydra"})
+    if bad:
+        raise ConfigError(f"{bad}: NaN or infinite value; every number in the config must be "
+                          "finite.")
+    from .tasks.build import task_from_config
+
+    robot = robot_from_config(cfg["robot"])
+    samples = task_from_config(cfg["task"], cfg["robot"].get("workpieces"))
+    stages = resolve_stages(cfg, samples)
+    plan = Plan(robot=robot, samples=samples, stages=stages)
+    if "kinematics" in stages:
+        from .ik.config import build_ik
+
+        plan.ik, plan.ik_options = build_ik(cfg["ik"], robot, robot_seed=cfg["robot"].get("seed"))
+        if samples.timed:
+            from .rates.config import build_rates
+
+            plan.rates, plan.rate_options = build_rates(cfg["rates"], robot)
+    if "transient" in stages:
+        plan.linsolver = instantiate_plugin("linsolver", cfg["linsolver"], LinearSolver)
+    if "reduction" in stages:
+        plan.reduction_name = _choice(cfg, "reduction") or "none"
+        plan.reduction = instantiate_plugin("reduction", cfg["reduction"], Reduction)
+    return plan
