@@ -1,0 +1,81 @@
+"""Test matrices for the linear-solver and reduction tests (built here, independent of the code
+under test): random SPD, 1-D/2-D Laplacians, a spring–mass chain, a 1-D Euler–Bernoulli beam."""
+
+from __future__ import annotations
+
+import numpy as np
+import scipy.sparse as sp
+
+SPEC_A = np.array([[5, -4, 1, 0], [-4, 6, -4, 1], [1, -4, 6, -4], [0, 1, -4, 5]], dtype=float)
+SPEC_B = np.array([0.0, 1.0, 0.0, 0.0])
+SPEC_Q = np.array([1.6, 2.6, 2.4, 1.4])   # SPEC §6.8, Eq. 3.20 (exact)
+
+
+def random_spd(n: int, rng: np.random.Generator, cond: float = 1e3) -> np.ndarray:
+    """Dense SPD (n, n) with eigenvalues log-spaced in [1, cond]."""
+    Q, _ = np.linalg.qr(rng.standard_normal((n, n)))
+    A = (Q * np.logspace(0, np.log10(cond), n)) @ Q.T
+    return 0.5 * (A + A.T)
+
+
+def laplacian_1d(n: int) -> sp.csr_array:
+    """Dirichlet 1-D Laplacian tridiag(−1, 2, −1), SPD."""
+    return sp.csr_array(sp.diags([-np.ones(n - 1), 2 * np.ones(n), -np.ones(n - 1)], [-1, 0, 1]))
+
+
+def laplacian_2d(nx: int, ny: int) -> sp.csr_array:
+    """Dirichlet 5-point 2-D Laplacian on an nx × ny grid, SPD, bandwidth nx."""
+    I_x, I_y = sp.identity(nx), sp.identity(ny)
+    return sp.csr_array(sp.kron(I_y, laplacian_1d(nx)) + sp.kron(laplacian_1d(ny), I_x))
+
+
+def spring_mass_chain(n: int, k: float = 1000.0, m: float = 2.0,
+                      rng: np.random.Generator | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """Fixed–free chain of n masses and springs (random values in [0.5, 1.5]·k, ·m if rng)."""
+    ks = k * (rng.uniform(0.5, 1.5, n) if rng is not None else np.ones(n))
+    ms = m * (rng.uniform(0.5, 1.5, n) if rng is not None else np.ones(n))
+    K = np.zeros((n, n))
+    for e in range(n):          # spring e joins mass e−1 (or the wall) to mass e
+        K[e, e] += ks[e]
+        if e > 0:
+            K[e - 1, e - 1] += ks[e]
+            K[e - 1, e] -= ks[e]
+            K[e, e - 1] -= ks[e]
+    return K, np.diag(ms)
+
+
+def beam_1d(n_el: int, length: float = 1.0, EI: float = 1.0, rhoA: float = 1.0,
+            clamped: bool = True) -> tuple[sp.csr_array, sp.csr_array]:
+    """Euler–Bernoulli beam (DOF w, θ per node), standard 4×4 elements, consistent mass.
+
+    Clamped at x = 0 (those 2 DOF removed) or free–free (singular K, two rigid-body modes).
+    """
+    h = length / n_el
+    ke = EI / h**3 * np.array([[12, 6 * h, -12, 6 * h], [6 * h, 4 * h * h, -6 * h, 2 * h * h],
+                               [-12, -6 * h, 12, -6 * h], [6 * h, 2 * h * h, -6 * h, 4 * h * h]])
+    me = rhoA * h / 420 * np.array([[156, 22 * h, 54, -13 * h], [22 * h, 4 * h * h, 13 * h, -3 * h * h],
+                                    [54, 13 * h, 156, -22 * h], [-13 * h, -3 * h * h, -22 * h, 4 * h * h]])
+    N = 2 * (n_el + 1)
+    rows, cols, kv, mv = [], [], [], []
+    for e in range(n_el):
+        dof = np.arange(2 * e, 2 * e + 4)
+        rows.append(np.repeat(dof, 4))
+        cols.append(np.tile(dof, 4))
+        kv.append(ke.ravel())
+        mv.append(me.ravel())
+    r, c = np.concatenate(rows), np.concatenate(cols)
+    K = sp.csr_array((np.concatenate(kv), (r, c)), shape=(N, N))
+    M = sp.csr_array((np.concatenate(mv), (r, c)), shape=(N, N))
+    if clamped:
+        K, M = K[2:, :][:, 2:], M[2:, :][:, 2:]
+    return sp.csr_array(K), sp.csr_array(M)
+
+
+def banded_spd(n: int, half_band: int, rng: np.random.Generator) -> sp.csr_array:
+    """Random sparse SPD matrix with the given half bandwidth (diagonally dominant)."""
+    offs = range(1, half_band + 1)
+    diags = [rng.uniform(-1, 1, n - o) for o in offs]
+    L = sp.diags(diags, [-o for o in offs], shape=(n, n))
+    A = L + L.T
+    d = np.asarray(abs(A).sum(axis=1)).ravel() + 1.0
+    return sp.csr_array(A + sp.diags(d))
