@@ -1,0 +1,113 @@
+"""Compiled DH forward kinematics and point Jacobians for the IK hot loop (numba).
+
+Same conventions as :mod:`pipeline.robot.dh` (standard and modified/Craig); checked against the
+Pinocchio model of :mod:`pipeline.robot.kinematics` in the tests. The table is passed as plain
+arrays (see :func:`dh_arrays`) so that other ``@njit`` code can call these functions directly.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+from .model import RobotModel
+
+
+def dh_arrays(robot: RobotModel) -> tuple[bool, np.ndarray, np.ndarray, np.ndarray]:
+    """The DH table of ``robot`` for the compiled functions.
+
+    Returns:
+        (modified, table (n, 4) with columns α, a, d, θ (rad, m), prismatic (n,) bool,
+        base (4, 4)).
+    """
+    if robot.dh is None:
+        raise ValueError(f"robot {robot.name!r} has no DH table (URDF robots use Pinocchio)")
+    return (robot.dh.convention == "modified", np.ascontiguousarray(robot.dh.as_array()),
+            np.array([t == "P" for t in robot.joint_types]), np.ascontiguousarray(robot.base))
+
+
+@njit(cache=True)
+def _mul44(A, B, out):
+    """out = A·B for rigid 4×4 transforms (last row 0 0 0 1)."""
+    for i in range(3):
+        for j in range(4):
+            out[i, j] = A[i, 0] * B[0, j] + A[i, 1] * B[1, j] + A[i, 2] * B[2, j]
+        out[i, 3] += A[i, 3]
+    out[3, 0] = 0.0
+    out[3, 1] = 0.0
+    out[3, 2] = 0.0
+    out[3, 3] = 1.0
+
+
+@njit(cache=True)
+def _row_transform(modified, alpha, a, d, theta, out):
+    """The 4×4 transform of one DH row into ``out``."""
+    ct, st = np.cos(theta), np.sin(theta)
+    ca, sa = np.cos(alpha), np.sin(alpha)
+    if modified:  # Rx(α)·Tx(a)·Rz(θ)·Tz(d)
+        out[0, 0], out[0, 1], out[0, 2], out[0, 3] = ct, -st, 0.0, a
+        out[1, 0], out[1, 1], out[1, 2], out[1, 3] = st * ca, ct * ca, -sa, -sa * d
+        out[2, 0], out[2, 1], out[2, 2], out[2, 3] = st * sa, ct * sa, ca, ca * d
+    else:  # Rz(θ)·Tz(d)·Tx(a)·Rx(α)
+        out[0, 0], out[0, 1], out[0, 2], out[0, 3] = ct, -st * ca, st * sa, a * ct
+        out[1, 0], out[1, 1], out[1, 2], out[1, 3] = st, ct * ca, -ct * sa, a * st
+        out[2, 0], out[2, 1], out[2, 2], out[2, 3] = 0.0, sa, ca, d
+    out[3, 0], out[3, 1], out[3, 2], out[3, 3] = 0.0, 0.0, 0.0, 1.0
+
+
+@njit(cache=True)
+def dh_frames(modified, table, prismatic, base, q):
+    """World poses (n+1, 4, 4) of links 0…n at ``q`` (n,) (rad / m)."""
+    n = table.shape[0]
+    frames = np.empty((n + 1, 4, 4))
+    frames[0] = base
+    row = np.empty((4, 4))
+    for i in range(n):
+        theta = table[i, 3]
+        d = table[i, 2]
+        if prismatic[i]:
+            d += q[i]
+        else:
+            theta += q[i]
+        _row_transform(modified, table[i, 0], table[i, 1], d, theta, row)
+        _mul44(frames[i], row, frames[i + 1])
+    return frames
+
+
+@njit(cache=True)
+def frames_point_jacobian(frames, modified, prismatic, link, point, n_rows):
+    """Position (3,) and Jacobian (n_rows, n) of ``point`` (3,) fixed in link ``link`` (0…n).
+
+    ``n_rows`` is 3 (linear velocity rows only) or 6 (rows [v; ω]). Joint j (0-based) moves
+    along/about z of frame j (standard) or frame j+1 (modified).
+    """
+    n = prismatic.shape[0]
+    F = frames[link]
+    p = np.empty(3)
+    for i in range(3):
+        p[i] = F[i, 0] * point[0] + F[i, 1] * point[1] + F[i, 2] * point[2] + F[i, 3]
+    jac = np.zeros((n_rows, n))
+    for j in range(min(link, n)):
+        A = frames[j + 1] if modified else frames[j]
+        zx, zy, zz = A[0, 2], A[1, 2], A[2, 2]
+        if prismatic[j]:
+            jac[0, j], jac[1, j], jac[2, j] = zx, zy, zz
+        else:
+            rx, ry, rz = p[0] - A[0, 3], p[1] - A[1, 3], p[2] - A[2, 3]
+            jac[0, j] = zy * rz - zz * ry
+            jac[1, j] = zz * rx - zx * rz
+            jac[2, j] = zx * ry - zy * rx
+            if n_rows == 6:
+                jac[3, j], jac[4, j], jac[5, j] = zx, zy, zz
+    return p, jac
+
+
+@njit(cache=True)
+def dh_tool_pose_jacobian(modified, table, prismatic, base, tool, q):
+    """Tool pose (4, 4) and its geometric Jacobian (6, n), rows [v; ω] in world axes."""
+    frames = dh_frames(modified, table, prismatic, base, q)
+    n = table.shape[0]
+    T = np.empty((4, 4))
+    _mul44(frames[n], tool, T)
+    _, jac = frames_point_jacobian(frames, modified, prismatic, n, tool[:3, 3].copy(), 6)
+    return T, jac
