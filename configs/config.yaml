@@ -8,8 +8,8 @@ defaults:
   - linsolver: skyline_ldlt
   - reduction: none
   - optional structure: ${robot}   # the FE data of the robot's links, when it has one
-  - optional experiment: null
   - _self_
+  - optional experiment: null      # one per regenerated table/figure (configs/experiment/)
 
 # Which stages run, in pipeline order: task, kinematics, modal, reduction, transient, constrained.
 # null = every stage the selected task, robot and structure support.
@@ -39,4 +39,5 @@ hydra:
     dir: runs/multirun/${now:%Y-%m-%d}/${now:%H-%M-%S}
     subdir: ${hydra.job.num}
   job:
+    name: flexarm
     chdir: false

@@ -75,9 +75,16 @@ def _write_mcap(run_dir: Path, ctx: RunContext) -> None:
     q = getattr(ctx.ik, "q", None)
     t = s.t if (s is not None and s.timed) else np.arange(len(q) if q is not None else 0, dtype=float)
     transient = ctx.outputs.get("transient")
+    poses = ctx.outputs.get("tool_pose")
+    if poses is None and s is not None:  # no kinematics stage: publish the task's target poses
+        poses = np.tile(np.eye(4), (len(s), 1, 1))
+        poses[:, :3, 3] = s.position
+        if s.rotation is not None:
+            poses[:, :3, :3] = s.rotation
+        t = s.t if s.timed else np.arange(len(s), dtype=float)
     write_mcap(run_dir, t, list(ctx.robot.joint_names), q=q,
                qd=getattr(ctx.rates, "qd", None), qdd=getattr(ctx.rates, "qdd", None),
-               poses=ctx.outputs.get("tool_pose"),
+               poses=poses,
                t_tip=getattr(transient, "t", None), tip=getattr(transient, "tip_displacement", None))
 
 

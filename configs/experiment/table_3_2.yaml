@@ -1,0 +1,21 @@
+# @package _global_
+# Table 3.2 of the reference study: forced-response (transient) time by linear solver.
+defaults:
+  - override /robot: t3r3
+  - override /task: plate
+stages: [task, kinematics, transient]
+task:
+  sides: [1]
+report:
+  kind: table
+  ref: "Table 3.2"
+  title: "T3R3 transient response over the plate's first side: stage time by linear solver"
+  table: solve_time
+  metric: transient_s
+  rows: {group: linsolver, values: [skyline_ldlt, ldlt, qr, cholesky]}
+  columns: {group: robot, values: [t3r3]}
+  reference_s:
+    skyline_ldlt: [10.97]
+    ldlt: [13.84]
+    qr: [19.41]
+    cholesky: [15.25]

@@ -1,0 +1,17 @@
+# @package _global_
+# Table 3.8 of the reference study: T3R3 frequencies f1…f6 at tip (1.0,0.25,0.5), full model vs
+# Guyan vs component mode synthesis with 8…15 retained coordinates.
+defaults:
+  - override /robot: t3r3
+  - override /task: pose
+stages: [task, kinematics, modal, reduction]
+task:
+  position: [1.0,0.25,0.5]
+reduction:
+  n_retained: [8, 9, 10, 11, 12, 13, 14, 15]
+report:
+  kind: table
+  ref: "Table 3.8"
+  title: "T3R3 natural frequencies (Hz) at tip (1.0,0.25,0.5): full vs reduced models"
+  table: frequencies
+  methods: [guyan, cms]
