@@ -8,27 +8,15 @@ measured in the same run, and the machine it ran on; it writes its figures as JS
 from __future__ import annotations
 
 import json
-import os
-import platform
 import statistics
 import time
 from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
+from pipeline.machine import machine  # noqa: F401  (re-exported for the scripts)
+
 BENCH_DIR = Path(__file__).resolve().parents[1] / "runs" / "bench"
-
-
-def machine() -> dict[str, Any]:
-    """A short description of the machine the figures come from."""
-    cpu = platform.processor() or platform.machine()
-    try:
-        with open("/proc/cpuinfo") as f:
-            cpu = next(line.split(":", 1)[1].strip() for line in f if line.startswith("model name"))
-    except (OSError, StopIteration):
-        pass
-    return {"cpu": cpu, "cores": os.cpu_count(), "python": platform.python_version(),
-            "system": platform.platform()}
 
 
 def median_time(fn: Callable[[], Any], repeats: int = 7, number: int | None = None,

@@ -15,7 +15,6 @@ from __future__ import annotations
 import argparse
 import csv
 import hashlib
-import itertools
 import json
 import logging
 import sys
@@ -26,6 +25,7 @@ import h5py
 import numpy as np
 
 from .errors import FlexarmError
+from .machine import machine
 from .registry import CONFIG_DIR
 
 REPORT_DIR = Path(__file__).resolve().parents[1] / "runs" / "report"
@@ -173,8 +173,6 @@ def make_table(name: str, out_root: Path) -> Path:
         table = _frequency_table(name, rep, out_root)
     else:
         raise FlexarmError(f"experiment {name}: unknown report.table {kind!r}")
-    from benchmarks._util import machine
-
     m = machine()
     md = [f"# {rep['ref']}: {rep['title']}", "",
           f"Machine: {m['cpu']}, {m['cores']} cores, Python {m['python']}. Study: VAX-8800.", "",
