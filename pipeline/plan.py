@@ -34,7 +34,7 @@ class Plan:
     rates: Any = None
     rate_options: Any = None
     linsolver: Any = None
-    reduction: Any = None
+    reduction: list[tuple[int, Any]] | None = None
     reduction_name: str = "none"
 
 
@@ -101,6 +101,19 @@ def resolve_stages(cfg: Mapping[str, Any], samples: TaskSamples) -> tuple[str, .
     return tuple(ordered)
 
 
+def _reduction_plugins(cfg: Mapping[str, Any]) -> list[tuple[int, Any]]:
+    """One reduction plugin per requested size (``reduction.n_retained`` may be a list)."""
+    sizes = cfg.get("n_retained")
+    sizes = sizes if isinstance(sizes, (list, tuple)) else [sizes]
+    plugins = []
+    for n in sizes:
+        if n is not None and (not isinstance(n, int) or n < 1):
+            raise ConfigError(f"reduction.n_retained: expected positive integers, got {n!r}.")
+        node = dict(cfg) if n is None else {**cfg, "n_retained": n}
+        plugins.append((n or 0, instantiate_plugin("reduction", node, Reduction)))
+    return plugins
+
+
 def make_plan(cfg: Mapping[str, Any]) -> Plan:
     """Check ``cfg`` (a resolved plain dict) and build everything a run needs.
 
@@ -129,5 +142,5 @@ def make_plan(cfg: Mapping[str, Any]) -> Plan:
         plan.linsolver = instantiate_plugin("linsolver", cfg["linsolver"], LinearSolver)
     if "reduction" in stages:
         plan.reduction_name = _choice(cfg, "reduction") or "none"
-        plan.reduction = instantiate_plugin("reduction", cfg["reduction"], Reduction)
+        plan.reduction = _reduction_plugins(cfg["reduction"])
     return plan

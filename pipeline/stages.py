@@ -110,3 +110,127 @@ STAGES: dict[str, Stage] = {
                          "/kinematics/residual", "/kinematics/iterations",
                          "/kinematics/success", "/kinematics/solve_time_s"), run_kinematics),
 }
+
+
+# ----------------------------------------------------------------------------- FE stages
+def _reference_configurations(ctx: RunContext) -> np.ndarray:
+    """The configurations the modal stage analyses: every (or every k-th) task sample."""
+    q = ctx.ik.q[np.asarray(ctx.ik.success, bool)]
+    limit = ctx.cfg.get("modal", {}).get("max_configs")
+    if limit and len(q) > int(limit):
+        q = q[np.linspace(0, len(q) - 1, int(limit)).round().astype(int)]
+    return q
+
+
+def _structure(ctx: RunContext):
+    if ctx.structure is None:
+        from .fe.structure import structure_from_config
+
+        ctx.structure = structure_from_config(ctx.cfg["structure"], ctx.robot)
+    return ctx.structure
+
+
+def _store_reference_fe(ctx: RunContext, data: ResultData, q0: np.ndarray) -> object:
+    from .fe.assembly import assemble
+
+    fe = assemble(_structure(ctx), q0)
+    data.add("/fe/nodes", fe.nodes, "m")
+    data.add("/fe/elements", fe.elements, "1 (node indices)")
+    data.add("/fe/free_dofs", fe.free_dofs, "1 (global DOF indices)")
+    data.add_sparse("/fe/K", fe.K, "N/m, N, N*m (per DOF pair)")
+    data.add_sparse("/fe/M", fe.M, "kg, kg*m, kg*m^2 (per DOF pair)")
+    data.set_attrs("/fe", n_free_dofs=int(fe.K.shape[0]), structure=_structure(ctx).name)
+    return fe
+
+
+def run_modal(ctx: RunContext, plan: Plan, data: ResultData) -> None:
+    """Natural frequencies at the task's configurations (``/modal``) and the reference FE model."""
+    from .fe.stages import modal_stage
+
+    configs = _reference_configurations(ctx)
+    ctx.outputs["fe_reference"] = _store_reference_fe(ctx, data, configs[0])
+    n_modes = int(ctx.cfg.get("modal", {}).get("n_modes", 6))
+    with progress_bar("modal", ctx.progress) as cb:
+        res = modal_stage(ctx.robot, _structure(ctx), configs, n_modes=n_modes, progress=cb)
+    ctx.outputs["modal"] = res
+    data.add("/modal/frequencies_hz", res.frequencies_hz, "Hz")
+    data.add("/modal/tip", res.tip, "m")
+    data.add("/modal/q", configs, "rad|m")
+
+
+def run_reduction(ctx: RunContext, plan: Plan, data: ResultData) -> None:
+    """Reduced models of the reference configuration and their frequencies (``/reduction``)."""
+    from .fe.modal import natural_frequencies
+
+    fe = ctx.outputs.get("fe_reference") or _store_reference_fe(
+        ctx, data, _reference_configurations(ctx)[0])
+    n_modes = int(ctx.cfg.get("modal", {}).get("n_modes", 6))
+    sizes, freqs = [], []
+    for n_retained, plugin in plan.reduction:
+        red = plugin.reduce(fe.K, fe.M)
+        k = min(n_modes, red.K.shape[0])
+        f, _ = natural_frequencies(red.K, red.M, n_modes=k, method="dense")
+        sizes.append(n_retained)
+        freqs.append(np.pad(f, (0, n_modes - k), constant_values=np.nan))
+    base = f"/reduction/{plan.reduction_name}"
+    data.add(f"{base}/n_retained", np.array(sizes), "1")
+    data.add(f"{base}/frequencies_hz", np.array(freqs), "Hz (NaN where fewer coordinates than modes)")
+
+
+def _joint_motion_at(ctx: RunContext, t: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """q, q̇, q̈ (len(t), n) at times ``t``: piecewise quintic Hermite interpolation of the
+    kinematic solution (matches q, q̇, q̈ at every task sample)."""
+    from scipy.interpolate import BPoly
+
+    s, q, qd, qdd = ctx.samples, ctx.ik.q, ctx.rates.qd, ctx.rates.qdd
+    out = np.empty((3, len(t), ctx.robot.n))
+    for j in range(ctx.robot.n):
+        poly = BPoly.from_derivatives(s.t, np.column_stack([q[:, j], qd[:, j], qdd[:, j]]))
+        for d in range(3):
+            out[d, :, j] = poly.derivative(d)(t) if d else poly(t)
+    return out[0], out[1], out[2]
+
+
+def run_transient(ctx: RunContext, plan: Plan, data: ResultData) -> None:
+    """Newmark response of the flexible arm to gravity and inertia loads along the task."""
+    from .fe.stages import transient_stage
+
+    if ctx.rates is None:
+        raise StageError("transient needs joint rates and accelerations from the kinematics "
+                         "stage, which did not produce them (see /kinematics/success).")
+    opts = ctx.cfg.get("transient", {})
+    dt = float(opts.get("dt", 0.01495))
+    t0, t1 = float(ctx.samples.t[0]), float(ctx.samples.t[-1])
+    n_steps = opts.get("n_steps") or int(np.floor((t1 - t0) / dt + 1e-9))
+    if t0 + n_steps * dt > t1 + 1e-9:
+        raise StageError(f"transient.n_steps={n_steps} with dt={dt} s runs past the task's end "
+                         f"({t1 - t0:.4g} s); lower n_steps or dt.")
+    t = t0 + dt * np.arange(n_steps + 1)
+    q, qd, qdd = _joint_motion_at(ctx, t)
+    with progress_bar("transient", ctx.progress) as cb:
+        res = transient_stage(ctx.robot, _structure(ctx), t, q, qd, qdd, plan.linsolver,
+                              beta=float(opts.get("beta", 0.25)),
+                              gamma=float(opts.get("gamma", 0.5)), damping=opts.get("damping"),
+                              update_matrices=bool(opts.get("update_matrices", True)),
+                              gravity=bool(opts.get("gravity", True)),
+                              inertia=bool(opts.get("inertia", True)),
+                              load_fit_degree=opts.get("load_fit_degree"), progress=cb)
+    ctx.outputs["transient"] = res
+    data.add("/transient/t", res.t, "s")
+    data.add("/transient/tip_displacement", res.tip_displacement, "m")
+    data.add("/transient/q", q, "rad|m")
+    data.set_attrs("/transient", dt=dt, n_steps=int(n_steps), beta=float(opts.get("beta", 0.25)),
+                   gamma=float(opts.get("gamma", 0.5)))
+
+
+STAGES.update({
+    "modal": Stage("modal", ("/kinematics/q", "structure"),
+                   ("/fe/nodes", "/fe/elements", "/fe/K", "/fe/M", "/modal/frequencies_hz",
+                    "/modal/tip"), run_modal),
+    "reduction": Stage("reduction", ("/fe/K", "/fe/M", "reduction"),
+                       ("/reduction/<method>/n_retained", "/reduction/<method>/frequencies_hz"),
+                       run_reduction),
+    "transient": Stage("transient", ("/kinematics/q", "/kinematics/qd", "/kinematics/qdd",
+                                     "structure", "linsolver"),
+                       ("/transient/t", "/transient/tip_displacement"), run_transient),
+})

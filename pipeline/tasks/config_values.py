@@ -14,7 +14,7 @@ from typing import Any
 import numpy as np
 
 from ..errors import ConfigError
-from ..validate import as_float_array, as_positive
+from ..validate import as_float_array
 from .timing import DEFAULT_ACCEL_FRACTION, TimingLaw, timing_law
 
 ROTATION_TOL = 1e-6
@@ -88,8 +88,15 @@ def points_value(value: Any, key: str, min_count: int = 1) -> np.ndarray:
 
 
 def positive(value: Any, key: str) -> float:
-    """A finite number > 0 (for durations and dt)."""
-    return as_positive(value, f"task.{key}")
+    """A finite number > 0 (durations and dt in s, lengths in m); ``key`` is the full config
+    key used in the message (e.g. ``task.dt``)."""
+    x = float(as_float_array(value, key, ()))
+    if x <= 0.0:
+        raise ConfigError(
+            f"{key}: must be > 0, got {x}; give a positive value (s for durations and dt, m for "
+            f"lengths, a plain factor for a scale)."
+        )
+    return x
 
 
 def durations_value(cfg: Mapping[str, Any], n_segments: int) -> np.ndarray:
@@ -103,14 +110,14 @@ def durations_value(cfg: Mapping[str, Any], n_segments: int) -> np.ndarray:
                 f"{len(d)}; give {n_segments} values or a single task.duration."
             )
         for k, x in enumerate(d):
-            positive(x, f"durations[{k}]")
+            positive(x, f"task.durations[{k}]")
         return d
-    return np.full(n_segments, positive(required(cfg, "duration"), "duration"))
+    return np.full(n_segments, positive(required(cfg, "duration"), "task.duration"))
 
 
 def timing_value(cfg: Mapping[str, Any], durations: np.ndarray) -> tuple[TimingLaw, float]:
     """The timing law and the sample step dt (s), checked against the segment durations."""
-    dt = positive(required(cfg, "dt"), "dt")
+    dt = positive(required(cfg, "dt"), "task.dt")
     shortest = float(np.min(durations))
     if dt > shortest * (1.0 + 1e-12):
         raise ConfigError(
@@ -145,5 +152,7 @@ def unit_vector(value: Any, key: str) -> np.ndarray:
     v = as_float_array(value, key, (3,))
     n = math.sqrt(float(v @ v))
     if n < 1e-12:
-        raise ConfigError(f"{key}: the direction {value!r} has zero length; give a non-zero vector.")
+        raise ConfigError(
+            f"{key}: the direction {value!r} has zero length; give a non-zero vector."
+        )
     return v / n

@@ -71,7 +71,11 @@ def weld_points(placement: Mapping[str, Any], side_length: float,
 
 def _sides_value(value: Any) -> list[int]:
     """Checked side numbers: a non-empty run of consecutive sides in travel order."""
+    if isinstance(value, int) and not isinstance(value, bool):
+        value = [value]
     try:
+        if isinstance(value, str):
+            raise TypeError(value)
         sides = [int(s) for s in value]
         ok = all(float(s) == int(s) for s in value)
     except (TypeError, ValueError):
@@ -89,14 +93,14 @@ def _sides_value(value: Any) -> list[int]:
 def plate_task(cfg: Mapping[str, Any], workpieces: Mapping[str, Any] | None) -> TaskSamples:
     """Samples of the plate task ``cfg`` (keys :data:`KEYS`); see the module docstring."""
     check_keys(cfg, KEYS)
-    side_length = positive(cfg.get("side_length", 0.4572), "side_length")
+    side_length = positive(cfg.get("side_length", 0.4572), "task.side_length")
     m = cfg.get("intervals_per_side", 10)
     if not isinstance(m, int) or isinstance(m, bool) or m < 1:
         raise ConfigError(f"task.intervals_per_side: must be a whole number ≥ 1, got {m!r}.")
     sides = _sides_value(cfg.get("sides", [1, 2, 3, 4]))
     placement = placement_value(cfg, workpieces, "plate")
     corners = plate_corners(placement, side_length)
-    duration = positive(required(cfg, "duration"), "duration")
+    duration = positive(required(cfg, "duration"), "task.duration")
     law, dt = timing_value(cfg, np.array([duration]))
     points = np.array([corners[s - 1] for s in sides] + [corners[sides[-1]]])
     rotation = optional_rotation(cfg)

@@ -14,9 +14,9 @@ from typing import Any
 
 import numpy as np
 
-from ..validate import as_float_array, as_positive
+from ..validate import as_float_array
 from .config_values import (check_keys, durations_value, optional_rotation, placement_value,
-                            timing_value)
+                            positive, timing_value)
 from .path import straight_path
 from .samples import TaskSamples
 
@@ -43,7 +43,7 @@ SHAFT_PATH: tuple[str, ...] = ("H1", "H'", "A", "B", "C", "D", "E", "F", "G", "G
 def shaft_points(placement: Mapping[str, Any] | None = None) -> np.ndarray:
     """(11, 3) path points of :data:`SHAFT_PATH` (m) after scale and offset."""
     placement = placement or {}
-    scale = as_positive(placement.get("scale", 1.0), "robot.workpieces.stepped_shaft.scale")
+    scale = positive(placement.get("scale", 1.0), "robot.workpieces.stepped_shaft.scale")
     offset = as_float_array(placement.get("offset", [0.0, 0.0, 0.0]),
                             "robot.workpieces.stepped_shaft.offset", (3,))
     return scale * np.array([SHAFT_POINTS[name] for name in SHAFT_PATH]) + offset

@@ -11,9 +11,9 @@ its rate ṡ (1/s) and its acceleration s̈ (1/s²), each with the shape of ``ta
   peaks ṡ = 15/(8T), |s̈| = 10/(√3·T²) at x = (3 ∓ √3)/6.
 - trapezoidal (velocity): constant acceleration over the first ``accel_fraction``·T, cruise,
   constant deceleration over the last ``accel_fraction``·T; peak ṡ = 1/((1 − f)T), |s̈| =
-  1/(f(1 − f)T²) with f = ``accel_fraction`` ∈ (0, 0.5] (0.5: triangular profile). ṡ vanishes at
-  both ends, s̈ jumps: the phases are the half-open intervals [0, fT), [fT, (1 − f)T], ((1 − f)T, T],
-  so s̈(0) = +peak and s̈(T) = −peak.
+  1/(f(1 − f)T²) with f = ``accel_fraction`` ∈ (0, 0.5] (0.5: triangular profile). ṡ vanishes
+  at both ends, s̈ jumps: the phases are the half-open intervals [0, fT), [fT, (1 − f)T],
+  ((1 − f)T, T], so s̈(0) = +peak and s̈(T) = −peak.
 """
 
 from __future__ import annotations
