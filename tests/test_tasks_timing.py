@@ -118,7 +118,7 @@ def test_symmetry_about_mid_time():
 def test_timing_law_lookup():
     assert timing_law("cycloidal") is cycloidal
     trap = timing_law("trapezoidal", 0.1)
-    tau = np.array([0.05, 0.3])
+    tau = np.array([0.05, 0.2])
     np.testing.assert_array_equal(trap(tau, 1.0)[2], trapezoidal(tau, 1.0, 0.1)[2])
     assert trap(tau, 1.0)[2][1] == 0.0 and trapezoidal(tau, 1.0)[2][1] != 0.0
 
