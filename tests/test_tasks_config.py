@@ -147,3 +147,28 @@ def test_bad_input_names_the_key(cfg, key):
     with pytest.raises(ConfigError) as exc:
         task_from_config(cfg)
     assert key in one_paragraph(exc)
+
+
+@pytest.mark.parametrize("robot", ROBOTS)
+def test_hydra_composition_resolves_the_placement(robot, tmp_path):
+    """The task YAMLs interpolate ${robot.workpieces.<name>}; compose them with Hydra over a
+    minimal primary config (robot + task groups copied from the repo) and build every task."""
+    import shutil
+
+    from hydra import compose, initialize_config_dir
+    from omegaconf import OmegaConf
+
+    for group in ("robot", "task"):
+        shutil.copytree(CONFIGS / group, tmp_path / group)
+    (tmp_path / "config.yaml").write_text("defaults:\n  - robot: t3r3\n  - task: plate\n"
+                                          "  - _self_\n")
+    with initialize_config_dir(config_dir=str(tmp_path), version_base="1.3"):
+        for name in TASK_NAMES:
+            cfg = compose("config", overrides=[f"robot={robot}", f"task={name}"])
+            direct = task_from_config(cfg.task, cfg.robot.get("workpieces"))
+            plain = OmegaConf.to_container(cfg, resolve=True)
+            via_plain = task_from_config(plain["task"], None)
+            np.testing.assert_array_equal(direct.position, via_plain.position)
+        cfg = compose("config", overrides=[f"robot={robot}", "task=plate", "task.sides=[1]",
+                                           "task.timing=quintic"])
+        assert len(task_from_config(cfg.task)) == 11
