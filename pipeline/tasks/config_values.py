@@ -1,8 +1,8 @@
 """Checked reading of task config values (shared by the task builders).
 
 Every function raises :class:`~pipeline.errors.ConfigError` with a one-paragraph message naming
-the ``task.<key>`` at fault and how to fix it. Config units: m, s, degrees (none of the task keys
-is an angle except that rotations are given as matrices).
+the ``task.<key>`` at fault and how to fix it. Config units: m and s; orientations are given as
+3×3 rotation matrices, so no task key holds an angle.
 """
 
 from __future__ import annotations
@@ -25,12 +25,13 @@ def plain(value: Any) -> Any:
     they resolve; an unresolvable one stays a ``"${...}"`` string)."""
     try:
         from omegaconf import DictConfig, ListConfig, OmegaConf
+        from omegaconf.errors import OmegaConfBaseException
     except ImportError:  # pragma: no cover - omegaconf comes with hydra-core
         return value
     if isinstance(value, (DictConfig, ListConfig)):
         try:
             return OmegaConf.to_container(value, resolve=True)
-        except Exception:  # an interpolation that cannot resolve, e.g. a robot without workpieces
+        except OmegaConfBaseException:  # an interpolation that cannot resolve, e.g. a robot without workpieces
             return OmegaConf.to_container(value, resolve=False)
     return value
 
