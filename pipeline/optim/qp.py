@@ -295,11 +295,13 @@ def box_rows(lb, ub, A_ub, b_ub, A_eq, b_eq):
 
 
 @njit(cache=True)
-def qp_solve(H, f, A_ub, b_ub, A_eq, b_eq, lb, ub, prox, max_outer, max_iter, tol):
+def qp_solve(H, f, A_ub, b_ub, A_eq, b_eq, lb, ub, prox, max_outer, max_iter, tol, x0):
     """Compiled entry: min ½xᵀHx + fᵀx under equalities, inequalities and bounds.
 
-    ``prox`` > 0 adds proximal outer iterations (H + prox·I, f − prox·x_k) for PSD H; ``prox`` = 0
-    requires H positive definite. Returns (status, x (n,), multipliers (mc,), iterations).
+    ``prox`` > 0 adds proximal outer iterations (H + prox·I, f − prox·x_k, x_0 = ``x0`` (n,),
+    x_k ← solution) for PSD H, at most ``max_outer``, until the step is below 1e-14·max(1, |x|);
+    ``prox`` = 0 requires H positive definite (one solve, ``x0`` unused).
+    Returns (status, x (n,), multipliers (mc,), iterations).
     """
     n = H.shape[0]
     C, d, n_eq = box_rows(lb, ub, A_ub, b_ub, A_eq, b_eq)
@@ -315,7 +317,7 @@ def qp_solve(H, f, A_ub, b_ub, A_eq, b_eq, lb, ub, prox, max_outer, max_iter, to
     if not spd_inverse(Hr, Hinv):
         return NOT_CONVEX, x, lam, 0
     fk = f.copy()
-    xk = np.zeros(n)
+    xk = x0.copy()
     total = 0
     status = OPTIMAL
     for outer in range(max(1, max_outer) if prox > 0.0 else 1):
@@ -404,6 +406,6 @@ def solve_qp(H, f, A_ub=None, b_ub=None, A_eq=None, b_eq=None, lb=None, ub=None,
         eig = np.linalg.eigvalsh(H) if n else np.ones(1)
         prox = 0.0 if eig[0] > 1e-9 * max(eig[-1], 0.0) else 1e-6 * max(1.0, float(eig[-1]))
     status, x, lam, it = qp_solve(H, f, Aub, bub, Aeq, beq, lo, hi, float(prox), int(max_outer),
-                                  int(max_iter), float(tol))
+                                  int(max_iter), float(tol), np.zeros(n))
     return QPResult(x=x, fun=float(0.5 * x @ H @ x + f @ x), status=int(status),
                     iterations=int(it), multipliers=lam)

@@ -1,0 +1,18 @@
+# Rate solver sla: successive linearisation of nonlinear constraints (e.g. speed_limit).
+_target_: plugins.rates.sla.SLARateSolver
+regularization: 1.0e-6
+max_iter: 100
+tol: 1.0e-10
+move_limit: null            # initial move limit (units of x); null = automatic
+curvature: true             # add the constraint curvature to each subproblem
+start: null                 # starting rates (n numbers, SI); null = x_ref (0)
+residual_tol: 1.0e-9
+# Pipeline options of the rates group (popped before instantiation; SI units):
+use_rate_limits: true       # |qd| <= robot.max_velocity, |qdd| <= robot.max_acceleration
+use_position_limits: true   # bounds from the joint-position limits over the next step
+dt: null                    # s, step of those bounds; null = the task sample spacing
+linear_rows: null           # list of {a: [n numbers], b: number, applies_to: velocity|acceleration|both}: a.x <= b
+secondary: none             # none (x_ref = 0, minimum norm) | mid_range (pull toward mid-range)
+secondary_gain: 1.0         # 1/s, gain of mid_range
+speed_limit: null           # rad/s, nonlinear |qd_S|_2 <= speed_limit (honoured by sla only)
+speed_limit_joints: null    # 0-based joints S of speed_limit; null = all

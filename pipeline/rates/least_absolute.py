@@ -1,0 +1,59 @@
+"""The least-absolute-residual LP of a rate problem, solved by the shared simplex (compiled).
+
+    minimise  Σ_i |(J x − b)_i| + δ Σ_j |x_j − x_ref,j|
+    s.t.      lower ≤ x ≤ upper,  A_ub x ≤ b_ub
+
+with the absolute values split into non-negative parts: J x − r⁺ + r⁻ = b and
+x − s⁺ + s⁻ = x_ref, r±, s± ≥ 0 (variables [x, r⁺, r⁻, s⁺, s⁻]). δ = ``delta_rel``·max|J_ij|
+(δ = ``delta_rel`` when J = 0; ``delta_rel`` = 0 drops s±) picks, among the L1-optimal x of a
+redundant arm, one close to x_ref, and is an exact penalty: as long as δ < σ_min(J)/√n the
+exact solution of a consistent square system is the LP optimum. The LP optimum is a vertex:
+for redundant arms it moves as few joints (away from x_ref) as the task allows.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+from ..optim.simplex import simplex_solve
+
+
+@njit(cache=True)
+def least_absolute_lp(J, b, lower, upper, A_ub, b_ub, x_ref, delta_rel, max_iter):
+    """Solve the LP above. Shapes as in :class:`~pipeline.rates.arrays.ProblemArrays`.
+
+    Returns: (status, x (n,), simplex iterations), status from :mod:`pipeline.optim.simplex`.
+    """
+    m, n = J.shape
+    n_ref = n if delta_rel > 0.0 else 0
+    nv = n + 2 * m + 2 * n_ref
+    jmax = 0.0
+    for i in range(m):
+        for j in range(n):
+            jmax = max(jmax, abs(J[i, j]))
+    delta = delta_rel * jmax if jmax > 0.0 else delta_rel
+    c = np.zeros(nv)
+    c[n:n + 2 * m] = 1.0
+    c[n + 2 * m:] = delta
+    A_eq = np.zeros((m + n_ref, nv))
+    b_eq = np.empty(m + n_ref)
+    for i in range(m):
+        A_eq[i, :n] = J[i]
+        A_eq[i, n + i] = -1.0
+        A_eq[i, n + m + i] = 1.0
+        b_eq[i] = b[i]
+    for j in range(n_ref):
+        A_eq[m + j, j] = 1.0
+        A_eq[m + j, n + 2 * m + j] = -1.0
+        A_eq[m + j, n + 2 * m + n + j] = 1.0
+        b_eq[m + j] = x_ref[j]
+    k = A_ub.shape[0]
+    G = np.zeros((k, nv))
+    G[:, :n] = A_ub
+    lb = np.zeros(nv)
+    ub = np.full(nv, np.inf)
+    lb[:n] = lower
+    ub[:n] = upper
+    status, z, fun, it = simplex_solve(c, G, b_ub, A_eq, b_eq, lb, ub, max_iter)
+    return status, z[:n].copy(), it

@@ -1,0 +1,48 @@
+"""The regularised least-squares QP of a rate problem, and its compiled solve with the own QP.
+
+Objective (SI units of the rates):  ‖J x − b‖² + ε ‖x − x_k‖², with the proximal centre
+x_0 = x_ref and x_k ← the previous solution for up to ``max_outer`` rounds (proximal-point
+iterations). ε = ``eps_rel`` · trace(JᵀJ)/n (ε = ``eps_rel`` when J = 0) keeps every
+subproblem strictly convex even where J loses rank (redundant arms, singular configurations).
+The rounds drive the solution to a minimiser of the *unregularised* residual under the
+constraints: for a square non-singular J each round shrinks the error by ε/(σ_min² + ε); for an
+unconstrained redundant J the null-space part stays that of x_ref, so the result is the exact
+solution closest to x_ref (x_ref = 0: the minimum-norm solution).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+from ..optim.qp import qp_solve
+
+
+
+@njit(cache=True)
+def normal_equations(J, b, eps_rel):
+    """(JᵀJ (n, n), −Jᵀb (n,), ε) of the least-squares objective ½‖J x − b‖² (halved)."""
+    n = J.shape[1]
+    H = J.T @ J
+    f = -(J.T @ b)
+    tr = 0.0
+    for i in range(n):
+        tr += H[i, i]
+    eps = eps_rel * tr / n if tr > 0.0 else eps_rel
+    return H, f, eps
+
+
+@njit(cache=True)
+def least_squares_qp(J, b, lower, upper, A_ub, b_ub, x_ref, eps_rel, max_outer, tol):
+    """Solve the regularised least-squares QP with the own dual active-set solver.
+
+    Args: J (m, n), b (m,), lower/upper (n,), A_ub (k, n), b_ub (k,), x_ref (n,); eps_rel,
+        max_outer: see the module docstring; tol: relative feasibility tolerance.
+    Returns: (status, x (n,), active-set iterations) with status from :mod:`pipeline.optim.qp`.
+    """
+    n = J.shape[1]
+    H, f, eps = normal_equations(J, b, eps_rel)
+    A_eq = np.zeros((0, n))
+    status, x, lam, it = qp_solve(H, f, A_ub, b_ub, A_eq, np.zeros(0), lower, upper, eps,
+                                  max_outer, 0, tol, x_ref)
+    return status, x, it

@@ -1,0 +1,61 @@
+"""Rate solver ``lsm``: Householder-QR least squares, no inequality constraints (the baseline).
+
+x = x_ref + d with d the least-squares solution of J d = b − J x_ref: for m ≥ n (square or
+over-determined J) from the QR of J (:class:`~pipeline.linalg.householder.HouseholderQR`); for
+m < n (redundant arms) the minimum-norm d from the QR of Jᵀ (Jᵀ = Q R, d = Q R⁻ᵀ r). Bounds and
+rows are ignored by the method; a result outside them is reported with ``success`` false. A
+rank-deficient J (singular configuration) is reported as a failure with x = x_ref.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from pipeline.errors import SolverError
+from pipeline.linalg.householder import HouseholderQR, apply_reflectors, householder_inplace
+from pipeline.linalg.triangular import solve_lower
+from pipeline.protocols import RateProblem, RateResult
+from pipeline.rates.arrays import make_result, problem_arrays
+
+
+def minimum_norm_solution(J: np.ndarray, r: np.ndarray, rank_tol: float) -> np.ndarray:
+    """Minimum-norm d (n,) with J d = r for J (m, n), m < n, of full row rank (QR of Jᵀ)."""
+    m, n = J.shape
+    At = np.array(J, dtype=float, order="C")     # the storage of QR(Jᵀ) is (Jᵀ)ᵀ = J
+    rownorm = np.sqrt(np.einsum("ij,ij->i", At, At))
+    rdiag, beta = np.empty(m), np.empty(m)
+    householder_inplace(At, rdiag, beta)
+    if np.any(np.abs(rdiag) <= rank_tol * rownorm):
+        raise SolverError("lsm: J has dependent rows (singular configuration).")
+    y = np.zeros((n, 1))
+    y[:m, 0] = r
+    solve_lower(At, rdiag, y[:m])                  # Rᵀ y = r
+    apply_reflectors(At, beta, y, False)           # d = Q y
+    return y[:, 0]
+
+
+class LSMRateSolver:
+    """The ``lsm`` rate solver.
+
+    Args:
+        rank_tol: treat J as rank deficient when |R_kk| ≤ rank_tol·(norm of that column/row).
+        residual_tol: success needs ‖J x − b‖₂ ≤ residual_tol·(1 + ‖b‖).
+    """
+
+    def __init__(self, rank_tol: float = 1e-12, residual_tol: float = 1e-9) -> None:
+        self.rank_tol = rank_tol
+        self.residual_tol = residual_tol
+
+    def solve(self, problem: RateProblem) -> RateResult:
+        arrays = problem_arrays(problem)
+        J, b, x_ref = arrays.J, arrays.b, arrays.x_ref
+        r = b - J @ x_ref
+        try:
+            if J.shape[0] >= J.shape[1]:
+                d = HouseholderQR(J, rank_tol=self.rank_tol, name="lsm").solve(r)
+            else:
+                d = minimum_norm_solution(J, r, self.rank_tol)
+        except SolverError:
+            return make_result(arrays, x_ref, False, 0, "lsm: J rank deficient (singular "
+                               "configuration), x = x_ref", self.residual_tol)
+        return make_result(arrays, x_ref + d, True, 1, "lsm: least squares", self.residual_tol)

@@ -1,0 +1,125 @@
+"""Rate solver ``qp``: regularised least squares under linear constraints, several QP backends.
+
+Minimises ‖J x − b‖² + ε‖x − x_k‖² subject to lower ≤ x ≤ upper and A_ub x ≤ b_ub, with the
+proximal rounds of :mod:`pipeline.rates.least_squares` (x_0 = the problem's x_ref, default 0;
+ε = ``regularization``·trace(JᵀJ)/n). Backends:
+
+- ``active_set`` (alias ``wolfe``, the default): the project's own compiled dual active-set QP
+  (:mod:`pipeline.optim.qp`; it takes the place of the study's Wolfe method and reaches the same
+  KKT point). The whole solve, rounds included, is one compiled call.
+- every solver of ``qpsolvers.available_solvers`` (daqp, osqp, piqp, proxqp, quadprog, highs…),
+  called through ``qpsolvers.solve_qp`` with the finite bounds as inequality rows and tight
+  tolerances (``backend_options`` overrides them).
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from pipeline.errors import ConfigError
+from pipeline.optim.qp import INFEASIBLE, OPTIMAL, STATUS_NAMES, box_rows
+from pipeline.protocols import RateProblem, RateResult
+from pipeline.rates.arrays import make_result, problem_arrays
+from pipeline.rates.least_squares import least_squares_qp, normal_equations
+
+OWN_BACKENDS = ("active_set", "wolfe")
+
+# tight settings per qpsolvers backend (the defaults of the first-order/interior solvers stop
+# at ~1e-5..1e-8, far from the 1e-9 agreement the rates need)
+_TIGHT: dict[str, dict[str, Any]] = {
+    "osqp": {"eps_abs": 1e-10, "eps_rel": 0.0, "polish": True, "max_iter": 200000,
+             "verbose": False},
+    "highs": {"qp_regularization_value": 0.0, "output_flag": False},  # its default 1e-7 shifts x
+    "piqp": {"eps_abs": 1e-10, "eps_rel": 0.0},
+    "proxqp": {"eps_abs": 1e-10, "eps_rel": 0.0},
+    "clarabel": {"tol_gap_abs": 1e-10, "tol_gap_rel": 1e-10, "tol_feas": 1e-10},
+    "scs": {"eps_abs": 1e-9, "eps_rel": 1e-9},
+}
+
+
+def installed_backends() -> list[str]:
+    """The backend names this installation accepts (own solver first)."""
+    import qpsolvers
+
+    return list(OWN_BACKENDS) + sorted(qpsolvers.available_solvers)
+
+
+class QPRateSolver:
+    """The ``qp`` rate solver (see the module docstring).
+
+    Args:
+        backend: ``active_set``/``wolfe`` or a ``qpsolvers`` solver name.
+        regularization: ε relative to trace(JᵀJ)/n (keeps redundant/singular cases convex).
+        max_outer: proximal rounds (each one QP solve); stops earlier when x no longer moves.
+        residual_tol: success needs ‖J x − b‖ ≤ residual_tol·(1 + ‖b‖).
+        tolerance: feasibility tolerance of the own solver.
+        backend_options: extra keyword arguments for ``qpsolvers.solve_qp``.
+    """
+
+    def __init__(self, backend: str = "active_set", regularization: float = 1e-6,
+                 max_outer: int = 10, residual_tol: float = 1e-9, tolerance: float = 1e-10,
+                 backend_options: dict[str, Any] | None = None) -> None:
+        self.backend = backend
+        self.regularization = regularization
+        self.max_outer = max_outer
+        self.residual_tol = residual_tol
+        self.tolerance = tolerance
+        self.backend_options = backend_options
+
+    def check(self) -> None:
+        """Raise :class:`ConfigError` for an unavailable backend or a bad parameter."""
+        if self.backend not in installed_backends():
+            raise ConfigError(
+                f"rates.backend={self.backend!r} is not available. Installed backends: "
+                f"{', '.join(installed_backends())}. Pick one of them, or install the solver's "
+                "Python package so that qpsolvers lists it.")
+        if not self.regularization > 0.0:
+            raise ConfigError(f"rates.regularization must be > 0 (e.g. 1e-6), got "
+                              f"{self.regularization}.")
+        if int(self.max_outer) < 1:
+            raise ConfigError(f"rates.max_outer must be ≥ 1, got {self.max_outer}.")
+
+    def solve(self, problem: RateProblem) -> RateResult:
+        arrays = problem_arrays(problem)
+        if self.backend in OWN_BACKENDS:
+            status, x, it = least_squares_qp(*arrays, float(self.regularization),
+                                             int(self.max_outer), float(self.tolerance))
+            return make_result(arrays, x, status == OPTIMAL, it,
+                               f"{self.backend}: {STATUS_NAMES[status]}", self.residual_tol)
+        self.check()
+        return self._solve_qpsolvers(arrays)
+
+    def _solve_qpsolvers(self, arrays) -> RateResult:
+        import qpsolvers
+
+        J, b, lower, upper, A_ub, b_ub, x_ref = arrays
+        n = J.shape[1]
+        H, f, eps = normal_equations(J, b, float(self.regularization))
+        P = H + eps * np.eye(n)
+        G, h, _ = box_rows(lower, upper, A_ub, b_ub, np.zeros((0, n)), np.zeros(0))
+        options = dict(_TIGHT.get(self.backend, {}))
+        options.update(self.backend_options or {})
+        if G.shape[0] == 0:
+            G, h = None, None
+        if self.backend not in qpsolvers.dense_solvers:  # sparse-only solvers: give them CSC
+            import scipy.sparse as sp
+
+            P = sp.csc_matrix(P)
+            G = None if G is None else sp.csc_matrix(G)
+        xk = x_ref.copy()
+        x = None
+        rounds = 0
+        for rounds in range(1, int(self.max_outer) + 1):
+            x = qpsolvers.solve_qp(P, f - eps * xk, G, h, solver=self.backend, **options)
+            if x is None:
+                return make_result(arrays, xk, False, rounds,
+                                   f"{self.backend}: {STATUS_NAMES[INFEASIBLE]} or failed",
+                                   self.residual_tol)
+            step = float(np.max(np.abs(x - xk)))
+            xk = np.asarray(x, dtype=float)
+            if step <= 1e-12 * max(1.0, float(np.max(np.abs(xk)))):
+                break
+        return make_result(arrays, xk, True, rounds, f"{self.backend}: optimal",
+                           self.residual_tol)
