@@ -1,0 +1,2 @@
+_target_: plugins.reduction.none.NoReduction
+n_retained: null          # ignored: the full model

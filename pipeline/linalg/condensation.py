@@ -1,0 +1,139 @@
+"""Static condensation and master-DOF ranking shared by the Guyan and Craig–Bampton reductions.
+
+For a split of the DOF into kept ("masters", "interface") and condensed ("slaves", "free")
+sets, the static (constraint) modes are the columns of T = [I; −K_ss⁻¹K_sm] written back in the
+original DOF order: unit displacement at one kept DOF, zero at the other kept DOF, and the
+condensed DOF in static equilibrium. K and M may be dense ndarrays or scipy.sparse matrices.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import scipy.linalg as sla
+import scipy.sparse as sp
+import scipy.sparse.linalg as spla
+
+from ..errors import ConfigError, ModelError, SolverError
+
+
+def check_pair(K, M, who: str) -> int:
+    """Check that K and M are square, of the same size and finite; returns N."""
+    for name, A in (("K", K), ("M", M)):
+        shape = A.shape
+        if len(shape) != 2 or shape[0] != shape[1]:
+            raise ModelError(f"{who}: {name} must be a square matrix, got shape {shape}.")
+        data = A.data if sp.issparse(A) else np.asarray(A)
+        if not np.all(np.isfinite(data)):
+            raise ModelError(f"{who}: {name} contains NaN or inf entries; check the FE model.")
+    if K.shape != M.shape:
+        raise ModelError(f"{who}: K {K.shape} and M {M.shape} differ in size; pass the stiffness "
+                         "and mass matrices of the same free DOF.")
+    return int(K.shape[0])
+
+
+def check_count(value, name: str, low: int, high: int) -> int:
+    """A config integer in [low, high], else ConfigError."""
+    if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or not low <= value <= high:
+        raise ConfigError(f"reduction.{name}={value!r}: expected an integer between {low} and "
+                          f"{high} for this model.")
+    return int(value)
+
+
+def check_indices(idx, N: int, who: str) -> np.ndarray:
+    """Sorted unique DOF indices in [0, N), else ConfigError."""
+    arr = np.asarray(idx)
+    if arr.ndim != 1 or (arr.size and not np.issubdtype(arr.dtype, np.integer)):
+        raise ConfigError(f"{who}: interface must be a list of integer DOF indices, got {idx!r}.")
+    out = np.unique(arr.astype(np.int64))
+    if out.size != arr.size or (out.size and (out[0] < 0 or out[-1] >= N)):
+        raise ConfigError(f"{who}: interface DOF {arr.tolist()} must be distinct indices in "
+                          f"[0, {N - 1}].")
+    return out
+
+
+def diagonal(A) -> np.ndarray:
+    """(N,) diagonal of a dense or sparse matrix."""
+    return np.asarray(A.diagonal(), dtype=float).copy()
+
+
+def ratio_ranking(K, M) -> np.ndarray:
+    """DOF indices sorted by K_ii/M_ii ascending (massless DOF last); ties keep index order."""
+    k, m = diagonal(K), diagonal(M)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        ratio = np.where(m > 0, k / m, np.inf)
+    return np.argsort(ratio, kind="stable")
+
+
+def iterative_masters(K, M, n_keep: int, who: str, max_dofs: int = 3000) -> np.ndarray:
+    """Masters chosen one at a time: condense the DOF with the largest K_ii/M_ii, update the
+    condensed K and M (rank-one Schur updates), re-rank, repeat until ``n_keep`` remain.
+
+    Dense O(N³); refused above ``max_dofs`` (use the single ranking there).
+    """
+    N = K.shape[0]
+    if N > max_dofs:
+        raise ConfigError(f"{who}: selection=iterative is dense O(N³) and limited to {max_dofs} "
+                          f"DOF (this model has {N}); use selection=ratio.")
+    Kc = K.toarray() if sp.issparse(K) else np.array(K, dtype=float)
+    Mc = M.toarray() if sp.issparse(M) else np.array(M, dtype=float)
+    keep = np.arange(N)
+    while keep.size > n_keep:
+        s = int(ratio_ranking(Kc, Mc)[-1])
+        kss = Kc[s, s]
+        if not kss > 0.0:
+            raise SolverError(f"{who}: condensing DOF {keep[s]} needs K_ss > 0, got {kss:.3g}: "
+                              "the structure is unsupported or the DOF has no stiffness. Add "
+                              "supports, or keep that DOF as a master.")
+        rest = np.delete(np.arange(keep.size), s)
+        t = -Kc[s, rest] / kss
+        ks, ms = Kc[rest, s], Mc[rest, s]
+        Kc = Kc[np.ix_(rest, rest)] + np.outer(ks, t)
+        Mc = (Mc[np.ix_(rest, rest)] + np.outer(ms, t) + np.outer(t, ms)
+              + Mc[s, s] * np.outer(t, t))
+        keep = keep[rest]
+    return keep
+
+
+def static_modes(K, kept: np.ndarray, who: str) -> np.ndarray:
+    """(N, n_kept) static modes T with T[kept] = I and T[rest] = −K_rr⁻¹ K_r,kept."""
+    N = K.shape[0]
+    rest = np.setdiff1d(np.arange(N), kept)
+    T = np.zeros((N, kept.size))
+    T[kept, np.arange(kept.size)] = 1.0
+    if rest.size == 0 or kept.size == 0:
+        return T
+    if sp.issparse(K):
+        Kc = sp.csc_matrix(K)
+        Krr, Krk = Kc[rest][:, rest], Kc[rest][:, kept].toarray()
+        try:
+            lu = spla.splu(sp.csc_matrix(Krr))
+        except RuntimeError:
+            lu = None
+        if lu is None or np.min(np.abs(lu.U.diagonal())) <= 1e-12 * abs(Krr).max():
+            raise _singular_rest(who)
+        T[rest] = -lu.solve(Krk)
+    else:
+        Kd = np.asarray(K, dtype=float)
+        Krr, Krk = Kd[np.ix_(rest, rest)], Kd[np.ix_(rest, kept)]
+        try:
+            c = sla.cho_factor(Krr, check_finite=False)
+        except sla.LinAlgError:
+            raise _singular_rest(who) from None
+        if np.min(np.diag(c[0])) ** 2 <= 1e-12 * np.abs(np.diag(Krr)).max():
+            raise _singular_rest(who)
+        T[rest] = -sla.cho_solve(c, Krk, check_finite=False)
+    return T
+
+
+def _singular_rest(who: str) -> SolverError:
+    return SolverError(f"{who}: the stiffness of the condensed DOF (K_ss) is singular or not "
+                       "positive definite: with the kept DOF held, the rest can still move "
+                       "without strain (the structure lacks supports). Add supports, or keep "
+                       "more DOF (raise n_retained / give an interface).")
+
+
+def project(K, M, T: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Reduced (k, k) matrices TᵀKT and TᵀMT (symmetrised), for dense or sparse K, M."""
+    Kr = T.T @ (K @ T)
+    Mr = T.T @ (M @ T)
+    return 0.5 * (Kr + Kr.T), 0.5 * (Mr + Mr.T)

@@ -1,0 +1,99 @@
+"""Component mode synthesis (Craig–Bampton), SPEC §8.2."""
+
+from __future__ import annotations
+
+import numpy as np
+import scipy.linalg as sla
+import scipy.sparse as sp
+import scipy.sparse.linalg as spla
+
+from pipeline.errors import ConfigError, SolverError
+from pipeline.linalg.condensation import (check_count, check_indices, check_pair, project,
+                                          ratio_ranking, static_modes)
+from pipeline.protocols import ReducedModel
+
+WHO = "reduction=cms"
+DENSE_EIGEN_LIMIT = 600     # below this many free DOF the fixed-interface modes come from eigh
+
+
+def fixed_interface_modes(K_FF, M_FF, r: int) -> np.ndarray:
+    """(n_F, r) lowest mass-normalised modes of K_FF φ = ω² M_FF φ (sign: largest entry > 0)."""
+    n_F = K_FF.shape[0]
+    if r == 0:
+        return np.zeros((n_F, 0))
+    if sp.issparse(K_FF) and n_F > DENSE_EIGEN_LIMIT and r < n_F - 1:
+        try:
+            _, phi = spla.eigsh(sp.csc_matrix(K_FF), k=r, M=sp.csc_matrix(M_FF), sigma=0.0,
+                                which="LM")
+        except (RuntimeError, spla.ArpackError) as exc:
+            raise SolverError(f"{WHO}: the fixed-interface eigenproblem failed ({exc}); check "
+                              "that the structure is supported once the interface is held.") from None
+    else:
+        Kd = K_FF.toarray() if sp.issparse(K_FF) else np.asarray(K_FF)
+        Md = M_FF.toarray() if sp.issparse(M_FF) else np.asarray(M_FF)
+        try:
+            _, phi = sla.eigh(Kd, Md, subset_by_index=[0, r - 1])
+        except sla.LinAlgError:      # M_FF singular (massless DOF): solve M φ = μ K φ, μ = 1/ω²
+            try:
+                _, phi = sla.eigh(Md, Kd, subset_by_index=[n_F - r, n_F - 1])
+            except sla.LinAlgError:
+                raise SolverError(f"{WHO}: neither M_FF nor K_FF is positive definite, so the "
+                                  "fixed-interface modes are undefined: add supports or "
+                                  "interface DOF.") from None
+            phi = phi[:, ::-1]
+            phi = phi / np.sqrt(np.einsum("ij,ij->j", phi, Md @ phi))
+    order = np.argmax(np.abs(phi), axis=0)
+    return phi * np.sign(phi[order, np.arange(phi.shape[1])])
+
+
+class CraigBampton:
+    """Craig–Bampton reduction: n_I physical interface DOF + r fixed-interface normal modes,
+    n_I + r = n_retained.
+
+    Args:
+        n_retained: reduced coordinates n_I + r.
+        n_modes: r, the fixed-interface modes kept. When ``interface`` is given, None means
+            r = n_retained − n_I (a given r must agree). Without an interface, None means
+            r = n_retained // 2 and the n_I = n_retained − r interface DOF are the lowest-K_ii/M_ii
+            DOF (the Guyan ranking).
+    """
+
+    def __init__(self, n_retained: int = 8, n_modes: int | None = None) -> None:
+        self.n_retained = n_retained
+        self.n_modes = n_modes
+
+    def reduce(self, K, M, interface: np.ndarray | None = None) -> ReducedModel:
+        """T_E = [Ψ Φ] (N, n_I + r): constraint modes Ψ (Ψ_I = I, Ψ_F = −K_FF⁻¹K_FI) and the
+        fixed-interface modes Φ (zero on I); K_r = T_EᵀKT_E, M_r = T_EᵀMT_E; masters = I."""
+        N = check_pair(K, M, WHO)
+        n = check_count(self.n_retained, "n_retained", 1, N)
+        I = self._interface(K, M, N, n, interface)
+        r = n - I.size
+        F = np.setdiff1d(np.arange(N), I)
+        Psi = static_modes(K, I, WHO)
+        K_FF, M_FF = _block(K, F), _block(M, F)
+        Phi = np.zeros((N, r))
+        Phi[F] = fixed_interface_modes(K_FF, M_FF, r)
+        T = np.hstack([Psi, Phi])
+        Kr, Mr = project(K, M, T)
+        return ReducedModel(T=T, K=Kr, M=Mr, masters=I)
+
+    def _interface(self, K, M, N: int, n: int, interface) -> np.ndarray:
+        if interface is not None:
+            I = check_indices(interface, N, WHO)
+            if I.size > n:
+                raise ConfigError(f"{WHO}: {I.size} interface DOF exceed n_retained={n}; raise "
+                                  "reduction.n_retained.")
+            if self.n_modes is not None and self.n_modes != n - I.size:
+                raise ConfigError(f"{WHO}: n_modes={self.n_modes} disagrees with n_retained={n} "
+                                  f"− {I.size} interface DOF; give one of them (n_modes: null).")
+            return I
+        r = n // 2 if self.n_modes is None else check_count(self.n_modes, "n_modes", 0, n)
+        return np.sort(ratio_ranking(K, M)[: n - r])
+
+
+def _block(A, idx: np.ndarray):
+    """A[idx, idx] for dense or sparse A (sparse stays sparse)."""
+    if sp.issparse(A):
+        return sp.csr_array(sp.csr_array(A)[idx][:, idx])
+    return np.asarray(A, dtype=float)[np.ix_(idx, idx)]
