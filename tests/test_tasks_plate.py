@@ -52,6 +52,14 @@ def test_weld_point_geometry(placement):
     u = np.asarray(placement["first_side"], float)
     np.testing.assert_allclose(np.cross(e[0], u), 0, atol=1e-15)   # side 1 along first_side
     assert e[0] @ u > 0
+    # side 2 along n × u (documented: counter-clockwise seen from the tip of the normal)
+    np.testing.assert_allclose(e[1], L * np.cross(n, u / np.linalg.norm(u)), atol=1e-15)
+
+
+def test_t3r3_side_2_runs_towards_minus_y():
+    corners = plate_corners(T3R3_PLATE, L)
+    np.testing.assert_allclose(corners[0], [1.5, L / 2, 0.5 - L / 2], atol=1e-15)
+    np.testing.assert_allclose(corners[2] - corners[1], [0, -L, 0], atol=1e-15)
 
 
 def test_sides_1_3_vertical_2_4_horizontal_t3r3():
