@@ -16,12 +16,18 @@ from pipeline.errors import SolverError
 from pipeline.protocols import Factorization, LinearSolver
 
 CONFIG_DIR = Path(__file__).resolve().parents[1] / "configs" / "linsolver"
-NAMES = ["skyline_ldlt", "ldlt", "cholesky", "qr", "scipy_lapack"]
-SYMMETRIC_ONLY = {"skyline_ldlt", "ldlt", "cholesky"}
+CONFIGS = ["skyline_ldlt", "ldlt", "cholesky", "qr", "scipy_lapack"]
+VARIANTS = {"skyline_ldlt:rcm": {"ordering": "rcm"}, "scipy_lapack:general": {"assume": "general"}}
+NAMES = CONFIGS + list(VARIANTS)
+SYMMETRIC_ONLY = {"skyline_ldlt", "skyline_ldlt:rcm", "ldlt", "cholesky"}
 
 
 def make(name: str) -> LinearSolver:
-    return hydra.utils.instantiate(yaml.safe_load((CONFIG_DIR / f"{name}.yaml").read_text()))
+    """The plugin of ``configs/linsolver/<config>.yaml`` (``config:variant`` adds overrides)."""
+    config = name.split(":")[0]
+    cfg = yaml.safe_load((CONFIG_DIR / f"{config}.yaml").read_text())
+    cfg.update(VARIANTS.get(name, {}))
+    return hydra.utils.instantiate(cfg)
 
 
 @pytest.fixture(params=NAMES)
@@ -30,7 +36,7 @@ def name(request) -> str:
 
 
 def test_every_config_is_tested():
-    assert sorted(p.stem for p in CONFIG_DIR.glob("*.yaml")) == sorted(NAMES)
+    assert sorted(p.stem for p in CONFIG_DIR.glob("*.yaml")) == sorted(CONFIGS)
 
 
 def test_protocols(name):
@@ -109,7 +115,7 @@ def test_singular_free_free_beam_refused(name):
 def test_singular_zero_row_refused(name):
     A = SPEC_A.copy()
     A[2, :] = A[:, 2] = 0.0
-    with pytest.raises(SolverError, match=name):
+    with pytest.raises(SolverError, match=name.split(":")[0]):
         make(name).factorize(A)
 
 
@@ -122,7 +128,7 @@ def test_not_a_matrix_refused(name, bad):
 def test_non_square_refused_except_qr(name):
     A = np.random.default_rng(4).standard_normal((6, 4))
     if name == "qr":
-        make(name).factorize(A)
+        assert make(name).factorize(A).solve(np.ones(6)).shape == (4,)
     else:
         with pytest.raises(SolverError, match="square"):
             make(name).factorize(A)

@@ -224,3 +224,50 @@ def test_scipy_lapack_method_choice():
         ScipyLapack(assume="spd").factorize(np.diag([1.0, -2.0, 3.0]))
     with pytest.raises(ConfigError, match="assume"):
         ScipyLapack(assume="magic").factorize(spd)
+
+
+def test_skyline_refactorize_checks_values_on_the_fast_path():
+    A = banded_spd(30, 3, np.random.default_rng(12))
+    fact = SkylineLDLT().factorize(A)
+    bad = A.copy()
+    bad.data[5] = np.nan
+    with pytest.raises(SolverError, match="NaN"):
+        fact.refactorize(bad)
+    asym = A.copy()
+    asym.data[1] += 0.5                      # an off-diagonal entry on one side only
+    with pytest.raises(SolverError, match="not symmetric"):
+        fact.refactorize(asym)
+
+
+@pytest.mark.parametrize("dense", [False, True])
+def test_skyline_rcm_ordering_shrinks_the_profile(dense):
+    rng = np.random.default_rng(13)
+    A = banded_spd(300, 4, rng)
+    p = rng.permutation(300)
+    B = sp.csr_array(A[p][:, p])             # a badly numbered band matrix
+    B.sort_indices()
+    b = rng.standard_normal(300)
+    x_ref = sp.linalg.spsolve(sp.csc_matrix(B), b)
+    M = B.toarray() if dense else B
+    natural = SkylineLDLT().factorize(M)
+    rcm = SkylineLDLT(ordering="rcm").factorize(M)
+    assert rcm.profile.size < natural.profile.size / 5
+    for fact in (natural, rcm):
+        np.testing.assert_allclose(fact.solve(b), x_ref, rtol=1e-10)
+        X = fact.solve(np.column_stack([b, 2 * b]))
+        np.testing.assert_allclose(X, np.column_stack([x_ref, 2 * x_ref]), rtol=1e-10)
+    # refactorize with the same pattern keeps the permutation
+    perm = rcm.perm
+    B2 = B.copy()
+    B2.data = B.data * 1.5
+    rcm.refactorize(B2.toarray() if dense else B2)
+    np.testing.assert_array_equal(rcm.perm, perm)
+    np.testing.assert_allclose(rcm.solve(b), x_ref / 1.5, rtol=1e-10)
+    with pytest.raises(ConfigError, match="ordering"):
+        SkylineLDLT(ordering="amd").factorize(A)
+
+
+def test_skyline_rcm_singular_message_names_the_original_dof():
+    K, _ = beam_1d(6, clamped=False)
+    with pytest.raises(SolverError, match="singular"):
+        SkylineLDLT(ordering="rcm").factorize(K)

@@ -103,15 +103,37 @@ def storage_positions(first: np.ndarray, col_start: np.ndarray, rows: np.ndarray
 
 @njit(cache=True)
 def scatter_coo(pos: np.ndarray, rows: np.ndarray, cols: np.ndarray, values: np.ndarray,
-                upper: np.ndarray, lower: np.ndarray) -> None:
-    """Add the upper-triangle entries into ``upper`` and the mirrored lower ones into ``lower``
-    (both zeroed profile arrays); duplicates are summed. The diagonal goes to both."""
+                upper: np.ndarray, lower: np.ndarray) -> bool:
+    """Zero ``upper`` and ``lower``, then add the upper-triangle entries into ``upper`` and the
+    mirrored lower ones into ``lower``; duplicates are summed, the diagonal goes to both.
+    Returns whether every value is finite."""
+    upper[:] = 0.0
+    lower[:] = 0.0
+    finite = True
     for e in range(values.shape[0]):
+        v = values[e]
+        if not np.isfinite(v):
+            finite = False
         p = pos[e]
         if rows[e] <= cols[e]:
-            upper[p] += values[e]
+            upper[p] += v
         if rows[e] >= cols[e]:
-            lower[p] += values[e]
+            lower[p] += v
+    return finite
+
+
+@njit(cache=True)
+def asymmetry(upper: np.ndarray, lower: np.ndarray) -> tuple[float, float]:
+    """(max |upper − lower|, max(|upper|, |lower|)) over the profile: the symmetry check."""
+    asym, scale = 0.0, 0.0
+    for p in range(upper.shape[0]):
+        d = abs(upper[p] - lower[p])
+        if d > asym:
+            asym = d
+        a = max(abs(upper[p]), abs(lower[p]))
+        if a > scale:
+            scale = a
+    return asym, scale
 
 
 @njit(cache=True)

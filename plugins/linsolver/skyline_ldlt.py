@@ -3,74 +3,103 @@
 Works on dense ndarrays and scipy.sparse matrices; the profile is built from the sparsity
 pattern, so a sparse 10⁴–10⁵-DOF banded matrix is never densified. ``refactorize(A)`` reuses the
 profile (and, for sparse input with the same CSR pattern, the scatter map) — the per-step
-K_eff of a configuration-dependent Newmark integration.
+K_eff of a configuration-dependent Newmark integration. Optionally the DOF are renumbered by
+reverse Cuthill–McKee (``ordering="rcm"``) to shrink the profile of badly numbered models; the
+permutation is folded into the scatter map, so it costs nothing per refactorization.
 """
 
 from __future__ import annotations
 
 import numpy as np
 import scipy.sparse as sp
+from scipy.sparse.csgraph import reverse_cuthill_mckee
 
-from pipeline.errors import SolverError
+from pipeline.errors import ConfigError, SolverError
 from pipeline.linalg import skyline as sk
 from pipeline.linalg.checks import SYMMETRY_RTOL, check_matrix, singular_message, solve_columns
 
 NAME = "skyline_ldlt"
+ORDERINGS = ("natural", "rcm")
 
 
 class SkylineFactorization:
-    """A = L D Lᵀ in profile storage; ``solve`` b (n,) or (n, k); ``refactorize`` a new A."""
+    """A = L D Lᵀ in profile storage; ``solve`` b (n,) or (n, k); ``refactorize`` a new A.
 
-    def __init__(self, pivot_tol: float, check_symmetry: bool) -> None:
+    Attributes:
+        profile: the :class:`~pipeline.linalg.skyline.SkylineProfile` (of the renumbered
+            matrix when ordering is ``rcm``).
+        perm: (n,) the renumbering (stored index k holds original DOF perm[k]) or None.
+    """
+
+    def __init__(self, pivot_tol: float, check_symmetry: bool, ordering: str) -> None:
         self.pivot_tol = pivot_tol
         self.check_symmetry = check_symmetry
+        self.ordering = ordering
         self.profile: sk.SkylineProfile | None = None
+        self.perm: np.ndarray | None = None
         self._pattern: tuple[np.ndarray, np.ndarray] | None = None   # CSR (indptr, indices)
         self._coo: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None  # rows, cols, pos
 
     # ------------------------------------------------------------------ building the profile
-    def _use_profile(self, first: np.ndarray) -> bool:
-        """Keep the current profile if ``first`` fits into it, else make a new one; returns
-        whether a new profile was made."""
+    def _use_profile(self, first: np.ndarray) -> None:
+        """Keep the current profile if ``first`` fits into it, else make a new one."""
         if self.profile is not None and self.profile.fits(first):
-            return False
+            return
         self.profile = sk.SkylineProfile.from_first(first)
         self._upper = np.empty(self.profile.size)
         self._lower = np.empty(self.profile.size)
-        return True
+
+    def _same_pattern(self, csr) -> bool:
+        n = self.profile.n if self.profile is not None else -1
+        if self._pattern is None or csr.shape != (n, n):
+            return False
+        indptr, indices = self._pattern
+        return ((csr.indptr is indptr or np.array_equal(csr.indptr, indptr))
+                and (csr.indices is indices or np.array_equal(csr.indices, indices)))
+
+    def _new_pattern(self, csr) -> None:
+        """Scatter map (and renumbering) for a new CSR pattern."""
+        check_matrix(csr, NAME)
+        n = csr.shape[0]
+        rows = np.repeat(np.arange(n, dtype=np.int64), np.diff(csr.indptr))
+        cols = csr.indices.astype(np.int64)
+        if self.ordering == "rcm":
+            self.perm = reverse_cuthill_mckee(sp.csr_matrix(csr), symmetric_mode=True)
+            self.perm = self.perm.astype(np.int64)
+            inverse = np.empty(n, dtype=np.int64)
+            inverse[self.perm] = np.arange(n)
+            rows, cols = inverse[rows], inverse[cols]
+            self.profile = None            # a new numbering: a new profile
+        self._use_profile(sk.first_rows_coo(n, rows, cols))
+        pos = sk.storage_positions(self.profile.first, self.profile.col_start, rows, cols)
+        self._pattern = (csr.indptr.copy(), csr.indices.copy())
+        self._coo = (rows, cols, pos)
 
     def _load_sparse(self, A) -> None:
+        """Scatter a sparse matrix into the profile; the scatter map is reused when the CSR
+        pattern is the one of the previous call (the checks then run inside the scatter)."""
         csr = A if (A.format == "csr" and A.has_canonical_format) else sp.csr_array(A)
         if not csr.has_canonical_format:
             csr = csr.copy()
             csr.sum_duplicates()
-        n = csr.shape[0]
-        same = (self._pattern is not None and self.profile is not None
-                and self.profile.n == n
-                and np.array_equal(self._pattern[0], csr.indptr)
-                and np.array_equal(self._pattern[1], csr.indices))
-        if not same:
-            rows = np.repeat(np.arange(n, dtype=np.int64), np.diff(csr.indptr))
-            cols = csr.indices.astype(np.int64)
-            self._use_profile(sk.first_rows_coo(n, rows, cols))
-            pos = sk.storage_positions(self.profile.first, self.profile.col_start, rows, cols)
-            self._pattern = (csr.indptr.copy(), csr.indices.copy())
-            self._coo = (rows, cols, pos)
+        if not self._same_pattern(csr):
+            self._new_pattern(csr)
+        elif csr.dtype.kind not in "fiu":
+            check_matrix(csr, NAME)        # raises the dtype message
         rows, cols, pos = self._coo
-        self._upper[:] = 0.0
-        self._lower[:] = 0.0
-        sk.scatter_coo(pos, rows, cols, np.asarray(csr.data, dtype=float), self._upper,
-                       self._lower)
+        if not sk.scatter_coo(pos, rows, cols, np.asarray(csr.data, dtype=float), self._upper,
+                              self._lower):
+            check_matrix(csr, NAME)        # raises the NaN/inf message
 
     def _load_dense(self, A) -> None:
+        check_matrix(A, NAME)
         A = np.ascontiguousarray(A, dtype=float)
-        self._pattern = None
+        self._pattern, self.perm = None, None
         self._use_profile(sk.first_rows_dense(A))
         sk.gather_dense(A, self.profile.first, self.profile.col_start, self._upper, self._lower)
 
     def _check_symmetry(self) -> None:
-        asym = np.abs(self._upper - self._lower).max()
-        scale = max(np.abs(self._upper).max(), np.abs(self._lower).max())
+        asym, scale = sk.asymmetry(self._upper, self._lower)
         if asym > SYMMETRY_RTOL * scale:
             diag = self.profile.diagonal_positions
             one_triangle = (not np.any(np.delete(self._lower, diag))
@@ -84,9 +113,13 @@ class SkylineFactorization:
     # ------------------------------------------------------------------ protocol
     def refactorize(self, A) -> "SkylineFactorization":
         """Factor ``A`` (dense or sparse, symmetric) reusing the profile when it fits; returns self."""
-        n, _ = check_matrix(A, NAME)
+        shape = np.shape(A) if not sp.issparse(A) else A.shape
+        n = int(shape[0]) if len(shape) >= 1 else 0
         if self.profile is not None and self.profile.n != n:
             self.profile, self._pattern = None, None
+        if self.ordering == "rcm" and not sp.issparse(A):
+            check_matrix(A, NAME)
+            A = sp.csr_array(np.asarray(A, dtype=float))
         if sp.issparse(A):
             self._load_sparse(A)
         else:
@@ -97,8 +130,9 @@ class SkylineFactorization:
         diag0 = a[prof.diagonal_positions]
         j = sk.skyline_ldlt_inplace(a, prof.first, prof.col_start, diag0, self.pivot_tol)
         if j >= 0:
+            dof = j if self.perm is None else int(self.perm[j])
             raise SolverError(singular_message(
-                NAME, j, a[prof.col_start[j + 1] - 1], diag0[j],
+                NAME, dof, a[prof.col_start[j + 1] - 1], diag0[j],
                 "LDLᵀ does not pivot: if the matrix is symmetric indefinite but regular, use "
                 "scipy_lapack (LU with pivoting) or qr."))
         self.n = n
@@ -106,17 +140,27 @@ class SkylineFactorization:
 
     def solve(self, b) -> np.ndarray:
         """x with A x = b, b (n,) or (n, k)."""
-        prof = self.profile
+        prof, perm = self.profile, self.perm
         if isinstance(b, np.ndarray) and b.ndim == 1 and b.shape[0] == self.n:
-            x = np.array(b, dtype=np.float64)
+            x = np.array(b, dtype=np.float64) if perm is None else b[perm].astype(np.float64)
             sk.skyline_solve_vector(self._upper, prof.first, prof.col_start, x)
-            return x
-        return solve_columns(b, self.n, NAME, lambda B: sk.skyline_solve_matrix(
-            self._upper, prof.first, prof.col_start, B))
+            if perm is None:
+                return x
+            out = np.empty_like(x)
+            out[perm] = x
+            return out
+
+        def kernel(B: np.ndarray) -> None:
+            if perm is not None:
+                B[:] = B[perm]
+            sk.skyline_solve_matrix(self._upper, prof.first, prof.col_start, B)
+            if perm is not None:
+                B[perm] = B.copy()
+        return solve_columns(b, self.n, NAME, kernel)
 
     @property
     def d(self) -> np.ndarray:
-        """(n,) the pivots D (their signs give the inertia of A)."""
+        """(n,) the pivots D in stored order (their signs give the inertia of A)."""
         return self._upper[self.profile.diagonal_positions].copy()
 
 
@@ -126,12 +170,19 @@ class SkylineLDLT:
     Args:
         pivot_tol: refuse a pivot |d_j| ≤ pivot_tol·|A_jj| (singular matrix, e.g. missing supports).
         check_symmetry: refuse a non-symmetric matrix (O(profile) check).
+        ordering: ``natural`` (the DOF numbering as given) or ``rcm`` (reverse Cuthill–McKee
+            renumbering to reduce the profile).
     """
 
-    def __init__(self, pivot_tol: float = 1e-12, check_symmetry: bool = True) -> None:
+    def __init__(self, pivot_tol: float = 1e-12, check_symmetry: bool = True,
+                 ordering: str = "natural") -> None:
         self.pivot_tol = pivot_tol
         self.check_symmetry = check_symmetry
+        self.ordering = ordering
 
     def factorize(self, A) -> SkylineFactorization:
-        return SkylineFactorization(float(self.pivot_tol),
-                                    bool(self.check_symmetry)).refactorize(A)
+        if self.ordering not in ORDERINGS:
+            raise ConfigError(f"linsolver.ordering={self.ordering!r} is not known; use one of "
+                              f"{', '.join(ORDERINGS)}.")
+        return SkylineFactorization(float(self.pivot_tol), bool(self.check_symmetry),
+                                    self.ordering).refactorize(A)
