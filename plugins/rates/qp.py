@@ -29,10 +29,11 @@ OWN_BACKENDS = ("active_set", "wolfe")
 # tight settings per qpsolvers backend (the defaults of the first-order/interior solvers stop
 # at ~1e-5..1e-8, far from the 1e-9 agreement the rates need)
 _TIGHT: dict[str, dict[str, Any]] = {
-    "osqp": {"eps_abs": 1e-10, "eps_rel": 0.0, "polish": True, "max_iter": 200000,
-             "verbose": False},
+    "osqp": {"eps_abs": 1e-10, "eps_rel": 0.0, "polishing": True, "max_iter": 200000,
+             "verbose": False, "raise_error": False},
     "highs": {"qp_regularization_value": 0.0, "output_flag": False},  # its default 1e-7 shifts x
-    "piqp": {"eps_abs": 1e-10, "eps_rel": 0.0},
+    "piqp": {"eps_abs": 1e-11, "eps_rel": 0.0, "eps_duality_gap_abs": 1e-11,
+             "eps_duality_gap_rel": 0.0},
     "proxqp": {"eps_abs": 1e-10, "eps_rel": 0.0},
     "clarabel": {"tol_gap_abs": 1e-10, "tol_gap_rel": 1e-10, "tol_feas": 1e-10},
     "scs": {"eps_abs": 1e-9, "eps_rel": 1e-9},
