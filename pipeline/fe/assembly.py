@@ -1,0 +1,170 @@
+"""Vectorised sparse assembly of global K and M on the free DOF (SPEC §6.3).
+
+:class:`FEModel` numbers the DOF (6 per node: u, v, w, θx, θy, θz), removes the supported ones
+and builds the CSR pattern once (elements, lumped-mass blocks and the diagonal share one pattern,
+so K and M have identical ``indices``/``indptr``); :meth:`FEModel.assemble` then only recomputes
+values at each configuration q: node positions by forward kinematics, direction cosines, rotated
+element matrices and one ``np.bincount`` per matrix. Local element matrices are cached while the
+element lengths do not change (rigid links).
+"""
+
+from __future__ import annotations
+
+import weakref
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.sparse as sp
+
+from ..robot import kinematics as kin
+from .element import local_mass, local_stiffness
+from .robot_structure import Geometry, place
+from .structure import Structure
+from .transform import direction_cosines, to_global
+
+
+@dataclass
+class FEMatrices:
+    """Global matrices of one configuration (free DOF only).
+
+    Attributes:
+        K, M: (n, n) CSR stiffness (N/m …) and mass (kg …), identical sparsity pattern.
+        free_dofs: (n,) indices of the free DOF in the full vector of 6·n_nodes.
+        nodes: (n_nodes, 3) world node positions (m); elements: (n_el, 2) node indices.
+        node_masses: (n_nodes,) lumped nodal masses (half element masses + added masses, kg).
+        tip_dofs: (3,) indices of the tip node's u, v, w in the free vector (−1 if fixed).
+        geometry: the world :class:`Geometry` used.
+    """
+
+    K: sp.csr_matrix
+    M: sp.csr_matrix
+    free_dofs: np.ndarray
+    nodes: np.ndarray
+    elements: np.ndarray
+    node_masses: np.ndarray
+    tip_dofs: np.ndarray
+    geometry: Geometry
+
+    @property
+    def n_dof(self) -> int:
+        return int(self.K.shape[0])
+
+
+def skew(r: np.ndarray) -> np.ndarray:
+    """(k, 3, 3) cross-product matrices S(r) with S(r)·x = r × x."""
+    S = np.zeros(r.shape[:-1] + (3, 3))
+    S[..., 0, 1], S[..., 0, 2] = -r[..., 2], r[..., 1]
+    S[..., 1, 0], S[..., 1, 2] = r[..., 2], -r[..., 0]
+    S[..., 2, 0], S[..., 2, 1] = -r[..., 1], r[..., 0]
+    return S
+
+
+def lumped_mass_blocks(masses: np.ndarray, offsets: np.ndarray, inertia: np.ndarray) -> np.ndarray:
+    """(k, 6, 6) mass matrices of rigid point masses at world ``offsets`` (k, 3) from their nodes.
+
+    The mass point moves with u_p = u + θ × r = u − S(r)θ, so M = m·[[I, −S], [S, −S²]] plus the
+    rotary inertia (k, 3, 3) on the rotational block.
+    """
+    S = skew(offsets)
+    m = masses[:, None, None]
+    blocks = np.zeros((masses.size, 6, 6))
+    blocks[:, :3, :3] = m * np.eye(3)
+    blocks[:, :3, 3:] = -m * S
+    blocks[:, 3:, :3] = m * S
+    blocks[:, 3:, 3:] = -m * (S @ S) + inertia
+    return blocks
+
+
+class FEModel:
+    """Assembler of one :class:`Structure` (the symbolic part is built once here)."""
+
+    def __init__(self, structure: Structure):
+        s = self.structure = structure
+        n_full = 6 * s.n_nodes
+        self.free_dofs = np.nonzero(~s.fixed.ravel())[0]
+        full_to_free = np.full(n_full, -1)
+        full_to_free[self.free_dofs] = np.arange(self.free_dofs.size)
+        n = self.free_dofs.size
+        edofs = (6 * s.elements[:, :, None] + np.arange(6)).reshape(-1, 12)
+        mdofs = 6 * s.mass_nodes[:, None] + np.arange(6)
+        rows = np.concatenate([np.repeat(edofs, 12, axis=1).ravel(),
+                               np.repeat(mdofs, 6, axis=1).ravel(), np.arange(n_full)])
+        cols = np.concatenate([np.tile(edofs, (1, 12)).ravel(), np.tile(mdofs, (1, 6)).ravel(),
+                               np.arange(n_full)])
+        fr, fc = full_to_free[rows], full_to_free[cols]
+        self._keep = np.nonzero((fr >= 0) & (fc >= 0))[0]
+        keys = fr[self._keep].astype(np.int64) * n + fc[self._keep]
+        unique, self._slot = np.unique(keys, return_inverse=True)
+        self._indices = (unique % n).astype(np.int32)
+        self._indptr = np.concatenate([[0], np.cumsum(np.bincount(unique // n, minlength=n))]
+                                      ).astype(np.int32)
+        self._n_el_entries = 144 * s.n_elements
+        self._n_mass_entries = 36 * s.mass_nodes.size
+        tip = 6 * s.tip_node + np.arange(3)
+        self.tip_dofs = full_to_free[tip]
+        self._cached_lengths: np.ndarray | None = None
+        self._kin = kin.make_data(s.robot) if s.robot is not None else None
+
+    @property
+    def n_dof(self) -> int:
+        """Number of free DOF."""
+        return int(self.free_dofs.size)
+
+    def _local(self, lengths: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        if self._cached_lengths is None or not np.allclose(lengths, self._cached_lengths,
+                                                           rtol=1e-13, atol=0.0):
+            s = self.structure
+            self._kl = local_stiffness(lengths, s.E, s.G, s.A, s.Iy, s.Iz, s.J)
+            self._ml = local_mass(lengths, s.rho, s.A, s.Ip)
+            self._cached_lengths = lengths.copy()
+        return self._kl, self._ml
+
+    def geometry(self, q: np.ndarray | None = None) -> Geometry:
+        """World geometry at ``q`` (robots) or the fixed one (frames)."""
+        return place(self.structure, q, self._kin)
+
+    def node_masses(self, geometry: Geometry) -> np.ndarray:
+        """(n_nodes,) lumped masses: half of each element's ρAL to each node plus added masses."""
+        s = self.structure
+        nodes = geometry.nodes
+        lengths = np.linalg.norm(nodes[s.elements[:, 1]] - nodes[s.elements[:, 0]], axis=1)
+        half = 0.5 * s.rho * s.A * lengths
+        m = np.bincount(s.elements.ravel(), weights=np.repeat(half, 2), minlength=s.n_nodes)
+        return m + np.bincount(s.mass_nodes, weights=s.masses, minlength=s.n_nodes)
+
+    def _csr(self, values: np.ndarray) -> sp.csr_matrix:
+        data = np.bincount(self._slot, weights=values[self._keep], minlength=self._indices.size)
+        n = self.n_dof
+        return sp.csr_matrix((data, self._indices, self._indptr), shape=(n, n))
+
+    def assemble(self, q: np.ndarray | None = None) -> FEMatrices:
+        """Global K, M (CSR, free DOF) at configuration ``q`` (n_joints,) or of the frame."""
+        s = self.structure
+        g = self.geometry(q)
+        p1, p2 = g.nodes[s.elements[:, 0]], g.nodes[s.elements[:, 1]]
+        R, lengths = direction_cosines(p1, p2, g.ref_points)
+        kl, ml = self._local(lengths)
+        extra = np.zeros(self._n_mass_entries + 6 * s.n_nodes)
+        kvals = np.concatenate([to_global(kl, R).ravel(), extra])
+        mblocks = lumped_mass_blocks(s.masses, g.mass_offsets, g.mass_inertia)
+        mvals = np.concatenate([to_global(ml, R).ravel(), mblocks.ravel(),
+                                np.zeros(6 * s.n_nodes)])
+        return FEMatrices(K=self._csr(kvals), M=self._csr(mvals), free_dofs=self.free_dofs,
+                          nodes=g.nodes, elements=s.elements, node_masses=self.node_masses(g),
+                          tip_dofs=self.tip_dofs, geometry=g)
+
+
+_MODELS: "weakref.WeakKeyDictionary[Structure, FEModel]" = weakref.WeakKeyDictionary()
+
+
+def fe_model(structure: Structure) -> FEModel:
+    """The (cached) :class:`FEModel` of ``structure``."""
+    model = _MODELS.get(structure)
+    if model is None:
+        model = _MODELS[structure] = FEModel(structure)
+    return model
+
+
+def assemble(structure: Structure, q: np.ndarray | None = None) -> FEMatrices:
+    """Global K, M of ``structure`` at ``q`` (see :meth:`FEModel.assemble`)."""
+    return fe_model(structure).assemble(q)

@@ -1,0 +1,110 @@
+"""Natural frequencies of K φ = ω² M φ (SPEC §6.6).
+
+Small models use the dense LAPACK generalised symmetric solver (``scipy.linalg.eigh`` with a
+subset of eigenvalues); large ones the sparse ARPACK Lanczos in shift-invert mode
+(``scipy.sparse.linalg.eigsh``) around a shift σ ≤ 0, so no dense matrix is ever formed.
+Shapes are mass-normalised (φᵀ M φ = 1); frequencies f = ω/2π in Hz, sorted ascending; the
+tiny negative eigenvalues of rigid-body modes are reported as 0 Hz.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import scipy.linalg as la
+import scipy.sparse as sp
+import scipy.sparse.linalg as spla
+
+from ..errors import ConfigError, SolverError
+
+DENSE_LIMIT = 800          # "auto" uses the dense solver up to this many DOF
+METHODS = ("auto", "dense", "sparse")
+
+
+def _dense(A) -> np.ndarray:
+    return A.toarray() if sp.issparse(A) else np.asarray(A, float)
+
+
+def default_shift(K, M) -> float:
+    """A shift σ < 0 below every eigenvalue, tiny against the stiffest DOF's K_ii/M_ii.
+
+    σ = −10⁻¹⁰·min(K_ii/M_ii): K − σM stays positive definite even with rigid-body modes,
+    and the shift is negligible next to the lowest elastic eigenvalues of practical meshes.
+    """
+    kd, md = np.asarray(K.diagonal(), float), np.asarray(M.diagonal(), float)
+    ratio = kd[(md > 0) & (kd > 0)] / md[(md > 0) & (kd > 0)]
+    return -1e-10 * float(ratio.min()) if ratio.size else -1.0
+
+
+def _check(K, M, n_modes: int, method: str) -> int:
+    if method not in METHODS:
+        raise ConfigError(f"modal method {method!r}: use one of {list(METHODS)}.")
+    n = K.shape[0]
+    if K.shape != (n, n) or M.shape != (n, n):
+        raise SolverError(f"K {K.shape} and M {M.shape} must be square of the same size.")
+    if not 1 <= n_modes <= n:
+        raise ConfigError(f"n_modes must be in 1…{n} (the model has {n} free DOF), got {n_modes}.")
+    return n
+
+
+def _mass_normalise(phi: np.ndarray, M) -> np.ndarray:
+    return phi / np.sqrt(np.einsum("ik,ik->k", phi, M @ phi))
+
+
+def _dense_shift_invert(K: np.ndarray, M: np.ndarray, k: int, sigma: float
+                        ) -> tuple[np.ndarray, np.ndarray]:
+    """Lowest k eigenpairs of K φ = λ M φ from the largest of M φ = μ (K − σM) φ, λ = σ + 1/μ.
+
+    LAPACK's subset solver bounds eigenvalue errors by ε·(largest eigenvalue); solving the
+    inverted problem makes the wanted eigenvalues the largest ones, so they keep full relative
+    accuracy even on finely meshed (ill-conditioned) models.
+    """
+    n = K.shape[0]
+    try:
+        mu, phi = la.eigh(M, K - sigma * M, subset_by_index=[n - k, n - 1], check_finite=False)
+    except la.LinAlgError as exc:
+        raise SolverError(f"dense eigensolver failed ({exc}): K − σM must be positive definite "
+                          "and M positive semi-definite — check for free DOF without stiffness "
+                          "or mass, negative properties, or pass a more negative sigma.") from None
+    if np.any(mu <= 0):
+        raise SolverError("dense eigensolver: M is not positive definite on the wanted modes "
+                          "(a free DOF without mass); check densities and lumped masses.")
+    lam = sigma + 1.0 / mu[::-1]
+    return lam, _mass_normalise(phi[:, ::-1], M)
+
+
+def natural_frequencies(K, M, n_modes: int = 6, method: str = "auto",
+                        sigma: float | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """The lowest ``n_modes`` natural frequencies and mass-normalised mode shapes.
+
+    Args:
+        K, M: (n, n) stiffness and mass (dense or scipy.sparse), symmetric, M positive definite.
+        n_modes: number of modes k.
+        method: ``"dense"``, ``"sparse"`` (shift-invert ARPACK) or ``"auto"`` (dense up to
+            :data:`DENSE_LIMIT` DOF).
+        sigma: shift of the sparse solver (default :func:`default_shift`).
+    Returns:
+        freqs_hz (k,) ascending, shapes (n, k) with φᵀMφ = 1.
+    Raises:
+        SolverError: M not positive definite (a DOF without mass) or no convergence.
+    """
+    n = _check(K, M, n_modes, method)
+    use_dense = method == "dense" or (method == "auto" and (n <= DENSE_LIMIT or n_modes >= n - 1))
+    s = default_shift(K, M) if sigma is None else float(sigma)
+    if use_dense:
+        lam, phi = _dense_shift_invert(_dense(K), _dense(M), n_modes, s)
+    else:
+        if n_modes >= n - 1:
+            raise ConfigError(f"sparse eigensolver needs n_modes < n-1 ({n_modes} of {n}); "
+                              "use method='dense'.")
+        Ks, Ms = sp.csc_matrix(K), sp.csc_matrix(M)
+        try:
+            lu = spla.splu((Ks - s * Ms).tocsc())
+            op = spla.LinearOperator(Ks.shape, matvec=lu.solve, dtype=float)
+            lam, phi = spla.eigsh(Ks, k=n_modes, M=Ms, sigma=s, which="LM", OPinv=op)
+        except (RuntimeError, spla.ArpackError) as exc:
+            raise SolverError(f"sparse shift-invert eigensolver failed ({exc}); try "
+                              "method='dense' for a small model or another sigma.") from None
+        order = np.argsort(lam)
+        lam, phi = lam[order], _mass_normalise(phi[:, order], Ms)
+    freqs = np.sqrt(np.clip(lam, 0.0, None)) / (2.0 * np.pi)
+    return freqs, phi

@@ -1,0 +1,164 @@
+"""Structures whose nodes follow a robot's links (``kind: robot``, SPEC §6.3–6.4).
+
+Schema (see :mod:`pipeline.fe.structure` for the shared keys and ``configs/structure/t3r3.yaml``):
+``nodes: {name: {link: i, point: [x, y, z]}}`` — the point in link i's frame (link 0 = base);
+members carry ``link`` (default: the link both end nodes share), in whose frame the member is
+rigid: its end nodes are expressed in that link's frame (they must be fixed in it, e.g. on the
+joint axis between two links — checked at two configurations) and its interior nodes are
+interpolated there, so every node is a material point (link, point) of the robot. Mass offsets,
+mass inertias and members' ``ref_point`` are in the frame of the node's / member's link.
+
+:func:`place` turns a robot structure and a configuration q into world geometry.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..errors import ConfigError, ModelError
+from ..robot import kinematics as kin
+from ..robot.model import RobotModel
+from ..validate import as_float_array
+from .structure import (Structure, _mapping, check_connected, check_lengths, element_properties,
+                        mesh_members, parse_masses, parse_materials, parse_members,
+                        parse_sections, parse_supports, reference_point, tip_index)
+
+_RIGID_TOL = 1e-9
+
+
+@dataclass
+class Geometry:
+    """World geometry of a structure at one configuration.
+
+    Attributes:
+        nodes: (n_nodes, 3) m; ref_points: (n_el, 3) world reference points;
+        mass_offsets: (k, 3) world offsets; mass_inertia: (k, 3, 3) world inertia tensors;
+        frames: (n_links, 4, 4) link poses (robots) or ``None``.
+    """
+
+    nodes: np.ndarray
+    ref_points: np.ndarray
+    mass_offsets: np.ndarray
+    mass_inertia: np.ndarray
+    frames: np.ndarray | None = None
+
+
+def _probe_configurations(robot: RobotModel) -> np.ndarray:
+    """Two distinct configurations inside the limits used to check rigid attachments."""
+    lo = np.where(np.isfinite(robot.lower), robot.lower, -np.pi)
+    hi = np.where(np.isfinite(robot.upper), robot.upper, np.pi)
+    return np.array([lo + 0.37 * (hi - lo), lo + 0.71 * (hi - lo)])
+
+
+def _in_link(frames: np.ndarray, from_link: int, point: np.ndarray, to_link: int) -> np.ndarray:
+    """Coordinates in link ``to_link`` of ``point`` fixed in link ``from_link``."""
+    world = frames[from_link, :3, :3] @ point + frames[from_link, :3, 3]
+    return frames[to_link, :3, :3].T @ (world - frames[to_link, :3, 3])
+
+
+def robot_structure_from_config(cfg: Mapping, robot: RobotModel) -> Structure:
+    """Build a ``kind: robot`` structure for ``robot``; raises ConfigError/ModelError."""
+    nodes_cfg = _mapping(cfg.get("nodes"), "structure.nodes")
+    named, links, points = [], [], []
+    for name, spec in nodes_cfg.items():
+        key = f"structure.nodes.{name}"
+        if not isinstance(spec, Mapping) or "link" not in spec or "point" not in spec:
+            raise ConfigError(f"{key}: a robot structure node is {{link: i, point: [x, y, z]}} "
+                              f"(point in link i's frame, m), got {spec!r}.")
+        link = spec["link"]
+        if not isinstance(link, (int, np.integer)) or not 0 <= link <= robot.n:
+            raise ConfigError(f"{key}.link: must be an integer 0…{robot.n} (0 = base) for robot "
+                              f"{robot.name!r}, got {link!r}.")
+        named.append(str(name))
+        links.append(int(link))
+        points.append(as_float_array(spec["point"], f"{key}.point", (3,)))
+    materials, sections = parse_materials(cfg.get("materials")), parse_sections(cfg.get("sections"))
+    members = parse_members(cfg, named, sections, materials)
+    index = {n: i for i, n in enumerate(named)}
+    probes = [kin.link_frames(robot, kin.make_data(robot), q) for q in _probe_configurations(robot)]
+    ends = []
+    for m in members:
+        a, b = index[m.start], index[m.end]
+        if m.link is None:
+            if links[a] != links[b]:
+                raise ModelError(f"structure member {m.name!r} joins nodes on links {links[a]} and "
+                                 f"{links[b]}; give the link it belongs to with 'link:'.")
+            m.link = links[a]
+        if not 0 <= m.link <= robot.n:
+            raise ConfigError(f"structure member {m.name!r}: link must be 0…{robot.n}, got {m.link}.")
+        pa, pb = [], []
+        for node, out in ((a, pa), (b, pb)):
+            for frames in probes:
+                out.append(_in_link(frames, links[node], points[node], m.link))
+            if np.linalg.norm(out[0] - out[1]) > _RIGID_TOL * max(1.0, np.linalg.norm(out[0])):
+                raise ModelError(f"structure member {m.name!r} (link {m.link}): its end node "
+                                 f"{named[node]!r} on link {links[node]} moves relative to link "
+                                 f"{m.link}; put shared nodes on the joint axis or attach them "
+                                 f"to link {m.link}.")
+        ends.append((pa[0], pb[0]))
+    names, elements, _ = mesh_members(members, named)
+    node_links, node_points = list(links), list(points)
+    element_member = element_properties(members)["element_member"]
+    p1, p2 = [], []
+    for m, (pa, pb) in zip(members, ends):
+        frac = np.arange(m.n_elements + 1) / m.n_elements
+        chain = pa + frac[:, None] * (pb - pa)
+        node_links += [m.link] * (m.n_elements - 1)
+        node_points += list(chain[1:-1])
+        p1.append(chain[:-1])
+        p2.append(chain[1:])
+    check_lengths(np.concatenate(p1), np.concatenate(p2), element_member, members)
+    check_connected(names, elements)
+    props = element_properties(members)
+    P = reference_point(cfg)
+    reps = [m.n_elements for m in members]
+    refs = np.repeat(np.array([P if m.ref_point is None else m.ref_point for m in members]),
+                     reps, axis=0)
+    ref_links = np.repeat([-1 if m.ref_point is None else m.link for m in members], reps)
+    all_index = {n: i for i, n in enumerate(names)}
+    mass_nodes, masses, offsets, inertia = parse_masses(cfg.get("masses"), all_index)
+    return Structure(name=str(cfg.get("name", robot.name)), node_names=tuple(names),
+                     elements=elements, member_names=tuple(m.name for m in members),
+                     ref_points=refs, ref_links=np.asarray(ref_links, int), mass_nodes=mass_nodes,
+                     masses=masses, mass_offsets=offsets, mass_inertia=inertia,
+                     fixed=parse_supports(cfg.get("supports"), all_index),
+                     tip_node=tip_index(cfg, names, members), node_links=np.array(node_links),
+                     node_points=np.array(node_points), robot=robot, **props)
+
+
+def _to_world(frames: np.ndarray, links: np.ndarray, points: np.ndarray) -> np.ndarray:
+    """World positions (k, 3) of points (k, 3) fixed in links (k,)."""
+    R, o = frames[links, :3, :3], frames[links, :3, 3]
+    return np.einsum("kij,kj->ki", R, points) + o
+
+
+def place(structure: Structure, q: np.ndarray | None = None,
+          data: kin.KinematicsData | None = None) -> Geometry:
+    """World :class:`Geometry` of ``structure`` at configuration ``q`` (n,) (ignored for frames).
+
+    Raises:
+        ConfigError: a robot structure without q, or q of the wrong shape.
+    """
+    s = structure
+    if s.robot is None:
+        inertia = np.einsum("ki,ij->kij", s.mass_inertia, np.eye(3))
+        return Geometry(s.nodes, s.ref_points, s.mass_offsets, inertia)
+    if q is None:
+        raise ConfigError(f"structure {s.name!r} follows robot {s.robot.name!r}: a configuration "
+                          "q is needed to place its nodes.")
+    q = np.asarray(q, float)
+    if q.shape != (s.robot.n,):
+        raise ConfigError(f"q must have shape ({s.robot.n},) for robot {s.robot.name!r}, got {q.shape}.")
+    frames = kin.link_frames(s.robot, data or kin.make_data(s.robot), q)
+    nodes = _to_world(frames, s.node_links, s.node_points)
+    refs = s.ref_points.copy()
+    in_link = s.ref_links >= 0
+    if np.any(in_link):
+        refs[in_link] = _to_world(frames, s.ref_links[in_link], s.ref_points[in_link])
+    R = frames[s.node_links[s.mass_nodes], :3, :3]
+    offsets = np.einsum("kij,kj->ki", R, s.mass_offsets)
+    inertia = np.einsum("kij,kj,klj->kil", R, s.mass_inertia, R)
+    return Geometry(nodes, refs, offsets, inertia, frames)

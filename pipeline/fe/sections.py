@@ -1,0 +1,134 @@
+"""Beam cross-sections: area, second moments and torsion constant.
+
+Local axes of a beam: x along the beam, y and z in the section plane. For every shape the
+dimension ``b`` lies along local y and ``h`` along local z, so
+
+- ``Iy`` = ∫ z² dA (bending about local y, deflection w),
+- ``Iz`` = ∫ y² dA (bending about local z, deflection v),
+- ``J``  = Saint-Venant torsion constant (used in the torsional stiffness G·J/L),
+- ``Ip`` = polar moment Iy + Iz (used in the torsional rotary inertia ρ·Ip·L).
+
+All lengths in m, areas in m², moments in m⁴. A section can also be given explicitly
+(``A, Iy, Iz, J`` in the config, as SPEC §6.4 prints them for the T3R3).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from ..errors import ConfigError
+from ..validate import as_positive
+
+
+@dataclass(frozen=True)
+class Section:
+    """Section properties (SI). ``Ip`` defaults to ``Iy + Iz``."""
+
+    A: float
+    Iy: float
+    Iz: float
+    J: float
+    Ip: float | None = None
+
+    @property
+    def polar(self) -> float:
+        """Polar moment (m⁴) for the torsional rotary inertia."""
+        return self.Iy + self.Iz if self.Ip is None else self.Ip
+
+
+def _check_hollow(outer: float, inner: float, shape: str) -> None:
+    if not 0.0 <= inner < outer:
+        raise ConfigError(f"section {shape}: need 0 <= inner < outer, got outer={outer}, "
+                          f"inner={inner}; inner is the inside dimension (not the wall thickness).")
+
+
+def solid_rectangle(b: float, h: float) -> Section:
+    """Solid rectangle b (along y) × h (along z); J from the exact Saint-Venant series."""
+    a, c = max(b, h), min(b, h)
+    n = np.arange(1, 60, 2, dtype=float)
+    series = np.sum(np.tanh(n * np.pi * a / (2 * c)) / n**5)
+    J = a * c**3 / 3.0 * (1.0 - 192.0 / np.pi**5 * (c / a) * series)
+    return Section(A=b * h, Iy=b * h**3 / 12.0, Iz=h * b**3 / 12.0, J=float(J))
+
+
+def solid_circle(d: float) -> Section:
+    """Solid circle of diameter ``d``."""
+    i = np.pi * d**4 / 64.0
+    return Section(A=np.pi * d**2 / 4.0, Iy=i, Iz=i, J=2.0 * i)
+
+
+def hollow_circle(outer: float, inner: float) -> Section:
+    """Tube of outer/inner diameters (J = polar moment, exact)."""
+    _check_hollow(outer, inner, "hollow_circle")
+    i = np.pi * (outer**4 - inner**4) / 64.0
+    return Section(A=np.pi * (outer**2 - inner**2) / 4.0, Iy=i, Iz=i, J=2.0 * i)
+
+
+def hollow_square(outer: float, inner: float) -> Section:
+    """Square tube of outer/inner side lengths.
+
+    J is Bredt's closed thin-walled formula on the wall's median line, J = t·b_m³
+    (t wall thickness, b_m median side); give ``J`` explicitly for another value (SPEC §6.4
+    uses the polar moment for the T3R3 upper arm).
+    """
+    _check_hollow(outer, inner, "hollow_square")
+    i = (outer**4 - inner**4) / 12.0
+    t, bm = (outer - inner) / 2.0, (outer + inner) / 2.0
+    return Section(A=outer**2 - inner**2, Iy=i, Iz=i, J=t * bm**3)
+
+
+def i_section(h: float, b: float, tf: float, tw: float) -> Section:
+    """Doubly symmetric I shape: depth ``h`` along z, flange width ``b`` along y, flange
+    thickness ``tf``, web thickness ``tw``; J by the thin open-section rule Σ l t³/3."""
+    if not (0 < 2 * tf < h and 0 < tw <= b):
+        raise ConfigError(f"section i_section: need 0 < 2·tf < h and 0 < tw <= b, got h={h}, "
+                          f"b={b}, tf={tf}, tw={tw}.")
+    hw = h - 2.0 * tf
+    A = 2.0 * b * tf + hw * tw
+    Iy = (b * h**3 - (b - tw) * hw**3) / 12.0
+    Iz = (2.0 * tf * b**3 + hw * tw**3) / 12.0
+    J = (2.0 * b * tf**3 + hw * tw**3) / 3.0
+    return Section(A=A, Iy=Iy, Iz=Iz, J=J)
+
+
+SHAPES = {
+    "solid_rectangle": (solid_rectangle, ("b", "h")),
+    "solid_circle": (solid_circle, ("d",)),
+    "hollow_circle": (hollow_circle, ("outer", "inner")),
+    "hollow_square": (hollow_square, ("outer", "inner")),
+    "i_section": (i_section, ("h", "b", "tf", "tw")),
+}
+
+
+def section_from_config(cfg: Mapping[str, Any], key: str) -> Section:
+    """A :class:`Section` from ``{shape: <name>, <dims>}`` or explicit ``{A, Iy, Iz, J}``.
+
+    Explicit values override the computed ones (e.g. a shape plus ``J``).
+    """
+    if not isinstance(cfg, Mapping):
+        raise ConfigError(f"{key}: a section must be a mapping, got {cfg!r}.")
+    values: dict[str, float] = {}
+    shape = cfg.get("shape")
+    if shape is not None:
+        if shape not in SHAPES:
+            raise ConfigError(f"{key}.shape: unknown shape {shape!r}; use one of {sorted(SHAPES)}.")
+        fn, dims = SHAPES[shape]
+        missing = [d for d in dims if d not in cfg]
+        if missing:
+            raise ConfigError(f"{key}: shape {shape} needs dimensions {list(dims)} (m); "
+                              f"missing {missing}.")
+        sec = fn(*(as_positive(cfg[d], f"{key}.{d}") if d != "inner"
+                   else float(cfg[d]) for d in dims))
+        values = {"A": sec.A, "Iy": sec.Iy, "Iz": sec.Iz, "J": sec.J}
+    for name in ("A", "Iy", "Iz", "J", "Ip"):
+        if name in cfg:
+            values[name] = as_positive(cfg[name], f"{key}.{name}")
+    missing = [n for n in ("A", "Iy", "Iz", "J") if n not in values]
+    if missing:
+        raise ConfigError(f"{key}: section needs A, Iy, Iz, J (m², m⁴) or a shape "
+                          f"({sorted(SHAPES)}) with its dimensions; missing {missing}.")
+    return Section(**values)

@@ -1,0 +1,209 @@
+"""Stage-level functions the runner calls: FE matrices, modal map, transient response.
+
+Each function takes plain data and returns a plain dataclass; the runner writes the results:
+
+- :func:`fe_reference` → :class:`~pipeline.fe.assembly.FEMatrices` for ``/fe/K``, ``/fe/M``
+  (CSR), ``/fe/nodes``, ``/fe/elements``;
+- :func:`modal_stage` → :class:`ModalResult` for ``/modal/frequencies_hz``, ``/modal/tip``;
+- :func:`transient_stage` → :class:`TransientResult` for ``/transient/t``,
+  ``/transient/tip_displacement``.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from ..errors import ConfigError
+from ..protocols import LinearSolver
+from .assembly import FEMatrices, fe_model
+from .loads import nodal_loads
+from .modal import natural_frequencies
+from .newmark import newmark, rayleigh_coefficients
+from .structure import Structure
+
+
+@dataclass
+class ModalResult:
+    """Frequencies over configurations: frequencies_hz (n_configs, n_modes), tip (n_configs, 3)
+    world tip-node positions (m), n_dof free DOF, solve_time_s total."""
+
+    frequencies_hz: np.ndarray
+    tip: np.ndarray
+    n_dof: int
+    solve_time_s: float
+
+
+@dataclass
+class TransientResult:
+    """Transient response.
+
+    Attributes:
+        t: (N,) s; tip_displacement: (N, 3) elastic tip displacement in global X, Y, Z (m).
+        energy_error: relative energy-balance error (exact only for average acceleration with
+            fixed matrices; informative when M(q), K(q) change).
+        energy, work, dissipated: (N,) J. rayleigh: (a, b) of C = aM + bK.
+        n_factorizations, n_solves: linear-solver calls; n_dof; solve_time_s.
+    """
+
+    t: np.ndarray
+    tip_displacement: np.ndarray
+    energy_error: float
+    energy: np.ndarray
+    work: np.ndarray
+    dissipated: np.ndarray
+    rayleigh: tuple[float, float]
+    n_factorizations: int
+    n_solves: int
+    n_dof: int
+    solve_time_s: float
+
+
+def _configs(structure: Structure, q_list: np.ndarray | None) -> list[np.ndarray | None]:
+    if structure.robot is None:
+        return [None] if q_list is None else [None] * max(len(q_list), 1)
+    if q_list is None:
+        raise ConfigError(f"structure {structure.name!r} follows a robot: modal analysis needs "
+                          "joint configurations (run the kinematics stage first).")
+    q_list = np.atleast_2d(np.asarray(q_list, float))
+    if q_list.shape[1] != structure.robot.n:
+        raise ConfigError(f"q_list must have shape (n_configs, {structure.robot.n}), got "
+                          f"{q_list.shape}.")
+    return list(q_list)
+
+
+def fe_reference(robot: Any, structure: Structure, q: np.ndarray | None = None) -> FEMatrices:
+    """K, M (CSR, free DOF), nodes and elements of the reference configuration ``q``."""
+    return fe_model(structure).assemble(q)
+
+
+def modal_stage(robot: Any, structure: Structure, q_list: np.ndarray | None, n_modes: int = 6,
+                progress: Callable[[int], Any] | None = None, method: str = "auto") -> ModalResult:
+    """First ``n_modes`` natural frequencies (Hz) at every configuration of ``q_list``.
+
+    Args:
+        robot: the robot (unused beyond the structure's own; kept for a uniform stage API).
+        structure: from :func:`~pipeline.fe.structure.structure_from_config`.
+        q_list: (n_configs, n_joints) joint values (rad/m); ``None`` for a frame.
+        progress: optional callable called with 1 after each configuration (e.g. tqdm.update).
+        method: eigen-solver, see :func:`~pipeline.fe.modal.natural_frequencies`.
+    """
+    model = fe_model(structure)
+    configs = _configs(structure, q_list)
+    freqs = np.zeros((len(configs), n_modes))
+    tip = np.zeros((len(configs), 3))
+    t0 = time.perf_counter()
+    for k, q in enumerate(configs):
+        mats = model.assemble(q)
+        freqs[k] = natural_frequencies(mats.K, mats.M, n_modes, method)[0]
+        tip[k] = mats.nodes[structure.tip_node]
+        if progress is not None:
+            progress(1)
+    return ModalResult(freqs, tip, model.n_dof, time.perf_counter() - t0)
+
+
+def _rayleigh(damping: Any, mats: FEMatrices) -> tuple[float, float]:
+    """(a, b) from ``damping``: None, {mass: a, stiffness: b}, {modes: [i, j], ratios: [ζi, ζj]}
+    or [[i, ζi], [j, ζj]] (modes 1-based, ratios as fractions of critical)."""
+    if damping is None:
+        return 0.0, 0.0
+    if isinstance(damping, Mapping) and ("mass" in damping or "stiffness" in damping):
+        return float(damping.get("mass", 0.0)), float(damping.get("stiffness", 0.0))
+    if isinstance(damping, Mapping) and "modes" in damping and "ratios" in damping:
+        modes, ratios = list(damping["modes"]), list(damping["ratios"])
+    elif isinstance(damping, Sequence) and len(damping) == 2 and all(
+            isinstance(p, Sequence) and len(p) == 2 for p in damping):
+        modes, ratios = [p[0] for p in damping], [p[1] for p in damping]
+    else:
+        raise ConfigError(f"damping: expected null, {{modes: [i, j], ratios: [zi, zj]}}, "
+                          f"[[i, zi], [j, zj]] or {{mass: a, stiffness: b}}; got {damping!r}.")
+    if len(modes) != 2 or any(int(m) < 1 for m in modes) or any(float(r) < 0 for r in ratios):
+        raise ConfigError(f"damping: need two modes (1-based) with ratios >= 0, got {damping!r}.")
+    f, _ = natural_frequencies(mats.K, mats.M, max(int(m) for m in modes))
+    omega = [2 * np.pi * f[int(m) - 1] for m in modes]
+    return rayleigh_coefficients(omega, ratios)
+
+
+def _fit_loads(t: np.ndarray, F: np.ndarray, degree: int, n_samples: int) -> np.ndarray:
+    """Least-squares polynomial (in time) through loads sampled at ``n_samples`` steps."""
+    idx = np.unique(np.linspace(0, len(t) - 1, n_samples).round().astype(int))
+    if not 0 <= degree < idx.size:
+        raise ConfigError(f"load_fit_degree must be in 0…{idx.size - 1} for {idx.size} load "
+                          f"samples, got {degree}.")
+    tau = (t - t[0]) / (t[-1] - t[0])
+    coef = np.polynomial.polynomial.polyfit(tau[idx], F[idx], degree)
+    return np.polynomial.polynomial.polyval(tau, coef).T
+
+
+def transient_stage(robot: Any, structure: Structure, t: np.ndarray, q: np.ndarray | None,
+                    qd: np.ndarray | None, qdd: np.ndarray | None, linsolver: LinearSolver,
+                    beta: float = 0.25, gamma: float = 0.5, damping: Any = None,
+                    update_matrices: bool = True, gravity: bool = True, inertia: bool = True,
+                    load_fit_degree: int | None = None, n_fit_samples: int = 10,
+                    initial: str = "rest") -> TransientResult:
+    """Elastic response to gravity and inertia loads along a joint trajectory (Newmark).
+
+    Args:
+        t: (N,) uniformly spaced step times (s).
+        q, qd, qdd: (N, n_joints) joint positions, rates, accelerations at ``t`` (``None`` for a
+            frame: constant gravity load).
+        linsolver: factorises A₁ = M/(βΔt²) + γC/(βΔt) + K.
+        damping: Rayleigh damping spec (see :func:`_rayleigh`), from the first configuration.
+        update_matrices: re-assemble M(q), K(q) at every step (else hold those of t[0]).
+        load_fit_degree: fit the loads, sampled at ``n_fit_samples`` steps, by a least-squares
+            polynomial of this degree in time (the study's option); ``None``: exact loads.
+        initial: ``"rest"`` (u = u̇ = 0, SPEC) or ``"static"`` (start from K⁻¹F(t₀)).
+    """
+    t = np.asarray(t, float)
+    if t.ndim != 1 or t.size < 2:
+        raise ConfigError(f"transient: need at least two step times, got shape {t.shape}.")
+    steps = np.diff(t)
+    dt = float(steps.mean())
+    if dt <= 0 or not np.allclose(steps, dt, rtol=1e-9, atol=1e-12):
+        raise ConfigError("transient: Newmark needs uniformly spaced, increasing step times "
+                          f"(got steps from {steps.min():.6g} to {steps.max():.6g} s); resample the "
+                          "task with a constant dt.")
+    if initial not in ("rest", "static"):
+        raise ConfigError(f"transient initial: use 'rest' or 'static', got {initial!r}.")
+    model = fe_model(structure)
+    N = t.size
+    if structure.robot is not None:
+        q, qd, qdd = (np.asarray(v, float) for v in (q, qd, qdd))
+        for name, v in (("q", q), ("qd", qd), ("qdd", qdd)):
+            if v.shape != (N, structure.robot.n):
+                raise ConfigError(f"transient: {name} must have shape ({N}, {structure.robot.n}), "
+                                  f"got {v.shape}.")
+        configs = list(q)
+    else:
+        configs = [None] * N
+        q = qd = qdd = [None] * N
+    t0 = time.perf_counter()
+    first = model.assemble(configs[0])
+    F = np.array([nodal_loads(model, configs[k], qd[k], qdd[k], gravity=gravity, inertia=inertia)
+                  for k in range(N)])
+    if load_fit_degree is not None:
+        F = _fit_loads(t, F, int(load_fit_degree), n_fit_samples)
+    rayleigh = _rayleigh(damping, first)
+    if update_matrices and structure.robot is not None:
+        cache = {0: first}
+
+        def system(k):
+            if k not in cache:
+                cache.clear()
+                cache[k] = model.assemble(configs[k])
+            return cache[k].M, cache[k].K
+    else:
+        system = (first.M, first.K)
+    u0 = linsolver.factorize(first.K).solve(F[0]) if initial == "static" else None
+    free_tip = model.tip_dofs >= 0
+    res = newmark(system, F, N, dt, linsolver, beta, gamma, rayleigh, u0=u0,
+                  record=model.tip_dofs[free_tip])
+    tip = np.zeros((N, 3))
+    tip[:, free_tip] = res.u
+    return TransientResult(t, tip, res.energy_error, res.energy, res.work, res.dissipated,
+                           rayleigh, res.n_factorizations, res.n_solves, model.n_dof,
+                           time.perf_counter() - t0)
