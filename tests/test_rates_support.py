@@ -46,3 +46,28 @@ def problems_at(robot, q, qd, qdd, task_dim, options=FREE, dt=None):
     pv = velocity_problem(robot, J, J @ qd, q, dt, options)
     pa = acceleration_problem(robot, J, bias, J @ qdd + bias, q, qd, dt, options)
     return pv, pa
+
+
+def newton_position_ik(robot, target, q_start, joints=3, tol=1e-14, max_iter=200):
+    """Tool position IK by Newton steps on the first ``joints`` joints (the others fixed)."""
+    from pipeline.robot.kinematics import tool_pose
+
+    data = make_data(robot)
+    q = np.array(q_start, dtype=float)
+    for _ in range(max_iter):
+        err = tool_pose(robot, data, q)[:3, 3] - target
+        if np.max(np.abs(err)) < tol:
+            return q
+        J = tool_jacobian(robot, data, q)[:3, :joints]
+        step = np.linalg.lstsq(J, err, rcond=None)[0]
+        q[:joints] -= step * min(1.0, 0.2 / max(np.max(np.abs(step)), 1e-300))  # ≤ 0.2 rad
+    raise AssertionError(f"test IK did not converge at {target}")
+
+
+def track(robot, positions, q_seed, joints=3):
+    """IK solutions (N, n) along ``positions`` (N, 3), each started from the previous one."""
+    out, q = [], np.array(q_seed, dtype=float)
+    for p in positions:
+        q = newton_position_ik(robot, p, q, joints)
+        out.append(q.copy())
+    return np.array(out)
