@@ -26,7 +26,7 @@ from numba import njit
 OPTIMAL, ITERATION_LIMIT, INFEASIBLE, UNBOUNDED = 0, 1, 2, 3
 STATUS_NAMES = ("optimal", "iteration_limit", "infeasible", "unbounded")
 
-_TOL_FEAS = 1e-9      # primal feasibility (relative to 1 + |bound|)
+_TOL_FEAS = 1e-9      # primal feasibility (absolute; Harris ratio test)
 _TOL_OPT = 1e-9       # dual feasibility (reduced costs)
 _TOL_PIV = 1e-9       # smallest acceptable pivot |α_r|
 _REFACTOR = 50        # pivots between explicit recomputations of B⁻¹ and x_B
@@ -67,6 +67,13 @@ def _refactor(AT, basis, Binv, x, b):
     for k in range(m):
         B[:, k] = AT[basis[k]]
     Binv[:, :] = np.linalg.inv(B)
+    _basic_values(AT, basis, Binv, x, b)
+
+
+@njit(cache=True)
+def _basic_values(AT, basis, Binv, x, b):
+    """x_B = B⁻¹(b − N x_N) with the current B⁻¹."""
+    m = AT.shape[1]
     r = b.copy()
     for j in range(AT.shape[0]):
         if x[j] != 0.0:
@@ -145,11 +152,11 @@ def _phase(AT, b, cost, lo, hi, basis, is_basic, Binv, x, max_iter, it0):
             delta = -direction * alpha[k]
             v = basis[k]
             if delta < -_TOL_PIV and lo[v] > -np.inf:
-                t = (x[v] - lo[v] + _TOL_FEAS * (1.0 + abs(lo[v]))) / -delta
+                t = (x[v] - lo[v] + _TOL_FEAS) / -delta
                 if t < t_max:
                     t_max = t
             elif delta > _TOL_PIV and hi[v] < np.inf:
-                t = (hi[v] - x[v] + _TOL_FEAS * (1.0 + abs(hi[v]))) / delta
+                t = (hi[v] - x[v] + _TOL_FEAS) / delta
                 if t < t_max:
                     t_max = t
         flip = hi[enter] - lo[enter]
@@ -307,6 +314,8 @@ def simplex_solve(c, A_ub, b_ub, A_eq, b_eq, lb, ub, max_iter):
     cost = np.zeros(ntot)
     cost[:n] = c
     status, it = _phase(AT, b, cost, lo, hi, basis, is_basic, Binv, x, max_iter, it)
+    if it > 0:
+        _basic_values(AT, basis, Binv, x, b)  # basic values that satisfy the rows to round-off
     xs = x[:n].copy()
     # clip round-off outside the bounds
     for j in range(n):

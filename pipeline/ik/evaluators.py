@@ -1,0 +1,115 @@
+"""Kinematics evaluators of the IK problem: task residual, constraints and their Jacobians.
+
+An evaluator is ``evaluate(params, q) -> (F (m,), J_F (m, n), c (p,), J_c (p, n), equality (p,))``
+(see :mod:`pipeline.ik.sla_core`). Two kinds:
+
+- :func:`dh_evaluate` (compiled): DH robots through :mod:`pipeline.robot.dh_numba`, with the
+  packed plane/sphere/linear constraints; its ``params`` tuple comes from :func:`dh_params`.
+- :func:`python_evaluate`: any robot through Pinocchio (URDF robots, or DH robots with Python
+  constraint hooks); ``params`` is a :class:`PythonParams`.
+
+``rows`` selects the task rows: 1 position, 2 orientation, 3 both (:func:`pipeline.ik.so3.task_residual`).
+The task point is the tool point (``tool``); the decoupled wrist solution uses the last link
+frame (``tool`` = identity) instead.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import pinocchio as pin
+from numba import njit
+
+from ..robot.dh_numba import dh_arrays, dh_frames, frames_point_jacobian
+from ..robot.model import RobotModel
+from .constraints import LINEAR, ConstraintSet, evaluate_python, geometric_value
+from .so3 import task_residual
+
+_LWA = pin.ReferenceFrame.LOCAL_WORLD_ALIGNED
+
+
+def dh_params(robot: RobotModel, tool: np.ndarray, p_target: np.ndarray, R_target: np.ndarray,
+              rows: int, cs: ConstraintSet) -> tuple:
+    """The ``params`` tuple of :func:`dh_evaluate` (all arrays contiguous, SI units)."""
+    modified, table, prismatic, base = dh_arrays(robot)
+    return (modified, table, prismatic, base, np.ascontiguousarray(tool, dtype=float),
+            np.ascontiguousarray(p_target, dtype=float), np.ascontiguousarray(R_target, dtype=float),
+            rows, cs.kind, cs.link, np.ascontiguousarray(cs.point), np.ascontiguousarray(cs.vec),
+            cs.scalar, np.ascontiguousarray(cs.linear), cs.equality)
+
+
+@njit(cache=True)
+def dh_evaluate(params, q):
+    """Compiled evaluator of a DH robot (``params`` from :func:`dh_params`)."""
+    (modified, table, prismatic, base, tool, p_t, R_t, rows,
+     kind, link, point, vec, scalar, linear, equality) = params
+    n = table.shape[0]
+    frames = dh_frames(modified, table, prismatic, base, q)
+    T = frames[n] @ tool
+    _, jac = frames_point_jacobian(frames, modified, prismatic, n, tool[:3, 3].copy(), 6)
+    F, JF = task_residual(T, jac, p_t, R_t, rows)
+    p = kind.shape[0]
+    C = np.empty(p)
+    JC = np.empty((p, n))
+    for i in range(p):
+        if kind[i] == LINEAR:
+            C[i] = linear[i] @ q - scalar[i]
+            JC[i] = linear[i]
+        else:
+            pos, Jp = frames_point_jacobian(frames, modified, prismatic, link[i], point[i], 3)
+            C[i], JC[i] = geometric_value(kind[i], pos, Jp, vec[i], scalar[i])
+    return F, JF, C, JC, equality
+
+
+@dataclass
+class PythonParams:
+    """Data of :func:`python_evaluate`: robot, Pinocchio workspace, task point, target, rows,
+    constraints."""
+
+    robot: RobotModel
+    pin_data: object
+    tool: np.ndarray
+    p_target: np.ndarray
+    R_target: np.ndarray
+    rows: int
+    constraints: ConstraintSet
+
+
+def pin_pose_jacobian(robot: RobotModel, pin_data, q: np.ndarray,
+                      tool: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Pose (4, 4) and geometric Jacobian (6, n) ([v; ω], world axes) of ``tool`` (4, 4, in the
+    last link frame) with one Pinocchio pass."""
+    model = robot.pin_model
+    f = robot.link_frame_ids[-1]
+    pin.computeJointJacobians(model, pin_data, q)
+    pin.updateFramePlacement(model, pin_data, f)
+    jac = np.array(pin.getFrameJacobian(model, pin_data, f, _LWA))
+    link = pin_data.oMf[f].homogeneous
+    r = link[:3, :3] @ tool[:3, 3]
+    jac[:3] += np.cross(jac[3:].T, r).T
+    return link @ tool, jac
+
+
+def python_evaluate(params: PythonParams, q: np.ndarray):
+    """Python evaluator (Pinocchio kinematics, constraint hooks allowed)."""
+    robot, d = params.robot, params.pin_data
+    T, jac = pin_pose_jacobian(robot, d, q, params.tool)
+    F, JF = task_residual(T, jac, params.p_target, params.R_target, params.rows)
+    cs = params.constraints
+    if cs.size == 0 and not cs.hooks:
+        return F, JF, np.zeros(0), np.zeros((0, robot.n)), np.zeros(0, np.bool_)
+
+    def point_kinematics(link: int, point: np.ndarray):
+        if link == 0:
+            base = robot.base if robot.dh is not None else d.oMf[robot.link_frame_ids[0]].homogeneous
+            return base[:3, :3] @ point + base[:3, 3], np.zeros((3, robot.n))
+        fid = robot.link_frame_ids[link]
+        pin.updateFramePlacement(robot.pin_model, d, fid)
+        M = d.oMf[fid]
+        Jl = np.array(pin.getFrameJacobian(robot.pin_model, d, fid, _LWA))
+        r = M.rotation @ point
+        return M.translation + r, Jl[:3] + np.cross(Jl[3:].T, r).T
+
+    C, JC, eq = evaluate_python(cs, robot, q, point_kinematics)
+    return F, JF, C, JC, eq

@@ -1,0 +1,288 @@
+"""The SLA iteration of position IK (SPEC §4.1), written once for compiled and Python kinematics.
+
+At the iterate q* the method solves the LP (variables Δq = x⁺ − x⁻ of the active joints, x± ≥ 0,
+and a task fraction s ∈ [0, 1])
+
+    min  2W(q* − q⁰)·Δq − M·s
+    s.t. J_F Δq + s·F = 0                       (linearised task equations)
+         J_h Δq + s·h = 0                       (extra equality constraints)
+         J_g Δq ≤ −g   (g ≤ 0)  or  J_g Δq + s·g ≤ 0  (g > 0, violated)
+         max(q^L − q*, −Δ) ≤ Δq ≤ min(q^U − q*, Δ)   (joint limits and move limits)
+
+with the two-phase simplex. s = 1 is the full linearised task step (the task equations kept as
+equality rows); when the move limits do not allow it, the LP takes the largest feasible fraction
+(the a_N·U1 term of U = a_N·U1 + U2 becomes the weight M = a_N·(1 + Σ|∂U2/∂q_j|·Δ_j) on s,
+large enough that the task always comes first). Steps are accepted by a
+filter: the task residual θ = max(‖F_pos‖, ‖F_rot‖) plus the constraint violation must fall, or,
+once below tolerance, the movement U2 = ‖q − q⁰‖²_W must fall. Once the task is met, the step is
+cut by an exact line search of U2 along the LP direction and the move limit Δ adapts to it, which
+converges the minimum-movement (null-space) part of redundant arms.
+
+:func:`sla_loop` is the loop as plain Python; :data:`sla_loop_compiled` the same function compiled
+by numba, called with a compiled kinematics evaluator (no Python per iteration).
+``evaluate(params, q) -> (F (m,), J_F (m, n), c (p,), J_c (p, n), equality (p,))``.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+from ..optim.simplex import OPTIMAL, simplex_solve
+
+CONVERGED, MAX_ITER, STALLED, CONSTRAINTS = 0, 1, 2, 3
+
+# indices of the options vector
+A_N, TOL, STEP_TOL, DELTA0, DELTA_MAX, DELTA_MIN, MAX_ITERS, MAX_PERTURB = range(8)
+
+
+def sla_options(a_n: float = 1e6, tol: float = 1e-10, step_tol: float = 1e-9,
+                delta0: float = 0.2, delta_max: float = 1.0, delta_min: float = 1e-13,
+                max_iter: int = 200, max_perturb: int = 3) -> np.ndarray:
+    """The options vector of :func:`sla_loop` (move limits Δ in rad or m)."""
+    return np.array([a_n, tol, step_tol, delta0, delta_max, delta_min, max_iter, max_perturb],
+                    dtype=float)
+
+
+@njit(cache=True)
+def _lp(grad, F, JF, C, JC, ceq, dlo, dhi, active, rho, with_s):
+    """One SLA LP in the scaled variables y = Δq/ρ (split y = y⁺ − y⁻).
+
+    ``with_s=False``: s fixed at 1 (the full linearised task step), minimise the movement
+    gradient. ``with_s=True``: maximise the task fraction s ∈ [0, 1] alone.
+    Returns (status, Δq (n,), s).
+    """
+    n = grad.shape[0]
+    k = active.shape[0]
+    m = F.shape[0]
+    p = C.shape[0]
+    n_eq = m
+    for i in range(p):
+        if ceq[i]:
+            n_eq += 1
+    n_ub = p - (n_eq - m)
+    nv = 2 * k + 1 if with_s else 2 * k
+    c = np.zeros(nv)
+    lb = np.zeros(nv)
+    ub = np.empty(nv)
+    gmax = 0.0
+    for a in range(k):
+        gmax = max(gmax, abs(grad[active[a]]))
+    for a in range(k):
+        j = active[a]
+        if not with_s and gmax > 0.0:
+            c[a] = grad[j] / gmax
+            c[k + a] = -grad[j] / gmax
+        ub[a] = max(dhi[j], 0.0) / rho
+        ub[k + a] = max(-dlo[j], 0.0) / rho
+    if with_s:
+        c[2 * k] = -1.0
+        ub[2 * k] = 1.0
+    A_eq = np.zeros((n_eq, nv))
+    b_eq = np.zeros(n_eq)
+    A_ub = np.zeros((n_ub, nv))
+    b_ub = np.zeros(n_ub)
+    for i in range(m):
+        for a in range(k):
+            A_eq[i, a] = JF[i, active[a]]
+            A_eq[i, k + a] = -JF[i, active[a]]
+        if with_s:
+            A_eq[i, 2 * k] = F[i] / rho
+        else:
+            b_eq[i] = -F[i] / rho
+    r_eq = m
+    r_ub = 0
+    for i in range(p):
+        if ceq[i]:
+            row = A_eq[r_eq]
+            if with_s:
+                row[2 * k] = C[i] / rho
+            else:
+                b_eq[r_eq] = -C[i] / rho
+            r_eq += 1
+        else:
+            row = A_ub[r_ub]
+            if with_s and C[i] > 0.0:
+                row[2 * k] = C[i] / rho
+            else:
+                b_ub[r_ub] = -C[i] / rho
+            r_ub += 1
+        for a in range(k):
+            row[a] = JC[i, active[a]]
+            row[k + a] = -JC[i, active[a]]
+    status, x, _, _ = simplex_solve(c, A_ub, b_ub, A_eq, b_eq, lb, ub, 0)
+    d = np.zeros(n)
+    for a in range(k):
+        d[active[a]] = rho * (x[a] - x[k + a])
+    return status, d, (x[2 * k] if with_s else 1.0)
+
+
+@njit(cache=True)
+def sla_lp_step(grad, F, JF, C, JC, ceq, dlo, dhi, active):
+    """Solve the SLA LP of one iteration.
+
+    First with the linearised task equations as equality rows (s = 1) and the movement
+    gradient as objective; when that is infeasible within the move limits, the LP that
+    maximises the task fraction s. Variables are scaled by ρ = the largest task residual or
+    constraint violation, so that the simplex tolerances stay relative down to sub-nm steps.
+
+    Args:
+        grad: (n,) gradient of the movement term U2 at q*. F (m,), JF (m, n): task residual and
+            Jacobian. C (p,), JC (p, n), ceq (p,): extra constraint rows. dlo, dhi: (n,) bounds
+            on Δq (limits ∩ move limits). active: (k,) indices of the joints that may move.
+
+    Returns:
+        (LP status, Δq (n,), s).
+    """
+    rho = 0.0
+    for i in range(F.shape[0]):
+        rho = max(rho, abs(F[i]))
+    for i in range(C.shape[0]):
+        rho = max(rho, abs(C[i]) if ceq[i] else C[i])
+    if rho < 1e-300:
+        rho = 1e-300
+    status, d, s = _lp(grad, F, JF, C, JC, ceq, dlo, dhi, active, rho, False)
+    if status == OPTIMAL:
+        return status, d, s
+    return _lp(grad, F, JF, C, JC, ceq, dlo, dhi, active, rho, True)
+
+
+@njit(cache=True)
+def task_norm(F, rows):
+    """θ: the position residual norm, the orientation one, or the max of both (rows 1, 2, 3)."""
+    if rows == 3:
+        return max(np.sqrt(F[0] ** 2 + F[1] ** 2 + F[2] ** 2),
+                   np.sqrt(F[3] ** 2 + F[4] ** 2 + F[5] ** 2))
+    return np.sqrt(np.sum(F * F))
+
+
+@njit(cache=True)
+def violation(C, ceq):
+    """Largest constraint violation (max(g, 0) for inequalities, |h| for equalities)."""
+    v = 0.0
+    for i in range(C.shape[0]):
+        v = max(v, abs(C[i]) if ceq[i] else C[i])
+    return v
+
+
+@njit(cache=True)
+def perturbation(q, lower, upper, active, size, count):
+    """A deterministic small move of the active joints inside the limits (singular starts)."""
+    out = q.copy()
+    for a in range(active.shape[0]):
+        j = active[a]
+        sign = 1.0 if (a + count) % 2 == 0 else -1.0
+        v = q[j] + sign * size
+        if v > upper[j] or v < lower[j]:
+            v = q[j] - sign * size
+        out[j] = min(upper[j], max(lower[j], v))
+    return out
+
+
+def sla_loop(evaluate, params, q_start, q_prev, lower, upper, active, weights, rows, opts):
+    """Run SLA iterations from ``q_start`` (inside the limits).
+
+    Args:
+        evaluate: kinematics evaluator (see the module docstring); params: its data.
+        q_start, q_prev: (n,) start and previous configuration (minimum-movement reference).
+        lower, upper: (n,) joint limits. active: (k,) int indices of the joints that move.
+        weights: (n,) weights W of the movement term. rows: 1, 2 or 3 (see task_norm).
+        opts: :func:`sla_options` vector.
+
+    Returns:
+        (q (n,), status, iterations, θ, violation, perturbations used).
+    """
+    a_n = opts[A_N]
+    tol = opts[TOL]
+    step_tol = opts[STEP_TOL]
+    delta = opts[DELTA0]
+    delta_max = opts[DELTA_MAX]
+    delta_min = opts[DELTA_MIN]
+    max_iter = int(opts[MAX_ITERS])
+    max_perturb = int(opts[MAX_PERTURB])
+    n = q_start.shape[0]
+    q = q_start.copy()
+    F, JF, C, JC, ceq = evaluate(params, q)
+    n_eq = F.shape[0]
+    for i in range(ceq.shape[0]):
+        if ceq[i]:
+            n_eq += 1
+    redundant = active.shape[0] > n_eq
+    theta = task_norm(F, rows)
+    viol = violation(C, ceq)
+    e = q - q_prev
+    u2 = np.sum(weights * e * e)
+    last_step = np.inf
+    perturbs = 0
+    it = 0
+    dlo = np.empty(n)
+    dhi = np.empty(n)
+    while True:
+        feasible = theta < tol and viol < tol
+        if feasible and (not redundant or last_step < step_tol):
+            return q, CONVERGED, it, theta, viol, perturbs
+        if it >= max_iter:
+            return q, MAX_ITER, it, theta, viol, perturbs
+        it += 1
+        for j in range(n):
+            dlo[j] = max(lower[j] - q[j], -delta)
+            dhi[j] = min(upper[j] - q[j], delta)
+        grad = 2.0 * weights * e
+        status, d, s = sla_lp_step(grad, F, JF, C, JC, ceq, dlo, dhi, active)
+        if status != OPTIMAL:
+            delta *= 0.25
+            if delta < delta_min:
+                return q, CONSTRAINTS, it, theta, viol, perturbs
+            continue
+        dd = np.sum(weights * d * d)
+        # exact minimiser over t ∈ [0, 1] of the model a_N·‖(1 − t·s)F‖² + ‖e + t·d‖²_W
+        ff = a_n * s * np.sum(F * F)
+        t_move = 0.0
+        if dd + ff * s > 0.0:
+            t_move = min(1.0, max(0.0, (ff - np.sum(weights * e * d)) / (dd + ff * s)))
+        t = t_move if feasible else 1.0
+        step = t * np.max(np.abs(d))
+        if step == 0.0:
+            if feasible:
+                return q, CONVERGED, it, theta, viol, perturbs
+            if s < 1e-12 and perturbs < max_perturb:
+                # singular start or a constraint blocking every move: step aside and retry
+                perturbs += 1
+                q = perturbation(q, lower, upper, active, max(1e-3, delta), perturbs)
+                F, JF, C, JC, ceq = evaluate(params, q)
+                theta = task_norm(F, rows)
+                viol = violation(C, ceq)
+                e = q - q_prev
+                u2 = np.sum(weights * e * e)
+                continue
+            return q, (CONSTRAINTS if viol >= tol else STALLED), it, theta, viol, perturbs
+        q_new = q + t * d
+        for j in range(n):
+            q_new[j] = min(upper[j], max(lower[j], q_new[j]))
+        F2, JF2, C2, JC2, ceq2 = evaluate(params, q_new)
+        theta2 = task_norm(F2, rows)
+        viol2 = violation(C2, ceq2)
+        e2 = q_new - q_prev
+        u2_new = np.sum(weights * e2 * e2)
+        merit, merit2 = theta + viol, theta2 + viol2
+        accept = merit2 <= (1.0 - 1e-4) * merit or (
+            theta2 < tol and viol2 < tol and u2_new <= u2 * (1.0 + 1e-15) + 1e-300)
+        if accept:
+            q, F, JF, C, JC, ceq = q_new, F2, JF2, C2, JC2, ceq2
+            theta, viol, e, u2 = theta2, viol2, e2, u2_new
+            last_step = step
+            if feasible and t_move < 1.0:
+                # movement line search cut the step: shrink Δ to the step actually needed
+                delta = min(delta_max, max(2.0 * step, 1e3 * delta_min))
+            elif s < 1.0 - 1e-9 or step >= 0.99 * delta:
+                delta = min(delta_max, 2.0 * delta)
+        else:
+            if feasible:
+                # the task is met and no movement step improves U2 any further
+                return q, CONVERGED, it, theta, viol, perturbs
+            delta *= 0.25
+            if delta < delta_min:
+                return q, STALLED, it, theta, viol, perturbs
+
+
+sla_loop_compiled = njit(cache=True)(sla_loop)

@@ -1,0 +1,118 @@
+"""``ik=sla``: Successive Linear Approximation position IK (SPEC §4.1, the reference method).
+
+Minimises a_N·‖F‖² + ‖q − q⁰‖² (minimum movement from the previous configuration q⁰) under the
+joint limits, adaptive move limits and the extra constraints of the config, one LP per iteration
+solved by the shared two-phase simplex (:mod:`pipeline.ik.sla_core`). For DH robots the whole
+solve is compiled (numba kinematics + simplex); URDF robots and Python constraint hooks go
+through Pinocchio with the same iteration.
+
+Options: ``decoupled=true`` solves a spherical-wrist arm in two steps (arm joints for the wrist
+centre, then the wrist joints for the orientation); otherwise all joints are solved together
+(any architecture, redundant arms). ``orientation=false`` ignores target rotations.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from typing import Any
+
+import numpy as np
+
+from pipeline.ik.constraints import ConstraintSet, parse_constraints
+from pipeline.ik.problem import IKProblem, finish, make_problem, position_joints, wrist_targets
+from pipeline.ik.sla_core import CONVERGED, MAX_ITER, STALLED, sla_loop, sla_loop_compiled, sla_options
+from pipeline.protocols import IKResult, PoseTarget
+from pipeline.robot.model import RobotModel
+
+_STATUS_TEXT = {CONVERGED: "converged", MAX_ITER: "iteration limit reached",
+                STALLED: "stalled (move limit below its minimum)",
+                3: "constraints cannot be satisfied from this start"}
+
+
+def resolve_constraints(constraints: ConstraintSet | Sequence[Mapping[str, Any]] | None,
+                        robot: RobotModel, cache: dict) -> ConstraintSet | None:
+    """A ConstraintSet for ``robot`` from a packed set or a raw config list (parsed once)."""
+    if constraints is None or isinstance(constraints, ConstraintSet):
+        return constraints
+    hit = cache.get(id(robot))
+    if hit is None or hit[0] is not robot:
+        hit = (robot, parse_constraints(list(constraints), robot))
+        cache[id(robot)] = hit
+    return hit[1]
+
+
+class SLA:
+    """SLA position IK.
+
+    Args:
+        a_n: task weight a_N relative to the movement term.
+        tol: residual tolerance (m and rad).
+        step_tol: convergence of the minimum-movement part (largest joint step, rad / m).
+        move_limit_deg: initial move limit Δ per iteration (deg; m for prismatic joints ÷ 57.3).
+        max_move_deg: largest adaptive move limit (deg).
+        max_iter: LP iterations per solve (each step of the decoupled solution has its own).
+        orientation: use the target rotation when given (SO(3) log residual).
+        decoupled: spherical-wrist two-step solution (needs a wrist: joints after
+            ``position_joints`` must not move the last frame's origin).
+        position_joints: number of arm joints for ``decoupled`` (default: found from the model).
+        weights: per-joint weights of the movement term (default 1).
+        constraints: extra constraints (a ConstraintSet from build_ik, or the raw config list).
+    """
+
+    def __init__(self, a_n: float = 1e6, tol: float = 1e-10, step_tol: float = 1e-9,
+                 move_limit_deg: float = 11.5, max_move_deg: float = 57.3, max_iter: int = 200,
+                 orientation: bool = True, decoupled: bool = False,
+                 position_joints: int | None = None, weights: Sequence[float] | None = None,
+                 constraints: Any = None) -> None:
+        self.a_n = a_n
+        self.tol = tol
+        self.step_tol = step_tol
+        self.move_limit_deg = move_limit_deg
+        self.max_move_deg = max_move_deg
+        self.max_iter = max_iter
+        self.orientation = orientation
+        self.decoupled = decoupled
+        self.position_joints = position_joints
+        self.weights = weights
+        self.constraints = constraints
+        self._cache: dict = {}
+
+    def _options(self) -> np.ndarray:
+        return sla_options(a_n=float(self.a_n), tol=float(self.tol) * 0.5,
+                           step_tol=float(self.step_tol),
+                           delta0=np.radians(float(self.move_limit_deg)),
+                           delta_max=np.radians(float(self.max_move_deg)),
+                           max_iter=int(self.max_iter))
+
+    def _run(self, problem: IKProblem, q: np.ndarray, active: np.ndarray, **override):
+        evaluate, params, compiled = problem.evaluator(**override)
+        robot = problem.robot
+        w = np.ones(robot.n) if self.weights is None else np.asarray(self.weights, float)
+        loop = sla_loop_compiled if compiled else sla_loop
+        rows = params[7] if compiled else params.rows
+        return loop(evaluate, params, q, problem.q_prev, robot.lower, robot.upper,
+                    active, w, rows, self._options())
+
+    def solve(self, robot: RobotModel, target: PoseTarget, q_start: np.ndarray,
+              q_previous: np.ndarray | None = None) -> IKResult:
+        cs = resolve_constraints(self.constraints, robot, self._cache)
+        problem = make_problem(robot, target, q_start, q_previous, cs, bool(self.orientation))
+        n = robot.n
+        if self.decoupled:
+            k = int(self.position_joints or position_joints(robot))
+            arm, wrist = np.arange(k), np.arange(k, n)
+            if problem.rows == 3 and k < n:
+                p_wc, R_n = wrist_targets(problem)
+                q, status, it, *_ = self._run(problem, problem.q_start, arm, tool=np.eye(4),
+                                              rows=1, p_target=p_wc)
+                it_total = it
+                if status == CONVERGED:
+                    q, status, it, *_ = self._run(problem, q, wrist, tool=np.eye(4), rows=2,
+                                                  R_target=R_n)
+                    it_total += it
+            else:
+                q, status, it_total, *_ = self._run(problem, problem.q_start, arm)
+        else:
+            q, status, it_total, *_ = self._run(problem, problem.q_start, np.arange(n))
+        return finish(problem, q, it_total, status == CONVERGED, _STATUS_TEXT[int(status)],
+                      float(self.tol))
