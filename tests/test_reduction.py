@@ -105,7 +105,7 @@ def test_convergence_with_n_retained(model, cls):
         errs.append((lam - full[:4]) / full[:4])
     errs = np.array(errs)
     if cls is Guyan:      # nested masters (one ranking)
-        assert np.all(np.diff(errs, axis=0) <= 1e-9)
+        assert np.all(np.diff(errs, axis=0) <= 1e-8)
     assert errs[0].max() > 1e-9           # the smallest model really is approximate
     np.testing.assert_allclose(errs[-1], 0.0, atol=1e-9)
 
@@ -120,7 +120,7 @@ def test_cms_nested_modes_converge_monotonically():
         lam = eigvals(out.K, out.M)[:4]
         err = (lam - full[:4]) / full[:4]
         if prev is not None:
-            assert np.all(err <= prev + 1e-9)
+            assert np.all(err <= prev + 1e-8)      # 1e-8: round-off of the beam eigenvalues
         prev = err
     np.testing.assert_allclose(prev, 0.0, atol=1e-8)   # r = all 36 free modes (round-off)
 

@@ -1,0 +1,87 @@
+"""Benchmark of the reduction plugins (SPEC §8): time per reduction and accuracy of f1…f6.
+
+Model: a clamped 1-D Euler–Bernoulli beam (DOF w, θ per node, consistent mass) with a tip mass,
+33 elements = 66 DOF (the size of the T3R3 model), 1,000 DOF and a 10⁴-DOF sparse version.
+For n_retained = 8…15 the table gives the relative error (%) of f1…f6 of Guyan (ratio and
+iterative selection) and Craig–Bampton (n_retained // 2 modes, lowest-ratio interface) against
+the full model, and the median time of each reduction.
+
+Run: ``.venv/bin/python -m benchmarks.bench_reduction [--quick]``; figures go to
+``runs/bench/reduction.json``.
+"""
+
+from __future__ import annotations
+
+import argparse
+
+import numpy as np
+import scipy.linalg as sla
+import scipy.sparse as sp
+import scipy.sparse.linalg as spla
+
+from benchmarks._util import fmt_time, median_time, print_table, write_results
+from plugins.reduction.cms import CraigBampton
+from plugins.reduction.guyan import Guyan
+
+
+def cantilever(n_el: int, length: float = 2.5, EI: float = 6.0e6, rhoA: float = 80.0,
+               tip_mass: float = 25.0) -> tuple[sp.csr_array, sp.csr_array]:
+    """Clamped beam with a tip mass, free DOF only (2 n_el)."""
+    h = length / n_el
+    ke = EI / h**3 * np.array([[12, 6 * h, -12, 6 * h], [6 * h, 4 * h * h, -6 * h, 2 * h * h],
+                               [-12, -6 * h, 12, -6 * h], [6 * h, 2 * h * h, -6 * h, 4 * h * h]])
+    me = rhoA * h / 420 * np.array([[156, 22 * h, 54, -13 * h],
+                                    [22 * h, 4 * h * h, 13 * h, -3 * h * h],
+                                    [54, 13 * h, 156, -22 * h],
+                                    [-13 * h, -3 * h * h, -22 * h, 4 * h * h]])
+    N = 2 * (n_el + 1)
+    dof = np.arange(4)[None, :] + 2 * np.arange(n_el)[:, None]
+    r = np.repeat(dof, 4, axis=1).ravel()
+    c = np.tile(dof, (1, 4)).ravel()
+    K = sp.csr_array((np.tile(ke.ravel(), n_el), (r, c)), shape=(N, N))
+    M = sp.csr_array((np.tile(me.ravel(), n_el), (r, c)), shape=(N, N))
+    M = M + sp.csr_array(([tip_mass], ([N - 2], [N - 2])), shape=(N, N))
+    return sp.csr_array(K[2:][:, 2:]), sp.csr_array(M[2:][:, 2:])
+
+
+def lowest(K, M, k: int) -> np.ndarray:
+    if sp.issparse(K) and K.shape[0] > 100:     # shift-invert: accurate lowest modes
+        return np.sort(spla.eigsh(sp.csc_matrix(K), k=k, M=sp.csc_matrix(M), sigma=0,
+                                  which="LM")[0])
+    Kd = K.toarray() if sp.issparse(K) else K
+    Md = M.toarray() if sp.issparse(M) else M
+    return sla.eigh(Kd, Md, eigvals_only=True, subset_by_index=[0, k - 1])
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--quick", action="store_true", help="short smoke run")
+    args = parser.parse_args()
+    repeats, min_time = (3, 0.01) if args.quick else (7, 0.1)
+    sizes = (8, 12, 15) if args.quick else tuple(range(8, 16))
+    methods = {"guyan": lambda n: Guyan(n), "guyan_iter": lambda n: Guyan(n, "iterative"),
+               "cms": lambda n: CraigBampton(n)}
+    results: dict = {}
+    for n_el in ((33, 200) if args.quick else (33, 500, 5000)):
+        K, M = cantilever(n_el)
+        full = lowest(K, M, 6)
+        res = {"n_dof": K.shape[0], "full_hz": (np.sqrt(full) / 2 / np.pi).tolist(), "runs": {}}
+        rows = []
+        for name, make in methods.items():
+            if name == "guyan_iter" and K.shape[0] > 1000:      # dense O(N³) selection
+                continue
+            for n in sizes:
+                red = make(n)
+                out = red.reduce(K, M)
+                err = 100 * (np.sqrt(lowest(out.K, out.M, 6) / full) - 1)
+                t = median_time(lambda: red.reduce(K, M), repeats=repeats, min_time=min_time)
+                res["runs"][f"{name}_{n}"] = {"time_s": t, "err_pct": err.tolist()}
+                rows.append([name, n, fmt_time(t)] + [f"{e:.3g}" for e in err])
+        print_table(f"reductions of a {K.shape[0]}-DOF cantilever (error of f1…f6 in %)",
+                    ["method", "n", "time"] + [f"f{i}" for i in range(1, 7)], rows)
+        results[str(K.shape[0])] = res
+    print(f"written {write_results('reduction', {'quick': args.quick, 'models': results})}")
+
+
+if __name__ == "__main__":
+    main()
