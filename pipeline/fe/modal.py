@@ -24,15 +24,17 @@ def _dense(A) -> np.ndarray:
     return A.toarray() if sp.issparse(A) else np.asarray(A, float)
 
 
-def default_shift(K, M) -> float:
-    """A shift σ < 0 below every eigenvalue, tiny against the stiffest DOF's K_ii/M_ii.
+def default_shift(K, M, relative: float = 1e-10) -> float:
+    """A shift σ = −relative·min(K_ii/M_ii) < 0 below every eigenvalue.
 
-    σ = −10⁻¹⁰·min(K_ii/M_ii): K − σM stays positive definite even with rigid-body modes,
-    and the shift is negligible next to the lowest elastic eigenvalues of practical meshes.
+    Each K_ii/M_ii is a Rayleigh quotient, so min(K_ii/M_ii) ≥ λ₁ and K − σM is positive
+    definite even with rigid-body modes. The dense solver uses relative = 10⁻⁴ (its eigenvalue
+    error grows like ε·(λ + |σ|), but it needs |σ| not too small next to the elastic modes of a
+    free structure); the sparse one 10⁻¹⁰ (Lanczos convergence wants σ close to λ₁).
     """
     kd, md = np.asarray(K.diagonal(), float), np.asarray(M.diagonal(), float)
-    ratio = kd[(md > 0) & (kd > 0)] / md[(md > 0) & (kd > 0)]
-    return -1e-10 * float(ratio.min()) if ratio.size else -1.0
+    ok = (md > 0) & (kd > 0)
+    return -relative * float((kd[ok] / md[ok]).min()) if ok.any() else -1.0
 
 
 def _check(K, M, n_modes: int, method: str) -> int:
@@ -81,7 +83,7 @@ def natural_frequencies(K, M, n_modes: int = 6, method: str = "auto",
         n_modes: number of modes k.
         method: ``"dense"``, ``"sparse"`` (shift-invert ARPACK) or ``"auto"`` (dense up to
             :data:`DENSE_LIMIT` DOF).
-        sigma: shift of the sparse solver (default :func:`default_shift`).
+        sigma: shift σ ≤ 0 of the shift-invert solvers (default :func:`default_shift`).
     Returns:
         freqs_hz (k,) ascending, shapes (n, k) with φᵀMφ = 1.
     Raises:
@@ -89,13 +91,14 @@ def natural_frequencies(K, M, n_modes: int = 6, method: str = "auto",
     """
     n = _check(K, M, n_modes, method)
     use_dense = method == "dense" or (method == "auto" and (n <= DENSE_LIMIT or n_modes >= n - 1))
-    s = default_shift(K, M) if sigma is None else float(sigma)
     if use_dense:
+        s = default_shift(K, M, 1e-4) if sigma is None else float(sigma)
         lam, phi = _dense_shift_invert(_dense(K), _dense(M), n_modes, s)
     else:
         if n_modes >= n - 1:
             raise ConfigError(f"sparse eigensolver needs n_modes < n-1 ({n_modes} of {n}); "
                               "use method='dense'.")
+        s = default_shift(K, M) if sigma is None else float(sigma)
         Ks, Ms = sp.csc_matrix(K), sp.csc_matrix(M)
         try:
             lu = spla.splu((Ks - s * Ms).tocsc())

@@ -2,7 +2,8 @@
 
 Each step solves A₁ u_{n+1} = b with A₁ = M/(βΔt²) + γC/(βΔt) + K through a
 :class:`~pipeline.protocols.LinearSolver`; the factorisation is reused while A₁ does not change
-(fixed matrices), and redone when M(q), K(q) are re-assembled. Damping is Rayleigh, C = a·M + b·K.
+(fixed matrices), and redone when M(q), K(q) are re-assembled (through the factorisation's
+optional ``refactorize(A)`` when it has one, e.g. skyline LDLᵀ reusing its profile). Damping is Rayleigh, C = a·M + b·K.
 Matrices may be given once (fixed) or per step by a callable (configuration-dependent).
 
 Energy balance: E = ½u̇ᵀMu̇ + ½uᵀKu, external work W_{n+1} = W_n + ½Δuᵀ(F_n + F_{n+1}), damping
@@ -89,7 +90,11 @@ class _Stepper:
     def factor(self, A) -> Factorization:
         key = A.data if sp.issparse(A) else np.asarray(A)
         if self.fact is None or key.shape != self.key.shape or not np.array_equal(key, self.key):
-            self.fact = self.solver.factorize(A)
+            if self.fact is not None and hasattr(self.fact, "refactorize") \
+                    and self.key.shape == key.shape:
+                self.fact = self.fact.refactorize(A)   # optional: reuse symbolic work
+            else:
+                self.fact = self.solver.factorize(A)
             self.key = key.copy()
             self.n_factorizations += 1
         return self.fact
