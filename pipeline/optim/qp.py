@@ -89,7 +89,15 @@ def spd_inverse(H, Hinv):
 
 # --------------------------------------------------------------------------- the dual active set
 @njit(cache=True)
-def gi_solve(Hinv, f, C, d, n_eq, x, lam, max_iter, tol):
+def make_workspace(n, mc):
+    """Scratch arrays of :func:`gi_solve` for n unknowns and mc rows (allocate once, reuse)."""
+    return (np.empty(mc), np.empty(n, dtype=np.int64), np.zeros(n + 1), np.empty((n, n)),
+            np.empty((n, n)), np.empty(n), np.empty(n), np.empty(n),
+            np.zeros(mc, dtype=np.bool_))
+
+
+@njit(cache=True)
+def gi_solve(Hinv, f, C, d, n_eq, x, lam, max_iter, tol, work):
     """Goldfarb–Idnani dual active-set core.
 
     Args:
@@ -102,6 +110,7 @@ def gi_solve(Hinv, f, C, d, n_eq, x, lam, max_iter, tol):
         lam: (mc,) output: multipliers (≥ 0 for inequalities; 0 for inactive rows).
         max_iter: limit on added/dropped rows (≤ 0: automatic, 10·(mc + n) + 50).
         tol: feasibility tolerance, relative to 1 + |d_i| and the row norm.
+        work: scratch arrays from :func:`make_workspace` (n, mc).
 
     Returns:
         (status, iterations): status OPTIMAL, ITERATION_LIMIT or INFEASIBLE.
@@ -110,6 +119,7 @@ def gi_solve(Hinv, f, C, d, n_eq, x, lam, max_iter, tol):
     mc = C.shape[0]
     if max_iter <= 0:
         max_iter = 10 * (mc + n) + 50
+    scale, active, u, HiN, S, Hnp, r, z, is_active = work
     # x = −H⁻¹ f
     for i in range(n):
         s = 0.0
@@ -117,20 +127,12 @@ def gi_solve(Hinv, f, C, d, n_eq, x, lam, max_iter, tol):
             s -= Hinv[i, j] * f[j]
         x[i] = s
     lam[:] = 0.0
-    scale = np.empty(mc)
+    is_active[:] = False
     for i in range(mc):
         nrm = 0.0
         for j in range(n):
             nrm = max(nrm, abs(C[i, j]))
         scale[i] = tol * max(1.0, abs(d[i])) * max(1.0, nrm)
-    active = np.empty(n, dtype=np.int64)   # at most n independent active rows
-    u = np.zeros(n + 1)                    # multipliers of the working set
-    HiN = np.empty((n, n))                 # H⁻¹ N
-    S = np.empty((n, n))                   # NᵀH⁻¹N, then its Cholesky factor
-    Hnp = np.empty(n)
-    r = np.empty(n)
-    z = np.empty(n)
-    is_active = np.zeros(mc, dtype=np.bool_)
     k = 0
     it = 0
     status = OPTIMAL
@@ -299,7 +301,8 @@ def qp_solve(H, f, A_ub, b_ub, A_eq, b_eq, lb, ub, prox, max_outer, max_iter, to
     """Compiled entry: min ½xᵀHx + fᵀx under equalities, inequalities and bounds.
 
     ``prox`` > 0 adds proximal outer iterations (H + prox·I, f − prox·x_k, x_0 = ``x0`` (n,),
-    x_k ← solution) for PSD H, at most ``max_outer``, until the step is below 1e-14·max(1, |x|);
+    x_k ← solution) for PSD H, at most ``max_outer``, until the step (or the error predicted
+    from the observed contraction) is below ~1e-14·max(1, |x|);
     ``prox`` = 0 requires H positive definite (one solve, ``x0`` unused).
     Returns (status, x (n,), multipliers (mc,), iterations).
     """
@@ -318,12 +321,14 @@ def qp_solve(H, f, A_ub, b_ub, A_eq, b_eq, lb, ub, prox, max_outer, max_iter, to
         return NOT_CONVEX, x, lam, 0
     fk = f.copy()
     xk = x0.copy()
+    work = make_workspace(n, C.shape[0])
     total = 0
     status = OPTIMAL
+    last_step = np.inf
     for outer in range(max(1, max_outer) if prox > 0.0 else 1):
         for i in range(n):
             fk[i] = f[i] - prox * xk[i]
-        status, it = gi_solve(Hinv, fk, C, d, n_eq, x, lam, max_iter, tol)
+        status, it = gi_solve(Hinv, fk, C, d, n_eq, x, lam, max_iter, tol, work)
         total += it
         if status != OPTIMAL:
             break
@@ -333,8 +338,12 @@ def qp_solve(H, f, A_ub, b_ub, A_eq, b_eq, lb, ub, prox, max_outer, max_iter, to
             step = max(step, abs(x[i] - xk[i]))
             size = max(size, abs(x[i]))
             xk[i] = x[i]
-        if step <= 1e-14 * size:
+        # the rounds contract linearly: the remaining error is about step·ρ/(1 − ρ) with the
+        # observed rate ρ = step / last_step
+        rate = step / last_step if outer > 0 else 1.0
+        if step <= 1e-14 * size or (rate < 0.5 and step * rate / (1.0 - rate) <= 1e-15 * size):
             break
+        last_step = step
     return status, x, lam, total
 
 

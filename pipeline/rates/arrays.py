@@ -122,20 +122,24 @@ def problem_arrays(problem: RateProblem) -> ProblemArrays:
 
 
 def make_result(arrays: ProblemArrays, x: np.ndarray, solved: bool, iterations: int,
-                message: str, residual_tol: float, feas_tol: float = 1e-7) -> RateResult:
+                message: str, residual_tol: float, feas_tol: float = 1e-7,
+                stats: tuple[float, float, float, float] | None = None) -> RateResult:
     """The :class:`RateResult` of ``x``: residual ‖J x − b‖₂ and success.
 
     ``success`` means: the method ``solved`` its problem, ``x`` is finite, satisfies the bounds
     and rows to ``feas_tol``·(1 + largest |bound|), and the residual is at most
     ``residual_tol``·(1 + ‖b‖). Otherwise the message says which part failed. The residual is
     always the one of the returned ``x``: what the solver could not remove (e.g. at a singular
-    configuration, where the bounds keep x finite).
+    configuration, where the bounds keep x finite). ``stats`` (the output of
+    :func:`residual_and_violation` for ``x``, computed by a compiled solver) skips that call.
     """
-    x = np.asarray(x, dtype=float)
-    if not np.all(np.isfinite(x)):
+    if stats is None:
+        x = np.asarray(x, dtype=float)
+        stats = residual_and_violation(*arrays[:6], x)
+    residual, bnorm, violation, scale = stats
+    if not (np.isfinite(residual) and np.isfinite(violation)):
         return RateResult(np.zeros_like(x), False, float(np.linalg.norm(arrays.b)), iterations,
                           f"{message}; non-finite solution replaced by zeros")
-    residual, bnorm, violation, scale = residual_and_violation(*arrays[:6], x)
     ok = solved
     if violation > feas_tol * scale:
         ok = False

@@ -4,11 +4,12 @@
     s.t.      lower ≤ x ≤ upper,  A_ub x ≤ b_ub
 
 with the absolute values split into non-negative parts: J x − r⁺ + r⁻ = b and
-x − s⁺ + s⁻ = x_ref, r±, s± ≥ 0 (variables [x, r⁺, r⁻, s⁺, s⁻]). δ = ``delta_rel``·max|J_ij|
-(δ = ``delta_rel`` when J = 0; ``delta_rel`` = 0 drops s±) picks, among the L1-optimal x of a
-redundant arm, one close to x_ref, and is an exact penalty: as long as δ < σ_min(J)/√n the
-exact solution of a consistent square system is the LP optimum. The LP optimum is a vertex:
-for redundant arms it moves as few joints (away from x_ref) as the task allows.
+x − s⁺ + s⁻ = x_ref, r±, s± ≥ 0 (variables [x, r⁺, r⁻, s⁺, s⁻]). The δ term is used for
+redundant J only (m < n; square and over-determined problems keep the smaller LP without s±):
+δ = ``delta_rel``·max|J_ij| (``delta_rel`` when J = 0; ``delta_rel`` = 0 drops it) picks,
+among the L1-optimal x, one close to x_ref, and is an exact penalty: as long as
+δ < σ_min(J)/√n every exact solution of a consistent system stays optimal. The LP optimum is a
+vertex: for redundant arms it moves as few joints (away from x_ref) as the task allows.
 """
 
 from __future__ import annotations
@@ -17,16 +18,19 @@ import numpy as np
 from numba import njit
 
 from ..optim.simplex import simplex_solve
+from .arrays import residual_and_violation
 
 
 @njit(cache=True)
 def least_absolute_lp(J, b, lower, upper, A_ub, b_ub, x_ref, delta_rel, max_iter):
     """Solve the LP above. Shapes as in :class:`~pipeline.rates.arrays.ProblemArrays`.
 
-    Returns: (status, x (n,), simplex iterations), status from :mod:`pipeline.optim.simplex`.
+    Returns: (status, x (n,), simplex iterations, stats), status from
+    :mod:`pipeline.optim.simplex`, stats the :func:`~pipeline.rates.arrays.residual_and_violation`
+    of x.
     """
     m, n = J.shape
-    n_ref = n if delta_rel > 0.0 else 0
+    n_ref = n if (delta_rel > 0.0 and m < n) else 0
     nv = n + 2 * m + 2 * n_ref
     jmax = 0.0
     for i in range(m):
@@ -56,4 +60,5 @@ def least_absolute_lp(J, b, lower, upper, A_ub, b_ub, x_ref, delta_rel, max_iter
     lb[:n] = lower
     ub[:n] = upper
     status, z, fun, it = simplex_solve(c, G, b_ub, A_eq, b_eq, lb, ub, max_iter)
-    return status, z[:n].copy(), it
+    x = z[:n].copy()
+    return status, x, it, residual_and_violation(J, b, lower, upper, A_ub, b_ub, x)

@@ -16,15 +16,22 @@ import numpy as np
 from numba import njit
 
 from ..optim.qp import qp_solve
+from .arrays import residual_and_violation
 
 
 
 @njit(cache=True)
 def normal_equations(J, b, eps_rel):
     """(JᵀJ (n, n), −Jᵀb (n,), ε) of the least-squares objective ½‖J x − b‖² (halved)."""
-    n = J.shape[1]
-    H = J.T @ J
-    f = -(J.T @ b)
+    m, n = J.shape
+    H = np.zeros((n, n))
+    f = np.zeros(n)
+    for k in range(m):
+        for i in range(n):
+            jki = J[k, i]
+            f[i] -= jki * b[k]
+            for j in range(n):
+                H[i, j] += jki * J[k, j]
     tr = 0.0
     for i in range(n):
         tr += H[i, i]
@@ -38,11 +45,13 @@ def least_squares_qp(J, b, lower, upper, A_ub, b_ub, x_ref, eps_rel, max_outer, 
 
     Args: J (m, n), b (m,), lower/upper (n,), A_ub (k, n), b_ub (k,), x_ref (n,); eps_rel,
         max_outer: see the module docstring; tol: relative feasibility tolerance.
-    Returns: (status, x (n,), active-set iterations) with status from :mod:`pipeline.optim.qp`.
+    Returns: (status, x (n,), active-set iterations, stats) with status from
+    :mod:`pipeline.optim.qp` and stats the :func:`~pipeline.rates.arrays.residual_and_violation`
+    of x.
     """
     n = J.shape[1]
     H, f, eps = normal_equations(J, b, eps_rel)
     A_eq = np.zeros((0, n))
     status, x, lam, it = qp_solve(H, f, A_ub, b_ub, A_eq, np.zeros(0), lower, upper, eps,
                                   max_outer, 0, tol, x_ref)
-    return status, x, it
+    return status, x, it, residual_and_violation(J, b, lower, upper, A_ub, b_ub, x)

@@ -28,6 +28,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
+from numba import njit
 
 from ..protocols import RateProblem
 from ..robot.model import RobotModel
@@ -75,44 +76,66 @@ def task_jacobian(J6: np.ndarray, task_dim: int) -> np.ndarray:
     return np.ascontiguousarray(J6[:task_dim])
 
 
-def _narrow(lo: np.ndarray, hi: np.ndarray, new_lo: np.ndarray,
-            new_hi: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Intersect [lo, hi] with [new_lo, new_hi]; where empty keep the nearest point of [lo, hi]."""
-    return np.clip(new_lo, lo, hi), np.clip(new_hi, lo, hi)
+@njit(cache=True)
+def _bounds(lower, upper, vmax, amax, q, qd, dt, use_rate, use_pos, accel):
+    """Compiled bounds of :func:`velocity_bounds` (accel False) / :func:`acceleration_bounds`.
+
+    Each new interval is clipped into the current one (empty intersection → nearest point).
+    """
+    n = q.shape[0]
+    lo = np.full(n, -np.inf)
+    hi = np.full(n, np.inf)
+    step = dt > 0.0
+    for i in range(n):
+        if accel:
+            if use_rate:
+                lo[i], hi[i] = -amax[i], amax[i]
+            if step and use_pos:
+                drift = q[i] + qd[i] * dt
+                a = 2.0 * (lower[i] - drift) / (dt * dt)
+                b = 2.0 * (upper[i] - drift) / (dt * dt)
+                lo[i], hi[i] = min(max(a, lo[i]), hi[i]), min(max(b, lo[i]), hi[i])
+            if step and use_rate:
+                a = (-vmax[i] - qd[i]) / dt
+                b = (vmax[i] - qd[i]) / dt
+                lo[i], hi[i] = min(max(a, lo[i]), hi[i]), min(max(b, lo[i]), hi[i])
+        else:
+            if use_rate:
+                lo[i], hi[i] = -vmax[i], vmax[i]
+            if step and use_pos:
+                a = (lower[i] - q[i]) / dt
+                b = (upper[i] - q[i]) / dt
+                lo[i], hi[i] = min(max(a, lo[i]), hi[i]), min(max(b, lo[i]), hi[i])
+    return lo, hi
 
 
 def velocity_bounds(robot: RobotModel, q: np.ndarray, dt: float | None,
                     options: RateOptions) -> tuple[np.ndarray, np.ndarray]:
     """(lower, upper) (n,) bounds on q̇ at q (n,) for a next step dt (s; None/≤0: no step)."""
-    lo, hi = np.full(robot.n, -np.inf), np.full(robot.n, np.inf)
-    if options.use_rate_limits:
-        lo, hi = -robot.max_velocity.astype(float), robot.max_velocity.astype(float)
-    if options.use_position_limits and dt is not None and dt > 0:
-        lo, hi = _narrow(lo, hi, (robot.lower - q) / dt, (robot.upper - q) / dt)
-    return lo, hi
+    q = np.asarray(q, dtype=float)
+    return _bounds(robot.lower, robot.upper, robot.max_velocity, robot.max_acceleration, q, q,
+                   0.0 if dt is None else float(dt), options.use_rate_limits,
+                   options.use_position_limits, False)
 
 
 def acceleration_bounds(robot: RobotModel, q: np.ndarray, qd: np.ndarray, dt: float | None,
                         options: RateOptions) -> tuple[np.ndarray, np.ndarray]:
     """(lower, upper) (n,) bounds on q̈ at (q, q̇) for a next step dt (s; None/≤0: no step)."""
-    lo, hi = np.full(robot.n, -np.inf), np.full(robot.n, np.inf)
-    if options.use_rate_limits:
-        lo, hi = -robot.max_acceleration.astype(float), robot.max_acceleration.astype(float)
-    if dt is not None and dt > 0:
-        if options.use_position_limits:
-            drift = q + qd * dt
-            lo, hi = _narrow(lo, hi, 2.0 * (robot.lower - drift) / dt**2,
-                             2.0 * (robot.upper - drift) / dt**2)
-        if options.use_rate_limits:
-            lo, hi = _narrow(lo, hi, (-robot.max_velocity - qd) / dt,
-                             (robot.max_velocity - qd) / dt)
-    return lo, hi
+    return _bounds(robot.lower, robot.upper, robot.max_velocity, robot.max_acceleration,
+                   np.asarray(q, dtype=float), np.asarray(qd, dtype=float),
+                   0.0 if dt is None else float(dt), options.use_rate_limits,
+                   options.use_position_limits, True)
+
+
+_NO_ROWS: dict[int, tuple[np.ndarray, np.ndarray]] = {}
 
 
 def _rows(options: RateOptions, kind: str, n: int) -> tuple[np.ndarray, np.ndarray]:
     rows = [r for r in options.linear_rows if r.applies_to in (kind, "both")]
     if not rows:
-        return np.zeros((0, n)), np.zeros(0)
+        if n not in _NO_ROWS:
+            _NO_ROWS[n] = (np.zeros((0, n)), np.zeros(0))
+        return _NO_ROWS[n]
     return (np.array([np.asarray(r.a, float) for r in rows]),
             np.array([float(r.b) for r in rows]))
 

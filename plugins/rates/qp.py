@@ -85,10 +85,11 @@ class QPRateSolver:
     def solve(self, problem: RateProblem) -> RateResult:
         arrays = problem_arrays(problem)
         if self.backend in OWN_BACKENDS:
-            status, x, it = least_squares_qp(*arrays, float(self.regularization),
-                                             int(self.max_outer), float(self.tolerance))
+            status, x, it, stats = least_squares_qp(*arrays, float(self.regularization),
+                                                    int(self.max_outer), float(self.tolerance))
             return make_result(arrays, x, status == OPTIMAL, it,
-                               f"{self.backend}: {STATUS_NAMES[status]}", self.residual_tol)
+                               f"{self.backend}: {STATUS_NAMES[status]}", self.residual_tol,
+                               stats=stats)
         self.check()
         return self._solve_qpsolvers(arrays)
 

@@ -35,6 +35,6 @@ class SimplexRateSolver:
 
     def solve(self, problem: RateProblem) -> RateResult:
         arrays = problem_arrays(problem)
-        status, x, it = least_absolute_lp(*arrays, float(self.delta), int(self.max_iter))
+        status, x, it, stats = least_absolute_lp(*arrays, float(self.delta), int(self.max_iter))
         return make_result(arrays, x, status == OPTIMAL, it, f"simplex: {STATUS_NAMES[status]}",
-                           self.residual_tol)
+                           self.residual_tol, stats=stats)

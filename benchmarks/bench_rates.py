@@ -1,0 +1,152 @@
+"""Benchmark of the rate solvers: per-solve and per-sample (velocity + acceleration) times of
+every plugin and qp backend on the 3-, 6- and 7-joint arms, side by side in one run, and the rate
+part of the kinematics stage on the 40-point plate (T3R3).
+
+Run: ``.venv/bin/python -m benchmarks.bench_rates [--quick]``; figures go to
+``runs/bench/rates.json``. Ratios are against the qpsolvers DAQP backend measured in the same run.
+"""
+
+from __future__ import annotations
+
+import argparse
+import warnings
+from pathlib import Path
+
+import numpy as np
+import qpsolvers
+import yaml
+
+from benchmarks._util import fmt_time, median_time, print_table, write_results
+from pipeline.rates.analysis import rate_analysis
+from pipeline.rates.problem import RateOptions, acceleration_problem, task_jacobian, velocity_problem
+from pipeline.robot.build import robot_from_config
+from pipeline.robot.kinematics import make_data, tool_bias_acceleration, tool_jacobian, tool_pose
+from pipeline.tasks.build import task_from_config
+from plugins.rates.lsm import LSMRateSolver
+from plugins.rates.qp import QPRateSolver
+from plugins.rates.simplex import SimplexRateSolver
+from plugins.rates.sla import SLARateSolver
+
+ROOT = Path(__file__).resolve().parents[1]
+ARM3 = {"name": "t3r3_arm", "kind": "dh", "convention": "standard",
+        "dh": [[90, 0, 0, 0], [0, 1.016, 0, 0], [0, 1.5113, 0, 0]],
+        "lower": [-170, -60, -170], "upper": [170, 150, 170],
+        "max_velocity": [90, 90, 90], "max_acceleration": [450, 450, 450]}
+# (case, robot config, task rows, configuration in degrees)
+CASES = [("arm3 position 3x3", ARM3, 3, [10, 40, -70]),
+         ("t3r3 position 3x6", "t3r3", 3, [10, 40, -70, 10, 40, 10]),
+         ("t3r3 pose 6x6", "t3r3", 6, [10, 40, -70, 10, 40, 10]),
+         ("puma560 pose 6x6", "puma560", 6, [10, -45, 135, 10, 45, 10]),
+         ("cesar7 pose 6x7", "cesar7", 6, [20, -30, 20, 60, 10, -40, 30])]
+
+
+def _robot(cfg):
+    if isinstance(cfg, str):
+        cfg = yaml.safe_load((ROOT / "configs" / "robot" / f"{cfg}.yaml").read_text())
+    return robot_from_config(cfg)
+
+
+def solvers(quick: bool) -> list[tuple[str, object]]:
+    names = ["daqp", "quadprog"] if quick else sorted(qpsolvers.available_solvers)
+    out = [("qp/active_set (own)", QPRateSolver())]
+    out += [(f"qp/{b}", QPRateSolver(backend=b)) for b in names]
+    out += [("simplex (own)", SimplexRateSolver()), ("sla", SLARateSolver()),
+            ("lsm", LSMRateSolver())]
+    return out
+
+
+def problems(robot, dim, q_deg):
+    """A velocity and an acceleration problem at a regular configuration, plate-like step."""
+    q = np.radians(q_deg)
+    rng = np.random.default_rng(0)
+    qd = 0.2 * rng.uniform(-1, 1, robot.n) * np.minimum(robot.max_velocity, 3.0)
+    qdd = 0.2 * rng.uniform(-1, 1, robot.n) * np.minimum(robot.max_acceleration, 10.0)
+    data = make_data(robot)
+    J = task_jacobian(tool_jacobian(robot, data, q), dim)
+    bias = tool_bias_acceleration(robot, data, q, qd)[:dim]
+    opts = RateOptions(dt=0.0354)
+    pv = velocity_problem(robot, J, J @ qd, q, 0.0354, opts)
+    pa = acceleration_problem(robot, J, bias, J @ qdd + bias, q, qd, 0.0354, opts)
+    return q, pv, pa, opts
+
+
+def full_sample(robot, data, solver, q, twist, accel, dim, opts):
+    """One sample as rate_analysis does it: Jacobian, J̇q̇, both problems, both solves."""
+    J = task_jacobian(tool_jacobian(robot, data, q), dim)
+    rv = solver.solve(velocity_problem(robot, J, twist, q, 0.0354, opts))
+    bias = tool_bias_acceleration(robot, data, q, rv.x)[:dim]
+    return solver.solve(acceleration_problem(robot, J, bias, accel, q, rv.x, 0.0354, opts))
+
+
+def _plate_q(robot, samples):
+    """Position solution of the plate by Newton steps on the arm joints (wrist centre task)."""
+    data = make_data(robot)
+    q = np.radians([0.0, 45.0, -60.0, 0.0, 0.0, 0.0])
+    out = []
+    for p in samples.position:
+        for _ in range(50):
+            err = tool_pose(robot, data, q)[:3, 3] - p
+            if np.abs(err).max() < 1e-14:
+                break
+            q[:3] -= np.linalg.lstsq(tool_jacobian(robot, data, q)[:3, :3], err, rcond=None)[0]
+        out.append(q.copy())
+    return np.array(out)
+
+
+def main(argv: list[str] | None = None) -> None:
+    ap = argparse.ArgumentParser(description=__doc__)
+    ap.add_argument("--quick", action="store_true", help="short smoke run")
+    args = ap.parse_args(argv)
+    warnings.simplefilter("ignore")
+    repeats, min_time = (3, 0.01) if args.quick else (9, 0.1)
+    cases = CASES[1:3] if args.quick else CASES
+    results: dict = {"per_solve_s": {}, "per_sample_s": {}, "full_sample_s": {}}
+    rows = []
+    for case, rcfg, dim, q_deg in cases:
+        robot = _robot(rcfg)
+        q, pv, pa, opts = problems(robot, dim, q_deg)
+        data = make_data(robot)
+        base = None
+        for name, solver in solvers(args.quick):
+            t_solve = median_time(lambda: solver.solve(pv), repeats, min_time=min_time)
+            t_sample = median_time(lambda: (solver.solve(pv), solver.solve(pa)), repeats,
+                                   min_time=min_time)
+            t_full = median_time(lambda: full_sample(robot, data, solver, q, pv.b,
+                                                     pa.b + 0.0, dim, opts),
+                                 repeats, min_time=min_time)
+            if name == "qp/daqp":
+                base = t_solve
+            results["per_solve_s"].setdefault(case, {})[name] = t_solve
+            results["per_sample_s"].setdefault(case, {})[name] = t_sample
+            results["full_sample_s"].setdefault(case, {})[name] = t_full
+            rows.append([case, name, fmt_time(t_solve), fmt_time(t_sample), fmt_time(t_full)])
+        for r in rows[-len(solvers(args.quick)):]:
+            r.append(f"{results['per_solve_s'][case][r[1]] / base:.2f}" if base else "-")
+    print_table("rate solvers: one velocity solve, velocity + acceleration (solver only), full "
+                "sample (J, J̇q̇, problems, both solves); ratio = per-solve time / qp/daqp",
+                ["case", "solver", "per solve", "vel+acc", "full sample", "ratio vs daqp"], rows)
+
+    # the rate part of the kinematics stage on the 40-point plate (T3R3, position task)
+    robot = _robot("t3r3")
+    rcfg = yaml.safe_load((ROOT / "configs" / "robot" / "t3r3.yaml").read_text())
+    tcfg = yaml.safe_load((ROOT / "configs" / "task" / "plate.yaml").read_text())
+    tcfg.pop("placement")
+    samples = task_from_config(tcfg, rcfg["workpieces"])
+    q = _plate_q(robot, samples)
+    opts = RateOptions(use_rate_limits=False)
+    plate_rows = []
+    results["plate_t3r3_rate_stage_s"] = {}
+    names = ["qp/active_set (own)", "simplex (own)", "qp/daqp", "lsm"]
+    for name, solver in [s for s in solvers(args.quick) if s[0] in names]:
+        t = median_time(lambda: rate_analysis(robot, solver, samples, q, opts), repeats,
+                        min_time=min_time)
+        results["plate_t3r3_rate_stage_s"][name] = t
+        plate_rows.append([name, len(samples), fmt_time(t), fmt_time(t / len(samples))])
+    print_table("plate, T3R3 (rate part of the kinematics stage, without position IK)",
+                ["solver", "samples", "total", "per sample"], plate_rows)
+    path = write_results("rates", results)
+    print(f"\nwrote {path}")
+
+
+if __name__ == "__main__":
+    main()
