@@ -61,8 +61,11 @@ def _dense_shift_invert(K: np.ndarray, M: np.ndarray, k: int, sigma: float
     accuracy even on finely meshed (ill-conditioned) models.
     """
     n = K.shape[0]
+    md = np.diag(M)
+    d = 1.0 / np.sqrt(np.where(md > 0, md, 1.0))            # Jacobi scaling: unit mass diagonal
+    Ms, Ks = M * d[:, None] * d[None, :], K * d[:, None] * d[None, :]
     try:
-        mu, phi = la.eigh(M, K - sigma * M, subset_by_index=[n - k, n - 1], check_finite=False)
+        mu, phi = la.eigh(Ms, Ks - sigma * Ms, subset_by_index=[n - k, n - 1], check_finite=False)
     except la.LinAlgError as exc:
         raise SolverError(f"dense eigensolver failed ({exc}): K − σM must be positive definite "
                           "and M positive semi-definite — check for free DOF without stiffness "
@@ -71,7 +74,7 @@ def _dense_shift_invert(K: np.ndarray, M: np.ndarray, k: int, sigma: float
         raise SolverError("dense eigensolver: M is not positive definite on the wanted modes "
                           "(a free DOF without mass); check densities and lumped masses.")
     lam = sigma + 1.0 / mu[::-1]
-    return lam, _mass_normalise(phi[:, ::-1], M)
+    return lam, _mass_normalise(d[:, None] * phi[:, ::-1], M)
 
 
 def natural_frequencies(K, M, n_modes: int = 6, method: str = "auto",
