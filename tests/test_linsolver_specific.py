@@ -271,3 +271,28 @@ def test_skyline_rcm_singular_message_names_the_original_dof():
     K, _ = beam_1d(6, clamped=False)
     with pytest.raises(SolverError, match="singular"):
         SkylineLDLT(ordering="rcm").factorize(K)
+
+
+@settings(max_examples=30, deadline=None)
+@given(n=st.integers(1, 60), density=st.floats(0.0, 0.3), seed=st.integers(0, 2**32 - 1))
+def test_skyline_random_sparse_patterns(n, density, seed):
+    """Arbitrary symmetric patterns (holes inside the skyline, long columns): the profile holds
+    every entry and the solution matches dense LAPACK, also after refactorization."""
+    rng = np.random.default_rng(seed)
+    S = sp.random_array((n, n), density=density, rng=rng)
+    S = S + S.T
+    A = sp.csr_array(S + sp.diags_array(np.asarray(abs(S).sum(axis=1)).ravel() + 1.0))
+    A.sort_indices()
+    fact = SkylineLDLT().factorize(A)
+    coo = A.tocoo()
+    lo, hi = np.minimum(coo.row, coo.col), np.maximum(coo.row, coo.col)
+    expected = np.arange(n)
+    np.minimum.at(expected, hi, lo)                               # tight: first entry per column
+    np.testing.assert_array_equal(fact.profile.first, expected)
+    b = rng.standard_normal(n)
+    Ad = A.toarray()
+    np.testing.assert_allclose(fact.solve(b), sla.solve(Ad, b), rtol=1e-9, atol=1e-12)
+    A2 = A.copy()
+    A2.data = A.data * 2.0
+    np.testing.assert_allclose(fact.refactorize(A2).solve(b), sla.solve(2 * Ad, b), rtol=1e-9,
+                               atol=1e-12)

@@ -39,8 +39,9 @@ def ldlt_inplace(A: np.ndarray, diag0: np.ndarray, pivot_tol: float) -> int:
     return -1
 
 
-def ldlt_solve_inplace(LD: np.ndarray, ones: np.ndarray, B: np.ndarray) -> None:
-    """B ← A⁻¹ B from the factor ``LD`` of :func:`ldlt_inplace`; ``ones`` is np.ones(n)."""
+def ldlt_solve_inplace(LD: np.ndarray, d: np.ndarray, ones: np.ndarray, B: np.ndarray) -> None:
+    """B ← A⁻¹ B from the factor ``LD`` of :func:`ldlt_inplace`; ``d`` = np.diag(LD),
+    ``ones`` = np.ones(n)."""
     solve_lower(LD, ones, B)
-    scale_rows(B, np.diag(LD).copy())
+    scale_rows(B, d)
     solve_lower_transposed(LD, ones, B)

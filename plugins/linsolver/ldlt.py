@@ -29,17 +29,17 @@ class LDLTFactorization:
                 "LDLᵀ does not pivot: if the matrix is symmetric indefinite but regular, use "
                 "scipy_lapack (LU with pivoting) or qr."))
         self.n = LD.shape[0]
-        self._LD, self._ones = LD, np.ones(self.n)
+        self._LD, self._d, self._ones = LD, np.diag(LD).copy(), np.ones(self.n)
         return self
 
     def solve(self, b) -> np.ndarray:
         return solve_columns(b, self.n, NAME,
-                             lambda B: ldlt_solve_inplace(self._LD, self._ones, B))
+                             lambda B: ldlt_solve_inplace(self._LD, self._d, self._ones, B))
 
     @property
     def d(self) -> np.ndarray:
         """(n,) the pivots D (their signs give the inertia of A)."""
-        return np.diag(self._LD).copy()
+        return self._d.copy()
 
 
 class LDLT:
