@@ -45,13 +45,15 @@ def sla_options(a_n: float = 1e6, tol: float = 1e-10, step_tol: float = 1e-9,
 
 
 @njit(cache=True)
-def _lp(grad, F, JF, C, JC, ceq, dlo, dhi, active, rho, with_s):
+def _lp(grad, F, JF, C, JC, ceq, dlo, dhi, active, rho, s_fixed):
     """One SLA LP in the scaled variables y = Δq/ρ (split y = y⁺ − y⁻).
 
-    ``with_s=False``: s fixed at 1 (the full linearised task step), minimise the movement
-    gradient. ``with_s=True``: maximise the task fraction s ∈ [0, 1] alone.
+    ``s_fixed`` ≥ 0: the task fraction s is fixed (1 = the full linearised task step) and the
+    movement gradient is minimised (plus the ℓ₁ norm of the step for a partial step s < 1,
+    so that steps far from the target stay short and joints without influence stay put). ``s_fixed`` < 0: maximise s ∈ [0, 1] alone.
     Returns (status, Δq (n,), s).
     """
+    with_s = s_fixed < 0.0
     n = grad.shape[0]
     k = active.shape[0]
     m = F.shape[0]
@@ -68,11 +70,15 @@ def _lp(grad, F, JF, C, JC, ceq, dlo, dhi, active, rho, with_s):
     gmax = 0.0
     for a in range(k):
         gmax = max(gmax, abs(grad[active[a]]))
+    partial = not with_s and s_fixed < 1.0
     for a in range(k):
         j = active[a]
         if not with_s and gmax > 0.0:
             c[a] = grad[j] / gmax
             c[k + a] = -grad[j] / gmax
+        if partial:  # a partial task step: also the least ℓ₁ movement
+            c[a] += 2.0
+            c[k + a] += 2.0
         ub[a] = max(dhi[j], 0.0) / rho
         ub[k + a] = max(-dlo[j], 0.0) / rho
     if with_s:
@@ -89,7 +95,7 @@ def _lp(grad, F, JF, C, JC, ceq, dlo, dhi, active, rho, with_s):
         if with_s:
             A_eq[i, 2 * k] = F[i] / rho
         else:
-            b_eq[i] = -F[i] / rho
+            b_eq[i] = -s_fixed * F[i] / rho
     r_eq = m
     r_ub = 0
     for i in range(p):
@@ -98,12 +104,14 @@ def _lp(grad, F, JF, C, JC, ceq, dlo, dhi, active, rho, with_s):
             if with_s:
                 row[2 * k] = C[i] / rho
             else:
-                b_eq[r_eq] = -C[i] / rho
+                b_eq[r_eq] = -s_fixed * C[i] / rho
             r_eq += 1
         else:
             row = A_ub[r_ub]
-            if with_s and C[i] > 0.0:
+            if C[i] > 0.0 and with_s:
                 row[2 * k] = C[i] / rho
+            elif C[i] > 0.0:
+                b_ub[r_ub] = -s_fixed * C[i] / rho
             else:
                 b_ub[r_ub] = -C[i] / rho
             r_ub += 1
@@ -114,7 +122,7 @@ def _lp(grad, F, JF, C, JC, ceq, dlo, dhi, active, rho, with_s):
     d = np.zeros(n)
     for a in range(k):
         d[active[a]] = rho * (x[a] - x[k + a])
-    return status, d, (x[2 * k] if with_s else 1.0)
+    return status, d, (x[2 * k] if with_s else s_fixed)
 
 
 @njit(cache=True)
@@ -123,7 +131,7 @@ def sla_lp_step(grad, F, JF, C, JC, ceq, dlo, dhi, active):
 
     First with the linearised task equations as equality rows (s = 1) and the movement
     gradient as objective; when that is infeasible within the move limits, the LP that
-    maximises the task fraction s. Variables are scaled by ρ = the largest task residual or
+    maximises the task fraction s, then the least-movement LP at that fraction. Variables are scaled by ρ = the largest task residual or
     constraint violation, so that the simplex tolerances stay relative down to sub-nm steps.
 
     Args:
@@ -141,10 +149,17 @@ def sla_lp_step(grad, F, JF, C, JC, ceq, dlo, dhi, active):
         rho = max(rho, abs(C[i]) if ceq[i] else C[i])
     if rho < 1e-300:
         rho = 1e-300
-    status, d, s = _lp(grad, F, JF, C, JC, ceq, dlo, dhi, active, rho, False)
+    status, d, s = _lp(grad, F, JF, C, JC, ceq, dlo, dhi, active, rho, 1.0)
     if status == OPTIMAL:
         return status, d, s
-    return _lp(grad, F, JF, C, JC, ceq, dlo, dhi, active, rho, True)
+    status, d, s = _lp(grad, F, JF, C, JC, ceq, dlo, dhi, active, rho, -1.0)
+    if status != OPTIMAL or s <= 0.0:
+        return status, d, s
+    # the largest task fraction with the least movement
+    status2, d2, s2 = _lp(grad, F, JF, C, JC, ceq, dlo, dhi, active, rho, s * (1.0 - 1e-9))
+    if status2 == OPTIMAL:
+        return status2, d2, s2
+    return status, d, s
 
 
 @njit(cache=True)

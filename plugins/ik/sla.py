@@ -60,7 +60,7 @@ class SLA:
     """
 
     def __init__(self, a_n: float = 1e6, tol: float = 1e-10, step_tol: float = 1e-9,
-                 move_limit_deg: float = 11.5, max_move_deg: float = 57.3, max_iter: int = 200,
+                 move_limit_deg: float = 11.5, max_move_deg: float = 23.0, max_iter: int = 200,
                  orientation: bool = True, decoupled: bool = False,
                  position_joints: int | None = None, weights: Sequence[float] | None = None,
                  constraints: Any = None) -> None:

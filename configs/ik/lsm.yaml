@@ -1,0 +1,11 @@
+# Least-squares baseline (SPEC §4.2): Levenberg–Marquardt with Householder-QR steps.
+_target_: plugins.ik.lsm.LSM
+seed: null
+previous: null
+stop_on_failure: false
+multistart: 8
+constraints: []         # checked by rejection only
+tol: 1.0e-10
+max_iter: 200
+damping: 1.0e-6         # initial λ relative to ‖J‖²
+orientation: true

@@ -1,0 +1,145 @@
+"""Position IK along a task: each sample starts from the previous solution (minimum movement).
+
+The first sample starts from the seed; when that fails (or lands far from the reference), a
+small deterministic multi-start search inside the joint limits is tried and the successful
+solution closest to the reference configuration is kept. A failed sample is reported (message, residual, ``success=False``) and
+the next sample starts from the last successful solution; with ``stop_on_failure`` the remaining
+samples are marked skipped.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..protocols import IKResult, PositionIK
+from ..robot.model import RobotModel
+from ..tasks.samples import TaskSamples
+
+
+@dataclass
+class TrackingOptions:
+    """Options of :func:`track` read from the ik config (SI units).
+
+    Attributes:
+        seed: (n,) start of the first sample, or None (middle of the limits).
+        previous: (n,) minimum-movement reference of the first sample, or None (the seed).
+        stop_on_failure: stop at the first failed sample.
+        multistart: number of extra starts tried when the first sample fails from the seed.
+    """
+
+    seed: np.ndarray | None = None
+    previous: np.ndarray | None = None
+    stop_on_failure: bool = False
+    multistart: int = 8
+
+
+@dataclass
+class IKTrack:
+    """Position IK of every task sample.
+
+    Attributes:
+        q: (N, n) joint values (rad / m). residual: (N,) ‖F‖ (m; pose tasks: max of m and rad).
+        iterations: (N,) int. success: (N,) bool. solve_time_s: (N,) wall time per sample.
+        messages: N messages (``"converged"``, ``"unreachable: …"``, ``"skipped …"``).
+    """
+
+    q: np.ndarray
+    residual: np.ndarray
+    iterations: np.ndarray
+    success: np.ndarray
+    solve_time_s: np.ndarray
+    messages: list[str]
+
+
+def default_seed(robot: RobotModel) -> np.ndarray:
+    """The middle of the joint limits (0 for unlimited joints)."""
+    lo, hi = robot.lower, robot.upper
+    mid = np.where(np.isfinite(lo) & np.isfinite(hi), 0.5 * (lo + hi), 0.0)
+    return np.clip(mid, lo, hi)
+
+
+def multistart_points(robot: RobotModel, count: int) -> np.ndarray:
+    """``count`` deterministic start configurations spread inside the limits, (count, n)."""
+    lo = np.where(np.isfinite(robot.lower), robot.lower, -np.pi)
+    hi = np.where(np.isfinite(robot.upper), robot.upper, np.pi)
+    rng = np.random.default_rng(12345)
+    return lo + (hi - lo) * (0.05 + 0.9 * rng.random((count, robot.n)))
+
+
+NEAR_SEED = np.radians(30.0)  # a first solution within this of the reference is kept as is
+
+
+def _first_sample(robot: RobotModel, solver: PositionIK, samples: TaskSamples,
+                  seed: np.ndarray, previous: np.ndarray, multistart: int) -> IKResult:
+    """Solve sample 0 from the seed; if that fails or lands far from the reference (a seed far
+    from the task can lead to any branch), also from the multi-start points, keeping the
+    successful solution closest to the reference."""
+    res = solver.solve(robot, samples.target(0), seed, previous)
+    near = res.success and float(np.max(np.abs(res.q - previous), initial=0.0)) <= NEAR_SEED
+    if near or multistart <= 0:
+        return res
+    best = res if res.success else None
+    for start in multistart_points(robot, multistart):
+        trial = solver.solve(robot, samples.target(0), start, previous)
+        if trial.success and (best is None or np.linalg.norm(trial.q - previous)
+                              < np.linalg.norm(best.q - previous)):
+            best = trial
+    if best is None:
+        res.message += f" (also from {multistart} other starts inside the limits)"
+        return res
+    if best is not res:
+        best.message += (" (solved from a multi-start point" +
+                         (f"; the seed gave: {res.message})" if not res.success else
+                          ", closer to the reference than the seed's solution)"))
+    return best
+
+
+def track(robot: RobotModel, solver: PositionIK, samples: TaskSamples, seed: np.ndarray | None,
+          previous: np.ndarray | None = None, stop_on_failure: bool = False,
+          progress: Callable[[int, int], None] | None = None, multistart: int = 8) -> IKTrack:
+    """Solve the position IK of every sample of ``samples``.
+
+    Args:
+        seed: (n,) start of the first sample (None: :func:`default_seed`).
+        previous: (n,) minimum-movement reference of the first sample (None: the seed).
+        stop_on_failure: mark the samples after the first failure as skipped.
+        progress: called as ``progress(done, total)`` after each sample.
+        multistart: extra starts for the first sample when the seed fails.
+    """
+    N, n = len(samples), robot.n
+    seed = default_seed(robot) if seed is None else np.asarray(seed, float)
+    ref = seed if previous is None else np.asarray(previous, float)
+    q = np.zeros((N, n))
+    residual = np.full(N, np.nan)
+    iterations = np.zeros(N, dtype=int)
+    success = np.zeros(N, dtype=bool)
+    times = np.zeros(N)
+    messages = [""] * N
+    last_good = None
+    for k in range(N):
+        t0 = time.perf_counter()
+        if k == 0:
+            res = _first_sample(robot, solver, samples, seed, ref, multistart)
+        else:
+            start = q[k - 1] if last_good is None else last_good
+            res = solver.solve(robot, samples.target(k), start, start)
+        times[k] = time.perf_counter() - t0
+        q[k], residual[k], iterations[k] = res.q, res.residual, res.iterations
+        success[k], messages[k] = res.success, res.message
+        if res.success:
+            last_good = res.q
+        if progress is not None:
+            progress(k + 1, N)
+        if not res.success and stop_on_failure:
+            for j in range(k + 1, N):
+                q[j] = res.q
+                messages[j] = f"skipped (stop_on_failure: sample {k} failed)"
+            if progress is not None:
+                progress(N, N)
+            break
+    return IKTrack(q=q, residual=residual, iterations=iterations, success=success,
+                   solve_time_s=times, messages=messages)

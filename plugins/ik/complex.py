@@ -1,0 +1,98 @@
+"""``ik=complex``: Box's complex method baseline (SPEC §4.2, the study's slow nonlinear search).
+
+Minimises U = ‖F‖² + w·‖q − q⁰‖² by a constrained simplex search: a complex of 2k points
+(k moving joints) is scattered inside the joint limits around the start; the worst point is
+reflected through the centroid of the others by α (1.3) and moved halfway to the centroid while
+it is infeasible (limits: clipped; extra constraints: rejected) or still the worst. Derivative
+free; stops when ‖F‖ < tol or the evaluation budget is spent. ``w`` is tiny by default so that the
+residual can reach the tolerance (the minimum-movement term only breaks ties).
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from pipeline.ik.problem import finish, make_problem
+from pipeline.ik.sla_core import task_norm, violation
+from pipeline.protocols import IKResult, PoseTarget
+from pipeline.robot.model import RobotModel
+
+from .sla import resolve_constraints
+
+
+class Complex:
+    """Box's complex method.
+
+    Args:
+        tol: residual tolerance (m, rad). max_evals: kinematics evaluations per solve.
+        alpha: reflection factor. radius_deg: initial spread of the complex around the start
+            (deg for revolute joints, m/57.3 for prismatic). movement_weight: w.
+        seed_random: random seed of the initial complex (deterministic results; ``seed`` is
+            the tracking start).
+        orientation: use the target rotation when given. constraints: extra constraints.
+    """
+
+    def __init__(self, tol: float = 1e-10, max_evals: int = 200000, alpha: float = 1.3,
+                 radius_deg: float = 5.0, movement_weight: float = 1e-24, seed_random: int = 0,
+                 orientation: bool = True, constraints: Any = None) -> None:
+        self.tol = tol
+        self.max_evals = max_evals
+        self.alpha = alpha
+        self.radius_deg = radius_deg
+        self.movement_weight = movement_weight
+        self.seed_random = seed_random
+        self.orientation = orientation
+        self.constraints = constraints
+        self._cache: dict = {}
+
+    def solve(self, robot: RobotModel, target: PoseTarget, q_start: np.ndarray,
+              q_previous: np.ndarray | None = None) -> IKResult:
+        cs = resolve_constraints(self.constraints, robot, self._cache)
+        problem = make_problem(robot, target, q_start, q_previous, cs, bool(self.orientation))
+        evaluate, params, _ = problem.evaluator()
+        lo, hi, w = robot.lower, robot.upper, float(self.movement_weight)
+        tol = float(self.tol) * 0.5
+        evals = 0
+
+        def cost(q):
+            nonlocal evals
+            evals += 1
+            F, _, C, _, eq = evaluate(params, q)
+            if violation(C, eq) > tol:
+                return np.inf, np.inf
+            e = q - problem.q_prev
+            return float(F @ F) + w * float(e @ e), task_norm(F, problem.rows)
+
+        rng = np.random.default_rng(int(self.seed_random))
+        n = robot.n
+        k = 2 * n
+        r = np.radians(float(self.radius_deg))
+        pts = np.clip(problem.q_start + rng.uniform(-r, r, size=(k, n)), lo, hi)
+        pts[0] = problem.q_start
+        vals = np.array([cost(p) for p in pts])
+        budget = int(self.max_evals)
+        while evals < budget:
+            best = int(np.argmin(vals[:, 0]))
+            if vals[best, 1] < tol:
+                break
+            worst = int(np.argmax(vals[:, 0]))
+            centroid = (pts.sum(axis=0) - pts[worst]) / (k - 1)
+            cand = np.clip(centroid + float(self.alpha) * (centroid - pts[worst]), lo, hi)
+            cv = cost(cand)
+            tries = 0
+            while cv[0] >= vals[worst, 0] and tries < 30 and evals < budget:
+                cand = 0.5 * (cand + centroid)
+                cv = cost(cand)
+                tries += 1
+            if cv[0] >= vals[worst, 0]:
+                # collapse towards the best point (the complex is stuck)
+                pts = pts[best] + 0.5 * (pts - pts[best])
+                vals = np.array([cost(p) for p in pts])
+                continue
+            pts[worst], vals[worst] = cand, cv
+        best = int(np.argmin(vals[:, 0]))
+        ok = bool(vals[best, 1] < tol)
+        return finish(problem, pts[best].copy(), evals, ok,
+                      "converged" if ok else "evaluation budget spent", float(self.tol))

@@ -1,0 +1,77 @@
+"""``ik=lsm``: least-squares method baseline (SPEC §4.2) — Levenberg–Marquardt / Gauss–Newton.
+
+Each step solves min ‖[J; √λ·I] Δq + [F; 0]‖ by Householder QR (:mod:`pipeline.linalg.householder`;
+the stacked matrix always has full column rank, so under- and over-determined task Jacobians are
+handled alike). Joint limits and extra constraints only by rejection: a step that leaves the
+limits or violates a constraint is rejected and the damping λ raised, as is a step that does not
+reduce ‖F‖. No minimum-movement term (the small λ keeps steps short instead).
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from pipeline.ik.problem import finish, make_problem
+from pipeline.ik.sla_core import task_norm, violation
+from pipeline.linalg.householder import HouseholderQR
+from pipeline.protocols import IKResult, PoseTarget
+from pipeline.robot.model import RobotModel
+
+from .sla import resolve_constraints
+
+
+class LSM:
+    """Levenberg–Marquardt IK with Householder-QR steps.
+
+    Args:
+        tol: residual tolerance (m, rad). max_iter: iterations (accepted or rejected steps).
+        damping: initial λ (relative to ‖J‖²); ×10 after a rejected step, ÷10 after an accepted one.
+        orientation: use the target rotation when given. constraints: extra constraints
+            (checked by rejection only).
+    """
+
+    def __init__(self, tol: float = 1e-10, max_iter: int = 200, damping: float = 1e-6,
+                 orientation: bool = True, constraints: Any = None) -> None:
+        self.tol = tol
+        self.max_iter = max_iter
+        self.damping = damping
+        self.orientation = orientation
+        self.constraints = constraints
+        self._cache: dict = {}
+
+    def solve(self, robot: RobotModel, target: PoseTarget, q_start: np.ndarray,
+              q_previous: np.ndarray | None = None) -> IKResult:
+        cs = resolve_constraints(self.constraints, robot, self._cache)
+        problem = make_problem(robot, target, q_start, q_previous, cs, bool(self.orientation))
+        evaluate, params, _ = problem.evaluator()
+        tol = float(self.tol) * 0.5
+        q = problem.q_start.copy()
+        F, J, C, _, eq = evaluate(params, q)
+        theta = task_norm(F, problem.rows)
+        lam = float(self.damping) * max(1.0, float(np.sum(J * J)))
+        n = robot.n
+        it = 0
+        while theta >= tol and it < int(self.max_iter):
+            it += 1
+            A = np.vstack([J, np.sqrt(lam) * np.eye(n)])
+            b = np.concatenate([-F, np.zeros(n)])
+            dq = HouseholderQR(A, rank_tol=0.0).solve(b)
+            q_new = q + dq
+            ok = robot.within_limits(q_new)
+            if ok:
+                F2, J2, C2, _, eq2 = evaluate(params, q_new)
+                theta2 = task_norm(F2, problem.rows)
+                ok = theta2 < theta and violation(C2, eq2) < tol
+            if ok:
+                q, F, J, theta = q_new, F2, J2, theta2
+                lam = max(lam / 10.0, 1e-15)
+            else:
+                lam *= 10.0
+                if lam > 1e12:
+                    break
+        msg = "converged" if theta < tol else ("damping limit reached (step blocked by limits "
+                                               "or constraints)" if it < int(self.max_iter)
+                                               else "iteration limit reached")
+        return finish(problem, q, it, theta < tol, msg, float(self.tol))
