@@ -1,0 +1,100 @@
+"""Benchmark of the own dense QP (pipeline.optim.qp) against the qpsolvers backends: random
+rate-sized QPs (n = 3, 6, 8 with bounds and a few rows) and small Maros–Meszaros problems.
+
+Run: ``.venv/bin/python -m benchmarks.bench_qp [--quick]``; figures go to ``runs/bench/qp.json``.
+"own (compiled)" is the ``qp_solve`` kernel called directly with prepared arrays (what the rate
+plugin does); "own (solve_qp)" adds the checked Python entry point. Ratios are against DAQP.
+"""
+
+from __future__ import annotations
+
+import argparse
+import warnings
+
+import numpy as np
+import qpsolvers
+
+from benchmarks._util import fmt_time, median_time, print_table, write_results
+from pipeline.optim.qp import qp_solve, solve_qp
+
+MAROS = ["HS21", "HS35", "HS76", "HS118", "LOTSCHD", "DUALC1"]
+_TIGHT = {"piqp": {"eps_abs": 1e-10, "eps_rel": 0.0}, "proxqp": {"eps_abs": 1e-10, "eps_rel": 0.0},
+          "osqp": {"eps_abs": 1e-10, "eps_rel": 0.0, "verbose": False, "polishing": True},
+          "highs": {"qp_regularization_value": 0.0}}
+
+
+def random_qp(n: int, k: int, seed: int = 0):
+    """A rate-sized strictly convex QP (H = JᵀJ + small ridge, box bounds, k rows), some active."""
+    rng = np.random.default_rng(seed)
+    J = rng.normal(size=(n, n))
+    H = J.T @ J + 1e-6 * np.eye(n)
+    f = -J.T @ rng.normal(size=n) * 3
+    A = rng.normal(size=(k, n))
+    return H, f, A, np.abs(rng.normal(size=k)), -np.ones(n), np.ones(n)
+
+
+def _dense_G(A, b, lb, ub):
+    n = lb.shape[0]
+    eye = np.eye(n)
+    fin_u, fin_l = np.isfinite(ub), np.isfinite(lb)
+    return (np.vstack([A.reshape(-1, n), eye[fin_u], -eye[fin_l]]),
+            np.concatenate([b, ub[fin_u], -lb[fin_l]]))
+
+
+def main(argv: list[str] | None = None) -> None:
+    ap = argparse.ArgumentParser(description=__doc__)
+    ap.add_argument("--quick", action="store_true", help="short smoke run")
+    args = ap.parse_args(argv)
+    warnings.simplefilter("ignore")
+    repeats, min_time = (3, 0.01) if args.quick else (9, 0.1)
+    backends = ["daqp", "quadprog"] if args.quick else sorted(qpsolvers.available_solvers)
+    problems = [(f"random n={n}, {2 * n} bounds + {k} rows", random_qp(n, k))
+                for n, k in ([(6, 2)] if args.quick else [(3, 2), (6, 2), (8, 4)])]
+    if not args.quick:
+        from tests.test_qp_maros import load
+
+        for name in MAROS:
+            P, q, r, G, h, A, b, lb, ub = load(name)
+            problems.append((f"maros {name}", (P, q, G, h, lb, ub, A, b)))
+    rows, results = [], {}
+    for label, prob in problems:
+        if len(prob) == 6:
+            H, f, A_ub, b_ub, lb, ub = prob
+            A_eq, b_eq = np.zeros((0, H.shape[0])), np.zeros(0)
+        else:
+            H, f, A_ub, b_ub, lb, ub, A_eq, b_eq = prob
+            A_ub = A_ub.reshape(-1, H.shape[0])
+        n = H.shape[0]
+        pd = np.linalg.eigvalsh(H)[0] > 1e-9 * np.linalg.eigvalsh(H)[-1]
+        prox = 0.0 if pd else 1e-6 * max(1.0, np.linalg.eigvalsh(H)[-1])
+        x0 = np.zeros(n)
+        own = lambda: qp_solve(H, f, A_ub, b_ub, A_eq, b_eq, lb, ub, prox, 500, 0, 1e-10, x0)
+        times = {"own (compiled)": median_time(own, repeats, min_time=min_time),
+                 "own (solve_qp)": median_time(lambda: solve_qp(H, f, A_ub, b_ub, A_eq, b_eq, lb,
+                                                                ub), repeats, min_time=min_time)}
+        x_own = own()[1]
+        G, h = _dense_G(A_ub, b_ub, lb, ub)
+        Aq, bq = (A_eq, b_eq) if A_eq.shape[0] else (None, None)
+        errs = {}
+        for be in backends:
+            if be == "quadprog" and not pd:
+                continue   # quadprog needs a positive-definite H
+            call = lambda: qpsolvers.solve_qp(H, f, G, h, Aq, bq, solver=be, **_TIGHT.get(be, {}))
+            x = call()
+            if x is None:
+                continue
+            times[be] = median_time(call, repeats, min_time=min_time)
+            obj = lambda z: 0.5 * z @ H @ z + f @ z
+            errs[be] = abs(obj(x) - obj(x_own)) / max(1.0, abs(obj(x_own)))
+        base = times.get("daqp")
+        results[label] = {"time_s": times, "objective_rel_diff_vs_own": errs}
+        for name, t in times.items():
+            rows.append([label, name, fmt_time(t), f"{t / base:.3f}" if base else "-",
+                         f"{errs[name]:.1e}" if name in errs else "-"])
+    print_table("dense QP solves (median per solve)",
+                ["problem", "solver", "time", "ratio vs daqp", "|Δobj| vs own"], rows)
+    print(f"\nwrote {write_results('qp', results)}")
+
+
+if __name__ == "__main__":
+    main()
