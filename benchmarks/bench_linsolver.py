@@ -2,7 +2,8 @@
 
 Matrices: beam-chain-like SPD band matrices — a chain of 6-DOF nodes joined by random SPD
 12×12 "element" blocks plus a mass-like diagonal (the shape of a Newmark K_eff of a meshed
-arm, half bandwidth 11). Sizes: 66 and 120 DOF (T3R3-like) and ≈10⁴ DOF (finely meshed arm).
+arm, half bandwidth 11). Sizes: 66 and 120 DOF (T3R3-like), 10³, ≈10⁴ and ≈10⁵ DOF (finely
+meshed arm; the dense plugins only up to 2,000 DOF).
 
 Measured (medians over repeats, same run):
 - per solve with a fixed factorization, one right-hand side, for every plugin and for LAPACK
@@ -130,7 +131,7 @@ def main() -> None:
     parser.add_argument("--quick", action="store_true", help="short smoke run")
     args = parser.parse_args()
     rng = np.random.default_rng(0)
-    sizes = [66, 120, 2004] if args.quick else [66, 120, 1002, 10002]
+    sizes = [66, 120, 2004] if args.quick else [66, 120, 1002, 10002, 100002]
     repeats, min_time = (3, 0.01) if args.quick else (9, 0.1)
     results = {}
     for n in sizes:
@@ -141,9 +142,12 @@ def main() -> None:
     for n in ("66", "120"):
         if n in results:
             goals[f"skyline_solve_us_{n}"] = results[n]["solve_s"]["skyline_ldlt"] * 1e6
-    big = max(results, key=int)
-    goals[f"skyline_vs_banded_solve_ratio_{big}"] = (
-        results[big]["solve_s"]["skyline_ldlt"] / results[big]["solve_s"]["lapack_banded"])
+    for n, res in results.items():
+        if int(n) >= 1000:
+            goals[f"skyline_vs_banded_solve_ratio_{n}"] = (
+                res["solve_s"]["skyline_ldlt"] / res["solve_s"]["lapack_banded"])
+            goals[f"skyline_vs_banded_refactor_ratio_{n}"] = (
+                res["refactor_s"]["skyline_ldlt"] / res["refactor_s"]["lapack_banded"])
     print("\ngoals: skyline solve ≤ 10 µs at 66–120 DOF, ≤ 2× banded LAPACK at ≈1e4 DOF")
     for k, v in goals.items():
         print(f"  {k}: {v:.3g}")

@@ -53,8 +53,10 @@ def beam_1d(n_el: int, length: float = 1.0, EI: float = 1.0, rhoA: float = 1.0,
     h = length / n_el
     ke = EI / h**3 * np.array([[12, 6 * h, -12, 6 * h], [6 * h, 4 * h * h, -6 * h, 2 * h * h],
                                [-12, -6 * h, 12, -6 * h], [6 * h, 2 * h * h, -6 * h, 4 * h * h]])
-    me = rhoA * h / 420 * np.array([[156, 22 * h, 54, -13 * h], [22 * h, 4 * h * h, 13 * h, -3 * h * h],
-                                    [54, 13 * h, 156, -22 * h], [-13 * h, -3 * h * h, -22 * h, 4 * h * h]])
+    me = rhoA * h / 420 * np.array([[156, 22 * h, 54, -13 * h],
+                                    [22 * h, 4 * h * h, 13 * h, -3 * h * h],
+                                    [54, 13 * h, 156, -22 * h],
+                                    [-13 * h, -3 * h * h, -22 * h, 4 * h * h]])
     N = 2 * (n_el + 1)
     rows, cols, kv, mv = [], [], [], []
     for e in range(n_el):

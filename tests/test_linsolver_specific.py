@@ -33,8 +33,9 @@ def test_skyline_profile_of_a_known_pattern():
     # the stored profile before factorization is triu(A) inside the skyline
     prof = sk.SkylineProfile.from_first(sk.first_rows_dense(A))
     up, lo = np.zeros(prof.size), np.zeros(prof.size)
-    sk.gather_dense(A, prof.first, prof.col_start, up, lo)
+    sk.gather_dense(A, prof.first, prof.col_start, up, lo, True)
     np.testing.assert_array_equal(prof.to_dense(up), np.triu(A))
+    np.testing.assert_array_equal(prof.to_dense(lo), np.triu(A))
 
 
 def test_skyline_sparse_and_dense_profiles_agree():

@@ -87,7 +87,8 @@ def test_reduced_frequencies_are_upper_bounds(model, reduction):
     assert np.all(red >= full[:10] * (1 - RTOL_BOUND))
     # T is what the reduced matrices say it is
     Kd = K.toarray() if sp.issparse(K) else K
-    np.testing.assert_allclose(out.K, out.T.T @ Kd @ out.T, rtol=1e-10, atol=1e-10 * np.abs(out.K).max())
+    np.testing.assert_allclose(out.K, out.T.T @ Kd @ out.T, rtol=1e-10,
+                               atol=1e-10 * np.abs(out.K).max())
 
 
 @pytest.mark.parametrize("model", ["chain", "beam"])

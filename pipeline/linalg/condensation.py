@@ -33,7 +33,8 @@ def check_pair(K, M, who: str) -> int:
 
 def check_count(value, name: str, low: int, high: int) -> int:
     """A config integer in [low, high], else ConfigError."""
-    if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or not low <= value <= high:
+    integer = isinstance(value, (int, np.integer)) and not isinstance(value, bool)
+    if not integer or not low <= value <= high:
         raise ConfigError(f"reduction.{name}={value!r}: expected an integer between {low} and "
                           f"{high} for this model.")
     return int(value)

@@ -129,7 +129,7 @@ class HouseholderQR:
         return B, was_1d
 
     def solve(self, b) -> np.ndarray:
-        """Least-squares (exact for square A) solution x (n,) or (n, k) of A x ≈ b, b (m,) or (m, k)."""
+        """Least-squares (exact for square A) solution x (n,) or (n, k) of A x ≈ b, b (m,)/(m, k)."""
         B, was_1d = self._qt_b(b)
         X = np.ascontiguousarray(B[:self.n])
         solve_lower_transposed(self._At, self._rdiag, X)

@@ -1,9 +1,10 @@
 """Skyline (profile) storage of a symmetric matrix and the active-column LDLᵀ, compiled.
 
-Storage: column j of the upper triangle is kept from its first structurally non-zero row
-``first[j]`` down to the diagonal, contiguously, in one array ``a``: entry (i, j) with
-first[j] ≤ i ≤ j sits at ``a[col_start[j] + i - first[j]]`` and the diagonal at
-``a[col_start[j + 1] - 1]``. The factorization A = L D Lᵀ (Bathe's active-column scheme) keeps
+Storage: column j of the upper triangle (= row j of the lower one) is kept from its first
+structurally non-zero row ``first[j]`` down to the diagonal, contiguously, in one array ``a``:
+entry (i, j) with first[j] ≤ i ≤ j sits at ``a[col_start[j] + i - first[j]]`` and the diagonal
+at ``a[col_start[j + 1] - 1]``. Values are loaded from the lower triangle; the upper one goes to
+a mirror array that only serves the symmetry check. The factorization A = L D Lᵀ (Bathe's active-column scheme) keeps
 the profile: column j of Lᵀ overwrites column j of A and d_j its diagonal, so the storage and
 the work are O(Σ heights) and O(Σ heights²) instead of O(n²) and O(n³).
 
@@ -103,49 +104,52 @@ def storage_positions(first: np.ndarray, col_start: np.ndarray, rows: np.ndarray
 
 @njit(cache=True)
 def scatter_coo(pos: np.ndarray, rows: np.ndarray, cols: np.ndarray, values: np.ndarray,
-                upper: np.ndarray, lower: np.ndarray) -> bool:
-    """Zero ``upper`` and ``lower``, then add the upper-triangle entries into ``upper`` and the
-    mirrored lower ones into ``lower``; duplicates are summed, the diagonal goes to both.
-    Returns whether every value is finite."""
-    upper[:] = 0.0
-    lower[:] = 0.0
+                a: np.ndarray, mirror: np.ndarray, with_mirror: bool) -> bool:
+    """Zero the profile arrays and add the entries (r, c, value): those with r ≥ c (the lower
+    triangle, whose row r is column r of the profile: contiguous writes for row-sorted input)
+    into ``a``, and, if ``with_mirror``, those with r ≤ c into ``mirror`` for the symmetry
+    check. Duplicates are summed. Returns whether every value is finite."""
+    a[:] = 0.0
+    if with_mirror:
+        mirror[:] = 0.0
     finite = True
     for e in range(values.shape[0]):
         v = values[e]
         if not np.isfinite(v):
             finite = False
-        p = pos[e]
-        if rows[e] <= cols[e]:
-            upper[p] += v
         if rows[e] >= cols[e]:
-            lower[p] += v
+            a[pos[e]] += v
+        if with_mirror and rows[e] <= cols[e]:
+            mirror[pos[e]] += v
     return finite
 
 
 @njit(cache=True)
-def asymmetry(upper: np.ndarray, lower: np.ndarray) -> tuple[float, float]:
-    """(max |upper − lower|, max(|upper|, |lower|)) over the profile: the symmetry check."""
+def asymmetry(a: np.ndarray, mirror: np.ndarray) -> tuple[float, float]:
+    """(max |a − mirror|, max(|a|, |mirror|)) over the profile: the symmetry check."""
     asym, scale = 0.0, 0.0
-    for p in range(upper.shape[0]):
-        d = abs(upper[p] - lower[p])
+    for p in range(a.shape[0]):
+        d = abs(a[p] - mirror[p])
         if d > asym:
             asym = d
-        a = max(abs(upper[p]), abs(lower[p]))
-        if a > scale:
-            scale = a
+        m = max(abs(a[p]), abs(mirror[p]))
+        if m > scale:
+            scale = m
     return asym, scale
 
 
 @njit(cache=True)
-def gather_dense(A: np.ndarray, first: np.ndarray, col_start: np.ndarray, upper: np.ndarray,
-                 lower: np.ndarray) -> None:
-    """Copy the profile of the dense ``A`` into ``upper`` (A[i, j]) and ``lower`` (A[j, i])."""
+def gather_dense(A: np.ndarray, first: np.ndarray, col_start: np.ndarray, a: np.ndarray,
+                 mirror: np.ndarray, with_mirror: bool) -> None:
+    """Copy the profile of the dense ``A`` into ``a`` (A[j, i], row j: contiguous reads) and,
+    if ``with_mirror``, into ``mirror`` (A[i, j]) for the symmetry check."""
     n = A.shape[0]
     for j in range(n):
         base = col_start[j] - first[j]
         for i in range(first[j], j + 1):
-            upper[base + i] = A[i, j]
-            lower[base + i] = A[j, i]
+            a[base + i] = A[j, i]
+            if with_mirror:
+                mirror[base + i] = A[i, j]
 
 
 def coo_entries(A: sp.spmatrix | sp.sparray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

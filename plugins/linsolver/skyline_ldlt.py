@@ -46,8 +46,8 @@ class SkylineFactorization:
         if self.profile is not None and self.profile.fits(first):
             return
         self.profile = sk.SkylineProfile.from_first(first)
-        self._upper = np.empty(self.profile.size)
-        self._lower = np.empty(self.profile.size)
+        self._values = np.empty(self.profile.size)
+        self._mirror = np.empty(self.profile.size)
 
     def _same_pattern(self, csr) -> bool:
         n = self.profile.n if self.profile is not None else -1
@@ -87,8 +87,8 @@ class SkylineFactorization:
         elif csr.dtype.kind not in "fiu":
             check_matrix(csr, NAME)        # raises the dtype message
         rows, cols, pos = self._coo
-        if not sk.scatter_coo(pos, rows, cols, np.asarray(csr.data, dtype=float), self._upper,
-                              self._lower):
+        if not sk.scatter_coo(pos, rows, cols, np.asarray(csr.data, dtype=float), self._values,
+                              self._mirror, self.check_symmetry):
             check_matrix(csr, NAME)        # raises the NaN/inf message
 
     def _load_dense(self, A) -> None:
@@ -96,14 +96,15 @@ class SkylineFactorization:
         A = np.ascontiguousarray(A, dtype=float)
         self._pattern, self.perm = None, None
         self._use_profile(sk.first_rows_dense(A))
-        sk.gather_dense(A, self.profile.first, self.profile.col_start, self._upper, self._lower)
+        sk.gather_dense(A, self.profile.first, self.profile.col_start, self._values, self._mirror,
+                        self.check_symmetry)
 
     def _check_symmetry(self) -> None:
-        asym, scale = sk.asymmetry(self._upper, self._lower)
+        asym, scale = sk.asymmetry(self._values, self._mirror)
         if asym > SYMMETRY_RTOL * scale:
             diag = self.profile.diagonal_positions
-            one_triangle = (not np.any(np.delete(self._lower, diag))
-                            or not np.any(np.delete(self._upper, diag)))
+            one_triangle = (not np.any(np.delete(self._mirror, diag))
+                            or not np.any(np.delete(self._values, diag)))
             hint = (" Only one triangle seems to be stored: pass the full symmetric matrix."
                     if one_triangle else "")
             raise SolverError(f"{NAME}: the matrix is not symmetric (max |A - Aᵀ| = {asym:.3g}, "
@@ -112,7 +113,8 @@ class SkylineFactorization:
 
     # ------------------------------------------------------------------ protocol
     def refactorize(self, A) -> "SkylineFactorization":
-        """Factor ``A`` (dense or sparse, symmetric) reusing the profile when it fits; returns self."""
+        """Factor ``A`` (dense or sparse, symmetric), reusing the profile when it fits; returns
+        self."""
         shape = np.shape(A) if not sp.issparse(A) else A.shape
         n = int(shape[0]) if len(shape) >= 1 else 0
         if self.profile is not None and self.profile.n != n:
@@ -126,7 +128,7 @@ class SkylineFactorization:
             self._load_dense(A)
         if self.check_symmetry:
             self._check_symmetry()
-        a, prof = self._upper, self.profile
+        a, prof = self._values, self.profile
         diag0 = a[prof.diagonal_positions]
         j = sk.skyline_ldlt_inplace(a, prof.first, prof.col_start, diag0, self.pivot_tol)
         if j >= 0:
@@ -143,7 +145,7 @@ class SkylineFactorization:
         prof, perm = self.profile, self.perm
         if isinstance(b, np.ndarray) and b.ndim == 1 and b.shape[0] == self.n:
             x = np.array(b, dtype=np.float64) if perm is None else b[perm].astype(np.float64)
-            sk.skyline_solve_vector(self._upper, prof.first, prof.col_start, x)
+            sk.skyline_solve_vector(self._values, prof.first, prof.col_start, x)
             if perm is None:
                 return x
             out = np.empty_like(x)
@@ -153,7 +155,7 @@ class SkylineFactorization:
         def kernel(B: np.ndarray) -> None:
             if perm is not None:
                 B[:] = B[perm]
-            sk.skyline_solve_matrix(self._upper, prof.first, prof.col_start, B)
+            sk.skyline_solve_matrix(self._values, prof.first, prof.col_start, B)
             if perm is not None:
                 B[perm] = B.copy()
         return solve_columns(b, self.n, NAME, kernel)
@@ -161,7 +163,7 @@ class SkylineFactorization:
     @property
     def d(self) -> np.ndarray:
         """(n,) the pivots D in stored order (their signs give the inertia of A)."""
-        return self._upper[self.profile.diagonal_positions].copy()
+        return self._values[self.profile.diagonal_positions].copy()
 
 
 class SkylineLDLT:

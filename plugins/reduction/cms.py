@@ -27,7 +27,8 @@ def fixed_interface_modes(K_FF, M_FF, r: int) -> np.ndarray:
                                 which="LM")
         except (RuntimeError, spla.ArpackError) as exc:
             raise SolverError(f"{WHO}: the fixed-interface eigenproblem failed ({exc}); check "
-                              "that the structure is supported once the interface is held.") from None
+                              "that the structure is supported once the interface is held."
+                              ) from None
     else:
         Kd = K_FF.toarray() if sp.issparse(K_FF) else np.asarray(K_FF)
         Md = M_FF.toarray() if sp.issparse(M_FF) else np.asarray(M_FF)
