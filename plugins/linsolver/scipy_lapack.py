@@ -100,8 +100,10 @@ class ScipyLapack:
     """SciPy/LAPACK reference solver.
 
     Args:
-        assume: ``auto`` (dense: Cholesky if symmetric and positive definite, else LU; sparse:
-            SuperLU), ``spd`` (Cholesky only; refuses other matrices), ``general`` (LU).
+        assume: ``auto`` (dense: Cholesky if symmetric and positive definite, else LU),
+            ``spd`` (dense: Cholesky only, refusing other matrices), ``general`` (dense LU).
+            Sparse input always goes to SuperLU (``scipy.sparse.linalg.splu``); with ``spd`` its
+            symmetry is checked, positive definiteness is not.
         pivot_tol: refuse a pivot ≤ pivot_tol × the matrix scale (singular matrix).
     """
 
