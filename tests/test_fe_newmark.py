@@ -54,8 +54,8 @@ def test_modal_superposition_and_exact_harmonic_response():
     f, phi = natural_frequencies(K, M, n, method="dense")
     omega = 2 * np.pi * f
     a, b = rayleigh_coefficients(omega[[0, 2]], [0.02, 0.05])
-    rng = np.random.default_rng(0)
-    shape = rng.normal(size=n)
+    shape = np.zeros(n)
+    shape[mats.tip_dofs[2]] = 50.0                     # harmonic point load at the tip
     Om, N, dt = 40.0, 300, 2e-4
     t = dt * np.arange(N)
     F = np.sin(Om * t)[:, None] * shape
@@ -67,7 +67,7 @@ def test_modal_superposition_and_exact_harmonic_response():
                     SOLVER, rayleigh=(a, b))
         modal_u[:, i] = r.u[:, 0]
     np.testing.assert_allclose(full.u, modal_u @ phi.T, atol=1e-9 * np.abs(full.u).max())
-    # and against the exact modal solution of the two lowest modes (the others are tiny)
+    # and against the exact continuous modal solution (all modes)
     exact = np.zeros(N)
     tip = mats.tip_dofs[2]
     for i in range(n):

@@ -52,7 +52,10 @@ def test_fe_reference_matrices(t3r3):
     m = fe_reference(robot, s, t3r3_elbow_up([2.0, 0.25, 0.5]))
     assert m.K.shape == m.M.shape == (66, 66) and m.K.format == "csr"
     assert m.nodes.shape == (12, 3) and m.elements.shape == (11, 2)
-    assert list(m.tip_dofs) == [6, 7, 8]       # tip node 2, after the fixed shoulder node 0
+    # nodes are numbered along the members: shoulder, upper arm, elbow, forearm, tip, motor end
+    assert s.node_names.index("tip") == s.tip_node == 10
+    assert list(m.tip_dofs) == [54, 55, 56]    # after the fixed shoulder node 0
+    assert np.abs(np.diff(m.elements, axis=1)).max() <= 7    # small bandwidth
 
 
 def test_transient_fixed_and_updated_matrices(t3r3):

@@ -99,15 +99,21 @@ def robot_structure_from_config(cfg: Mapping, robot: RobotModel) -> Structure:
                                  f"{m.link}; put shared nodes on the joint axis or attach them "
                                  f"to link {m.link}.")
         ends.append((pa[0], pb[0]))
-    names, elements, _ = mesh_members(members, named)
-    node_links, node_points = list(links), list(points)
+    names, elements, origin = mesh_members(members, named)
+    node_links, node_points = [], []
+    for a, b, f, mi in origin:
+        if mi < 0:
+            node_links.append(links[a])
+            node_points.append(points[a])
+        else:
+            pa, pb = ends[mi]
+            node_links.append(members[mi].link)
+            node_points.append(pa + f * (pb - pa))
     element_member = element_properties(members)["element_member"]
     p1, p2 = [], []
     for m, (pa, pb) in zip(members, ends):
-        frac = np.arange(m.n_elements + 1) / m.n_elements
-        chain = pa + frac[:, None] * (pb - pa)
-        node_links += [m.link] * (m.n_elements - 1)
-        node_points += list(chain[1:-1])
+        frac = np.arange(m.n_elements + 1)[:, None] / m.n_elements
+        chain = pa + frac * (pb - pa)
         p1.append(chain[:-1])
         p2.append(chain[1:])
     check_lengths(np.concatenate(p1), np.concatenate(p2), element_member, members)

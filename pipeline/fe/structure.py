@@ -264,24 +264,41 @@ def parse_masses(cfg: Any, node_index: Mapping[str, int]) -> tuple[np.ndarray, .
 
 
 def mesh_members(members: Sequence[MemberSpec], node_names: Sequence[str]
-                 ) -> tuple[list[str], np.ndarray, list[tuple[int, int, float]]]:
-    """Split every member into equal elements.
+                 ) -> tuple[list[str], np.ndarray, list[tuple[int, int, float, int]]]:
+    """Split every member into equal elements, numbering nodes along the members.
 
-    Returns the full node name list (named nodes first, then interior nodes ``<member>.<k>``),
-    the elements (n_el, 2) and, for each interior node, (start node, end node, fraction along).
+    Nodes are numbered in the order the members visit them (start node, interior nodes
+    ``<member>.<k>``, end node), which keeps the bandwidth/profile of K and M small.
+
+    Returns the node names, the elements (n_el, 2) and, per node, its origin
+    (start named index, end named index, fraction along, member index); a named node has
+    (i, i, 0.0, −1).
     """
-    names = list(node_names)
-    index = {n: i for i, n in enumerate(names)}
-    elements, interior = [], []
-    for m in members:
-        chain = [index[m.start]]
+    names: list[str] = []
+    origin: list[tuple[int, int, float, int]] = []
+    number: dict[str, int] = {}
+
+    def named(i: int) -> int:
+        if node_names[i] not in number:
+            number[node_names[i]] = len(names)
+            names.append(node_names[i])
+            origin.append((i, i, 0.0, -1))
+        return number[node_names[i]]
+
+    index = {n: i for i, n in enumerate(node_names)}
+    elements = []
+    for mi, m in enumerate(members):
+        a, b = index[m.start], index[m.end]
+        chain = [named(a)]
         for k in range(1, m.n_elements):
             names.append(f"{m.name}.{k}")
-            interior.append((index[m.start], index[m.end], k / m.n_elements))
+            origin.append((a, b, k / m.n_elements, mi))
             chain.append(len(names) - 1)
-        chain.append(index[m.end])
+        chain.append(named(b))
         elements += list(zip(chain[:-1], chain[1:]))
-    return names, np.array(elements, dtype=int).reshape(-1, 2), interior
+    for i in range(len(node_names)):      # nodes of no member (reported by check_connected)
+        named(i)
+    return names, np.array(elements, dtype=int).reshape(-1, 2), origin
 
 
 def element_properties(members: Sequence[MemberSpec]) -> dict[str, np.ndarray]:
@@ -342,8 +359,8 @@ def frame_structure_from_config(cfg: Mapping) -> Structure:
     pos = [as_float_array(p, f"structure.nodes.{n}", (3,)) for n, p in nodes_cfg.items()]
     materials, sections = parse_materials(cfg.get("materials")), parse_sections(cfg.get("sections"))
     members = parse_members(cfg, named, sections, materials)
-    names, elements, interior = mesh_members(members, named)
-    xyz = np.array(pos + [pos[a] + f * (pos[b] - pos[a]) for a, b, f in interior])
+    names, elements, origin = mesh_members(members, named)
+    xyz = np.array([pos[a] + f * (pos[b] - pos[a]) for a, b, f, _ in origin])
     check_connected(names, elements)
     props = element_properties(members)
     check_lengths(xyz[elements[:, 0]], xyz[elements[:, 1]], props["element_member"], members)

@@ -1,0 +1,227 @@
+"""FE benchmarks: T3R3 assembly + modal, a 1,000-configuration workspace map, a 10⁴–10⁵-DOF arm
+(sparse shift-invert modal and Newmark steps without dense matrices) and the T3R3 forced
+response per linear solver (the study's Table 3.2).
+
+Run: ``.venv/bin/python -m benchmarks.bench_fe [--quick]``; figures go to runs/bench/fe.json.
+Baselines measured in the same run: a plain-loop dense assembly with LAPACK's full generalised
+eigensolver (``scipy.linalg.eigh``) for the T3R3, SciPy's SuperLU for the linear solvers.
+"""
+
+from __future__ import annotations
+
+import os
+
+# Small dense LAPACK calls (66×66) are several times slower with multi-threaded OpenBLAS on a
+# shared 2-core machine; the figures are single-threaded unless the caller sets the variable.
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+
+import argparse  # noqa: E402
+import copy  # noqa: E402
+import importlib  # noqa: E402
+import time  # noqa: E402
+from pathlib import Path
+
+import numpy as np  # noqa: E402
+import scipy.linalg as la  # noqa: E402
+import scipy.sparse as sp  # noqa: E402
+import scipy.sparse.linalg as spla  # noqa: E402
+import yaml  # noqa: E402
+
+from benchmarks._util import fmt_time, median_time, print_table, write_results  # noqa: E402
+from pipeline.fe.assembly import FEModel  # noqa: E402
+from pipeline.fe.element import local_mass, local_stiffness  # noqa: E402
+from pipeline.fe.modal import natural_frequencies  # noqa: E402
+from pipeline.fe.reference_poses import t3r3_elbow_up  # noqa: E402
+from pipeline.fe.stages import modal_stage, transient_stage  # noqa: E402
+from pipeline.fe.structure import structure_from_config  # noqa: E402
+from pipeline.fe.transform import direction_cosines  # noqa: E402
+from pipeline.robot.build import robot_from_config  # noqa: E402
+
+ROOT = Path(__file__).resolve().parents[1]
+SOLVERS = {"skyline_ldlt": "SkylineLDLT", "ldlt": "LDLT", "cholesky": "Cholesky", "qr": "QR",
+           "scipy_lapack": "ScipyLapack"}
+
+
+class SuperLU:
+    """Baseline LinearSolver: SciPy's sparse LU."""
+
+    def factorize(self, A):
+        return spla.splu(sp.csc_matrix(A))
+
+
+def _load(group: str, name: str) -> dict:
+    return yaml.safe_load((ROOT / "configs" / group / f"{name}.yaml").read_text())
+
+
+def _plugins() -> dict:
+    out = {}
+    for mod, cls in SOLVERS.items():
+        try:
+            out[mod] = getattr(importlib.import_module(f"plugins.linsolver.{mod}"), cls)()
+        except (ImportError, AttributeError):
+            pass
+    return out
+
+
+def _naive_assembly(s, nodes):
+    """Dense loop assembly (the baseline): one element at a time, explicit 12×12 products."""
+    n = 6 * s.n_nodes
+    K, M = np.zeros((n, n)), np.zeros((n, n))
+    R, L = direction_cosines(nodes[s.elements[:, 0]], nodes[s.elements[:, 1]], s.ref_points)
+    for e, (a, b) in enumerate(s.elements):
+        T = np.kron(np.eye(4), R[e])
+        sl = slice(e, e + 1)
+        kl = local_stiffness(L[sl], s.E[sl], s.G[sl], s.A[sl], s.Iy[sl], s.Iz[sl], s.J[sl])[0]
+        ml = local_mass(L[sl], s.rho[sl], s.A[sl], s.Ip[sl])[0]
+        d = np.r_[6 * a:6 * a + 6, 6 * b:6 * b + 6]
+        K[np.ix_(d, d)] += T.T @ kl @ T
+        M[np.ix_(d, d)] += T.T @ ml @ T
+    for node, mass in zip(s.mass_nodes, s.masses):
+        M[6 * node:6 * node + 3, 6 * node:6 * node + 3] += mass * np.eye(3)
+    free = ~s.fixed.ravel()
+    return K[np.ix_(free, free)], M[np.ix_(free, free)]
+
+
+def bench_t3r3(robot, s) -> dict:
+    model = FEModel(s)
+    q = t3r3_elbow_up([2.0, 0.125, 0.5])
+    mats = model.assemble(q)
+    t_asm = median_time(lambda: model.assemble(q))
+    t_eig = median_time(lambda: natural_frequencies(mats.K, mats.M, 6))
+    t_both = median_time(lambda: natural_frequencies(*(lambda m: (m.K, m.M))(model.assemble(q)), 6))
+
+    def baseline():
+        K, M = _naive_assembly(s, model.geometry(q).nodes)
+        return la.eigh(K, M, eigvals_only=True)[:6]
+    t_base = median_time(baseline, repeats=5)
+    f_ours = natural_frequencies(mats.K, mats.M, 6)[0]
+    f_base = np.sqrt(baseline()) / (2 * np.pi)
+    return {"assembly_s": t_asm, "eigen6_s": t_eig, "assembly_plus_6_modes_s": t_both,
+            "baseline_loop_dense_full_eigh_s": t_base, "speedup_vs_baseline": t_base / t_both,
+            "goal_s": 2e-3, "max_rel_diff_vs_baseline": float(np.abs(f_ours / f_base - 1).max()),
+            "n_dof": mats.n_dof}
+
+
+def bench_map(robot, s, n_side: int) -> dict:
+    xs = np.linspace(0.8, 2.2, n_side)
+    ys = np.linspace(-0.5, 0.5, n_side)
+    zs = np.linspace(0.2, 1.0, max(n_side // 1, 1))
+    grid = np.array(np.meshgrid(xs, ys, zs, indexing="ij")).reshape(3, -1).T
+    q = np.array([t3r3_elbow_up(p) for p in grid])
+    t0 = time.perf_counter()
+    res = modal_stage(robot, s, q, 6)
+    wall = time.perf_counter() - t0
+    return {"n_configs": len(q), "wall_s": wall, "per_config_s": wall / len(q),
+            "goal_s_per_1000": 5.0, "f1_range_hz": [float(res.frequencies_hz[:, 0].min()),
+                                                   float(res.frequencies_hz[:, 0].max())]}
+
+
+def bench_large(robot, refine: int, solvers: dict, n_steps: int) -> dict:
+    cfg = copy.deepcopy(_load("structure", "t3r3_fine"))
+    cfg["refine"] = refine
+    s = structure_from_config(cfg, robot)
+    t0 = time.perf_counter()
+    model = FEModel(s)
+    t_symbolic = time.perf_counter() - t0
+    q0 = t3r3_elbow_up([2.0, 0.125, 0.5])
+    t0 = time.perf_counter()
+    mats = model.assemble(q0)
+    t_asm = time.perf_counter() - t0
+    assert sp.issparse(mats.K) and sp.issparse(mats.M)
+    t0 = time.perf_counter()
+    f, _ = natural_frequencies(mats.K, mats.M, 6, method="sparse")
+    t_modal = time.perf_counter() - t0
+    out = {"refine": refine, "n_dof": mats.n_dof, "nnz_K": int(mats.K.nnz),
+           "symbolic_s": t_symbolic, "assembly_s": t_asm, "sparse_modal_6_s": t_modal,
+           "frequencies_hz": f.tolist(), "newmark": {}}
+    dt = 0.01495
+    t = dt * np.arange(n_steps)
+    w = 2 * np.pi / (dt * 23)
+    dq = np.array([0.05, -0.08, 0.1, 0, 0, 0])
+    q = q0 + np.sin(w * t)[:, None] * dq
+    qd = w * np.cos(w * t)[:, None] * dq
+    qdd = -w * w * np.sin(w * t)[:, None] * dq
+    for name, solver in solvers.items():
+        if name not in ("superlu", "skyline_ldlt"):
+            continue                                 # dense-storage solvers: not at this size
+        for update in (True, False):
+            t0 = time.perf_counter()
+            r = transient_stage(robot, s, t, q, qd, qdd, solver, update_matrices=update)
+            out["newmark"][f"{name}{'' if update else '_fixed'}"] = {
+                "steps": n_steps, "wall_s": time.perf_counter() - t0,
+                "factorizations": r.n_factorizations,
+                "tip_max_m": float(np.abs(r.tip_displacement).max())}
+    return out
+
+
+def bench_transient_solvers(robot, s, solvers: dict) -> dict:
+    """The study's forced-response run (23 steps of 0.01495 s) per linear solver."""
+    dt, n = 0.01495, 24
+    t = dt * np.arange(n)
+    T = t[-1]
+    sfun = t / T - np.sin(2 * np.pi * t / T) / (2 * np.pi)
+    sd = (1 - np.cos(2 * np.pi * t / T)) / T
+    sdd = 2 * np.pi * np.sin(2 * np.pi * t / T) / T**2
+    a, b = t3r3_elbow_up([2.0, 0.125, 0.725]), t3r3_elbow_up([2.0, 0.125, 0.5])
+    q = a + sfun[:, None] * (b - a)
+    qd, qdd = sd[:, None] * (b - a), sdd[:, None] * (b - a)
+    out = {}
+    ref = None
+    for name, solver in solvers.items():
+        row = {}
+        for update in (True, False):
+            res = transient_stage(robot, s, t, q, qd, qdd, solver, update_matrices=update)
+            row["update" if update else "fixed"] = median_time(
+                lambda: transient_stage(robot, s, t, q, qd, qdd, solver, update_matrices=update),
+                repeats=5)
+            if update:
+                ref = res.tip_displacement if ref is None else ref
+                row["max_diff_vs_first_m"] = float(np.abs(res.tip_displacement - ref).max())
+        out[name] = row
+    base = out["superlu"]["update"]
+    for row in out.values():
+        row["ratio_vs_superlu"] = row["update"] / base
+    return out
+
+
+def main(argv: list[str] | None = None) -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--quick", action="store_true", help="short smoke run")
+    args = parser.parse_args(argv)
+    robot = robot_from_config(_load("robot", "t3r3"))
+    s = structure_from_config(_load("structure", "t3r3"), robot)
+    solvers = {"superlu": SuperLU(), **_plugins()}
+    results = {"openblas_threads": os.environ.get("OPENBLAS_NUM_THREADS"),
+               "t3r3": bench_t3r3(robot, s)}
+    r = results["t3r3"]
+    print_table("T3R3 (66 DOF): assembly + first 6 frequencies", ["what", "median", "note"], [
+        ["assembly (CSR)", fmt_time(r["assembly_s"]), ""],
+        ["6 frequencies (dense shift-invert)", fmt_time(r["eigen6_s"]), ""],
+        ["assembly + 6 frequencies", fmt_time(r["assembly_plus_6_modes_s"]), "goal <= 2 ms"],
+        ["baseline: loop dense + full eigh", fmt_time(r["baseline_loop_dense_full_eigh_s"]),
+         f"ours {r['speedup_vs_baseline']:.1f}x faster"]])
+    results["workspace_map"] = bench_map(robot, s, 4 if args.quick else 10)
+    w = results["workspace_map"]
+    print_table("Workspace map of f1…f6", ["configs", "wall", "per config", "goal"], [
+        [w["n_configs"], fmt_time(w["wall_s"]), fmt_time(w["per_config_s"]), "1000 in <= 5 s"]])
+    results["large"] = [bench_large(robot, rf, solvers, 4 if args.quick else 6)
+                        for rf in ((100,) if args.quick else (200, 1600))]
+    rows = []
+    for L in results["large"]:
+        rows.append([L["n_dof"], L["nnz_K"], fmt_time(L["assembly_s"]),
+                     fmt_time(L["sparse_modal_6_s"]), f"{L['frequencies_hz'][0]:.3f}"]
+                    + [f"{fmt_time(v['wall_s'])} ({v['steps']} st, {v['factorizations']} fact)"
+                       for v in L["newmark"].values()])
+    print_table("Finely meshed T3R3 arm (sparse only)",
+                ["DOF", "nnz K", "assembly", "modal 6", "f1 Hz"] + list(results["large"][0]["newmark"]),
+                rows)
+    results["transient_by_solver"] = bench_transient_solvers(robot, s, solvers)
+    print_table("T3R3 forced response, 23 Newmark steps (Table 3.2 analogue)",
+                ["solver", "re-assembled K_eff", "fixed K_eff", "ratio vs SuperLU", "max Δtip m"],
+                [[k, fmt_time(v["update"]), fmt_time(v["fixed"]), f"{v['ratio_vs_superlu']:.2f}",
+                  f"{v['max_diff_vs_first_m']:.1e}"] for k, v in results["transient_by_solver"].items()])
+    print("\nwrote", write_results("fe", results))
+
+
+if __name__ == "__main__":
+    main()
