@@ -54,12 +54,20 @@ def _load(group: str, name: str) -> dict:
 
 
 def _plugins() -> dict:
+    """The linear-solver plugins that exist, warmed up (JIT compilation outside the timings)."""
     out = {}
+    A = sp.csr_matrix(np.array([[4.0, 1.0, 0.0], [1.0, 3.0, 1.0], [0.0, 1.0, 2.0]]))
     for mod, cls in SOLVERS.items():
         try:
-            out[mod] = getattr(importlib.import_module(f"plugins.linsolver.{mod}"), cls)()
+            solver = getattr(importlib.import_module(f"plugins.linsolver.{mod}"), cls)()
         except (ImportError, AttributeError):
-            pass
+            continue
+        for M in (A, A.toarray()):
+            f = solver.factorize(M)
+            f.solve(np.ones(3))
+            if hasattr(f, "refactorize"):
+                f.refactorize(M).solve(np.ones(3))
+        out[mod] = solver
     return out
 
 

@@ -124,3 +124,13 @@ def test_refine_multiplies_elements(robots):
     cfg["refine"] = 3
     s = structure_from_config(cfg, robots["t3r3"])
     assert s.n_elements == 33 and 6 * (s.n_nodes - 1) == 6 * 33
+
+
+@pytest.mark.parametrize("name", ["t3r3", "t3r3_fine", "cantilever", "cantilever_tip_mass",
+                                  "portal_frame"])
+def test_shipped_structure_configs_build(name, robots):
+    cfg = structure_config(name)
+    s = structure_from_config(cfg, robots["t3r3"] if cfg["kind"] == "robot" else None)
+    assert s.n_elements >= 11 and s.fixed.sum() >= 6
+    if name == "t3r3_fine":
+        assert s.n_elements == 2200

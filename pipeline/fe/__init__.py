@@ -1,0 +1,28 @@
+"""Flexible-link finite elements (SPEC §6): beam frames, sparse assembly, loads, modal, Newmark.
+
+Modules (one job each):
+
+- :mod:`~pipeline.fe.sections` — cross-section properties (hollow square/circle, solid, I);
+- :mod:`~pipeline.fe.element` — 12×12 Euler–Bernoulli stiffness and consistent mass (local);
+- :mod:`~pipeline.fe.transform` — direction cosines with a reference point, local → global;
+- :mod:`~pipeline.fe.structure` — the :class:`Structure` and the ``structure`` config schema
+  (``kind: frame``); :mod:`~pipeline.fe.robot_structure` — ``kind: robot`` (nodes on links);
+- :mod:`~pipeline.fe.assembly` — :class:`FEModel` / :func:`assemble` → :class:`FEMatrices`;
+- :mod:`~pipeline.fe.loads` — gravity and inertia loads through point Jacobians;
+- :mod:`~pipeline.fe.modal` — :func:`natural_frequencies` (dense or sparse shift-invert);
+- :mod:`~pipeline.fe.newmark` — Newmark β/γ with Rayleigh damping and energy balance;
+- :mod:`~pipeline.fe.static` — static deflection with a clear error for missing supports;
+- :mod:`~pipeline.fe.stages` — what the runner calls (:func:`modal_stage`,
+  :func:`transient_stage`, :func:`fe_reference`);
+- :mod:`~pipeline.fe.verify` — the verification suite (``python -m pipeline.fe.verify``);
+- :mod:`~pipeline.fe.reference_poses` — closed-form elbow-up T3R3 poses for checks/benchmarks.
+"""
+
+from .assembly import FEMatrices, FEModel, assemble, fe_model
+from .modal import natural_frequencies
+from .stages import ModalResult, TransientResult, fe_reference, modal_stage, transient_stage
+from .structure import Structure, structure_from_config
+
+__all__ = ["FEMatrices", "FEModel", "ModalResult", "Structure", "TransientResult", "assemble",
+           "fe_model", "fe_reference", "modal_stage", "natural_frequencies",
+           "structure_from_config", "transient_stage"]
