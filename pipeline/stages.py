@@ -66,7 +66,7 @@ def run_kinematics(ctx: RunContext, plan: Plan, data: ResultData) -> None:
     opts = plan.ik_options
     with progress_bar("kinematics: position IK", ctx.progress) as cb:
         ik = track(ctx.robot, plan.ik, ctx.samples, seed=opts.seed, previous=opts.previous,
-                   stop_on_failure=opts.stop_on_failure, progress=cb)
+                   stop_on_failure=opts.stop_on_failure, progress=cb, multistart=opts.multistart)
     ctx.ik = ik
     data.add("/kinematics/q", ik.q, "rad|m (per joint type)")
     data.add("/kinematics/residual", ik.residual, "m")
@@ -151,7 +151,13 @@ def run_modal(ctx: RunContext, plan: Plan, data: ResultData) -> None:
     ctx.outputs["fe_reference"] = _store_reference_fe(ctx, data, configs[0])
     n_modes = int(ctx.cfg.get("modal", {}).get("n_modes", 6))
     with progress_bar("modal", ctx.progress) as cb:
-        res = modal_stage(ctx.robot, _structure(ctx), configs, n_modes=n_modes, progress=cb)
+        done = [0]
+
+        def step(increment: int) -> None:
+            done[0] += increment
+            cb(done[0], len(configs)) if cb else None
+
+        res = modal_stage(ctx.robot, _structure(ctx), configs, n_modes=n_modes, progress=step)
     ctx.outputs["modal"] = res
     data.add("/modal/frequencies_hz", res.frequencies_hz, "Hz")
     data.add("/modal/tip", res.tip, "m")
@@ -207,14 +213,14 @@ def run_transient(ctx: RunContext, plan: Plan, data: ResultData) -> None:
                          f"({t1 - t0:.4g} s); lower n_steps or dt.")
     t = t0 + dt * np.arange(n_steps + 1)
     q, qd, qdd = _joint_motion_at(ctx, t)
-    with progress_bar("transient", ctx.progress) as cb:
+    if True:
         res = transient_stage(ctx.robot, _structure(ctx), t, q, qd, qdd, plan.linsolver,
                               beta=float(opts.get("beta", 0.25)),
                               gamma=float(opts.get("gamma", 0.5)), damping=opts.get("damping"),
                               update_matrices=bool(opts.get("update_matrices", True)),
                               gravity=bool(opts.get("gravity", True)),
                               inertia=bool(opts.get("inertia", True)),
-                              load_fit_degree=opts.get("load_fit_degree"), progress=cb)
+                              load_fit_degree=opts.get("load_fit_degree"))
     ctx.outputs["transient"] = res
     data.add("/transient/t", res.t, "s")
     data.add("/transient/tip_displacement", res.tip_displacement, "m")
