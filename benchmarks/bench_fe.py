@@ -124,7 +124,7 @@ def bench_map(robot, s, n_side: int) -> dict:
                                                    float(res.frequencies_hz[:, 0].max())]}
 
 
-def bench_large(robot, refine: int, solvers: dict, n_steps: int) -> dict:
+def bench_large(robot, refine: int, solvers: dict, n_steps: int, f1_coarse: float) -> dict:
     cfg = copy.deepcopy(_load("structure", "t3r3_fine"))
     cfg["refine"] = refine
     s = structure_from_config(cfg, robot)
@@ -141,7 +141,8 @@ def bench_large(robot, refine: int, solvers: dict, n_steps: int) -> dict:
     t_modal = time.perf_counter() - t0
     out = {"refine": refine, "n_dof": mats.n_dof, "nnz_K": int(mats.K.nnz),
            "symbolic_s": t_symbolic, "assembly_s": t_asm, "sparse_modal_6_s": t_modal,
-           "frequencies_hz": f.tolist(), "newmark": {}}
+           "frequencies_hz": f.tolist(), "f1_rel_diff_vs_66_dof": float(f[0] / f1_coarse - 1),
+           "newmark": {}}
     dt = 0.01495
     t = dt * np.arange(n_steps)
     w = 2 * np.pi / (dt * 23)
@@ -212,16 +213,19 @@ def main(argv: list[str] | None = None) -> None:
     w = results["workspace_map"]
     print_table("Workspace map of f1…f6", ["configs", "wall", "per config", "goal"], [
         [w["n_configs"], fmt_time(w["wall_s"]), fmt_time(w["per_config_s"]), "1000 in <= 5 s"]])
-    results["large"] = [bench_large(robot, rf, solvers, 4 if args.quick else 6)
+    m66 = FEModel(s).assemble(t3r3_elbow_up([2.0, 0.125, 0.5]))
+    f1 = natural_frequencies(m66.K, m66.M, 1)[0][0]
+    results["large"] = [bench_large(robot, rf, solvers, 4 if args.quick else 6, f1)
                         for rf in ((100,) if args.quick else (200, 1600))]
     rows = []
     for L in results["large"]:
         rows.append([L["n_dof"], L["nnz_K"], fmt_time(L["assembly_s"]),
-                     fmt_time(L["sparse_modal_6_s"]), f"{L['frequencies_hz'][0]:.3f}"]
+                     fmt_time(L["sparse_modal_6_s"]), f"{L['frequencies_hz'][0]:.3f}",
+                     f"{L['f1_rel_diff_vs_66_dof']:+.1e}"]
                     + [f"{fmt_time(v['wall_s'])} ({v['steps']} st, {v['factorizations']} fact)"
                        for v in L["newmark"].values()])
     print_table("Finely meshed T3R3 arm (sparse only)",
-                ["DOF", "nnz K", "assembly", "modal 6", "f1 Hz"] + list(results["large"][0]["newmark"]),
+                ["DOF", "nnz K", "assembly", "modal 6", "f1 Hz", "f1 vs 66 DOF"] + list(results["large"][0]["newmark"]),
                 rows)
     results["transient_by_solver"] = bench_transient_solvers(robot, s, solvers)
     print_table("T3R3 forced response, 23 Newmark steps (Table 3.2 analogue)",

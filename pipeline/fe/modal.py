@@ -5,6 +5,11 @@ subset of eigenvalues); large ones the sparse ARPACK Lanczos in shift-invert mod
 (``scipy.sparse.linalg.eigsh``) around a shift σ ≤ 0, so no dense matrix is ever formed.
 Shapes are mass-normalised (φᵀ M φ = 1); frequencies f = ω/2π in Hz, sorted ascending; the
 tiny negative eigenvalues of rigid-body modes are reported as 0 Hz.
+
+Precision limit: the lowest eigenvalues are only as good as ε·λ_max/λ₁ allows, and λ_max/λ₁
+grows like (elements per beam chain)⁴ — already in the assembled K, whatever the solver. Up to
+~2,000 elements along one chain (the 13,200-DOF ``t3r3_fine``) f₁ agrees with the coarse model
+to 10⁻⁴; at ~10,000 elements (105,600 DOF, 0.16 mm elements on a 152 mm section) it is noise.
 """
 
 from __future__ import annotations
