@@ -135,8 +135,15 @@ def test_unknown_plugin_target(robots):
         build_rates({"_target_": "plugins.rates.nothing.Nothing"}, robots["t3r3"])
 
 
+def test_speed_limit_needs_a_nonlinear_solver(robots):
+    with pytest.raises(ConfigError, match="rates=sla"):
+        build_rates(_cfg("qp", speed_limit=0.02), robots["t3r3"])
+    solver, options = build_rates(_cfg("sla", speed_limit=0.02), robots["t3r3"])
+    assert options.speed_limit == 0.02
+
+
 def test_config_rows_reach_the_problem(robots):
-    _, options = build_rates(_cfg("qp", linear_rows=[{"a": [1] * 6, "b": 0.5,
+    _, options = build_rates(_cfg("sla", linear_rows=[{"a": [1] * 6, "b": 0.5,
                                                        "applies_to": "both"}],
                                   speed_limit=0.02, speed_limit_joints=[0, 1, 2], dt=0.02),
                              robots["t3r3"])

@@ -5,6 +5,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 import scipy.optimize as so
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from pipeline.errors import SolverError
 from pipeline.protocols import RateProblem, RateSolver
@@ -230,3 +232,21 @@ def test_deterministic(robots, solver):
     q, qd, qdd = _generic_state(robots["cesar7"], 6)
     pv, _ = problems_at(robots["cesar7"], q, qd, qdd, 6, FREE)
     np.testing.assert_array_equal(solver.solve(pv).x, solver.solve(pv).x)
+
+
+@settings(max_examples=40, deadline=None)
+@given(seed=st.integers(0, 10_000), m=st.sampled_from([3, 6]), n=st.integers(2, 8))
+def test_bounded_least_squares_property(seed, m, n):
+    """Random J, b and bounds around 0: the own qp reaches SciPy's bounded least-squares optimum
+    (lsq_linear, an independent method); the simplex reaches HiGHS's L1 optimum."""
+    rng = np.random.default_rng(seed)
+    J, b = rng.normal(size=(m, n)), rng.normal(size=m) * 2
+    lower, upper = -rng.uniform(0.05, 1.0, n), rng.uniform(0.05, 1.0, n)
+    p = RateProblem(J=J, b=b, lower=lower, upper=upper)
+    r = QPRateSolver().solve(p)
+    assert np.all(r.x >= lower - 1e-12) and np.all(r.x <= upper + 1e-12)
+    ref = so.lsq_linear(J, b, bounds=(lower, upper), tol=1e-14, method="bvls")
+    assert r.residual <= np.linalg.norm(J @ ref.x - b) + 1e-9
+    assert r.residual == pytest.approx(np.linalg.norm(J @ ref.x - b), rel=1e-7, abs=1e-9)
+    s = dict(SOLVERS)["simplex"].solve(p)
+    assert np.abs(J @ s.x - b).sum() == pytest.approx(_l1_reference(p), rel=1e-8, abs=1e-9)

@@ -14,5 +14,5 @@ dt: null                    # s, step of those bounds; null = the task sample sp
 linear_rows: null           # list of {a: [n numbers], b: number, applies_to: velocity|acceleration|both}: a.x <= b
 secondary: none             # none (x_ref = 0, minimum norm) | mid_range (pull toward mid-range)
 secondary_gain: 1.0         # 1/s, gain of mid_range
-speed_limit: null           # rad/s, nonlinear |qd_S|_2 <= speed_limit (honoured by sla only)
+speed_limit: null           # rad/s, nonlinear |qd_S|_2 <= speed_limit (sla only; others refuse it)
 speed_limit_joints: null    # 0-based joints S of speed_limit; null = all

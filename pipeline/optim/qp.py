@@ -13,7 +13,9 @@ the primal point moves by −t z, the active multipliers by −t r, the new mult
 A full step (t = violation / zᵀn_p) makes p active; a shorter step (a multiplier of the working
 set reaches zero first) drops that row and retries p. Dual feasibility holds throughout, so no
 phase 1 is needed; the iterate is optimal as soon as no row is violated. For n ≤ 10 and a few
-dozen rows every step is a few hundred flops (explicit H⁻¹, small Cholesky of NᵀH⁻¹N).
+dozen rows every step is a few hundred flops (explicit H⁻¹, small Cholesky of NᵀH⁻¹N); two
+rounds of iterative refinement of the final KKT system (residuals with H itself) remove the
+round-off that the explicit inverse brings for ill-conditioned H.
 
 H must be positive definite for the core. :func:`solve_qp` also accepts positive
 *semi*-definite H with proximal-point outer iterations (min f(x) + ρ/2‖x − x_k‖², x_k ← x), which
@@ -97,11 +99,81 @@ def make_workspace(n, mc):
 
 
 @njit(cache=True)
-def gi_solve(Hinv, f, C, d, n_eq, x, lam, max_iter, tol, work):
+def _working_set_system(Hinv, C, active, k, HiN, S):
+    """HiN ← H⁻¹N and S ← chol(NᵀH⁻¹N) of the working set N = C[active[:k]]ᵀ."""
+    n = Hinv.shape[0]
+    for a in range(k):
+        row = active[a]
+        for i in range(n):
+            s = 0.0
+            for j in range(n):
+                s += Hinv[i, j] * C[row, j]
+            HiN[i, a] = s
+    for a in range(k):
+        row = active[a]
+        for b in range(k):
+            s = 0.0
+            for j in range(n):
+                s += C[row, j] * HiN[j, b]
+            S[a, b] = s
+    if k > 0:
+        cholesky_inplace(S, k)
+
+
+@njit(cache=True)
+def refine_kkt(H, Hinv, f, C, d, active, k, x, u, HiN, S, steps):
+    """Iterative refinement of the KKT point of the working set: H x + f + N u = 0, Nᵀx = d_A.
+
+    The residuals are formed with H itself, the corrections solved with H⁻¹ and the Schur
+    complement (whose round-off grows with cond(H)); ``steps`` rounds remove that round-off.
+    """
+    n = H.shape[0]
+    r1 = np.empty(n)
+    r2 = np.empty(max(k, 1))
+    dx = np.empty(n)
+    _working_set_system(Hinv, C, active, k, HiN, S)
+    for _ in range(steps):
+        for i in range(n):
+            s = -f[i]
+            for j in range(n):
+                s -= H[i, j] * x[j]
+            for a in range(k):
+                s -= C[active[a], i] * u[a]
+            r1[i] = s
+        for a in range(k):
+            s = d[active[a]]
+            for j in range(n):
+                s -= C[active[a], j] * x[j]
+            r2[a] = s
+        for i in range(n):
+            s = 0.0
+            for j in range(n):
+                s += Hinv[i, j] * r1[j]
+            dx[i] = s
+        # du = S⁻¹ (NᵀH⁻¹r1 − r2); dx = H⁻¹r1 − HiN du
+        for a in range(k):
+            s = -r2[a]
+            for j in range(n):
+                s += C[active[a], j] * dx[j]
+            r2[a] = s
+        if k > 0:
+            cholesky_solve_inplace(S, k, r2)
+        for i in range(n):
+            s = dx[i]
+            for a in range(k):
+                s -= HiN[i, a] * r2[a]
+            x[i] += s
+        for a in range(k):
+            u[a] += r2[a]
+
+
+@njit(cache=True)
+def gi_solve(H, Hinv, f, C, d, n_eq, x, lam, max_iter, tol, work):
     """Goldfarb–Idnani dual active-set core.
 
     Args:
-        Hinv: (n, n) inverse of the positive-definite Hessian.
+        H: (n, n) the positive-definite Hessian (for the final refinement).
+        Hinv: (n, n) its inverse.
         f: (n,) linear term.
         C: (mc, n) constraint rows; rows 0…n_eq−1 are equalities ``C x = d``, the rest ``C x ≤ d``.
         d: (mc,) right-hand sides.
@@ -180,27 +252,14 @@ def gi_solve(Hinv, f, C, d, n_eq, x, lam, max_iter, tol, work):
                 for j in range(n):
                     s += Hinv[i, j] * C[cand, j]
                 Hnp[i] = s
-            # HiN, S = NᵀH⁻¹N, r = S⁻¹ NᵀH⁻¹n_p, z = H⁻¹n_p − HiN r
+            # HiN, S = chol(NᵀH⁻¹N), r = S⁻¹ NᵀH⁻¹n_p, z = H⁻¹n_p − HiN r
+            _working_set_system(Hinv, C, active, k, HiN, S)
             for a in range(k):
-                row = active[a]
-                for i in range(n):
-                    s = 0.0
-                    for j in range(n):
-                        s += Hinv[i, j] * C[row, j]
-                    HiN[i, a] = s
-            for a in range(k):
-                row = active[a]
-                for b in range(k):
-                    s = 0.0
-                    for j in range(n):
-                        s += C[row, j] * HiN[j, b]
-                    S[a, b] = s
                 s = 0.0
                 for j in range(n):
-                    s += C[row, j] * Hnp[j]
+                    s += C[active[a], j] * Hnp[j]
                 r[a] = s
             if k > 0:
-                cholesky_inplace(S, k)
                 cholesky_solve_inplace(S, k, r)
             for i in range(n):
                 s = Hnp[i]
@@ -228,6 +287,7 @@ def gi_solve(Hinv, f, C, d, n_eq, x, lam, max_iter, tol, work):
                     t1 = u[a] / ra
                     drop = a
             dependent = zn <= _TOL_DEP * npHnp
+            t2 = np.inf
             if dependent:
                 if is_eq and abs(viol) <= scale[cand]:
                     break   # a redundant equality: skip it
@@ -257,6 +317,8 @@ def gi_solve(Hinv, f, C, d, n_eq, x, lam, max_iter, tol, work):
             k -= 1
         if status != OPTIMAL:
             break
+    if status == OPTIMAL:
+        refine_kkt(H, Hinv, f, C, d, active, k, x, u, HiN, S, 2)
     for a in range(k):
         lam[active[a]] = u[a]
     return status, it
@@ -328,7 +390,7 @@ def qp_solve(H, f, A_ub, b_ub, A_eq, b_eq, lb, ub, prox, max_outer, max_iter, to
     for outer in range(max(1, max_outer) if prox > 0.0 else 1):
         for i in range(n):
             fk[i] = f[i] - prox * xk[i]
-        status, it = gi_solve(Hinv, fk, C, d, n_eq, x, lam, max_iter, tol, work)
+        status, it = gi_solve(Hr, Hinv, fk, C, d, n_eq, x, lam, max_iter, tol, work)
         total += it
         if status != OPTIMAL:
             break

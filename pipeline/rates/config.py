@@ -10,7 +10,7 @@ joints of both types):
   meaning a · x ≤ b;
 - ``secondary``: ``none`` | ``mid_range``; ``secondary_gain``: 1/s;
 - ``speed_limit``: rad/s, the nonlinear limit ‖q̇_S‖₂ ≤ speed_limit (``sla`` only; null: none);
-  ``speed_limit_joints``: 0-based joints S (null: all). The other plugins ignore it.
+  ``speed_limit_joints``: 0-based joints S (null: all). Other plugins refuse it.
 """
 
 from __future__ import annotations
@@ -98,4 +98,9 @@ def build_rates(cfg: Mapping[str, Any], robot: RobotModel) -> tuple[RateSolver, 
     check = getattr(solver, "check", None)
     if callable(check):
         check()
+    if options.speed_limit is not None and not getattr(solver, "handles_nonlinear", False):
+        raise ConfigError(f"rates.speed_limit={options.speed_limit} is a nonlinear constraint; "
+                          f"only a solver with nonlinear constraints (rates=sla) honours it, "
+                          f"not {type(solver).__name__}. Select rates=sla or set "
+                          "rates.speed_limit=null.")
     return solver, options

@@ -54,4 +54,6 @@ def least_squares_qp(J, b, lower, upper, A_ub, b_ub, x_ref, eps_rel, max_outer, 
     A_eq = np.zeros((0, n))
     status, x, lam, it = qp_solve(H, f, A_ub, b_ub, A_eq, np.zeros(0), lower, upper, eps,
                                   max_outer, 0, tol, x_ref)
+    for i in range(n):   # the active set meets bounds to ``tol``; return them exactly
+        x[i] = min(max(x[i], lower[i]), upper[i])
     return status, x, it, residual_and_violation(J, b, lower, upper, A_ub, b_ub, x)

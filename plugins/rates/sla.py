@@ -32,6 +32,8 @@ class SLARateSolver:
         residual_tol: success needs ‖J x − b‖₂ ≤ residual_tol·(1 + ‖b‖).
     """
 
+    handles_nonlinear = True   # build_rates accepts rates.speed_limit only with such a solver
+
     def __init__(self, regularization: float = 1e-6, max_iter: int = 100, tol: float = 1e-10,
                  move_limit: float | None = None, curvature: bool = True,
                  start: Sequence[float] | None = None, residual_tol: float = 1e-9) -> None:
