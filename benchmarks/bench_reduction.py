@@ -13,6 +13,7 @@ Run: ``.venv/bin/python -m benchmarks.bench_reduction [--quick]``; figures go to
 from __future__ import annotations
 
 import argparse
+import time
 
 import numpy as np
 import scipy.linalg as sla
@@ -72,9 +73,12 @@ def main() -> None:
                 continue
             for n in sizes:
                 red = make(n)
+                t0 = time.perf_counter()
                 out = red.reduce(K, M)
+                slow = time.perf_counter() - t0 > 0.3            # fewer repeats for slow runs
                 err = 100 * (np.sqrt(lowest(out.K, out.M, 6) / full) - 1)
-                t = median_time(lambda: red.reduce(K, M), repeats=repeats, min_time=min_time)
+                t = median_time(lambda: red.reduce(K, M), repeats=3 if slow else repeats,
+                                number=1 if slow else None, min_time=min_time)
                 res["runs"][f"{name}_{n}"] = {"time_s": t, "err_pct": err.tolist()}
                 rows.append([name, n, fmt_time(t)] + [f"{e:.3g}" for e in err])
         print_table(f"reductions of a {K.shape[0]}-DOF cantilever (error of f1…f6 in %)",

@@ -14,6 +14,7 @@ import yaml
 from hypothesis import given, settings, strategies as st
 
 from pipeline.errors import ConfigError, ModelError, SolverError
+from pipeline.linalg import condensation
 from pipeline.protocols import ReducedModel, Reduction
 from plugins.reduction.cms import CraigBampton
 from plugins.reduction.guyan import Guyan
@@ -217,7 +218,9 @@ def test_forced_interface_dofs_are_guyan_masters():
     assert 19 in out.masters and out.masters.size == 6
 
 
-def test_sparse_and_dense_give_the_same_reduction():
+@pytest.mark.parametrize("sparse_min_dofs", [0, 10_000])     # SuperLU / dense condensation
+def test_sparse_and_dense_give_the_same_reduction(monkeypatch, sparse_min_dofs):
+    monkeypatch.setattr(condensation, "SPARSE_MIN_DOFS", sparse_min_dofs)
     K, M = beam_1d(30)
     for red in (Guyan(10), CraigBampton(12, n_modes=6)):
         a = red.reduce(K, M)
@@ -268,7 +271,9 @@ def test_cms_gives_modes_5_6_better_than_guyan_for_the_same_size():
 
 
 # --------------------------------------------------------------------------- errors
-def test_errors():
+@pytest.mark.parametrize("sparse_min_dofs", [0, 10_000])
+def test_errors(monkeypatch, sparse_min_dofs):
+    monkeypatch.setattr(condensation, "SPARSE_MIN_DOFS", sparse_min_dofs)
     K, M = spring_mass_chain(6)
     with pytest.raises(ConfigError, match="n_retained"):
         Guyan(0).reduce(K, M)

@@ -15,6 +15,9 @@ import scipy.sparse.linalg as spla
 
 from ..errors import ConfigError, ModelError, SolverError
 
+#: below this many DOF a sparse K is condensed densely (LAPACK Cholesky beats SuperLU there)
+SPARSE_MIN_DOFS = 300
+
 
 def check_pair(K, M, who: str) -> int:
     """Check that K and M are square, of the same size and finite; returns N."""
@@ -103,7 +106,7 @@ def static_modes(K, kept: np.ndarray, who: str) -> np.ndarray:
     T[kept, np.arange(kept.size)] = 1.0
     if rest.size == 0 or kept.size == 0:
         return T
-    if sp.issparse(K):
+    if sp.issparse(K) and N > SPARSE_MIN_DOFS:
         Kc = sp.csc_matrix(K)
         Krr, Krk = Kc[rest][:, rest], Kc[rest][:, kept].toarray()
         try:
@@ -114,7 +117,7 @@ def static_modes(K, kept: np.ndarray, who: str) -> np.ndarray:
             raise _singular_rest(who)
         T[rest] = -lu.solve(Krk)
     else:
-        Kd = np.asarray(K, dtype=float)
+        Kd = K.toarray() if sp.issparse(K) else np.asarray(K, dtype=float)
         Krr, Krk = Kd[np.ix_(rest, rest)], Kd[np.ix_(rest, kept)]
         try:
             c = sla.cho_factor(Krr, check_finite=False)
