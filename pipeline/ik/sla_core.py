@@ -194,6 +194,27 @@ def perturbation(q, lower, upper, active, size, count):
     return out
 
 
+@njit(cache=True)
+def min_norm_correction(F, JF, active):
+    """Δq (n,) = −J⁺F over the active joints (minimum-norm Newton step, J of full row rank);
+    zero when J J ᵀ is singular."""
+    n = JF.shape[1]
+    m = F.shape[0]
+    k = active.shape[0]
+    Ja = np.empty((m, k))
+    for a in range(k):
+        Ja[:, a] = JF[:, active[a]]
+    G = Ja @ Ja.T
+    out = np.zeros(n)
+    if abs(np.linalg.det(G)) < 1e-300:
+        return out
+    y = np.linalg.solve(G, F)
+    c = Ja.T @ y
+    for a in range(k):
+        out[active[a]] = -c[a]
+    return out
+
+
 def sla_loop(evaluate, params, q_start, q_prev, lower, upper, active, weights, rows, opts):
     """Run SLA iterations from ``q_start`` (inside the limits).
 
@@ -207,7 +228,6 @@ def sla_loop(evaluate, params, q_start, q_prev, lower, upper, active, weights, r
     Returns:
         (q (n,), status, iterations, θ, violation, perturbations used).
     """
-    a_n = opts[A_N]
     tol = opts[TOL]
     step_tol = opts[STEP_TOL]
     delta = opts[DELTA0]
@@ -249,14 +269,21 @@ def sla_loop(evaluate, params, q_start, q_prev, lower, upper, active, weights, r
             if delta < delta_min:
                 return q, CONSTRAINTS, it, theta, viol, perturbs
             continue
-        dd = np.sum(weights * d * d)
-        # exact minimiser over t ∈ [0, 1] of the model a_N·‖(1 − t·s)F‖² + ‖e + t·d‖²_W
-        ff = a_n * s * np.sum(F * F)
-        t_move = 0.0
-        if dd + ff * s > 0.0:
-            t_move = min(1.0, max(0.0, (ff - np.sum(weights * e * d)) / (dd + ff * s)))
-        t = t_move if feasible else 1.0
-        step = t * np.max(np.abs(d))
+        full = s >= 1.0 - 1e-9
+        if full and redundant:
+            # exact line search of U2 on the null-space part of the step only: the task part
+            # (the minimum-norm Newton step) is always taken in full
+            d_task = min_norm_correction(F, JF, active)
+            d_null = d - d_task
+            nn = np.sum(weights * d_null * d_null)
+            t_null = 1.0
+            if nn > 0.0:
+                t_null = min(1.0, max(0.0, -np.sum(weights * (e + d_task) * d_null) / nn))
+            d = d_task + t_null * d_null
+            t = 1.0 if t_null == 1.0 else t_null
+        else:
+            t = 1.0
+        step = np.max(np.abs(d))
         if step == 0.0:
             if feasible:
                 return q, CONVERGED, it, theta, viol, perturbs
@@ -271,25 +298,42 @@ def sla_loop(evaluate, params, q_start, q_prev, lower, upper, active, weights, r
                 u2 = np.sum(weights * e * e)
                 continue
             return q, (CONSTRAINTS if viol >= tol else STALLED), it, theta, viol, perturbs
-        q_new = q + t * d
+        q_new = q + d
         for j in range(n):
             q_new[j] = min(upper[j], max(lower[j], q_new[j]))
         F2, JF2, C2, JC2, ceq2 = evaluate(params, q_new)
         theta2 = task_norm(F2, rows)
+        merit = theta + viol
+        n_soc = 0
+        while redundant and full and theta2 > max(theta, tol) and n_soc < 3:
+            # second-order correction: minimum-norm Newton steps back onto the task
+            n_soc += 1
+            q_c = q_new + min_norm_correction(F2, JF2, active)
+            inside = True
+            for j in range(n):
+                inside = inside and lower[j] <= q_c[j] <= upper[j]
+            if not inside:
+                break
+            F3, JF3, C3, JC3, ceq3 = evaluate(params, q_c)
+            theta3 = task_norm(F3, rows)
+            if theta3 >= theta2:
+                break
+            q_new, F2, JF2, C2, JC2, ceq2, theta2 = q_c, F3, JF3, C3, JC3, ceq3, theta3
         viol2 = violation(C2, ceq2)
         e2 = q_new - q_prev
         u2_new = np.sum(weights * e2 * e2)
-        merit, merit2 = theta + viol, theta2 + viol2
+        merit2 = theta2 + viol2
+        # filter: the task residual falls, or it does not grow (beyond tol) and U2 falls
         accept = merit2 <= (1.0 - 1e-4) * merit or (
-            theta2 < tol and viol2 < tol and u2_new <= u2 * (1.0 + 1e-15) + 1e-300)
+            merit2 <= max(merit, tol) and u2_new < u2)
         if accept:
             q, F, JF, C, JC, ceq = q_new, F2, JF2, C2, JC2, ceq2
             theta, viol, e, u2 = theta2, viol2, e2, u2_new
             last_step = step
-            if feasible and t_move < 1.0:
-                # movement line search cut the step: shrink Δ to the step actually needed
+            if t < 1.0:
+                # the movement line search cut the step: Δ follows the step actually needed
                 delta = min(delta_max, max(2.0 * step, 1e3 * delta_min))
-            elif s < 1.0 - 1e-9 or step >= 0.99 * delta:
+            elif not full or step >= 0.99 * delta:
                 delta = min(delta_max, 2.0 * delta)
         else:
             if feasible:
