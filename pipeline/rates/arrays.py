@@ -9,6 +9,7 @@ per solve and must stay far below the 10 µs budget of a solve.
 
 from __future__ import annotations
 
+import math
 from typing import NamedTuple
 
 import numpy as np
@@ -34,7 +35,7 @@ class ProblemArrays(NamedTuple):
 
 
 @njit(cache=True)
-def _first_bad_value(J, b, lower, upper, A_ub, b_ub, x_ref):
+def first_bad_value(J, b, lower, upper, A_ub, b_ub, x_ref):
     """0 if all values are usable; else 1 (NaN/inf in J, b, rows or x_ref) or 2 + i (joint i has
     an empty or NaN bound)."""
     for a in (J.ravel(), b, A_ub.ravel(), b_ub, x_ref):
@@ -86,8 +87,21 @@ def _vector(value, n: int, name: str) -> np.ndarray:
     return v
 
 
-def problem_arrays(problem: RateProblem) -> ProblemArrays:
+_ZEROS: dict[int, tuple[np.ndarray, np.ndarray]] = {}
+
+
+def _zeros(n: int) -> tuple[np.ndarray, np.ndarray]:
+    """Shared (0, n) rows and (n,) zero x_ref: inputs only, no solver writes to them."""
+    if n not in _ZEROS:
+        _ZEROS[n] = (np.zeros((0, n)), np.zeros(n))
+    return _ZEROS[n]
+
+
+def problem_arrays(problem: RateProblem, check_values: bool = True) -> ProblemArrays:
     """The checked arrays of ``problem``.
+
+    ``check_values=False`` skips the value check for compiled solvers that run
+    :func:`first_bad_value` themselves (and then call :func:`raise_bad_value`).
 
     Raises:
         SolverError: wrong shapes, NaN/inf in J, b, the rows or x_ref, or lower > upper.
@@ -99,26 +113,34 @@ def problem_arrays(problem: RateProblem) -> ProblemArrays:
     b = _vector(problem.b, m, "b (one entry per row of J)")
     lower = _vector(problem.lower, n, "lower")
     upper = _vector(problem.upper, n, "upper")
+    no_rows, zero_ref = _zeros(n)
     A_ub = problem.A_ub
     if A_ub.size == 0:
-        A_ub, b_ub = np.zeros((0, n)), _EMPTY
+        A_ub, b_ub = no_rows, _EMPTY
     else:
         A_ub = np.ascontiguousarray(np.atleast_2d(A_ub), dtype=float)
         if A_ub.shape[1] != n:
             raise SolverError(f"rate problem: A_ub must have {n} columns (one per joint), got "
                               f"shape {A_ub.shape}.")
         b_ub = _vector(problem.b_ub, A_ub.shape[0], "b_ub (one entry per row of A_ub)")
-    x_ref = np.zeros(n) if problem.x_ref is None else _vector(problem.x_ref, n, "x_ref")
-    bad = _first_bad_value(J, b, lower, upper, A_ub, b_ub, x_ref)
-    if bad == 1:
+    x_ref = zero_ref if problem.x_ref is None else _vector(problem.x_ref, n, "x_ref")
+    arrays = ProblemArrays(J, b, lower, upper, A_ub, b_ub, x_ref)
+    if check_values:
+        raise_bad_value(first_bad_value(*arrays), arrays)
+    return arrays
+
+
+def raise_bad_value(code: int, arrays: ProblemArrays) -> None:
+    """Raise the :class:`SolverError` of a :func:`first_bad_value` code (nothing for 0)."""
+    if code == 1:
         raise SolverError("rate problem: J, b, A_ub, b_ub or x_ref contains NaN or inf; check "
                           "the Jacobian and the task samples (a NaN usually comes from an "
                           "unreachable target or a failed position solution).")
-    if bad >= 2:
-        i = bad - 2
+    if code >= 2:
+        i = code - 2
         raise SolverError(f"rate problem: the bound of joint {i + 1} is empty or NaN (lower "
-                          f"{lower[i]} > upper {upper[i]}); fix the rate limits or linear rows.")
-    return ProblemArrays(J, b, lower, upper, A_ub, b_ub, x_ref)
+                          f"{arrays.lower[i]} > upper {arrays.upper[i]}); fix the rate limits or "
+                          "linear rows.")
 
 
 def make_result(arrays: ProblemArrays, x: np.ndarray, solved: bool, iterations: int,
@@ -137,7 +159,7 @@ def make_result(arrays: ProblemArrays, x: np.ndarray, solved: bool, iterations: 
         x = np.asarray(x, dtype=float)
         stats = residual_and_violation(*arrays[:6], x)
     residual, bnorm, violation, scale = stats
-    if not (np.isfinite(residual) and np.isfinite(violation)):
+    if not (math.isfinite(residual) and math.isfinite(violation)):
         return RateResult(np.zeros_like(x), False, float(np.linalg.norm(arrays.b)), iterations,
                           f"{message}; non-finite solution replaced by zeros")
     ok = solved

@@ -18,7 +18,7 @@ import numpy as np
 from numba import njit
 
 from ..optim.simplex import simplex_solve
-from .arrays import residual_and_violation
+from .arrays import first_bad_value, residual_and_violation
 
 
 @njit(cache=True)
@@ -27,9 +27,13 @@ def least_absolute_lp(J, b, lower, upper, A_ub, b_ub, x_ref, delta_rel, max_iter
 
     Returns: (status, x (n,), simplex iterations, stats), status from
     :mod:`pipeline.optim.simplex`, stats the :func:`~pipeline.rates.arrays.residual_and_violation`
-    of x.
+    of x; status −c < 0 when the values are unusable (see
+    :func:`~pipeline.rates.least_squares.least_squares_qp`).
     """
     m, n = J.shape
+    bad = first_bad_value(J, b, lower, upper, A_ub, b_ub, x_ref)
+    if bad:
+        return -bad, np.zeros(n), 0, (0.0, 0.0, 0.0, 1.0)
     n_ref = n if (delta_rel > 0.0 and m < n) else 0
     nv = n + 2 * m + 2 * n_ref
     jmax = 0.0

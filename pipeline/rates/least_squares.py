@@ -16,7 +16,7 @@ import numpy as np
 from numba import njit
 
 from ..optim.qp import qp_solve
-from .arrays import residual_and_violation
+from .arrays import first_bad_value, residual_and_violation
 
 
 
@@ -47,9 +47,13 @@ def least_squares_qp(J, b, lower, upper, A_ub, b_ub, x_ref, eps_rel, max_outer, 
         max_outer: see the module docstring; tol: relative feasibility tolerance.
     Returns: (status, x (n,), active-set iterations, stats) with status from
     :mod:`pipeline.optim.qp` and stats the :func:`~pipeline.rates.arrays.residual_and_violation`
-    of x.
+    of x; status −c < 0 when the values are unusable (c from
+    :func:`~pipeline.rates.arrays.first_bad_value`; nothing solved).
     """
     n = J.shape[1]
+    bad = first_bad_value(J, b, lower, upper, A_ub, b_ub, x_ref)
+    if bad:
+        return -bad, np.zeros(n), 0, (0.0, 0.0, 0.0, 1.0)
     H, f, eps = normal_equations(J, b, eps_rel)
     A_eq = np.zeros((0, n))
     status, x, lam, it = qp_solve(H, f, A_ub, b_ub, A_eq, np.zeros(0), lower, upper, eps,

@@ -56,6 +56,6 @@ class LSMRateSolver:
             else:
                 d = minimum_norm_solution(J, r, self.rank_tol)
         except SolverError:
-            return make_result(arrays, x_ref, False, 0, "lsm: J rank deficient (singular "
+            return make_result(arrays, x_ref.copy(), False, 0, "lsm: J rank deficient (singular "
                                "configuration), x = x_ref", self.residual_tol)
         return make_result(arrays, x_ref + d, True, 1, "lsm: least squares", self.residual_tol)

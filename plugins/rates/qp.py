@@ -21,7 +21,7 @@ import numpy as np
 from pipeline.errors import ConfigError
 from pipeline.optim.qp import INFEASIBLE, OPTIMAL, STATUS_NAMES, box_rows
 from pipeline.protocols import RateProblem, RateResult
-from pipeline.rates.arrays import make_result, problem_arrays
+from pipeline.rates.arrays import make_result, problem_arrays, raise_bad_value
 from pipeline.rates.least_squares import least_squares_qp, normal_equations
 
 OWN_BACKENDS = ("active_set", "wolfe")
@@ -83,15 +83,17 @@ class QPRateSolver:
             raise ConfigError(f"rates.max_outer must be ≥ 1, got {self.max_outer}.")
 
     def solve(self, problem: RateProblem) -> RateResult:
-        arrays = problem_arrays(problem)
         if self.backend in OWN_BACKENDS:
+            arrays = problem_arrays(problem, check_values=False)
             status, x, it, stats = least_squares_qp(*arrays, float(self.regularization),
                                                     int(self.max_outer), float(self.tolerance))
+            if status < 0:
+                raise_bad_value(-status, arrays)
             return make_result(arrays, x, status == OPTIMAL, it,
                                f"{self.backend}: {STATUS_NAMES[status]}", self.residual_tol,
                                stats=stats)
         self.check()
-        return self._solve_qpsolvers(arrays)
+        return self._solve_qpsolvers(problem_arrays(problem))
 
     def _solve_qpsolvers(self, arrays) -> RateResult:
         import qpsolvers

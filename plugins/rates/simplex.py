@@ -9,7 +9,7 @@ from __future__ import annotations
 from pipeline.errors import ConfigError
 from pipeline.optim.simplex import OPTIMAL, STATUS_NAMES
 from pipeline.protocols import RateProblem, RateResult
-from pipeline.rates.arrays import make_result, problem_arrays
+from pipeline.rates.arrays import make_result, problem_arrays, raise_bad_value
 from pipeline.rates.least_absolute import least_absolute_lp
 
 
@@ -34,7 +34,9 @@ class SimplexRateSolver:
             raise ConfigError(f"rates.delta must be ≥ 0 (e.g. 1e-6), got {self.delta}.")
 
     def solve(self, problem: RateProblem) -> RateResult:
-        arrays = problem_arrays(problem)
+        arrays = problem_arrays(problem, check_values=False)
         status, x, it, stats = least_absolute_lp(*arrays, float(self.delta), int(self.max_iter))
+        if status < 0:
+            raise_bad_value(-status, arrays)
         return make_result(arrays, x, status == OPTIMAL, it, f"simplex: {STATUS_NAMES[status]}",
                            self.residual_tol, stats=stats)
