@@ -29,6 +29,7 @@ transient:
   gravity: true
   inertia: true
   load_fit_degree: null  # the study's option: fit the loads by a polynomial in time
+  initial: rest          # rest (u = u' = 0, the study) | static (start from the static sag)
 
 progress: true           # progress bars on stderr for long stages
 

@@ -7,18 +7,25 @@ nothing written) or 1 (a stage failed; ``result.h5`` has ``status=failed``).
 
 from __future__ import annotations
 
-import logging
-import sys
-import traceback
-from pathlib import Path
+import os
 
-import hydra
-from hydra.core.hydra_config import HydraConfig
-from omegaconf import DictConfig, OmegaConf
-from omegaconf.errors import OmegaConfBaseException
+# The models of a run are small: multi-threaded BLAS on a shared machine makes a 66×66
+# eigensolve ~5× slower. Set these variables yourself to override (before numpy loads).
+for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+    os.environ.setdefault(_var, "1")
 
-from .errors import ConfigError, FlexarmError
-from .registry import CONFIG_DIR, register_entry_point_plugins
+import logging  # noqa: E402
+import sys  # noqa: E402
+import traceback  # noqa: E402
+from pathlib import Path  # noqa: E402
+
+import hydra  # noqa: E402
+from hydra.core.hydra_config import HydraConfig  # noqa: E402
+from omegaconf import DictConfig, OmegaConf  # noqa: E402
+from omegaconf.errors import OmegaConfBaseException  # noqa: E402
+
+from .errors import ConfigError, FlexarmError  # noqa: E402
+from .registry import CONFIG_DIR, register_entry_point_plugins  # noqa: E402
 
 log = logging.getLogger("flexarm")
 

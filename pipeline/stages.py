@@ -213,14 +213,14 @@ def run_transient(ctx: RunContext, plan: Plan, data: ResultData) -> None:
                          f"({t1 - t0:.4g} s); lower n_steps or dt.")
     t = t0 + dt * np.arange(n_steps + 1)
     q, qd, qdd = _joint_motion_at(ctx, t)
-    if True:
-        res = transient_stage(ctx.robot, _structure(ctx), t, q, qd, qdd, plan.linsolver,
-                              beta=float(opts.get("beta", 0.25)),
-                              gamma=float(opts.get("gamma", 0.5)), damping=opts.get("damping"),
-                              update_matrices=bool(opts.get("update_matrices", True)),
-                              gravity=bool(opts.get("gravity", True)),
-                              inertia=bool(opts.get("inertia", True)),
-                              load_fit_degree=opts.get("load_fit_degree"))
+    res = transient_stage(ctx.robot, _structure(ctx), t, q, qd, qdd, plan.linsolver,
+                          beta=float(opts.get("beta", 0.25)), gamma=float(opts.get("gamma", 0.5)),
+                          damping=opts.get("damping"),
+                          update_matrices=bool(opts.get("update_matrices", True)),
+                          gravity=bool(opts.get("gravity", True)),
+                          inertia=bool(opts.get("inertia", True)),
+                          load_fit_degree=opts.get("load_fit_degree"),
+                          initial=str(opts.get("initial", "rest")))
     ctx.outputs["transient"] = res
     data.add("/transient/t", res.t, "s")
     data.add("/transient/tip_displacement", res.tip_displacement, "m")
