@@ -126,13 +126,85 @@ def _lp(grad, F, JF, C, JC, ceq, dlo, dhi, active, rho, s_fixed):
 
 
 @njit(cache=True)
+def _lp_elastic(F, JF, C, JC, ceq, dlo, dhi, active, rho):
+    """The partial step when the full linearised task step does not fit the move limits:
+    min ‖F + J_F Δq‖₁ + 10·(constraint violations) + 10⁻³‖Δq‖₁ over the box, in y = Δq/ρ.
+
+    Returns (status, Δq (n,), achieved task fraction 1 − ‖F + J_F Δq‖₁/‖F‖₁).
+    """
+    n = dlo.shape[0]
+    k = active.shape[0]
+    m = F.shape[0]
+    p = C.shape[0]
+    n_eq = m
+    for i in range(p):
+        if ceq[i]:
+            n_eq += 1
+    n_ub = p - (n_eq - m)
+    # variables: y+ (k), y- (k), r+ (n_eq), r- (n_eq), u (n_ub)
+    nv = 2 * k + 2 * n_eq + n_ub
+    c = np.zeros(nv)
+    lb = np.zeros(nv)
+    ub = np.full(nv, np.inf)
+    for a in range(k):
+        j = active[a]
+        c[a] = 1e-3
+        c[k + a] = 1e-3
+        ub[a] = max(dhi[j], 0.0) / rho
+        ub[k + a] = max(-dlo[j], 0.0) / rho
+    A_eq = np.zeros((n_eq, nv))
+    b_eq = np.zeros(n_eq)
+    A_ub = np.zeros((n_ub, nv))
+    b_ub = np.zeros(n_ub)
+    for i in range(m):
+        for a in range(k):
+            A_eq[i, a] = JF[i, active[a]]
+            A_eq[i, k + a] = -JF[i, active[a]]
+        b_eq[i] = -F[i] / rho
+    r_eq = m
+    r_ub = 0
+    for i in range(p):
+        if ceq[i]:
+            row = A_eq[r_eq]
+            b_eq[r_eq] = -C[i] / rho
+            r_eq += 1
+        else:
+            row = A_ub[r_ub]
+            b_ub[r_ub] = -C[i] / rho
+            row[2 * k + 2 * n_eq + r_ub] = -1.0
+            c[2 * k + 2 * n_eq + r_ub] = 10.0
+            r_ub += 1
+        for a in range(k):
+            row[a] = JC[i, active[a]]
+            row[k + a] = -JC[i, active[a]]
+    for i in range(n_eq):
+        A_eq[i, 2 * k + i] = -1.0
+        A_eq[i, 2 * k + n_eq + i] = 1.0
+        w = 1.0 if i < m else 10.0
+        c[2 * k + i] = w
+        c[2 * k + n_eq + i] = w
+    status, x, _, _ = simplex_solve(c, A_ub, b_ub, A_eq, b_eq, lb, ub, 0)
+    d = np.zeros(n)
+    for a in range(k):
+        d[active[a]] = rho * (x[a] - x[k + a])
+    before = 0.0
+    after = 0.0
+    for i in range(m):
+        before += abs(F[i]) / rho
+        after += x[2 * k + i] + x[2 * k + n_eq + i]
+    frac = 1.0 - after / before if before > 0.0 else 1.0
+    return status, d, max(0.0, min(frac, 1.0 - 1e-6))
+
+
+@njit(cache=True)
 def sla_lp_step(grad, F, JF, C, JC, ceq, dlo, dhi, active):
     """Solve the SLA LP of one iteration.
 
-    First with the linearised task equations as equality rows (s = 1) and the movement
-    gradient as objective; when that is infeasible within the move limits, the LP that
-    maximises the task fraction s, then the least-movement LP at that fraction. Variables are scaled by ρ = the largest task residual or
-    constraint violation, so that the simplex tolerances stay relative down to sub-nm steps.
+    First with the linearised task equations as equality rows (the full step) and the movement
+    gradient as objective; when that is infeasible within the move limits (or blocked by a
+    joint limit), the elastic LP of :func:`_lp_elastic` (the largest ℓ₁ decrease of the
+    linearised residual). Variables are scaled by ρ = the largest task residual or constraint
+    violation, so that the simplex tolerances stay relative down to sub-nm steps.
 
     Args:
         grad: (n,) gradient of the movement term U2 at q*. F (m,), JF (m, n): task residual and
@@ -140,7 +212,7 @@ def sla_lp_step(grad, F, JF, C, JC, ceq, dlo, dhi, active):
             on Δq (limits ∩ move limits). active: (k,) indices of the joints that may move.
 
     Returns:
-        (LP status, Δq (n,), s).
+        (LP status, Δq (n,), s) with s = 1 for the full step, < 1 for a partial one.
     """
     rho = 0.0
     for i in range(F.shape[0]):
@@ -152,14 +224,7 @@ def sla_lp_step(grad, F, JF, C, JC, ceq, dlo, dhi, active):
     status, d, s = _lp(grad, F, JF, C, JC, ceq, dlo, dhi, active, rho, 1.0)
     if status == OPTIMAL:
         return status, d, s
-    status, d, s = _lp(grad, F, JF, C, JC, ceq, dlo, dhi, active, rho, -1.0)
-    if status != OPTIMAL or s <= 0.0:
-        return status, d, s
-    # the largest task fraction with the least movement
-    status2, d2, s2 = _lp(grad, F, JF, C, JC, ceq, dlo, dhi, active, rho, s * (1.0 - 1e-9))
-    if status2 == OPTIMAL:
-        return status2, d2, s2
-    return status, d, s
+    return _lp_elastic(F, JF, C, JC, ceq, dlo, dhi, active, rho)
 
 
 @njit(cache=True)
