@@ -60,8 +60,9 @@ def _choice(cfg: Mapping[str, Any], group: str) -> str:
 
 
 def resolve_stages(cfg: Mapping[str, Any], samples: TaskSamples) -> tuple[str, ...]:
-    """The stages to run: ``cfg.stages`` checked against what the task/structure allow, or all
-    supported stages (in pipeline order) when ``stages`` is null."""
+    """The stages to run, in pipeline order: ``cfg.stages`` checked against what the task and
+    structure allow, plus the upstream stages they read from (``stages=[modal]`` also runs
+    ``task`` and ``kinematics``); every supported stage when ``stages`` is null."""
     has_structure = bool(cfg.get("structure"))
     reduction_name = _choice(cfg, "reduction") or "none"
     supported = {"task": True, "kinematics": True, "modal": has_structure,
@@ -90,14 +91,12 @@ def resolve_stages(cfg: Mapping[str, Any], samples: TaskSamples) -> tuple[str, .
                               f"arrives with {NOT_YET_AVAILABLE[s]}); remove it from stages.")
         if not supported[s]:
             raise ConfigError(f"stages: {s!r} cannot run for task={samples.name}: {why_not[s]}.")
-    ordered = [s for s in STAGE_ORDER if s in requested]
-    needs = {"kinematics": ["task"], "modal": ["kinematics"], "reduction": ["kinematics"],
-             "transient": ["kinematics"]}
-    for s in ordered:
-        missing = [n for n in needs.get(s, []) if n not in ordered]
-        if missing:
-            raise ConfigError(f"stages: {s!r} needs {missing} before it; add them, e.g. "
-                              f"stages=[{','.join(sorted(set(ordered) | set(missing), key=STAGE_ORDER.index))}].")
+    needs = {"kinematics": {"task"}, "modal": {"task", "kinematics"},
+             "reduction": {"task", "kinematics"}, "transient": {"task", "kinematics"}}
+    wanted = set(requested)
+    for s in requested:
+        wanted |= needs.get(s, set())  # upstream stages a requested stage reads from
+    ordered = [s for s in STAGE_ORDER if s in wanted]
     return tuple(ordered)
 
 

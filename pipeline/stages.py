@@ -64,6 +64,8 @@ def run_kinematics(ctx: RunContext, plan: Plan, data: ResultData) -> None:
     from .ik.tracking import track
 
     opts = plan.ik_options
+    # One untimed solve first, so that JIT compilation is not counted in the solve times.
+    plan.ik.solve(ctx.robot, ctx.samples.target(0), opts.seed, opts.previous)
     with progress_bar("kinematics: position IK", ctx.progress) as cb:
         ik = track(ctx.robot, plan.ik, ctx.samples, seed=opts.seed, previous=opts.previous,
                    stop_on_failure=opts.stop_on_failure, progress=cb, multistart=opts.multistart)

@@ -1,0 +1,49 @@
+"""End-to-end runs of the acceptance examples: modal analysis at the study's tip positions, the
+transient over the first plate side, and an unreachable task marked as failed."""
+
+from __future__ import annotations
+
+import h5py
+import numpy as np
+import pytest
+
+from .test_cli import flexarm
+
+
+@pytest.mark.parametrize("tip", [[2.0, 0.25, 0.5], [2.0, 0.125, 0.5], [1.0, 0.25, 0.5]])
+def test_t3r3_modal_at_the_study_positions(tmp_path, tip):
+    res = flexarm(tmp_path, "robot=t3r3", "structure=t3r3", "task=pose",
+                  f"task.position=[{','.join(map(str, tip))}]", "stages=[kinematics,modal]")
+    assert res.returncode == 0, res.stderr
+    with h5py.File(tmp_path / "run" / "result.h5") as f:
+        assert f.attrs["status"] == "complete"
+        freqs = f["/modal/frequencies_hz"][()]
+        assert freqs.shape == (1, 6) and f["/modal/frequencies_hz"].attrs["units"] == "Hz"
+        assert np.all(np.diff(freqs[0]) >= 0) and freqs[0, 0] > 1.0
+        np.testing.assert_allclose(f["/modal/tip"][0], tip, atol=1e-9)
+        assert f["/kinematics/q"][0, 2] < 0  # elbow-up branch
+        assert f["/fe/K"].attrs["shape"].tolist() == [66, 66]
+
+
+def test_t3r3_transient_over_the_first_plate_side(tmp_path):
+    res = flexarm(tmp_path, "robot=t3r3", "task=plate", "task.sides=[1]", "stages=[transient]")
+    assert res.returncode == 0, res.stderr
+    with h5py.File(tmp_path / "run" / "result.h5") as f:
+        assert f.attrs["status"] == "complete"
+        t = f["/transient/t"][()]
+        tip = f["/transient/tip_displacement"][()]
+        assert len(t) == 24 and np.allclose(np.diff(t), 0.01495)  # 23 steps, the study's dt
+        assert tip.shape == (24, 3) and np.all(tip[0] == 0)
+        assert 1e-5 < np.abs(tip).max() < 1e-2  # a millimetre-scale elastic response
+        assert f["/kinematics/qd"].shape == f["/kinematics/q"].shape
+
+
+def test_unreachable_task_point_fails_the_run_and_marks_the_sample(tmp_path):
+    res = flexarm(tmp_path, "robot=t3r3", "task=pose", "task.position=[4.0,0.0,0.5]",
+                  "stages=[kinematics]")
+    assert res.returncode == 1
+    assert "position IK failed at 1 of 1" in res.stderr and "Traceback" not in res.stderr
+    with h5py.File(tmp_path / "run" / "result.h5") as f:
+        assert f.attrs["status"] == "failed" and "kinematics" in f.attrs["error"]
+        assert not f["/kinematics/success"][0]
+        assert f["/kinematics/residual"][0] > 0.1
