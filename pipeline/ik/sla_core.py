@@ -237,6 +237,15 @@ def task_norm(F, rows):
 
 
 @njit(cache=True)
+def elastic_merit(F, C, ceq):
+    """‖F‖₁ + 10·(Σ max(g, 0) + Σ|h|): the merit of the elastic partial step."""
+    v = np.sum(np.abs(F))
+    for i in range(C.shape[0]):
+        v += 10.0 * (abs(C[i]) if ceq[i] else max(C[i], 0.0))
+    return v
+
+
+@njit(cache=True)
 def violation(C, ceq):
     """Largest constraint violation (max(g, 0) for inequalities, |h| for equalities)."""
     v = 0.0
@@ -388,6 +397,10 @@ def sla_loop(evaluate, params, q_start, q_prev, lower, upper, active, weights, r
         e2 = q_new - q_prev
         u2_new = np.sum(weights * e2 * e2)
         merit2 = theta2 + viol2
+        if not full:
+            # a partial (elastic ℓ₁) step is judged by the ℓ₁ merit it minimises
+            merit = elastic_merit(F, C, ceq)
+            merit2 = elastic_merit(F2, C2, ceq2)
         # filter: the task residual falls, or it does not grow (beyond tol) and U2 falls
         accept = merit2 <= (1.0 - 1e-4) * merit or (
             merit2 <= max(merit, tol) and u2_new < u2)
