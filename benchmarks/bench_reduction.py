@@ -1,7 +1,9 @@
 """Benchmark of the reduction plugins (SPEC §8): time per reduction and accuracy of f1…f6.
 
 Model: a clamped 1-D Euler–Bernoulli beam (DOF w, θ per node, consistent mass) with a tip mass,
-33 elements = 66 DOF (the size of the T3R3 model), 1,000 DOF and a 10⁴-DOF sparse version.
+33 elements = 66 DOF (the size of the T3R3 model), 1,000 DOF and 4,000 DOF (sparse). Finer 1-D
+meshes are not used: the condition number of a beam's K grows like n_el⁴ and beyond ~2,000
+elements even the full model's lowest frequency is limited by double-precision round-off.
 For n_retained = 8…15 the table gives the relative error (%) of f1…f6 of Guyan (ratio and
 iterative selection) and Craig–Bampton (n_retained // 2 modes, lowest-ratio interface) against
 the full model, and the median time of each reduction.
@@ -63,7 +65,7 @@ def main() -> None:
     methods = {"guyan": lambda n: Guyan(n), "guyan_iter": lambda n: Guyan(n, "iterative"),
                "cms": lambda n: CraigBampton(n)}
     results: dict = {}
-    for n_el in ((33, 200) if args.quick else (33, 500, 5000)):
+    for n_el in ((33, 200) if args.quick else (33, 500, 2000)):
         K, M = cantilever(n_el)
         full = lowest(K, M, 6)
         res = {"n_dof": K.shape[0], "full_hz": (np.sqrt(full) / 2 / np.pi).tolist(), "runs": {}}

@@ -201,15 +201,22 @@ def _reference_iterative_masters(K, M, n_keep):
             Kr, Mr = T.T @ K @ T, T.T @ M @ T
         else:
             Kr, Mr = K, M
-        keep = np.delete(keep, int(np.argmax(np.diag(Kr) / np.diag(Mr))))
+        ratio = np.diag(Kr) / np.diag(Mr)
+        worst = np.flatnonzero(ratio == ratio.max())[-1]    # ties: the highest DOF index
+        keep = np.delete(keep, worst)
     return keep
 
 
-def test_guyan_iterative_selection_matches_an_independent_reference():
-    K, M = (A.toarray() for A in beam_1d(8))
+@pytest.mark.parametrize("seed", [None, 1, 2])
+def test_guyan_iterative_selection_matches_an_independent_reference(seed):
+    if seed is None:
+        K, M = (A.toarray() for A in beam_1d(8))
+    else:
+        K, M = spring_mass_chain(14, rng=np.random.default_rng(seed))
     out = Guyan(5, selection="iterative").reduce(K, M)
-    np.testing.assert_array_equal(out.masters, _reference_iterative_masters(K, M, 5))
-    assert not np.array_equal(out.masters, Guyan(5).reduce(K, M).masters)
+    np.testing.assert_array_equal(out.masters, np.sort(_reference_iterative_masters(K, M, 5)))
+    if seed is None:
+        assert not np.array_equal(out.masters, Guyan(5).reduce(K, M).masters)
 
 
 def test_forced_interface_dofs_are_guyan_masters():

@@ -69,8 +69,10 @@ def ratio_ranking(K, M) -> np.ndarray:
 
 
 def iterative_masters(K, M, n_keep: int, who: str, max_dofs: int = 3000) -> np.ndarray:
-    """Masters chosen one at a time: condense the DOF with the largest K_ii/M_ii, update the
-    condensed K and M (rank-one Schur updates), re-rank, repeat until ``n_keep`` remain.
+    """Masters chosen one at a time: condense the DOF with the largest K_ii/M_ii (ties: the
+    highest DOF index, as in the single ranking), update the condensed K and M in place
+    (rank-one Schur updates of the leading block after swapping that DOF last), re-rank,
+    repeat until ``n_keep`` remain. Returns the kept DOF (unsorted).
 
     Dense O(N³); refused above ``max_dofs`` (use the single ranking there).
     """
@@ -81,21 +83,27 @@ def iterative_masters(K, M, n_keep: int, who: str, max_dofs: int = 3000) -> np.n
     Kc = K.toarray() if sp.issparse(K) else np.array(K, dtype=float)
     Mc = M.toarray() if sp.issparse(M) else np.array(M, dtype=float)
     keep = np.arange(N)
-    while keep.size > n_keep:
-        s = int(ratio_ranking(Kc, Mc)[-1])
-        kss = Kc[s, s]
+    for last in range(N - 1, n_keep - 1, -1):
+        k, m = np.diag(Kc)[:last + 1], np.diag(Mc)[:last + 1]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            ratio = np.where(m > 0, k / m, np.inf)
+        ties = np.flatnonzero(ratio == ratio.max())
+        s = int(ties[np.argmax(keep[ties])])
+        if s != last:                                   # move DOF s to position `last`
+            for A in (Kc, Mc):
+                A[[s, last], :] = A[[last, s], :]
+                A[:, [s, last]] = A[:, [last, s]]
+            keep[[s, last]] = keep[[last, s]]
+        kss = Kc[last, last]
         if not kss > 0.0:
-            raise SolverError(f"{who}: condensing DOF {keep[s]} needs K_ss > 0, got {kss:.3g}: "
-                              "the structure is unsupported or the DOF has no stiffness. Add "
-                              "supports, or keep that DOF as a master.")
-        rest = np.delete(np.arange(keep.size), s)
-        t = -Kc[s, rest] / kss
-        ks, ms = Kc[rest, s], Mc[rest, s]
-        Kc = Kc[np.ix_(rest, rest)] + np.outer(ks, t)
-        Mc = (Mc[np.ix_(rest, rest)] + np.outer(ms, t) + np.outer(t, ms)
-              + Mc[s, s] * np.outer(t, t))
-        keep = keep[rest]
-    return keep
+            raise SolverError(f"{who}: condensing DOF {keep[last]} needs K_ss > 0, got "
+                              f"{kss:.3g}: the structure is unsupported or the DOF has no "
+                              "stiffness. Add supports, or keep that DOF as a master.")
+        t = -Kc[last, :last] / kss
+        ks, ms = Kc[:last, last].copy(), Mc[:last, last].copy()
+        Kc[:last, :last] += np.outer(ks, t)
+        Mc[:last, :last] += np.outer(ms, t) + np.outer(t, ms + Mc[last, last] * t)
+    return keep[:n_keep]
 
 
 def static_modes(K, kept: np.ndarray, who: str) -> np.ndarray:
