@@ -24,6 +24,7 @@ from numba import njit
 from ..robot.dh_numba import dh_arrays, dh_frames, frames_point_jacobian
 from ..robot.model import RobotModel
 from .constraints import LINEAR, ConstraintSet, evaluate_python, geometric_value
+from .sla_core import bind_loop
 from .so3 import task_residual
 
 _LWA = pin.ReferenceFrame.LOCAL_WORLD_ALIGNED
@@ -60,6 +61,10 @@ def dh_evaluate(params, q):
             pos, Jp = frames_point_jacobian(frames, modified, prismatic, link[i], point[i], 3)
             C[i], JC[i] = geometric_value(kind[i], pos, Jp, vec[i], scalar[i])
     return F, JF, C, JC, equality
+
+
+#: the SLA loop (:func:`pipeline.ik.sla_core.sla_loop`) compiled on :func:`dh_evaluate`
+sla_solve_dh = njit(cache=True)(bind_loop(dh_evaluate, "sla_solve_dh"))
 
 
 @dataclass
@@ -113,3 +118,7 @@ def python_evaluate(params: PythonParams, q: np.ndarray):
 
     C, JC, eq = evaluate_python(cs, robot, q, point_kinematics)
     return F, JF, C, JC, eq
+
+
+#: the SLA loop in plain Python on :func:`python_evaluate` (Pinocchio, constraint hooks)
+sla_solve_python = bind_loop(python_evaluate, "sla_solve_python")

@@ -18,12 +18,15 @@ once below tolerance, the movement U2 = ‖q − q⁰‖²_W must fall. Once the
 cut by an exact line search of U2 along the LP direction and the move limit Δ adapts to it, which
 converges the minimum-movement (null-space) part of redundant arms.
 
-:func:`sla_loop` is the loop as plain Python; :data:`sla_loop_compiled` the same function compiled
-by numba, called with a compiled kinematics evaluator (no Python per iteration).
+:func:`sla_loop` is the loop, written once; :func:`bind_loop` makes a copy bound to one kinematics
+evaluator — compiled with numba for a compiled evaluator (:func:`pipeline.ik.evaluators.sla_solve_dh`,
+no Python per iteration) or plain Python for Pinocchio (``sla_solve_python``).
 ``evaluate(params, q) -> (F (m,), J_F (m, n), c (p,), J_c (p, n), equality (p,))``.
 """
 
 from __future__ import annotations
+
+import types
 
 import numpy as np
 from numba import njit
@@ -289,11 +292,13 @@ def min_norm_correction(F, JF, active):
     return out
 
 
-def sla_loop(evaluate, params, q_start, q_prev, lower, upper, active, weights, rows, opts):
+def sla_loop(params, q_start, q_prev, lower, upper, active, weights, rows, opts):
     """Run SLA iterations from ``q_start`` (inside the limits).
 
+    ``evaluate`` is a global of the function: use a copy made by :func:`bind_loop`.
+
     Args:
-        evaluate: kinematics evaluator (see the module docstring); params: its data.
+        params: data of the evaluator.
         q_start, q_prev: (n,) start and previous configuration (minimum-movement reference).
         lower, upper: (n,) joint limits. active: (k,) int indices of the joints that move.
         weights: (n,) weights W of the movement term. rows: 1, 2 or 3 (see task_norm).
@@ -422,4 +427,18 @@ def sla_loop(evaluate, params, q_start, q_prev, lower, upper, active, weights, r
                 return q, STALLED, it, theta, viol, perturbs
 
 
-sla_loop_compiled = njit(cache=True)(sla_loop)
+evaluate = None  # the kinematics evaluator of sla_loop; bound per copy by bind_loop
+
+
+def bind_loop(evaluator, name: str):
+    """A copy of :func:`sla_loop` whose global ``evaluate`` is ``evaluator``.
+
+    Plain Python for a Python evaluator; wrap it in ``njit(cache=True)`` for a compiled one (the
+    evaluator is then an ordinary global of the compiled function, so numba caches it on disk).
+    """
+    glob = dict(sla_loop.__globals__)
+    glob["evaluate"] = evaluator
+    fn = types.FunctionType(sla_loop.__code__, glob, name, sla_loop.__defaults__)
+    fn.__qualname__ = name
+    fn.__doc__ = sla_loop.__doc__
+    return fn

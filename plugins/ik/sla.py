@@ -20,7 +20,8 @@ import numpy as np
 
 from pipeline.ik.constraints import ConstraintSet, parse_constraints
 from pipeline.ik.problem import IKProblem, finish, make_problem, position_joints, wrist_targets
-from pipeline.ik.sla_core import CONVERGED, MAX_ITER, STALLED, sla_loop, sla_loop_compiled, sla_options
+from pipeline.ik.evaluators import sla_solve_dh, sla_solve_python
+from pipeline.ik.sla_core import CONVERGED, MAX_ITER, STALLED, sla_options
 from pipeline.protocols import IKResult, PoseTarget
 from pipeline.robot.model import RobotModel
 
@@ -88,10 +89,11 @@ class SLA:
         evaluate, params, compiled = problem.evaluator(**override)
         robot = problem.robot
         w = np.ones(robot.n) if self.weights is None else np.asarray(self.weights, float)
-        loop = sla_loop_compiled if compiled else sla_loop
-        rows = params[7] if compiled else params.rows
-        return loop(evaluate, params, q, problem.q_prev, robot.lower, robot.upper,
-                    active, w, rows, self._options())
+        if compiled:
+            return sla_solve_dh(params, q, problem.q_prev, robot.lower, robot.upper, active, w,
+                                params[7], self._options())
+        return sla_solve_python(params, q, problem.q_prev, robot.lower, robot.upper, active, w,
+                                params.rows, self._options())
 
     def solve(self, robot: RobotModel, target: PoseTarget, q_start: np.ndarray,
               q_previous: np.ndarray | None = None) -> IKResult:
