@@ -18,5 +18,5 @@ max_acceleration: [450, 450, 450, 450, 900, 900, 900]
 position_joints: 4
 seed: [91.21, -10.99, 16.35, 13.71, 0.5796, -89.81, -63.14]   # the study's previous configuration
 workpieces:
-  plate: {center: [0.3, 0.3, -0.6], normal: [0, 0, 1], first_side: [1, 0, 0]}
+  plate: {center: [0.5, 0.2, -0.5], normal: [1, 0, 0], first_side: [0, 0, 1]}
   stepped_shaft: {scale: 1.0, offset: [0.0, 0.0, -1.0]}

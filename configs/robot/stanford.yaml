@@ -17,5 +17,5 @@ max_acceleration: [450, 450, 2.5, 900, 900, 900]
 position_joints: 3
 seed: [90, 45, 0.4, 0, 0, 0]
 workpieces:
-  plate: {center: [0.0, 0.45, 0.2], normal: [0, 1, 0], first_side: [0, 0, 1]}
+  plate: {center: [0.0, 0.4, 0.0], normal: [0, 1, 0], first_side: [0, 0, 1]}
   stepped_shaft: {scale: 0.85, offset: [0.0, 0.0, 0.0]}

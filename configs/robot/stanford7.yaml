@@ -19,5 +19,5 @@ max_acceleration: [2.5, 450, 450, 2.5, 900, 900, 900]
 position_joints: 4
 seed: [0.0, 90, 135, 0.3, 0, 0, 0]
 workpieces:
-  plate: {center: [0.0, 0.45, 0.2], normal: [0, 1, 0], first_side: [0, 0, 1]}
+  plate: {center: [0.0, 0.4, 0.0], normal: [0, 1, 0], first_side: [0, 0, 1]}
   stepped_shaft: {scale: 0.85, offset: [0.0, 0.0, 0.0]}

@@ -12,8 +12,8 @@ dh:
   - [0, 0.0, 0.0, 0]
 joint_types: [R, R, R, R, R, R]
 joint_names: [waist, shoulder, elbow, wrist_roll, wrist_pitch, wrist_yaw]
-lower: [-170, -60, -170, -180, -120, -270]    # project choice
-upper: [170, 150, 170, 180, 120, 270]
+lower: [-170, -90, -175, -180, -120, -270]    # project choice: the stepped shaft (0.4 m from the base) needs theta2 up to 195, theta3 down to -170.4
+upper: [170, 200, 175, 180, 120, 270]
 max_velocity: [90, 90, 90, 180, 180, 180]    # deg/s, project choice
 max_acceleration: [450, 450, 450, 900, 900, 900]
 position_joints: 3        # joints that place the wrist centre (decoupled solution)
