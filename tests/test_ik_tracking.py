@@ -110,16 +110,21 @@ def test_failure_is_reported_and_tracking_continues(robots):
     assert all(m.startswith("skipped") for m in stopped.messages[6:])
 
 
-def test_multistart_when_the_seed_fails(robots):
+def test_multistart_for_a_far_first_sample(robots):
     robot = robots["t3r3"]
+    data = kinematics.make_data(robot)
     q_goal = np.array([-150, 25, 160, 0, 0, 0]) * DEG  # reach behind, elbow folded
-    target = kinematics.tool_pose(robot, kinematics.make_data(robot), q_goal)[:3, 3]
+    target = kinematics.tool_pose(robot, data, q_goal)[:3, 3]
     seed = np.array([0, 45, -60, 0, 0, 0]) * DEG
     samples = samples_from(target[None])
-    assert not SLA().solve(robot, samples.target(0), seed).success
+    direct = SLA().solve(robot, samples.target(0), seed)
     tr = track(robot, SLA(), samples, seed, multistart=32)
     assert tr.success[0], tr.messages[0]
-    assert "multi-start" in tr.messages[0]
+    assert np.linalg.norm(kinematics.tool_pose(robot, data, tr.q[0])[:3, 3] - target) < 1e-10
+    # a far first solution triggers the multi-start search, which keeps the closest one
+    assert np.linalg.norm(tr.q[0] - seed) <= np.linalg.norm(direct.q - seed) + 1e-12
+    none = track(robot, SLA(), samples_from(np.array([[9.0, 0, 0]])), seed, multistart=4)
+    assert not none.success[0] and "also from 4 other starts" in none.messages[0]
 
 
 def test_progress_callback(robots):
