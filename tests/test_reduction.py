@@ -259,6 +259,7 @@ def test_large_sparse_cms_modes_are_eigenvectors():
 def test_cms_sparse_eigen_path_matches_dense(monkeypatch):
     from plugins.reduction import cms
     monkeypatch.setattr(cms, "DENSE_EIGEN_LIMIT", 50)        # force ARPACK on 196 free DOF
+    monkeypatch.setattr(condensation, "SPARSE_MIN_DOFS", 0)  # and keep the input sparse
     K, M = beam_1d(100)
     I = [0, 1, 198, 199]
     red_sparse = CraigBampton(10, n_modes=6).reduce(K, M, interface=I)

@@ -55,6 +55,14 @@ def check_indices(idx, N: int, who: str) -> np.ndarray:
     return out
 
 
+def dense_if_small(A):
+    """``A`` as a dense ndarray when it is sparse with at most SPARSE_MIN_DOFS rows (LAPACK on
+    small dense blocks beats sparse indexing and SuperLU), else unchanged."""
+    if sp.issparse(A) and A.shape[0] <= SPARSE_MIN_DOFS:
+        return A.toarray()
+    return A
+
+
 def diagonal(A) -> np.ndarray:
     """(N,) diagonal of a dense or sparse matrix."""
     return np.asarray(A.diagonal(), dtype=float).copy()
@@ -114,7 +122,7 @@ def static_modes(K, kept: np.ndarray, who: str) -> np.ndarray:
     T[kept, np.arange(kept.size)] = 1.0
     if rest.size == 0 or kept.size == 0:
         return T
-    if sp.issparse(K) and N > SPARSE_MIN_DOFS:
+    if sp.issparse(K):
         Kc = sp.csc_matrix(K)
         Krr, Krk = Kc[rest][:, rest], Kc[rest][:, kept].toarray()
         try:
@@ -125,7 +133,7 @@ def static_modes(K, kept: np.ndarray, who: str) -> np.ndarray:
             raise _singular_rest(who)
         T[rest] = -lu.solve(Krk)
     else:
-        Kd = K.toarray() if sp.issparse(K) else np.asarray(K, dtype=float)
+        Kd = np.asarray(K, dtype=float)
         Krr, Krk = Kd[np.ix_(rest, rest)], Kd[np.ix_(rest, kept)]
         try:
             c = sla.cho_factor(Krr, check_finite=False)

@@ -8,8 +8,8 @@ import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
 from pipeline.errors import ConfigError, SolverError
-from pipeline.linalg.condensation import (check_count, check_indices, check_pair, project,
-                                          ratio_ranking, static_modes)
+from pipeline.linalg.condensation import (check_count, check_indices, check_pair, dense_if_small,
+                                          project, ratio_ranking, static_modes)
 from pipeline.protocols import ReducedModel
 
 WHO = "reduction=cms"
@@ -67,6 +67,7 @@ class CraigBampton:
         """T_E = [Ψ Φ] (N, n_I + r): constraint modes Ψ (Ψ_I = I, Ψ_F = −K_FF⁻¹K_FI) and the
         fixed-interface modes Φ (zero on I); K_r = T_EᵀKT_E, M_r = T_EᵀMT_E; masters = I."""
         N = check_pair(K, M, WHO)
+        K, M = dense_if_small(K), dense_if_small(M)
         n = check_count(self.n_retained, "n_retained", 1, N)
         I = self._interface(K, M, N, n, interface)
         r = n - I.size

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from pipeline.errors import ConfigError
-from pipeline.linalg.condensation import (check_count, check_indices, check_pair,
+from pipeline.linalg.condensation import (check_count, check_indices, check_pair, dense_if_small,
                                           iterative_masters, project, ratio_ranking, static_modes)
 from pipeline.protocols import ReducedModel
 
@@ -31,6 +31,7 @@ class Guyan:
         """T = [I; −K_ss⁻¹K_sm] (N, n_retained) in the original DOF order, K_r = TᵀKT,
         M_r = TᵀMT. ``interface`` DOF, if given, are always masters."""
         N = check_pair(K, M, WHO)
+        K, M = dense_if_small(K), dense_if_small(M)
         n = check_count(self.n_retained, "n_retained", 1, N)
         if self.selection not in SELECTIONS:
             raise ConfigError(f"reduction.selection={self.selection!r} is not known; use one of "
