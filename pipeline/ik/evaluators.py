@@ -67,6 +67,47 @@ def dh_evaluate(params, q):
 sla_solve_dh = njit(cache=True)(bind_loop(dh_evaluate, "sla_solve_dh"))
 
 
+@njit(cache=True)
+def sla_track_dh(static, positions, rotations, rows, cons, q_start, q_prev, lower, upper, active,
+                 weights, opts):
+    """SLA along a sequence of targets in one compiled call (tracking of a DH robot).
+
+    Args:
+        static: (modified, table, prismatic, base, tool) of :func:`dh_params`.
+        positions: (N, 3), rotations: (N, 3, 3) targets. rows: task rows (1 or 3).
+        cons: the constraint arrays (kind, link, point, vec, scalar, linear, equality).
+        q_start, q_prev: (n,) start and movement reference of the first target; each later
+            target starts from (and refers to) the last converged solution.
+
+    Returns:
+        (Q (N, n), status (N,), iterations (N,), θ (N,), violation (N,)).
+    """
+    N = positions.shape[0]
+    n = q_start.shape[0]
+    Q = np.empty((N, n))
+    status = np.empty(N, np.int64)
+    iters = np.empty(N, np.int64)
+    theta = np.empty(N)
+    viol = np.empty(N)
+    qs = q_start.copy()
+    qp = q_prev.copy()
+    for k in range(N):
+        params = (static[0], static[1], static[2], static[3], static[4],
+                  np.ascontiguousarray(positions[k]), np.ascontiguousarray(rotations[k]), rows,
+                  cons[0], cons[1], cons[2], cons[3], cons[4], cons[5], cons[6])
+        q, st, it, th, vi, _ = sla_solve_dh(params, qs, qp, lower, upper, active, weights, rows,
+                                            opts)
+        Q[k] = q
+        status[k] = st
+        iters[k] = it
+        theta[k] = th
+        viol[k] = vi
+        if st == 0:
+            qs = q.copy()
+            qp = q.copy()
+    return Q, status, iters, theta, viol
+
+
 @dataclass
 class PythonParams:
     """Data of :func:`python_evaluate`: robot, Pinocchio workspace, task point, target, rows,

@@ -133,7 +133,14 @@ def finish(problem: IKProblem, q: np.ndarray, iterations: int, method_ok: bool,
     pos = float(np.linalg.norm(F[:3]))
     residual = max(pos, float(np.linalg.norm(F[3:]))) if problem.rows == 3 else pos
     viol = float(max([0.0] + [abs(c) if e else c for c, e in zip(C, eq)]))
-    inside = problem.robot.within_limits(q)
+    return make_result(q, residual, viol, problem.robot.within_limits(q), iterations, method_ok,
+                       method_message, tol, problem.notes)
+
+
+def make_result(q: np.ndarray, residual: float, viol: float, inside: bool, iterations: int,
+                method_ok: bool, method_message: str, tol: float,
+                notes: list[str] | tuple = ()) -> IKResult:
+    """The IKResult of a checked answer (residual m/rad, constraint violation, limits)."""
     ok = method_ok and residual < tol and inside and viol < tol
     parts = []
     if residual >= tol:
@@ -145,8 +152,8 @@ def finish(problem: IKProblem, q: np.ndarray, iterations: int, method_ok: bool,
         parts.append(f"constraints violated by {viol:.3g}")
     if not method_ok or not parts:
         parts.append(method_message)
-    return IKResult(q=np.asarray(q, float).copy(), success=bool(ok), residual=residual,
-                    iterations=int(iterations), message="; ".join(parts + problem.notes))
+    return IKResult(q=np.asarray(q, float).copy(), success=bool(ok), residual=float(residual),
+                    iterations=int(iterations), message="; ".join(parts + list(notes)))
 
 
 def link_point_positions(robot: RobotModel, q: np.ndarray, link: int,

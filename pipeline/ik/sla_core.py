@@ -272,6 +272,29 @@ def perturbation(q, lower, upper, active, size, count):
 
 
 @njit(cache=True)
+def effective_joints(JF, JC, active):
+    """Number of active joints that move the task or a constraint (non-zero Jacobian column);
+    joints without influence (e.g. the wrist for a wrist-centre target) do not make a problem
+    redundant."""
+    big = 0.0
+    for a in range(active.shape[0]):
+        j = active[a]
+        for i in range(JF.shape[0]):
+            big = max(big, abs(JF[i, j]))
+    count = 0
+    for a in range(active.shape[0]):
+        j = active[a]
+        col = 0.0
+        for i in range(JF.shape[0]):
+            col = max(col, abs(JF[i, j]))
+        for i in range(JC.shape[0]):
+            col = max(col, abs(JC[i, j]))
+        if col > 1e-12 * big:
+            count += 1
+    return count
+
+
+@njit(cache=True)
 def min_norm_correction(F, JF, active):
     """Δq (n,) = −J⁺F over the active joints (minimum-norm Newton step, J of full row rank);
     zero when J J ᵀ is singular."""
@@ -321,7 +344,7 @@ def sla_loop(params, q_start, q_prev, lower, upper, active, weights, rows, opts)
     for i in range(ceq.shape[0]):
         if ceq[i]:
             n_eq += 1
-    redundant = active.shape[0] > n_eq
+    redundant = effective_joints(JF, JC, active) > n_eq
     theta = task_norm(F, rows)
     viol = violation(C, ceq)
     e = q - q_prev

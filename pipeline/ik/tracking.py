@@ -4,7 +4,9 @@ The first sample starts from the seed; when that fails (or lands far from the re
 small deterministic multi-start search inside the joint limits is tried and the successful
 solution closest to the reference configuration is kept. A failed sample is reported (message, residual, ``success=False``) and
 the next sample starts from the last successful solution; with ``stop_on_failure`` the remaining
-samples are marked skipped.
+samples are marked skipped. A solver may offer ``solve_sequence(robot, samples, first, q_start)``
+(the sla plugin does, for DH robots) to solve samples 1… in one compiled call with the same
+rules; their ``solve_time_s`` is then the batch time shared in proportion to the iterations.
 """
 
 from __future__ import annotations
@@ -120,14 +122,29 @@ def track(robot: RobotModel, solver: PositionIK, samples: TaskSamples, seed: np.
     times = np.zeros(N)
     messages = [""] * N
     last_good = None
+    batch: list[IKResult] | None = None
     for k in range(N):
         t0 = time.perf_counter()
         if k == 0:
             res = _first_sample(robot, solver, samples, seed, ref, multistart)
+        elif batch is not None:
+            res = batch[k - 1]
         else:
             start = q[k - 1] if last_good is None else last_good
-            res = solver.solve(robot, samples.target(k), start, start)
-        times[k] = time.perf_counter() - t0
+            sequence = getattr(solver, "solve_sequence", None)
+            if k == 1 and sequence is not None and N > 1:
+                # the whole rest of the task in one compiled call; per-sample times are the
+                # batch time shared in proportion to the iterations
+                batch = sequence(robot, samples, 1, start)
+                if batch is not None:
+                    elapsed = time.perf_counter() - t0
+                    its = np.array([max(r.iterations, 1) for r in batch], float)
+                    times[1:] = elapsed * its / its.sum()
+                    res = batch[0]
+            if batch is None:
+                res = solver.solve(robot, samples.target(k), start, start)
+        if batch is None or k == 0:
+            times[k] = time.perf_counter() - t0
         q[k], residual[k], iterations[k] = res.q, res.residual, res.iterations
         success[k], messages[k] = res.success, res.message
         if res.success:

@@ -19,11 +19,13 @@ from typing import Any
 import numpy as np
 
 from pipeline.ik.constraints import ConstraintSet, parse_constraints
-from pipeline.ik.problem import IKProblem, finish, make_problem, position_joints, wrist_targets
-from pipeline.ik.evaluators import sla_solve_dh, sla_solve_python
+from pipeline.ik.problem import (IKProblem, finish, make_problem, make_result, position_joints,
+                                 wrist_targets)
+from pipeline.ik.evaluators import sla_solve_dh, sla_solve_python, sla_track_dh
 from pipeline.ik.sla_core import CONVERGED, MAX_ITER, STALLED, sla_options
 from pipeline.protocols import IKResult, PoseTarget
 from pipeline.robot.model import RobotModel
+from pipeline.tasks.samples import TaskSamples
 
 _STATUS_TEXT = {CONVERGED: "converged", MAX_ITER: "iteration limit reached",
                 STALLED: "stalled (move limit below its minimum)",
@@ -118,3 +120,28 @@ class SLA:
             q, status, it_total, *_ = self._run(problem, problem.q_start, np.arange(n))
         return finish(problem, q, it_total, status == CONVERGED, _STATUS_TEXT[int(status)],
                       float(self.tol))
+
+    def solve_sequence(self, robot: RobotModel, samples: TaskSamples, first: int,
+                       q_start: np.ndarray) -> list[IKResult] | None:
+        """Samples ``first``… of a task in one compiled call (each from the last converged
+        solution, the first from ``q_start``), or None when this solver/robot needs the
+        per-sample path (URDF robots, Python hooks, the decoupled solution)."""
+        cs = resolve_constraints(self.constraints, robot, self._cache)
+        if robot.dh is None or self.decoupled or (cs is not None and cs.hooks):
+            return None
+        target = samples.target(first)
+        problem = make_problem(robot, target, q_start, None, cs, bool(self.orientation))
+        _, params, _ = problem.evaluator()
+        N = len(samples) - first
+        rows = params[7]
+        rot = samples.rotation[first:] if samples.rotation is not None and rows == 3 else \
+            np.broadcast_to(np.eye(3), (N, 3, 3))
+        w = np.ones(robot.n) if self.weights is None else np.asarray(self.weights, float)
+        Q, status, iters, theta, viol = sla_track_dh(
+            params[:5], np.ascontiguousarray(samples.position[first:]), np.ascontiguousarray(rot),
+            rows, params[8:], problem.q_start, problem.q_start, robot.lower, robot.upper,
+            np.arange(robot.n), w, self._options())
+        tol = float(self.tol)
+        return [make_result(Q[k], theta[k], viol[k], robot.within_limits(Q[k]), iters[k],
+                            status[k] == CONVERGED, _STATUS_TEXT[int(status[k])], tol)
+                for k in range(N)]
