@@ -60,7 +60,7 @@ def dh_evaluate(params, q):
         else:
             pos, Jp = frames_point_jacobian(frames, modified, prismatic, link[i], point[i], 3)
             C[i], JC[i] = geometric_value(kind[i], pos, Jp, vec[i], scalar[i])
-    return F, JF, C, JC, equality
+    return F, JF, C, JC, equality.copy()
 
 
 #: the SLA loop (:func:`pipeline.ik.sla_core.sla_loop`) compiled on :func:`dh_evaluate`
