@@ -32,12 +32,13 @@ _LWA = pin.ReferenceFrame.LOCAL_WORLD_ALIGNED
 
 def dh_params(robot: RobotModel, tool: np.ndarray, p_target: np.ndarray, R_target: np.ndarray,
               rows: int, cs: ConstraintSet) -> tuple:
-    """The ``params`` tuple of :func:`dh_evaluate` (all arrays contiguous, SI units)."""
+    """The ``params`` tuple of :func:`dh_evaluate` (all arrays contiguous, SI units; the
+    equality flags as float 0/1)."""
     modified, table, prismatic, base = dh_arrays(robot)
     return (modified, table, prismatic, base, np.ascontiguousarray(tool, dtype=float),
             np.ascontiguousarray(p_target, dtype=float), np.ascontiguousarray(R_target, dtype=float),
             rows, cs.kind, cs.link, np.ascontiguousarray(cs.point), np.ascontiguousarray(cs.vec),
-            cs.scalar, np.ascontiguousarray(cs.linear), cs.equality)
+            cs.scalar, np.ascontiguousarray(cs.linear), cs.equality.astype(np.float64))
 
 
 @njit(cache=True)
@@ -60,7 +61,7 @@ def dh_evaluate(params, q):
         else:
             pos, Jp = frames_point_jacobian(frames, modified, prismatic, link[i], point[i], 3)
             C[i], JC[i] = geometric_value(kind[i], pos, Jp, vec[i], scalar[i])
-    return F, JF, C, JC, equality.copy()
+    return F, JF, C, JC, equality  # float 0/1 flags (bool arrays do not box back reliably)
 
 
 #: the SLA loop (:func:`pipeline.ik.sla_core.sla_loop`) compiled on :func:`dh_evaluate`
