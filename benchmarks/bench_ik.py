@@ -1,0 +1,222 @@
+"""Position-IK benchmark (issue 3, SPEC Table 2.7): time per solution, iterations and success.
+
+Run: ``.venv/bin/python -m benchmarks.bench_ik [--quick]``. Side by side in one run:
+
+1. tracking the plate task (40 weld points) with sla, lsm (and complex on a few points), per
+   robot (T3R3, PUMA-560): median time per point;
+2. random reachable full-pose targets of the PUMA-560 (DH) and the Panda (URDF), each seeded
+   near its answer (q_true + N(0, 0.05 rad) inside the limits): sla, lsm, a Pinocchio
+   damped-least-squares loop, and (PUMA) the Robotics Toolbox ``ikine_LM`` (Python) and ``ik_LM``
+   (C++) on the same arm built as an rtb DHRobot from our DH table. Success = our own check:
+   ‖Δp‖ < 1e-10 m and ‖log(R Rₜᵀ)‖ < 1e-10 rad by Pinocchio FK, and the joint limits hold.
+
+Figures go to runs/bench/ik.json (medians, ratios against rtb ik_LM / sla, machine facts).
+"""
+
+from __future__ import annotations
+
+import argparse
+import statistics
+import time
+from pathlib import Path
+
+import numpy as np
+import pinocchio as pin
+import yaml
+
+from benchmarks._util import fmt_time, machine, print_table, write_results
+from pipeline.ik.so3 import so3_log
+from pipeline.ik.tracking import track
+from pipeline.protocols import PoseTarget
+from pipeline.robot import kinematics
+from pipeline.robot.build import robot_from_config
+from pipeline.tasks.build import task_from_config
+from plugins.ik.complex import Complex
+from plugins.ik.lsm import LSM
+from plugins.ik.sla import SLA
+
+ROOT = Path(__file__).resolve().parents[1]
+TOL = 1e-10
+
+
+def robot_cfg(name: str) -> dict:
+    return yaml.safe_load((ROOT / "configs" / "robot" / f"{name}.yaml").read_text())
+
+
+def plate_samples(rcfg: dict):
+    tcfg = yaml.safe_load((ROOT / "configs" / "task" / "plate.yaml").read_text())
+    tcfg = {k: v for k, v in tcfg.items() if not (isinstance(v, str) and v.startswith("${"))}
+    return task_from_config(tcfg, rcfg.get("workpieces"))
+
+
+# ------------------------------------------------------------------ peers
+def rtb_puma(robot):
+    """The PUMA-560 of our DH table as a Robotics Toolbox DHRobot (modified convention)."""
+    import roboticstoolbox as rtb
+
+    dh = robot.dh
+    links = [rtb.RevoluteMDH(a=dh.a[i], alpha=dh.alpha[i], d=dh.d[i], offset=dh.theta[i],
+                             qlim=[robot.lower[i], robot.upper[i]]) for i in range(robot.n)]
+    return rtb.DHRobot(links, name="puma560_flexarm")
+
+
+def pin_dls(robot, target: PoseTarget, q0: np.ndarray, damping: float = 1e-12,
+            max_iter: int = 100):
+    """Pinocchio damped least squares (CLIK) on the tool frame, joint limits by clamping."""
+    model = robot.pin_model
+    data = model.createData()
+    fid = robot.link_frame_ids[-1]
+    tool = pin.SE3(robot.tool[:3, :3], robot.tool[:3, 3])
+    goal = pin.SE3(target.rotation, target.position)
+    q = q0.copy()
+    for it in range(max_iter):
+        pin.forwardKinematics(model, data, q)
+        pin.updateFramePlacement(model, data, fid)
+        cur = data.oMf[fid] * tool
+        err_pos = cur.translation - goal.translation
+        err_rot = pin.log3(cur.rotation @ goal.rotation.T)
+        if max(np.linalg.norm(err_pos), np.linalg.norm(err_rot)) < TOL:
+            return q, it
+        J = pin.computeFrameJacobian(model, data, q, fid, pin.ReferenceFrame.LOCAL_WORLD_ALIGNED)
+        r = data.oMf[fid].rotation @ robot.tool[:3, 3]
+        J[:3] += np.cross(J[3:].T, r).T
+        e = np.concatenate([err_pos, err_rot])
+        dq = -J.T @ np.linalg.solve(J @ J.T + damping * np.eye(6), e)
+        q = np.clip(q + dq, robot.lower, robot.upper)
+    return q, max_iter
+
+
+def check(robot, data, q, target) -> bool:
+    T = kinematics.tool_pose(robot, data, q)
+    ok_p = np.linalg.norm(T[:3, 3] - target.position) < TOL
+    ok_r = np.linalg.norm(so3_log(np.ascontiguousarray(T[:3, :3] @ target.rotation.T))) < TOL
+    return bool(ok_p and ok_r and robot.within_limits(q))
+
+
+def random_cases(robot, count: int, rng):
+    data = kinematics.make_data(robot)
+    lo = np.where(np.isfinite(robot.lower), robot.lower, -np.pi)
+    hi = np.where(np.isfinite(robot.upper), robot.upper, np.pi)
+    cases = []
+    for _ in range(count):
+        q = rng.uniform(lo, hi)
+        T = kinematics.tool_pose(robot, data, q)
+        seed = np.clip(q + rng.normal(size=robot.n) * 0.05, robot.lower, robot.upper)
+        cases.append((PoseTarget(T[:3, 3], T[:3, :3]), seed))
+    return cases
+
+
+def run_method(robot, cases, solve) -> dict:
+    data = kinematics.make_data(robot)
+    solve(*cases[0])  # warm-up (JIT)
+    times, iters, ok = [], [], 0
+    for target, seed in cases:
+        t0 = time.perf_counter()
+        q, it = solve(target, seed)
+        times.append(time.perf_counter() - t0)
+        iters.append(it)
+        ok += check(robot, data, q, target)
+    return {"median_s": statistics.median(times), "iterations": statistics.median(iters),
+            "success": ok / len(cases), "n": len(cases)}
+
+
+def random_targets(name: str, robot, count: int, rng) -> dict:
+    cases = random_cases(robot, count, rng)
+    sla, lsm = SLA(), LSM()
+    methods = {
+        "sla": lambda t, s: (lambda r: (r.q, r.iterations))(sla.solve(robot, t, s)),
+        "lsm": lambda t, s: (lambda r: (r.q, r.iterations))(lsm.solve(robot, t, s)),
+        "pinocchio_dls": lambda t, s: pin_dls(robot, t, s),
+    }
+    if name == "puma560":
+        bot = rtb_puma(robot)
+        q_chk = cases[0][1]
+        assert np.allclose(bot.fkine(q_chk).A, kinematics.tool_pose(robot, kinematics.make_data(robot),
+                                                                      q_chk), atol=1e-12)
+
+        def rtb_c(t, s):
+            Tep = np.eye(4)
+            Tep[:3, :3], Tep[:3, 3] = t.rotation, t.position
+            sol = bot.ik_LM(Tep, q0=s, ilimit=100, slimit=1, tol=1e-22, joint_limits=True)
+            return np.asarray(sol.q), int(sol.iterations)
+
+        def rtb_py(t, s):
+            import spatialmath as sm
+
+            sol = bot.ikine_LM(sm.SE3(np.block([[t.rotation, t.position[:, None]],
+                                                [np.zeros((1, 3)), np.ones((1, 1))]]), check=False),
+                               q0=s, ilimit=100, slimit=1, tol=1e-22, joint_limits=True)
+            return np.asarray(sol.q), int(sol.iterations)
+
+        methods["rtb_ik_LM_cpp"] = rtb_c
+        methods["rtb_ikine_LM_python"] = rtb_py
+    out = {}
+    for m, fn in methods.items():
+        sub = cases if m != "rtb_ikine_LM_python" else cases[: max(20, len(cases) // 10)]
+        out[m] = run_method(robot, sub, fn)
+    return out
+
+
+def tracking(name: str, complex_points: int) -> dict:
+    rcfg = robot_cfg(name)
+    robot = robot_from_config(rcfg)
+    samples = plate_samples(rcfg)
+    seed = robot.from_display_units(np.array(rcfg["seed"], float))
+    out = {}
+    for m, solver in (("sla", SLA()), ("lsm", LSM())):
+        track(robot, solver, samples, seed)  # warm-up
+        runs = [track(robot, solver, samples, seed) for _ in range(5)]
+        per_point = [statistics.median(r.solve_time_s[1:]) for r in runs]
+        r = runs[0]
+        out[m] = {"median_s_per_point": statistics.median(per_point),
+                  "total_s": statistics.median([float(x.solve_time_s.sum()) for x in runs]),
+                  "iterations": float(np.median(r.iterations)), "success": float(r.success.mean()),
+                  "n": len(samples)}
+    # the complex method on the first points only (it is slow, as in the study)
+    sub = type(samples)(samples.name, samples.t[:complex_points], samples.position[:complex_points],
+                        samples.velocity[:complex_points], samples.acceleration[:complex_points],
+                        None if samples.rotation is None else samples.rotation[:complex_points],
+                        samples.timed)
+    r = track(robot, Complex(), sub, seed, multistart=0)
+    out["complex"] = {"median_s_per_point": float(np.median(r.solve_time_s)),
+                      "iterations": float(np.median(r.iterations)),
+                      "success": float(r.success.mean()), "n": len(sub)}
+    return out
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--quick", action="store_true", help="short smoke run")
+    args = parser.parse_args()
+    count = 100 if args.quick else 2000
+    rng = np.random.default_rng(2026)
+    results: dict = {"tolerance": TOL, "tracking_plate": {}, "random_targets": {}}
+    for name in ("t3r3", "puma560"):
+        results["tracking_plate"][name] = tracking(name, 2 if args.quick else 5)
+    rows = []
+    for name, res in results["tracking_plate"].items():
+        base = res["sla"]["median_s_per_point"]
+        for m, v in res.items():
+            rows.append([name, m, v["n"], fmt_time(v["median_s_per_point"]), v["iterations"],
+                         f"{100 * v['success']:.1f}%", f"{v['median_s_per_point'] / base:.2f}"])
+    print_table("IK tracking of the plate task (per point)",
+                ["robot", "method", "points", "median/point", "iters", "success", "× sla"], rows)
+    robots = {"puma560": robot_from_config(robot_cfg("puma560")),
+              "panda": robot_from_config({"kind": "urdf", "source": "example_robot_data:panda"})}
+    for name, robot in robots.items():
+        results["random_targets"][name] = random_targets(name, robot, count, rng)
+    rows = []
+    for name, res in results["random_targets"].items():
+        base = res.get("rtb_ik_LM_cpp", res["sla"])["median_s"]
+        for m, v in res.items():
+            rows.append([name, m, v["n"], fmt_time(v["median_s"]), v["iterations"],
+                         f"{100 * v['success']:.2f}%", f"{v['median_s'] / base:.2f}"])
+    print_table("IK random reachable full-pose targets, seeded near the answer (tol 1e-10)",
+                ["robot", "method", "targets", "median/solve", "iters", "success",
+                 "× rtb ik_LM (PUMA) / sla"], rows)
+    results["machine"] = machine()
+    print("\nwritten", write_results("ik", results))
+
+
+if __name__ == "__main__":
+    main()
