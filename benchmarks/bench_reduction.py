@@ -53,7 +53,7 @@ def lowest(K, M, k: int) -> np.ndarray:
                                   which="LM")[0])
     Kd = K.toarray() if sp.issparse(K) else K
     Md = M.toarray() if sp.issparse(M) else M
-    return sla.eigh(Kd, Md, eigvals_only=True, subset_by_index=[0, k - 1])
+    return sla.eigh(Kd, Md, eigvals_only=True)[:k]   # full driver: subsets lose accuracy here
 
 
 def main() -> None:

@@ -32,11 +32,13 @@ def fixed_interface_modes(K_FF, M_FF, r: int) -> np.ndarray:
     else:
         Kd = K_FF.toarray() if sp.issparse(K_FF) else np.asarray(K_FF)
         Md = M_FF.toarray() if sp.issparse(M_FF) else np.asarray(M_FF)
+        # the full drivers, then slice: the subset driver (…gvx) loses accuracy on the lowest
+        # modes of fine meshes (stiffness ratios of 1e10 and more)
         try:
-            _, phi = sla.eigh(Kd, Md, subset_by_index=[0, r - 1])
+            phi = sla.eigh(Kd, Md)[1][:, :r]
         except sla.LinAlgError:      # M_FF singular (massless DOF): solve M φ = μ K φ, μ = 1/ω²
             try:
-                _, phi = sla.eigh(Md, Kd, subset_by_index=[n_F - r, n_F - 1])
+                phi = sla.eigh(Md, Kd)[1][:, n_F - r:]
             except sla.LinAlgError:
                 raise SolverError(f"{WHO}: neither M_FF nor K_FF is positive definite, so the "
                                   "fixed-interface modes are undefined: add supports or "
