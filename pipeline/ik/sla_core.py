@@ -447,7 +447,18 @@ def sla_loop(params, q_start, q_prev, lower, upper, active, weights, rows, opts)
                 return q, CONVERGED, it, theta, viol, perturbs
             delta *= 0.25
             if delta < delta_min:
-                return q, STALLED, it, theta, viol, perturbs
+                if perturbs >= max_perturb:
+                    return q, STALLED, it, theta, viol, perturbs
+                # stalled at a local minimum of the residual (typically on a singular fold):
+                # step aside by a few degrees and restart the move limit
+                perturbs += 1
+                q = perturbation(q, lower, upper, active, 0.05, perturbs)
+                delta = opts[DELTA0]
+                F, JF, C, JC, ceq = evaluate(params, q)
+                theta = task_norm(F, rows)
+                viol = violation(C, ceq)
+                e = q - q_prev
+                u2 = np.sum(weights * e * e)
 
 
 evaluate = None  # the kinematics evaluator of sla_loop; bound per copy by bind_loop
