@@ -7,7 +7,6 @@ stop_on_failure: false  # true: skip the samples after the first unreachable one
 multistart: 8           # extra starts inside the limits when the first sample fails from the seed
 constraints: []         # e.g. [{type: plane, link: 3, point: [0,0,0], normal: [0,0,1], offset: 0.1}]
 # method options
-a_n: 1.0e+6             # task weight a_N relative to the movement term
 tol: 1.0e-10            # residual tolerance, m and rad
 step_tol: 1.0e-9        # minimum-movement convergence (largest joint step), rad / m
 move_limit_deg: 11.5    # initial move limit per iteration (adapted from the progress of U)

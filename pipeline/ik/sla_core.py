@@ -1,22 +1,22 @@
 """The SLA iteration of position IK (SPEC §4.1), written once for compiled and Python kinematics.
 
-At the iterate q* the method solves the LP (variables Δq = x⁺ − x⁻ of the active joints, x± ≥ 0,
-and a task fraction s ∈ [0, 1])
+U = a_N·‖F‖² + ‖q − q⁰‖²_W is minimised with the task first (the a_N → ∞ limit: the linearised
+task equations are kept as equality rows whenever they fit). At the iterate q* the method solves
+with the two-phase simplex the LP (variables Δq = x⁺ − x⁻ of the active joints, x± ≥ 0)
 
-    min  2W(q* − q⁰)·Δq − M·s
-    s.t. J_F Δq + s·F = 0                       (linearised task equations)
-         J_h Δq + s·h = 0                       (extra equality constraints)
-         J_g Δq ≤ −g   (g ≤ 0)  or  J_g Δq + s·g ≤ 0  (g > 0, violated)
+    min  2W(q* − q⁰)·Δq
+    s.t. J_F Δq = −F,  J_h Δq = −h,  J_g Δq ≤ −g      (linearised task and extra constraints)
          max(q^L − q*, −Δ) ≤ Δq ≤ min(q^U − q*, Δ)   (joint limits and move limits)
 
-with the two-phase simplex. s = 1 is the full linearised task step (the task equations kept as
-equality rows); when the move limits do not allow it, the LP takes the largest feasible fraction
-(the a_N·U1 term of U = a_N·U1 + U2 becomes the weight M = a_N·(1 + Σ|∂U2/∂q_j|·Δ_j) on s,
-large enough that the task always comes first). Steps are accepted by a
-filter: the task residual θ = max(‖F_pos‖, ‖F_rot‖) plus the constraint violation must fall, or,
-once below tolerance, the movement U2 = ‖q − q⁰‖²_W must fall. Once the task is met, the step is
-cut by an exact line search of U2 along the LP direction and the move limit Δ adapts to it, which
-converges the minimum-movement (null-space) part of redundant arms.
+and, when that LP is infeasible (the Newton step does not fit the move limits, or a joint limit
+blocks it), the elastic LP min ‖F + J_F Δq‖₁ + 10·(violations) + 10⁻³‖Δq‖₁ over the same box.
+Steps are accepted by a filter: the task residual θ = max(‖F_pos‖, ‖F_rot‖) plus the constraint
+violation must fall, or it must not grow beyond max(θ, tol) while the movement U2 = ‖q − q⁰‖²_W
+falls. For redundant problems the minimum-norm Newton part of the step is always taken and the
+null-space part is cut by an exact line search of U2, followed by up to three second-order
+(minimum-norm Newton) corrections; the move limit Δ adapts to the progress (doubles after full
+steps that hit it, shrinks ×¼ after rejections, follows the line-searched step). A stall (Δ below
+its minimum) or a singular start is retried from a small deterministic perturbation.
 
 :func:`sla_loop` is the loop, written once; :func:`bind_loop` makes a copy bound to one kinematics
 evaluator — compiled with numba for a compiled evaluator (:func:`pipeline.ik.evaluators.sla_solve_dh`,
@@ -36,27 +36,21 @@ from ..optim.simplex import OPTIMAL, simplex_solve
 CONVERGED, MAX_ITER, STALLED, CONSTRAINTS = 0, 1, 2, 3
 
 # indices of the options vector
-A_N, TOL, STEP_TOL, DELTA0, DELTA_MAX, DELTA_MIN, MAX_ITERS, MAX_PERTURB = range(8)
+TOL, STEP_TOL, DELTA0, DELTA_MAX, DELTA_MIN, MAX_ITERS, MAX_PERTURB = range(7)
 
 
-def sla_options(a_n: float = 1e6, tol: float = 1e-10, step_tol: float = 1e-9,
-                delta0: float = 0.2, delta_max: float = 1.0, delta_min: float = 1e-13,
-                max_iter: int = 200, max_perturb: int = 3) -> np.ndarray:
+def sla_options(tol: float = 1e-10, step_tol: float = 1e-9, delta0: float = 0.2,
+                delta_max: float = 1.0, delta_min: float = 1e-13, max_iter: int = 200,
+                max_perturb: int = 3) -> np.ndarray:
     """The options vector of :func:`sla_loop` (move limits Δ in rad or m)."""
-    return np.array([a_n, tol, step_tol, delta0, delta_max, delta_min, max_iter, max_perturb],
+    return np.array([tol, step_tol, delta0, delta_max, delta_min, max_iter, max_perturb],
                     dtype=float)
 
 
 @njit(cache=True)
-def _lp(grad, F, JF, C, JC, ceq, dlo, dhi, active, rho, s_fixed):
-    """One SLA LP in the scaled variables y = Δq/ρ (split y = y⁺ − y⁻).
-
-    ``s_fixed`` ≥ 0: the task fraction s is fixed (1 = the full linearised task step) and the
-    movement gradient is minimised (plus the ℓ₁ norm of the step for a partial step s < 1,
-    so that steps far from the target stay short and joints without influence stay put). ``s_fixed`` < 0: maximise s ∈ [0, 1] alone.
-    Returns (status, Δq (n,), s).
-    """
-    with_s = s_fixed < 0.0
+def _lp_full(grad, F, JF, C, JC, ceq, dlo, dhi, active, rho):
+    """The full-step SLA LP in the scaled variables y = Δq/ρ (split y = y⁺ − y⁻): linearised task
+    and constraint rows, movement gradient as objective. Returns (status, Δq (n,))."""
     n = grad.shape[0]
     k = active.shape[0]
     m = F.shape[0]
@@ -66,57 +60,38 @@ def _lp(grad, F, JF, C, JC, ceq, dlo, dhi, active, rho, s_fixed):
         if ceq[i]:
             n_eq += 1
     n_ub = p - (n_eq - m)
-    nv = 2 * k + 1 if with_s else 2 * k
-    c = np.zeros(nv)
-    lb = np.zeros(nv)
-    ub = np.empty(nv)
+    c = np.zeros(2 * k)
+    lb = np.zeros(2 * k)
+    ub = np.empty(2 * k)
     gmax = 0.0
     for a in range(k):
         gmax = max(gmax, abs(grad[active[a]]))
-    partial = not with_s and s_fixed < 1.0
     for a in range(k):
         j = active[a]
-        if not with_s and gmax > 0.0:
+        if gmax > 0.0:
             c[a] = grad[j] / gmax
             c[k + a] = -grad[j] / gmax
-        if partial:  # a partial task step: also the least ℓ₁ movement
-            c[a] += 2.0
-            c[k + a] += 2.0
         ub[a] = max(dhi[j], 0.0) / rho
         ub[k + a] = max(-dlo[j], 0.0) / rho
-    if with_s:
-        c[2 * k] = -1.0
-        ub[2 * k] = 1.0
-    A_eq = np.zeros((n_eq, nv))
+    A_eq = np.zeros((n_eq, 2 * k))
     b_eq = np.zeros(n_eq)
-    A_ub = np.zeros((n_ub, nv))
+    A_ub = np.zeros((n_ub, 2 * k))
     b_ub = np.zeros(n_ub)
     for i in range(m):
         for a in range(k):
             A_eq[i, a] = JF[i, active[a]]
             A_eq[i, k + a] = -JF[i, active[a]]
-        if with_s:
-            A_eq[i, 2 * k] = F[i] / rho
-        else:
-            b_eq[i] = -s_fixed * F[i] / rho
+        b_eq[i] = -F[i] / rho
     r_eq = m
     r_ub = 0
     for i in range(p):
         if ceq[i]:
             row = A_eq[r_eq]
-            if with_s:
-                row[2 * k] = C[i] / rho
-            else:
-                b_eq[r_eq] = -s_fixed * C[i] / rho
+            b_eq[r_eq] = -C[i] / rho
             r_eq += 1
         else:
             row = A_ub[r_ub]
-            if C[i] > 0.0 and with_s:
-                row[2 * k] = C[i] / rho
-            elif C[i] > 0.0:
-                b_ub[r_ub] = -s_fixed * C[i] / rho
-            else:
-                b_ub[r_ub] = -C[i] / rho
+            b_ub[r_ub] = -C[i] / rho
             r_ub += 1
         for a in range(k):
             row[a] = JC[i, active[a]]
@@ -125,7 +100,7 @@ def _lp(grad, F, JF, C, JC, ceq, dlo, dhi, active, rho, s_fixed):
     d = np.zeros(n)
     for a in range(k):
         d[active[a]] = rho * (x[a] - x[k + a])
-    return status, d, (x[2 * k] if with_s else s_fixed)
+    return status, d
 
 
 @njit(cache=True)
@@ -224,9 +199,9 @@ def sla_lp_step(grad, F, JF, C, JC, ceq, dlo, dhi, active):
         rho = max(rho, abs(C[i]) if ceq[i] else C[i])
     if rho < 1e-300:
         rho = 1e-300
-    status, d, s = _lp(grad, F, JF, C, JC, ceq, dlo, dhi, active, rho, 1.0)
+    status, d = _lp_full(grad, F, JF, C, JC, ceq, dlo, dhi, active, rho)
     if status == OPTIMAL:
-        return status, d, s
+        return status, d, 1.0
     return _lp_elastic(F, JF, C, JC, ceq, dlo, dhi, active, rho)
 
 

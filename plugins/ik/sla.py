@@ -1,8 +1,10 @@
 """``ik=sla``: Successive Linear Approximation position IK (SPEC §4.1, the reference method).
 
-Minimises a_N·‖F‖² + ‖q − q⁰‖² (minimum movement from the previous configuration q⁰) under the
-joint limits, adaptive move limits and the extra constraints of the config, one LP per iteration
-solved by the shared two-phase simplex (:mod:`pipeline.ik.sla_core`). For DH robots the whole
+Minimises a_N·‖F‖² + ‖q − q⁰‖² (minimum movement from the previous configuration q⁰) in the
+a_N → ∞ limit (the task has priority: its linearised equations are equality rows whenever they
+fit the move limits) under the joint limits, adaptive move limits and the extra constraints of
+the config, one LP per iteration solved by the shared two-phase simplex
+(:mod:`pipeline.ik.sla_core`). For DH robots the whole
 solve is compiled (numba kinematics + simplex); URDF robots and Python constraint hooks go
 through Pinocchio with the same iteration.
 
@@ -48,7 +50,6 @@ class SLA:
     """SLA position IK.
 
     Args:
-        a_n: task weight a_N relative to the movement term.
         tol: residual tolerance (m and rad).
         step_tol: convergence of the minimum-movement part (largest joint step, rad / m).
         move_limit_deg: initial move limit Δ per iteration (deg; m for prismatic joints ÷ 57.3).
@@ -62,12 +63,11 @@ class SLA:
         constraints: extra constraints (a ConstraintSet from build_ik, or the raw config list).
     """
 
-    def __init__(self, a_n: float = 1e6, tol: float = 1e-10, step_tol: float = 1e-9,
+    def __init__(self, tol: float = 1e-10, step_tol: float = 1e-9,
                  move_limit_deg: float = 11.5, max_move_deg: float = 23.0, max_iter: int = 200,
                  orientation: bool = True, decoupled: bool = False,
                  position_joints: int | None = None, weights: Sequence[float] | None = None,
                  constraints: Any = None) -> None:
-        self.a_n = a_n
         self.tol = tol
         self.step_tol = step_tol
         self.move_limit_deg = move_limit_deg
@@ -81,7 +81,7 @@ class SLA:
         self._cache: dict = {}
 
     def _options(self) -> np.ndarray:
-        return sla_options(a_n=float(self.a_n), tol=float(self.tol) * 0.5,
+        return sla_options(tol=float(self.tol) * 0.5,
                            step_tol=float(self.step_tol),
                            delta0=np.radians(float(self.move_limit_deg)),
                            delta_max=np.radians(float(self.max_move_deg)),
