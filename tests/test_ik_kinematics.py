@@ -113,3 +113,29 @@ def test_task_residual_jacobian_finite_differences(robots):
         Fm, _ = task_residual(*dh_tool_pose_jacobian(modified, table, prismatic, base,
                                                      robot.tool, q - dq), p_t, R_t, 3)
         np.testing.assert_allclose((Fp - Fm) / (2 * h), JF[:, j], atol=1e-7)
+
+
+@pytest.mark.parametrize("source", ["ur5", "panda", "dh:puma560", "dh:stanford7"])
+def test_chain_kinematics_matches_pinocchio(robots, source):
+    from pipeline.ik.chain import chain_arrays, chain_frames, chain_point_jacobian
+    from pipeline.robot.build import robot_from_config
+
+    if source.startswith("dh:"):
+        robot = robots[source[3:]]
+    else:
+        robot = robot_from_config({"kind": "urdf", "source": f"example_robot_data:{source}"})
+    arrays = chain_arrays(robot)
+    assert arrays is not None
+    data = kinematics.make_data(robot)
+    rng = np.random.default_rng(5)
+    for _ in range(10):
+        q = random_q(robot, rng)
+        joints, links = chain_frames(*arrays, q)
+        np.testing.assert_allclose(links, kinematics.link_frames(robot, data, q), atol=1e-12)
+        point = rng.normal(size=3) * 0.1
+        for link in range(robot.n + 1):
+            p, J = chain_point_jacobian(joints, arrays[1], arrays[2], links, link, point, 6)
+            np.testing.assert_allclose(p, kinematics.point_position(robot, data, q, link, point),
+                                       atol=1e-12)
+            np.testing.assert_allclose(J, kinematics.point_jacobian(robot, data, q, link, point),
+                                       atol=1e-12)

@@ -5,8 +5,10 @@ An evaluator is ``evaluate(params, q) -> (F (m,), J_F (m, n), c (p,), J_c (p, n)
 
 - :func:`dh_evaluate` (compiled): DH robots through :mod:`pipeline.robot.dh_numba`, with the
   packed plane/sphere/linear constraints; its ``params`` tuple comes from :func:`dh_params`.
-- :func:`python_evaluate`: any robot through Pinocchio (URDF robots, or DH robots with Python
-  constraint hooks); ``params`` is a :class:`PythonParams`.
+- :func:`chain_evaluate` (compiled): URDF robots, through the serial chain Pinocchio loaded
+  (:mod:`pipeline.ik.chain`); ``params`` from :func:`chain_params`.
+- :func:`python_evaluate`: any robot through Pinocchio (robots with Python constraint hooks, or
+  chains :mod:`pipeline.ik.chain` cannot express); ``params`` is a :class:`PythonParams`.
 
 ``rows`` selects the task rows: 1 position, 2 orientation, 3 both (:func:`pipeline.ik.so3.task_residual`).
 The task point is the tool point (``tool``); the decoupled wrist solution uses the last link
@@ -23,6 +25,7 @@ from numba import njit
 
 from ..robot.dh_numba import dh_arrays, dh_frames, frames_point_jacobian
 from ..robot.model import RobotModel
+from .chain import chain_frames, chain_point_jacobian
 from .constraints import LINEAR, ConstraintSet, evaluate_python, geometric_value
 from .sla_core import bind_loop
 from .so3 import task_residual
@@ -63,6 +66,43 @@ def dh_evaluate(params, q):
             C[i], JC[i] = geometric_value(kind[i], pos, Jp, vec[i], scalar[i])
     return F, JF, C, JC, equality  # float 0/1 flags (bool arrays do not box back reliably)
 
+
+def chain_params(arrays: tuple, tool: np.ndarray, p_target: np.ndarray, R_target: np.ndarray,
+                 rows: int, cs: ConstraintSet) -> tuple:
+    """The ``params`` tuple of :func:`chain_evaluate` from :func:`pipeline.ik.chain.chain_arrays`."""
+    placements, axes, prismatic, fplace = arrays
+    return (placements, axes, prismatic, fplace, np.ascontiguousarray(tool, dtype=float),
+            np.ascontiguousarray(p_target, dtype=float), np.ascontiguousarray(R_target, dtype=float),
+            rows, cs.kind, cs.link, np.ascontiguousarray(cs.point), np.ascontiguousarray(cs.vec),
+            cs.scalar, np.ascontiguousarray(cs.linear), cs.equality.astype(np.float64))
+
+
+@njit(cache=True)
+def chain_evaluate(params, q):
+    """Compiled evaluator of a serial chain from a Pinocchio model (``params`` from
+    :func:`chain_params`)."""
+    (placements, axes, prismatic, fplace, tool, p_t, R_t, rows,
+     kind, link, point, vec, scalar, linear, equality) = params
+    n = q.shape[0]
+    joints, links = chain_frames(placements, axes, prismatic, fplace, q)
+    T = links[n] @ tool
+    _, jac = chain_point_jacobian(joints, axes, prismatic, links, n, tool[:3, 3].copy(), 6)
+    F, JF = task_residual(T, jac, p_t, R_t, rows)
+    p = kind.shape[0]
+    C = np.empty(p)
+    JC = np.empty((p, n))
+    for i in range(p):
+        if kind[i] == LINEAR:
+            C[i] = linear[i] @ q - scalar[i]
+            JC[i] = linear[i]
+        else:
+            pos, Jp = chain_point_jacobian(joints, axes, prismatic, links, link[i], point[i], 3)
+            C[i], JC[i] = geometric_value(kind[i], pos, Jp, vec[i], scalar[i])
+    return F, JF, C, JC, equality
+
+
+#: the SLA loop compiled on :func:`chain_evaluate` (URDF robots without Python hooks)
+sla_solve_chain = njit(cache=True)(bind_loop(chain_evaluate, "sla_solve_chain"))
 
 #: the SLA loop (:func:`pipeline.ik.sla_core.sla_loop`) compiled on :func:`dh_evaluate`
 sla_solve_dh = njit(cache=True)(bind_loop(dh_evaluate, "sla_solve_dh"))

@@ -17,7 +17,9 @@ from ..protocols import IKResult, PoseTarget
 from ..robot.dh_numba import dh_arrays, dh_frames, frames_point_jacobian
 from ..robot.model import RobotModel
 from .constraints import ConstraintSet, empty_constraints
-from .evaluators import PythonParams, dh_evaluate, dh_params, python_evaluate
+from .chain import chain_arrays
+from .evaluators import (PythonParams, chain_evaluate, chain_params, dh_evaluate, dh_params,
+                         python_evaluate, sla_solve_chain, sla_solve_dh, sla_solve_python)
 
 
 @dataclass
@@ -42,18 +44,38 @@ class IKProblem:
 
     def evaluator(self, tool: np.ndarray | None = None, rows: int | None = None,
                   p_target: np.ndarray | None = None, R_target: np.ndarray | None = None):
-        """(evaluate, params, compiled) for this problem; arguments override the task point
-        (``tool``, default the robot's), rows and target."""
+        """(evaluate, params, sla_solve) for this problem: the evaluator, its data and the SLA
+        loop bound to it (compiled for DH robots and plain serial URDF chains without Python
+        hooks, Pinocchio otherwise). Arguments override the task point (``tool``, default the
+        robot's), rows and target."""
         robot = self.robot
         tool = robot.tool if tool is None else tool
         rows = self.rows if rows is None else rows
         p_t = self.p_target if p_target is None else p_target
         R_t = self.R_target if R_target is None else R_target
-        if robot.dh is not None and not self.constraints.hooks:
-            return dh_evaluate, dh_params(robot, tool, p_t, R_t, rows, self.constraints), True
+        cs = self.constraints
+        if not cs.hooks:
+            if robot.dh is not None:
+                return dh_evaluate, dh_params(robot, tool, p_t, R_t, rows, cs), sla_solve_dh
+            arrays = _chain(robot)
+            if arrays is not None:
+                return (chain_evaluate, chain_params(arrays, tool, p_t, R_t, rows, cs),
+                        sla_solve_chain)
         data = _pin_data(robot)
-        return python_evaluate, PythonParams(robot, data, tool, p_t, R_t, rows,
-                                             self.constraints), False
+        return (python_evaluate, PythonParams(robot, data, tool, p_t, R_t, rows, cs),
+                sla_solve_python)
+
+
+_CHAINS: dict[int, tuple] = {}
+
+
+def _chain(robot: RobotModel):
+    """The compiled-chain arrays of a URDF robot (cached), or None."""
+    hit = _CHAINS.get(id(robot))
+    if hit is None or hit[0] is not robot:
+        hit = (robot, chain_arrays(robot))
+        _CHAINS[id(robot)] = hit
+    return hit[1]
 
 
 _DATA: dict[int, tuple[RobotModel, object]] = {}

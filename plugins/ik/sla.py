@@ -4,8 +4,8 @@ Minimises a_N·‖F‖² + ‖q − q⁰‖² (minimum movement from the previou
 a_N → ∞ limit (the task has priority: its linearised equations are equality rows whenever they
 fit the move limits) under the joint limits, adaptive move limits and the extra constraints of
 the config, one LP per iteration solved by the shared two-phase simplex
-(:mod:`pipeline.ik.sla_core`). For DH robots the whole
-solve is compiled (numba kinematics + simplex); URDF robots and Python constraint hooks go
+(:mod:`pipeline.ik.sla_core`). For DH robots and serial URDF
+chains the whole solve is compiled (numba kinematics + simplex); Python constraint hooks go
 through Pinocchio with the same iteration.
 
 Options: ``decoupled=true`` solves a spherical-wrist arm in two steps (arm joints for the wrist
@@ -23,7 +23,7 @@ import numpy as np
 from pipeline.ik.constraints import ConstraintSet, parse_constraints
 from pipeline.ik.problem import (IKProblem, finish, make_problem, make_result, position_joints,
                                  wrist_targets)
-from pipeline.ik.evaluators import sla_solve_dh, sla_solve_python, sla_track_dh
+from pipeline.ik.evaluators import sla_track_dh
 from pipeline.ik.sla_core import CONVERGED, MAX_ITER, STALLED, sla_options
 from pipeline.protocols import IKResult, PoseTarget
 from pipeline.robot.model import RobotModel
@@ -88,14 +88,12 @@ class SLA:
                            max_iter=int(self.max_iter))
 
     def _run(self, problem: IKProblem, q: np.ndarray, active: np.ndarray, **override):
-        evaluate, params, compiled = problem.evaluator(**override)
+        _, params, loop = problem.evaluator(**override)
         robot = problem.robot
         w = np.ones(robot.n) if self.weights is None else np.asarray(self.weights, float)
-        if compiled:
-            return sla_solve_dh(params, q, problem.q_prev, robot.lower, robot.upper, active, w,
-                                params[7], self._options())
-        return sla_solve_python(params, q, problem.q_prev, robot.lower, robot.upper, active, w,
-                                params.rows, self._options())
+        rows = override.get("rows", problem.rows)
+        return loop(params, q, problem.q_prev, robot.lower, robot.upper, active, w, rows,
+                    self._options())
 
     def solve(self, robot: RobotModel, target: PoseTarget, q_start: np.ndarray,
               q_previous: np.ndarray | None = None) -> IKResult:
