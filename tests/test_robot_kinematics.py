@@ -159,3 +159,24 @@ def test_urdf_robot_matches_pinocchio_directly(name):
 def test_panda_fingers_are_locked():
     robot = robot_from_config({"kind": "urdf", "source": "example_robot_data:panda"})
     assert robot.n == 7 and robot.joint_types == "R" * 7
+
+
+@pytest.mark.parametrize("name", BUILTIN_ROBOTS)
+def test_tool_fast_path_equals_point_functions(robots, name):
+    """The tool-frame shortcuts equal the general point functions at the tool point."""
+    import dataclasses
+
+    tool = np.eye(4)
+    tool[:3, :3] = pin.rpy.rpyToMatrix(0.3, -0.2, 0.1)
+    tool[:3, 3] = [0.05, -0.02, 0.1]
+    robot = dataclasses.replace(robots[name], tool=tool)
+    data = kin.make_data(robot)
+    rng = np.random.default_rng(5)
+    q, qd = random_q(robot, rng), rng.normal(size=robot.n)
+    frames = kin.link_frames(robot, data, q)
+    np.testing.assert_allclose(kin.tool_pose(robot, data, q), frames[-1] @ tool, atol=1e-12)
+    np.testing.assert_allclose(kin.tool_jacobian(robot, data, q),
+                               kin.point_jacobian(robot, data, q, robot.n, tool[:3, 3]), atol=1e-12)
+    np.testing.assert_allclose(kin.tool_bias_acceleration(robot, data, q, qd),
+                               kin.point_bias_acceleration(robot, data, q, qd, robot.n, tool[:3, 3]),
+                               atol=1e-12)

@@ -33,6 +33,12 @@ def make_data(robot: RobotModel) -> KinematicsData:
     return KinematicsData(robot.pin_model.createData())
 
 
+def _skew(r: np.ndarray) -> np.ndarray:
+    """The (3, 3) matrix [r]× with [r]× b = r × b (np.cross is slow on tiny inputs)."""
+    x, y, z = r.tolist()
+    return np.array([[0.0, -z, y], [z, 0.0, -x], [-y, x, 0.0]])
+
+
 def _check_q(robot: RobotModel, q: np.ndarray) -> np.ndarray:
     q = np.asarray(q, dtype=float)
     if q.shape != (robot.n,):
@@ -51,9 +57,7 @@ def tool_pose(robot: RobotModel, data: KinematicsData, q: np.ndarray) -> np.ndar
     """World pose (4, 4) of the tool point (last link frame · ``robot.tool``)."""
     model, d = robot.pin_model, data.pin_data
     pin.forwardKinematics(model, d, _check_q(robot, q))
-    f = robot.link_frame_ids[-1]
-    pin.updateFramePlacement(model, d, f)
-    return d.oMf[f].homogeneous @ robot.tool
+    return pin.updateFramePlacement(model, d, robot.tool_frame_id).homogeneous
 
 
 def point_position(robot: RobotModel, data: KinematicsData, q: np.ndarray, link: int,
@@ -75,7 +79,7 @@ def point_jacobian(robot: RobotModel, data: KinematicsData, q: np.ndarray, link:
     pin.updateFramePlacements(model, d)
     jac = np.array(pin.getFrameJacobian(model, d, f, _LWA)).reshape(6, robot.n)
     r = d.oMf[f].rotation @ np.asarray(point, float)
-    jac[:3] += np.cross(jac[3:].T, r).T  # v_p = v_o + ω × r
+    jac[:3] -= _skew(r) @ jac[3:]  # v_p = v_o + ω × r = v_o − [r]× ω
     return jac
 
 
@@ -93,16 +97,24 @@ def point_bias_acceleration(robot: RobotModel, data: KinematicsData, q: np.ndarr
     vel_o = pin.getFrameVelocity(model, d, f, _LWA)
     w, alpha = vel_o.angular, acc_o.angular
     r = d.oMf[f].rotation @ np.asarray(point, float)
-    lin = acc_o.linear + np.cross(alpha, r) + np.cross(w, np.cross(w, r))
+    skew_w = _skew(w)
+    lin = acc_o.linear - _skew(r) @ alpha + skew_w @ (skew_w @ r)  # + α × r + ω × (ω × r)
     return np.concatenate([lin, alpha])
 
 
 def tool_jacobian(robot: RobotModel, data: KinematicsData, q: np.ndarray) -> np.ndarray:
-    """Geometric Jacobian (6, n) of the tool point."""
-    return point_jacobian(robot, data, q, robot.n, robot.tool[:3, 3])
+    """Geometric Jacobian (6, n) of the tool point, rows [v; ω] in world axes."""
+    model, d = robot.pin_model, data.pin_data
+    pin.computeJointJacobians(model, d, _check_q(robot, q))
+    pin.updateFramePlacement(model, d, robot.tool_frame_id)
+    jac = pin.getFrameJacobian(model, d, robot.tool_frame_id, _LWA)
+    return np.array(jac).reshape(6, robot.n)
 
 
 def tool_bias_acceleration(robot: RobotModel, data: KinematicsData, q: np.ndarray,
                            qd: np.ndarray) -> np.ndarray:
-    """J̇·q̇ (6,) of the tool point."""
-    return point_bias_acceleration(robot, data, q, qd, robot.n, robot.tool[:3, 3])
+    """J̇·q̇ (6,) of the tool point: [linear; angular] (m/s², rad/s²)."""
+    model, d = robot.pin_model, data.pin_data
+    pin.forwardKinematics(model, d, _check_q(robot, q), _check_q(robot, qd), np.zeros(robot.n))
+    pin.updateFramePlacement(model, d, robot.tool_frame_id)
+    return pin.getFrameClassicalAcceleration(model, d, robot.tool_frame_id, _LWA).vector

@@ -31,6 +31,7 @@ class RobotModel:
         tool: (4, 4) pose of the tool point in the last link's frame.
         pin_model: Pinocchio model of the chain (one RZ/PZ or URDF joint per robot joint).
         link_frame_ids: n+1 Pinocchio frame ids (link 0 = base … link n).
+        tool_frame_id: Pinocchio frame id of the tool point (added on construction).
         source: where the model came from (config name, URDF path).
     """
 
@@ -47,6 +48,26 @@ class RobotModel:
     pin_model: object = field(repr=False)
     link_frame_ids: tuple[int, ...] = field(repr=False)
     source: str = ""
+    tool_frame_id: int = field(init=False, repr=False, default=-1)
+
+    def __post_init__(self) -> None:
+        """Add the tool point as an operational frame (the hot-path frame of tool Jacobians and
+        accelerations, computed without any Python-side shift) to a private copy of
+        ``pin_model``, so that models built with ``dataclasses.replace`` never share it."""
+        import pinocchio as pin
+
+        model = pin.Model(self.pin_model)
+        last = model.frames[self.link_frame_ids[-1]]
+        placement = last.placement * pin.SE3(self.tool[:3, :3].copy(), self.tool[:3, 3].copy())
+        frame = pin.Frame("flexarm_tool", last.parentJoint, self.link_frame_ids[-1], placement,
+                          pin.FrameType.OP_FRAME)
+        if model.existFrame("flexarm_tool"):
+            fid = model.getFrameId("flexarm_tool")
+            model.frames[fid] = frame
+        else:
+            fid = model.addFrame(frame)
+        object.__setattr__(self, "pin_model", model)
+        object.__setattr__(self, "tool_frame_id", int(fid))
 
     @property
     def n(self) -> int:
