@@ -152,8 +152,19 @@ def _singular_rest(who: str) -> SolverError:
                        "more DOF (raise n_retained / give an interface).")
 
 
-def project(K, M, T: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Reduced (k, k) matrices TᵀKT and TᵀMT (symmetrised), for dense or sparse K, M."""
-    Kr = T.T @ (K @ T)
-    Mr = T.T @ (M @ T)
-    return 0.5 * (Kr + Kr.T), 0.5 * (Mr + Mr.T)
+def project(A, T: np.ndarray) -> np.ndarray:
+    """Reduced (k, k) matrix TᵀAT (symmetrised), for dense or sparse A (used for M)."""
+    Ar = T.T @ np.asarray(A @ T)
+    return 0.5 * (Ar + Ar.T)
+
+
+def condensed_stiffness(K, T: np.ndarray, kept: np.ndarray) -> np.ndarray:
+    """TᵀKT of the static modes T of :func:`static_modes`, evaluated as
+    (K T)[kept] = K_kk − K_kr K_rr⁻¹ K_rk (symmetrised).
+
+    Equal to TᵀKT in exact arithmetic (K T vanishes on the condensed rows), but TᵀKT sums N
+    near-cancelling products whose round-off (~ N·eps·‖K‖·‖T‖²) swamps the lowest frequencies
+    of fine meshes; this form touches only the kept rows.
+    """
+    Kr = np.asarray(K @ T)[kept]
+    return 0.5 * (Kr + Kr.T)

@@ -8,23 +8,25 @@ import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
 from pipeline.errors import ConfigError, SolverError
-from pipeline.linalg.condensation import (check_count, check_indices, check_pair, dense_if_small,
-                                          project, ratio_ranking, static_modes)
+from pipeline.linalg.condensation import (check_count, check_indices, check_pair,
+                                          condensed_stiffness, dense_if_small, project,
+                                          ratio_ranking, static_modes)
 from pipeline.protocols import ReducedModel
 
 WHO = "reduction=cms"
 DENSE_EIGEN_LIMIT = 600     # below this many free DOF the fixed-interface modes come from eigh
 
 
-def fixed_interface_modes(K_FF, M_FF, r: int) -> np.ndarray:
-    """(n_F, r) lowest mass-normalised modes of K_FF φ = ω² M_FF φ (sign: largest entry > 0)."""
+def fixed_interface_modes(K_FF, M_FF, r: int) -> tuple[np.ndarray, np.ndarray]:
+    """The r lowest modes of K_FF φ = ω² M_FF φ: ω² (r,) ascending and the mass-normalised
+    shapes (n_F, r) (sign: largest entry > 0)."""
     n_F = K_FF.shape[0]
     if r == 0:
-        return np.zeros((n_F, 0))
+        return np.zeros(0), np.zeros((n_F, 0))
     if sp.issparse(K_FF) and n_F > DENSE_EIGEN_LIMIT and r < n_F - 1:
         try:
-            _, phi = spla.eigsh(sp.csc_matrix(K_FF), k=r, M=sp.csc_matrix(M_FF), sigma=0.0,
-                                which="LM")
+            lam, phi = spla.eigsh(sp.csc_matrix(K_FF), k=r, M=sp.csc_matrix(M_FF), sigma=0.0,
+                                  which="LM")
         except (RuntimeError, spla.ArpackError) as exc:
             raise SolverError(f"{WHO}: the fixed-interface eigenproblem failed ({exc}); check "
                               "that the structure is supported once the interface is held."
@@ -35,18 +37,21 @@ def fixed_interface_modes(K_FF, M_FF, r: int) -> np.ndarray:
         # the full drivers, then slice: the subset driver (…gvx) loses accuracy on the lowest
         # modes of fine meshes (stiffness ratios of 1e10 and more)
         try:
-            phi = sla.eigh(Kd, Md)[1][:, :r]
+            lam, phi = sla.eigh(Kd, Md)
+            lam, phi = lam[:r], phi[:, :r]
         except sla.LinAlgError:      # M_FF singular (massless DOF): solve M φ = μ K φ, μ = 1/ω²
             try:
-                phi = sla.eigh(Md, Kd)[1][:, n_F - r:]
+                mu, phi = sla.eigh(Md, Kd)
             except sla.LinAlgError:
                 raise SolverError(f"{WHO}: neither M_FF nor K_FF is positive definite, so the "
                                   "fixed-interface modes are undefined: add supports or "
                                   "interface DOF.") from None
-            phi = phi[:, ::-1]
+            lam, phi = 1.0 / mu[::-1][:r], phi[:, ::-1][:, :r]
             phi = phi / np.sqrt(np.einsum("ij,ij->j", phi, Md @ phi))
-    order = np.argmax(np.abs(phi), axis=0)
-    return phi * np.sign(phi[order, np.arange(phi.shape[1])])
+    order = np.argsort(lam)
+    lam, phi = lam[order], phi[:, order]
+    peak = np.argmax(np.abs(phi), axis=0)
+    return lam, phi * np.sign(phi[peak, np.arange(phi.shape[1])])
 
 
 class CraigBampton:
@@ -67,7 +72,8 @@ class CraigBampton:
 
     def reduce(self, K, M, interface: np.ndarray | None = None) -> ReducedModel:
         """T_E = [Ψ Φ] (N, n_I + r): constraint modes Ψ (Ψ_I = I, Ψ_F = −K_FF⁻¹K_FI) and the
-        fixed-interface modes Φ (zero on I); K_r = T_EᵀKT_E, M_r = T_EᵀMT_E; masters = I."""
+        fixed-interface modes Φ (zero on I); K_r = T_EᵀKT_E (evaluated blockwise),
+        M_r = T_EᵀMT_E; masters = I."""
         N = check_pair(K, M, WHO)
         K, M = dense_if_small(K), dense_if_small(M)
         n = check_count(self.n_retained, "n_retained", 1, N)
@@ -75,12 +81,16 @@ class CraigBampton:
         r = n - I.size
         F = np.setdiff1d(np.arange(N), I)
         Psi = static_modes(K, I, WHO)
-        K_FF, M_FF = _block(K, F), _block(M, F)
-        Phi = np.zeros((N, r))
-        Phi[F] = fixed_interface_modes(K_FF, M_FF, r)
+        lam, Phi = np.zeros(r), np.zeros((N, r))
+        lam, Phi[F] = fixed_interface_modes(_block(K, F), _block(M, F), r)
         T = np.hstack([Psi, Phi])
-        Kr, Mr = project(K, M, T)
-        return ReducedModel(T=T, K=Kr, M=Mr, masters=I)
+        # K_r = blockdiag(K_II − K_IF K_FF⁻¹ K_FI, diag ω²): the coupling ΨᵀKΦ vanishes since
+        # KΨ is zero on F. Forming either block as TᵀKT would sum N near-cancelling products
+        # (an error ~ N·eps·‖K‖ that swamps f1 of fine meshes), so they are taken directly.
+        Kr = np.zeros((n, n))
+        Kr[:I.size, :I.size] = condensed_stiffness(K, Psi, I)
+        Kr[I.size:, I.size:] = np.diag(lam)
+        return ReducedModel(T=T, K=Kr, M=project(M, T), masters=I)
 
     def _interface(self, K, M, N: int, n: int, interface) -> np.ndarray:
         if interface is not None:

@@ -5,8 +5,9 @@ from __future__ import annotations
 import numpy as np
 
 from pipeline.errors import ConfigError
-from pipeline.linalg.condensation import (check_count, check_indices, check_pair, dense_if_small,
-                                          iterative_masters, project, ratio_ranking, static_modes)
+from pipeline.linalg.condensation import (check_count, check_indices, check_pair,
+                                          condensed_stiffness, dense_if_small, iterative_masters,
+                                          project, ratio_ranking, static_modes)
 from pipeline.protocols import ReducedModel
 
 SELECTIONS = ("ratio", "iterative")
@@ -28,8 +29,9 @@ class Guyan:
         self.selection = selection
 
     def reduce(self, K, M, interface: np.ndarray | None = None) -> ReducedModel:
-        """T = [I; −K_ss⁻¹K_sm] (N, n_retained) in the original DOF order, K_r = TᵀKT,
-        M_r = TᵀMT. ``interface`` DOF, if given, are always masters."""
+        """T = [I; −K_ss⁻¹K_sm] (N, n_retained) in the original DOF order, K_r = TᵀKT (as the
+        Schur complement K_mm − K_ms K_ss⁻¹ K_sm), M_r = TᵀMT. ``interface`` DOF, if given, are
+        always masters."""
         N = check_pair(K, M, WHO)
         K, M = dense_if_small(K), dense_if_small(M)
         n = check_count(self.n_retained, "n_retained", 1, N)
@@ -42,8 +44,8 @@ class Guyan:
                               f"n_retained={n}; raise reduction.n_retained.")
         masters = self._select(K, M, n, forced)
         T = static_modes(K, masters, WHO)
-        Kr, Mr = project(K, M, T)
-        return ReducedModel(T=T, K=Kr, M=Mr, masters=masters)
+        return ReducedModel(T=T, K=condensed_stiffness(K, T, masters), M=project(M, T),
+                            masters=masters)
 
     def _select(self, K, M, n: int, forced: np.ndarray) -> np.ndarray:
         if self.selection == "iterative" and forced.size == 0:
