@@ -162,12 +162,18 @@ def test_singular_sample_is_flagged_not_fatal(robots):
 
 
 @pytest.mark.parametrize("name", ["t3r3", "puma560"])
-def test_plate_with_the_configured_rate_limits_holds_them(name):
-    """The default plate timing (0.354 s per side) asks more than the robots' configured
-    max_velocity / max_acceleration: the bounded solution keeps every limit and the samples
-    where the task cannot be followed are flagged, with their residuals."""
+def test_plate_with_binding_rate_limits_holds_them(name):
+    """With limits below what the plate timing (0.354 s per side) asks (80 % of the free
+    solution's peaks), the bounded solution keeps every limit and the samples where the task
+    cannot be followed are flagged, with their residuals."""
+    import dataclasses
+
     robot, samples, q = _plate(name)
     free = rate_analysis(robot, QPRateSolver(), samples, q, FREE)
+    peak_v = np.abs(free.qd).max(0)
+    peak_a = np.abs(free.qdd).max(0)
+    robot = dataclasses.replace(robot, max_velocity=np.where(peak_v > 0, 0.8 * peak_v, np.inf),
+                                max_acceleration=np.where(peak_a > 0, 0.8 * peak_a, np.inf))
     hist = rate_analysis(robot, QPRateSolver(), samples, q, RateOptions())
     assert np.all(np.abs(hist.qd) <= robot.max_velocity * (1 + 1e-12))
     assert np.all(np.abs(hist.qdd) <= robot.max_acceleration * (1 + 1e-12))
@@ -176,3 +182,12 @@ def test_plate_with_the_configured_rate_limits_holds_them(name):
     assert over.any()
     assert not hist.success[over].any()
     assert hist.success[~over & (np.arange(len(q)) == 0)].all()
+
+
+@pytest.mark.parametrize("name", ["t3r3", "puma560"])
+def test_plate_within_the_configured_rate_limits(name):
+    """The built-in robots' configured limits admit the default plate task: every sample
+    succeeds with the limits on."""
+    robot, samples, q = _plate(name)
+    hist = rate_analysis(robot, QPRateSolver(), samples, q, RateOptions())
+    assert hist.success.all(), [m for m in hist.messages if m]

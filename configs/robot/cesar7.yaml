@@ -13,8 +13,8 @@ dh:
 joint_types: [R, R, R, R, R, R, R]
 lower: [-180, -180, -180, -180, -180, -180, -180]   # project choice
 upper: [180, 180, 180, 180, 180, 180, 180]
-max_velocity: [90, 90, 90, 90, 180, 180, 180]
-max_acceleration: [450, 450, 450, 450, 900, 900, 900]
+max_velocity: [400, 400, 400, 400, 600, 600, 600]   # deg/s (m/s for P), project choice: above what the reference tasks need
+max_acceleration: [4000, 4000, 4000, 4000, 6000, 6000, 6000]   # deg/s^2 (m/s^2 for P), project choice
 position_joints: 4
 seed: [91.21, -10.99, 16.35, 13.71, 0.5796, -89.81, -63.14]   # the study's previous configuration
 workpieces:

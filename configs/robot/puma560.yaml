@@ -12,8 +12,8 @@ dh:
 joint_types: [R, R, R, R, R, R]
 lower: [-160, -225, -45, -110, -100, -266]
 upper: [160, 45, 225, 170, 100, 266]
-max_velocity: [150, 150, 150, 300, 300, 300]   # deg/s, project choice
-max_acceleration: [750, 750, 750, 1500, 1500, 1500]
+max_velocity: [400, 400, 400, 600, 600, 600]   # deg/s (m/s for P), project choice: above what the reference tasks need
+max_acceleration: [4000, 4000, 4000, 6000, 6000, 6000]   # deg/s^2 (m/s^2 for P), project choice
 position_joints: 3
 seed: [0, -45, 135, 0, 0, 0]
 workpieces:

@@ -12,8 +12,8 @@ dh:
 joint_types: [R, R, P, R, R, R]
 lower: [-170, -170, 0.127, -170, -90, -170]   # d3 limits from SPEC; the rest a project choice
 upper: [170, 170, 0.635, 170, 90, 170]
-max_velocity: [90, 90, 0.5, 180, 180, 180]
-max_acceleration: [450, 450, 2.5, 900, 900, 900]
+max_velocity: [400, 400, 1.0, 600, 600, 600]   # deg/s (m/s for P), project choice: above what the reference tasks need
+max_acceleration: [4000, 4000, 10, 6000, 6000, 6000]   # deg/s^2 (m/s^2 for P), project choice
 position_joints: 3
 seed: [90, 45, 0.4, 0, 0, 0]
 workpieces:

@@ -14,8 +14,8 @@ joint_types: [R, R, R, R, R, R]
 joint_names: [waist, shoulder, elbow, wrist_roll, wrist_pitch, wrist_yaw]
 lower: [-170, -90, -175, -180, -120, -270]    # project choice: the stepped shaft (0.4 m from the base) needs theta2 up to 195, theta3 down to -170.4
 upper: [170, 200, 175, 180, 120, 270]
-max_velocity: [90, 90, 90, 180, 180, 180]    # deg/s, project choice
-max_acceleration: [450, 450, 450, 900, 900, 900]
+max_velocity: [180, 180, 180, 360, 360, 360]   # deg/s (m/s for P), project choice: above what the reference tasks need
+max_acceleration: [1200, 1200, 1200, 2400, 2400, 2400]   # deg/s^2 (m/s^2 for P), project choice
 position_joints: 3        # joints that place the wrist centre (decoupled solution)
 seed: [0, 45, -60, 0, 0, 0]   # elbow-up branch (theta3 < 0)
 workpieces:
