@@ -279,11 +279,31 @@ def min_norm_correction(F, JF, active):
     Ja = np.empty((m, k))
     for a in range(k):
         Ja[:, a] = JF[:, active[a]]
-    G = Ja @ Ja.T
     out = np.zeros(n)
-    if abs(np.linalg.det(G)) < 1e-300:
-        return out
-    y = np.linalg.solve(G, F)
+    # Cholesky of G = Ja Jaᵀ (m × m, m ≤ 6) by hand: no LAPACK call overhead in the hot loop
+    L = np.zeros((m, m))
+    for i in range(m):
+        for j in range(i + 1):
+            acc = 0.0
+            for a in range(k):
+                acc += Ja[i, a] * Ja[j, a]
+            for r in range(j):
+                acc -= L[i, r] * L[j, r]
+            if i == j:
+                if acc <= 1e-300:
+                    return out  # J without full row rank: no correction
+                L[i, i] = np.sqrt(acc)
+            else:
+                L[i, j] = acc / L[j, j]
+    y = F.copy()
+    for i in range(m):
+        for r in range(i):
+            y[i] -= L[i, r] * y[r]
+        y[i] /= L[i, i]
+    for i in range(m - 1, -1, -1):
+        for r in range(i + 1, m):
+            y[i] -= L[r, i] * y[r]
+        y[i] /= L[i, i]
     c = Ja.T @ y
     for a in range(k):
         out[active[a]] = -c[a]

@@ -22,8 +22,17 @@ def dh_arrays(robot: RobotModel) -> tuple[bool, np.ndarray, np.ndarray, np.ndarr
     """
     if robot.dh is None:
         raise ValueError(f"robot {robot.name!r} has no DH table (URDF robots use Pinocchio)")
-    return (robot.dh.convention == "modified", np.ascontiguousarray(robot.dh.as_array()),
-            np.array([t == "P" for t in robot.joint_types]), np.ascontiguousarray(robot.base))
+    hit = _ARRAYS.get(id(robot))
+    if hit is None or hit[0] is not robot:
+        arrays = (robot.dh.convention == "modified", np.ascontiguousarray(robot.dh.as_array()),
+                  np.array([t == "P" for t in robot.joint_types]),
+                  np.ascontiguousarray(robot.base))
+        hit = (robot, arrays)
+        _ARRAYS[id(robot)] = hit
+    return hit[1]
+
+
+_ARRAYS: dict[int, tuple] = {}  # per robot (models are immutable); treat the arrays as read-only
 
 
 @njit(cache=True)

@@ -115,7 +115,12 @@ class SLA:
             else:
                 q, status, it_total, *_ = self._run(problem, problem.q_start, arm)
         else:
-            q, status, it_total, *_ = self._run(problem, problem.q_start, np.arange(n))
+            # all joints on the real task: the loop's own final residual is the check
+            q, status, it_total, theta, viol, _ = self._run(problem, problem.q_start,
+                                                            np.arange(n))
+            return make_result(q, theta, viol, robot.within_limits(q), it_total,
+                               status == CONVERGED, _STATUS_TEXT[int(status)], float(self.tol),
+                               problem.notes)
         return finish(problem, q, it_total, status == CONVERGED, _STATUS_TEXT[int(status)],
                       float(self.tol))
 
