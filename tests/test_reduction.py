@@ -237,23 +237,29 @@ def test_sparse_and_dense_give_the_same_reduction(monkeypatch, sparse_min_dofs):
 
 
 def test_large_sparse_cms_modes_are_eigenvectors():
-    """4000 DOF through ARPACK shift-invert: the modal columns solve the fixed-interface
-    eigenproblem, are M-orthonormal, and the reduced f1…f4 bound the full ones closely."""
-    K, M = beam_1d(2000)
-    I = np.array([0, 1, 3998, 3999])
+    """2,400 DOF through ARPACK shift-invert: the modal columns solve the fixed-interface
+    eigenproblem, are M-orthonormal, and the reduced f1…f4 bound the full ones closely.
+
+    (A 1-D beam's K has a condition number ~ n_el⁴: at this size the full model's lowest
+    eigenvalue carries ~1e-8 relative round-off, hence the bound's tolerance.)"""
+    K, M = beam_1d(1200)
+    N = K.shape[0]
+    I = np.array([0, 1, N - 2, N - 1])
     out = CraigBampton(14, n_modes=10).reduce(K, M, interface=I)
-    F = np.setdiff1d(np.arange(K.shape[0]), I)
+    F = np.setdiff1d(np.arange(N), I)
     K_FF, M_FF = K[F][:, F], M[F][:, F]
     phi = out.T[F, 4:]
     lam = np.einsum("ij,ij->j", phi, K_FF @ phi)
     np.testing.assert_allclose(phi.T @ (M_FF @ phi), np.eye(10), atol=1e-8)
+    np.testing.assert_allclose(np.diag(out.K)[4:], lam, rtol=1e-6)   # ω² (φᵀKφ: round-off)
     resid = K_FF @ phi - (M_FF @ phi) * lam
     backward = np.linalg.norm(resid, axis=0) / (abs(K_FF).max() * np.linalg.norm(phi, axis=0))
     assert backward.max() <= 1e-12
     full = np.sort(sp.linalg.eigsh(sp.csc_matrix(K), k=4, M=sp.csc_matrix(M), sigma=0,
                                    which="LM")[0])
     red = eigvals(out.K, out.M)[:4]
-    assert np.all(red >= full * (1 - RTOL_BOUND)) and np.all(red <= full * (1 + 1e-3))
+    assert np.all(red >= full * (1 - 1e-7)) and np.all(red <= full * (1 + 1e-3))
+    np.testing.assert_array_equal(out.T, CraigBampton(14, n_modes=10).reduce(K, M, I).T)
 
 
 def test_cms_sparse_eigen_path_matches_dense(monkeypatch):

@@ -25,8 +25,9 @@ def fixed_interface_modes(K_FF, M_FF, r: int) -> tuple[np.ndarray, np.ndarray]:
         return np.zeros(0), np.zeros((n_F, 0))
     if sp.issparse(K_FF) and n_F > DENSE_EIGEN_LIMIT and r < n_F - 1:
         try:
+            v0 = np.random.default_rng(0).uniform(0.5, 1.5, n_F)    # deterministic start
             lam, phi = spla.eigsh(sp.csc_matrix(K_FF), k=r, M=sp.csc_matrix(M_FF), sigma=0.0,
-                                  which="LM")
+                                  which="LM", v0=v0)
         except (RuntimeError, spla.ArpackError) as exc:
             raise SolverError(f"{WHO}: the fixed-interface eigenproblem failed ({exc}); check "
                               "that the structure is supported once the interface is held."
