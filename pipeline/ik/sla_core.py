@@ -9,7 +9,8 @@ with the two-phase simplex the LP (variables Δq = x⁺ − x⁻ of the active j
          max(q^L − q*, −Δ) ≤ Δq ≤ min(q^U − q*, Δ)   (joint limits and move limits)
 
 and, when that LP is infeasible (the Newton step does not fit the move limits, or a joint limit
-blocks it), the elastic LP min ‖F + J_F Δq‖₁ + 10·(violations) + 10⁻³‖Δq‖₁ over the same box.
+blocks it), the elastic LP min ‖F + J_F Δq‖₁ + 10·(violations) (+ a tie-break on ‖Δq‖₁) over the
+same box.
 Steps are accepted by a filter: the task residual θ = max(‖F_pos‖, ‖F_rot‖) plus the constraint
 violation must fall, or it must not grow beyond max(θ, tol) while the movement U2 = ‖q − q⁰‖²_W
 falls. For redundant problems the minimum-norm Newton part of the step is always taken and the
@@ -106,7 +107,7 @@ def _lp_full(grad, F, JF, C, JC, ceq, dlo, dhi, active, rho):
 @njit(cache=True)
 def _lp_elastic(F, JF, C, JC, ceq, dlo, dhi, active, rho):
     """The partial step when the full linearised task step does not fit the move limits:
-    min ‖F + J_F Δq‖₁ + 10·(constraint violations) + 10⁻³‖Δq‖₁ over the box, in y = Δq/ρ.
+    min ‖F + J_F Δq‖₁ + 10·(constraint violations) + 10⁻⁹‖Δq/ρ‖₁ over the box, in y = Δq/ρ.
 
     Returns (status, Δq (n,), achieved task fraction 1 − ‖F + J_F Δq‖₁/‖F‖₁).
     """
@@ -126,8 +127,8 @@ def _lp_elastic(F, JF, C, JC, ceq, dlo, dhi, active, rho):
     ub = np.full(nv, np.inf)
     for a in range(k):
         j = active[a]
-        c[a] = 1e-3
-        c[k + a] = 1e-3
+        c[a] = 1e-9  # ties only: joints without influence stay put; near a singularity the
+        c[k + a] = 1e-9  # needed step is ≫ the residual and must not be penalised
         ub[a] = max(dhi[j], 0.0) / rho
         ub[k + a] = max(-dlo[j], 0.0) / rho
     A_eq = np.zeros((n_eq, nv))
@@ -445,9 +446,9 @@ def sla_loop(params, q_start, q_prev, lower, upper, active, weights, rows, opts)
                 if perturbs >= max_perturb:
                     return q, STALLED, it, theta, viol, perturbs
                 # stalled at a local minimum of the residual (typically on a singular fold):
-                # step aside by a few degrees and restart the move limit
+                # step aside by 3°, 6°, 12°… and restart the move limit
                 perturbs += 1
-                q = perturbation(q, lower, upper, active, 0.05, perturbs)
+                q = perturbation(q, lower, upper, active, 0.05 * 2.0 ** (perturbs - 1), perturbs)
                 delta = opts[DELTA0]
                 F, JF, C, JC, ceq = evaluate(params, q)
                 theta = task_norm(F, rows)
