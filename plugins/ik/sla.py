@@ -145,6 +145,7 @@ class SLA:
             rows, params[8:], problem.q_start, problem.q_start, robot.lower, robot.upper,
             np.arange(robot.n), w, self._options())
         tol = float(self.tol)
-        return [make_result(Q[k], theta[k], viol[k], robot.within_limits(Q[k]), iters[k],
+        inside = np.all((Q >= robot.lower - 1e-12) & (Q <= robot.upper + 1e-12), axis=1)
+        return [make_result(Q[k], theta[k], viol[k], bool(inside[k]), iters[k],
                             status[k] == CONVERGED, _STATUS_TEXT[int(status[k])], tol)
                 for k in range(N)]
