@@ -40,6 +40,9 @@ def direction_cosines(p1: np.ndarray, p2: np.ndarray, ref: np.ndarray) -> tuple[
         z[bad] = np.cross(x[bad], np.eye(3)[axis])
         zn[bad] = np.linalg.norm(z[bad], axis=1)
     z /= zn[:, None]
+    # re-orthogonalise: for P close to the axis, x × r loses digits (x·z ≈ eps·|r|/|z|)
+    z -= np.einsum("ij,ij->i", z, x)[:, None] * x
+    z /= np.linalg.norm(z, axis=1)[:, None]
     y = np.cross(z, x)
     return np.stack([x, y, z], axis=1), length
 
