@@ -41,8 +41,8 @@ def compose_config(overrides: list[str]) -> dict[str, Any]:
     with initialize_config_dir(config_dir=str(CONFIG_DIR), version_base="1.3"):
         cfg = compose("config", overrides=overrides, return_hydra_config=True)
         choices = {k: v for k, v in cfg.hydra.runtime.choices.items() if not k.startswith("hydra")}
-        del cfg["hydra"]
-        plain = OmegaConf.to_container(cfg, resolve=True)
+        body = OmegaConf.masked_copy(cfg, [k for k in cfg if k != "hydra"])
+        plain = OmegaConf.to_container(body, resolve=True)
     plain["_choices"] = choices
     return plain
 
