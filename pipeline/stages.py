@@ -64,8 +64,10 @@ def run_kinematics(ctx: RunContext, plan: Plan, data: ResultData) -> None:
     from .ik.tracking import track
 
     opts = plan.ik_options
-    # One untimed solve first, so that JIT compilation is not counted in the solve times.
-    plan.ik.solve(ctx.robot, ctx.samples.target(0), opts.seed, opts.previous)
+    # An untimed track over the first samples, so that loading/compiling the JIT kernels is
+    # not counted in the solve times.
+    track(ctx.robot, plan.ik, ctx.samples.head(8), seed=opts.seed, previous=opts.previous,
+          multistart=opts.multistart)
     with progress_bar("kinematics: position IK", ctx.progress) as cb:
         ik = track(ctx.robot, plan.ik, ctx.samples, seed=opts.seed, previous=opts.previous,
                    stop_on_failure=opts.stop_on_failure, progress=cb, multistart=opts.multistart)
@@ -79,6 +81,8 @@ def run_kinematics(ctx: RunContext, plan: Plan, data: ResultData) -> None:
     if plan.rates is not None and bool(np.all(ik.success)):
         from .rates.analysis import rate_analysis
 
+        warm = min(len(ik.q), 8)  # untimed, as for the IK above
+        rate_analysis(ctx.robot, plan.rates, ctx.samples.head(warm), ik.q[:warm], plan.rate_options)
         with progress_bar("kinematics: rates", ctx.progress) as cb:
             rates = rate_analysis(ctx.robot, plan.rates, ctx.samples, ik.q, plan.rate_options,
                                   progress=cb)

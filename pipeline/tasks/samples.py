@@ -41,6 +41,12 @@ class TaskSamples:
         """3 (position only) or 6 (pose)."""
         return 3 if self.rotation is None else 6
 
+    def head(self, k: int) -> "TaskSamples":
+        """The first ``k`` samples as a task of their own."""
+        rot = None if self.rotation is None else self.rotation[:k]
+        return TaskSamples(self.name, self.t[:k], self.position[:k], self.velocity[:k],
+                           self.acceleration[:k], rot, self.timed, self.labels[:k])
+
     def target(self, k: int) -> PoseTarget:
         """The pose target of sample ``k``."""
         rot = None if self.rotation is None else self.rotation[k]
