@@ -121,6 +121,10 @@ class Factorization(Protocol):
         """x with A x = b (least squares for over-determined QR); b (n,) or (n, k)."""
         ...
 
+    # Optional: ``refactorize(A) -> Factorization`` factorises a new matrix of the same size
+    # and pattern, reusing the symbolic work (profile, scatter maps); Newmark calls it when
+    # M(q), K(q) change every step (all built-in linear solvers provide it).
+
 
 @runtime_checkable
 class LinearSolver(Protocol):
