@@ -32,6 +32,9 @@ from dataclasses import dataclass
 import numpy as np
 from numba import njit
 
+from ..linalg.dense_cholesky import cholesky_inplace
+from .common import SolverStatus
+
 OPTIMAL, ITERATION_LIMIT, INFEASIBLE, NOT_CONVEX = 0, 1, 2, 3
 STATUS_NAMES = ("optimal", "iteration_limit", "infeasible", "not_convex")
 
@@ -40,22 +43,12 @@ _TOL_DEP = 1e-12   # n_pᵀz below this fraction of n_pᵀH⁻¹n_p: n_p depends
 
 # --------------------------------------------------------------------------- small dense kernels
 @njit(cache=True)
-def cholesky_inplace(A, k):
-    """Lower Cholesky factor of the leading k×k block of A, in place; False if not PD."""
-    for j in range(k):
-        s = A[j, j]
-        for m in range(j):
-            s -= A[j, m] * A[j, m]
-        if not s > 0.0:
-            return False
-        d = np.sqrt(s)
-        A[j, j] = d
-        for i in range(j + 1, k):
-            s = A[i, j]
-            for m in range(j):
-                s -= A[i, m] * A[j, m]
-            A[i, j] = s / d
-    return True
+def cholesky_leading(A, k, no_tol):
+    """Lower Cholesky factor of the leading k×k block of A, in place; False if not PD.
+
+    ``no_tol`` (≥k,) holds zeros: the pivot test of the shared kernel is then plain s > 0.
+    """
+    return cholesky_inplace(A[:k, :k], no_tol, 0.0)[0] < 0
 
 
 @njit(cache=True)
@@ -78,7 +71,7 @@ def spd_inverse(H, Hinv):
     """Hinv ← H⁻¹ for a symmetric positive-definite H (n, n); False if H is not PD."""
     n = H.shape[0]
     L = H.copy()
-    if not cholesky_inplace(L, n):
+    if not cholesky_leading(L, n, np.zeros(n)):
         return False
     e = np.empty(n)
     for j in range(n):
@@ -94,12 +87,12 @@ def spd_inverse(H, Hinv):
 def make_workspace(n, mc):
     """Scratch arrays of :func:`gi_solve` for n unknowns and mc rows (allocate once, reuse)."""
     return (np.empty(mc), np.empty(n, dtype=np.int64), np.zeros(n + 1), np.empty((n, n)),
-            np.empty((n, n)), np.empty(n), np.empty(n), np.empty(n),
-            np.zeros(mc, dtype=np.bool_))
+            np.empty((n, n)), np.empty(n), np.empty(n), np.zeros(mc, dtype=np.bool_),
+            np.zeros(n))
 
 
 @njit(cache=True)
-def _working_set_system(Hinv, C, active, k, HiN, S):
+def _working_set_system(Hinv, C, active, k, HiN, S, no_tol):
     """HiN ← H⁻¹N and S ← chol(NᵀH⁻¹N) of the working set N = C[active[:k]]ᵀ."""
     n = Hinv.shape[0]
     for a in range(k):
@@ -117,11 +110,33 @@ def _working_set_system(Hinv, C, active, k, HiN, S):
                 s += C[row, j] * HiN[j, b]
             S[a, b] = s
     if k > 0:
-        cholesky_inplace(S, k)
+        cholesky_leading(S, k, no_tol)
 
 
 @njit(cache=True)
-def refine_kkt(H, Hinv, f, C, d, active, k, x, u, HiN, S, steps):
+def _schur_step(C, active, k, HiN, S, v, r):
+    """r ← S⁻¹(Nᵀv − r) and v ← v − HiN r, in place (S = chol(NᵀH⁻¹N) of the working set).
+
+    With v = H⁻¹n_p, r = 0 this is the Goldfarb–Idnani step (r = multiplier change, v = the
+    primal direction z); with v = H⁻¹r₁, r = r₂ it is the correction of :func:`refine_kkt`.
+    """
+    n = v.shape[0]
+    for a in range(k):
+        s = -r[a]
+        for j in range(n):
+            s += C[active[a], j] * v[j]
+        r[a] = s
+    if k > 0:
+        cholesky_solve_inplace(S, k, r)
+    for i in range(n):
+        s = v[i]
+        for a in range(k):
+            s -= HiN[i, a] * r[a]
+        v[i] = s
+
+
+@njit(cache=True)
+def refine_kkt(H, Hinv, f, C, d, active, k, x, u, HiN, S, no_tol, steps):
     """Iterative refinement of the KKT point of the working set: H x + f + N u = 0, Nᵀx = d_A.
 
     The residuals are formed with H itself, the corrections solved with H⁻¹ and the Schur
@@ -131,7 +146,7 @@ def refine_kkt(H, Hinv, f, C, d, active, k, x, u, HiN, S, steps):
     r1 = np.empty(n)
     r2 = np.empty(max(k, 1))
     dx = np.empty(n)
-    _working_set_system(Hinv, C, active, k, HiN, S)
+    _working_set_system(Hinv, C, active, k, HiN, S, no_tol)
     for _ in range(steps):
         for i in range(n):
             s = -f[i]
@@ -151,18 +166,9 @@ def refine_kkt(H, Hinv, f, C, d, active, k, x, u, HiN, S, steps):
                 s += Hinv[i, j] * r1[j]
             dx[i] = s
         # du = S⁻¹ (NᵀH⁻¹r1 − r2); dx = H⁻¹r1 − HiN du
-        for a in range(k):
-            s = -r2[a]
-            for j in range(n):
-                s += C[active[a], j] * dx[j]
-            r2[a] = s
-        if k > 0:
-            cholesky_solve_inplace(S, k, r2)
+        _schur_step(C, active, k, HiN, S, dx, r2)
         for i in range(n):
-            s = dx[i]
-            for a in range(k):
-                s -= HiN[i, a] * r2[a]
-            x[i] += s
+            x[i] += dx[i]
         for a in range(k):
             u[a] += r2[a]
 
@@ -191,7 +197,7 @@ def gi_solve(H, Hinv, f, C, d, n_eq, x, lam, max_iter, tol, work):
     mc = C.shape[0]
     if max_iter <= 0:
         max_iter = 10 * (mc + n) + 50
-    scale, active, u, HiN, S, Hnp, r, z, is_active = work
+    scale, active, u, HiN, S, z, r, is_active, no_tol = work
     # x = −H⁻¹ f
     for i in range(n):
         s = 0.0
@@ -247,31 +253,21 @@ def gi_solve(H, Hinv, f, C, d, n_eq, x, lam, max_iter, tol, work):
             if it > max_iter:
                 status = ITERATION_LIMIT
                 break
+            npHnp = 0.0
             for i in range(n):
                 s = 0.0
                 for j in range(n):
                     s += Hinv[i, j] * C[cand, j]
-                Hnp[i] = s
-            # HiN, S = chol(NᵀH⁻¹N), r = S⁻¹ NᵀH⁻¹n_p, z = H⁻¹n_p − HiN r
-            _working_set_system(Hinv, C, active, k, HiN, S)
-            for a in range(k):
-                s = 0.0
-                for j in range(n):
-                    s += C[active[a], j] * Hnp[j]
-                r[a] = s
-            if k > 0:
-                cholesky_solve_inplace(S, k, r)
-            for i in range(n):
-                s = Hnp[i]
-                for a in range(k):
-                    s -= HiN[i, a] * r[a]
                 z[i] = s
+                npHnp += s * C[cand, i]
+            # HiN, S = chol(NᵀH⁻¹N), r = S⁻¹ NᵀH⁻¹n_p, z = H⁻¹n_p − HiN r
+            _working_set_system(Hinv, C, active, k, HiN, S, no_tol)
+            r[:k] = 0.0
+            _schur_step(C, active, k, HiN, S, z, r)
             zn = 0.0
-            npHnp = 0.0
             viol = -d[cand]
             for j in range(n):
                 zn += z[j] * C[cand, j]
-                npHnp += Hnp[j] * C[cand, j]
                 viol += C[cand, j] * x[j]
             # dual step limit: an active inequality multiplier reaching zero
             sign = 1.0
@@ -318,7 +314,7 @@ def gi_solve(H, Hinv, f, C, d, n_eq, x, lam, max_iter, tol, work):
         if status != OPTIMAL:
             break
     if status == OPTIMAL:
-        refine_kkt(H, Hinv, f, C, d, active, k, x, u, HiN, S, 2)
+        refine_kkt(H, Hinv, f, C, d, active, k, x, u, HiN, S, no_tol, 2)
     for a in range(k):
         lam[active[a]] = u[a]
     return status, it
@@ -411,7 +407,7 @@ def qp_solve(H, f, A_ub, b_ub, A_eq, b_eq, lb, ub, prox, max_outer, max_iter, to
 
 # --------------------------------------------------------------------------- Python entry point
 @dataclass
-class QPResult:
+class QPResult(SolverStatus, names=STATUS_NAMES):
     """Outcome of :func:`solve_qp`.
 
     Attributes:
@@ -428,14 +424,6 @@ class QPResult:
     status: int
     iterations: int
     multipliers: np.ndarray
-
-    @property
-    def status_name(self) -> str:
-        return STATUS_NAMES[self.status]
-
-    @property
-    def success(self) -> bool:
-        return self.status == OPTIMAL
 
 
 def _rows(A, b, n: int, name: str) -> tuple[np.ndarray, np.ndarray]:
