@@ -27,9 +27,9 @@ import scipy.sparse as sp  # noqa: E402
 import scipy.sparse.linalg as spla  # noqa: E402
 import yaml  # noqa: E402
 
+from benchmarks._fe_naive import naive_dense_assembly  # noqa: E402
 from benchmarks._util import fmt_time, median_time, print_table, write_results  # noqa: E402
 from pipeline.fe.assembly import FEModel  # noqa: E402
-from pipeline.fe.element import local_mass, local_stiffness  # noqa: E402
 from pipeline.fe.modal import natural_frequencies  # noqa: E402
 from pipeline.fe.reference_poses import t3r3_elbow_up  # noqa: E402
 from pipeline.fe.stages import modal_stage, transient_stage  # noqa: E402
@@ -73,21 +73,8 @@ def _plugins() -> dict:
 
 def _naive_assembly(s, nodes):
     """Dense loop assembly (the baseline): one element at a time, explicit 12×12 products."""
-    n = 6 * s.n_nodes
-    K, M = np.zeros((n, n)), np.zeros((n, n))
     R, L = direction_cosines(nodes[s.elements[:, 0]], nodes[s.elements[:, 1]], s.ref_points)
-    for e, (a, b) in enumerate(s.elements):
-        T = np.kron(np.eye(4), R[e])
-        sl = slice(e, e + 1)
-        kl = local_stiffness(L[sl], s.E[sl], s.G[sl], s.A[sl], s.Iy[sl], s.Iz[sl], s.J[sl])[0]
-        ml = local_mass(L[sl], s.rho[sl], s.A[sl], s.Ip[sl])[0]
-        d = np.r_[6 * a:6 * a + 6, 6 * b:6 * b + 6]
-        K[np.ix_(d, d)] += T.T @ kl @ T
-        M[np.ix_(d, d)] += T.T @ ml @ T
-    for node, mass in zip(s.mass_nodes, s.masses):
-        M[6 * node:6 * node + 3, 6 * node:6 * node + 3] += mass * np.eye(3)
-    free = ~s.fixed.ravel()
-    return K[np.ix_(free, free)], M[np.ix_(free, free)]
+    return naive_dense_assembly(s, R, L)
 
 
 def bench_t3r3(robot, s) -> dict:

@@ -22,29 +22,15 @@ import scipy.linalg as sla
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
+from benchmarks._beam import beam_1d
 from benchmarks._util import fmt_time, median_time, print_table, write_results
 from plugins.reduction.cms import CraigBampton
 from plugins.reduction.guyan import Guyan
 
 
-def cantilever(n_el: int, length: float = 2.5, EI: float = 6.0e6, rhoA: float = 80.0,
-               tip_mass: float = 25.0) -> tuple[sp.csr_array, sp.csr_array]:
-    """Clamped beam with a tip mass, free DOF only (2 n_el)."""
-    h = length / n_el
-    ke = EI / h**3 * np.array([[12, 6 * h, -12, 6 * h], [6 * h, 4 * h * h, -6 * h, 2 * h * h],
-                               [-12, -6 * h, 12, -6 * h], [6 * h, 2 * h * h, -6 * h, 4 * h * h]])
-    me = rhoA * h / 420 * np.array([[156, 22 * h, 54, -13 * h],
-                                    [22 * h, 4 * h * h, 13 * h, -3 * h * h],
-                                    [54, 13 * h, 156, -22 * h],
-                                    [-13 * h, -3 * h * h, -22 * h, 4 * h * h]])
-    N = 2 * (n_el + 1)
-    dof = np.arange(4)[None, :] + 2 * np.arange(n_el)[:, None]
-    r = np.repeat(dof, 4, axis=1).ravel()
-    c = np.tile(dof, (1, 4)).ravel()
-    K = sp.csr_array((np.tile(ke.ravel(), n_el), (r, c)), shape=(N, N))
-    M = sp.csr_array((np.tile(me.ravel(), n_el), (r, c)), shape=(N, N))
-    M = M + sp.csr_array(([tip_mass], ([N - 2], [N - 2])), shape=(N, N))
-    return sp.csr_array(K[2:][:, 2:]), sp.csr_array(M[2:][:, 2:])
+def cantilever(n_el: int) -> tuple[sp.csr_array, sp.csr_array]:
+    """The benchmark beam (2.5 m, EI 6e6 N·m², 80 kg/m, 25 kg tip mass), free DOF only (2 n_el)."""
+    return beam_1d(n_el, length=2.5, EI=6.0e6, rhoA=80.0, clamped=True, tip_mass=25.0)
 
 
 def lowest(K, M, k: int) -> np.ndarray:

@@ -1,10 +1,13 @@
 """Test matrices for the linear-solver and reduction tests (built here, independent of the code
-under test): random SPD, 1-D/2-D Laplacians, a spring–mass chain, a 1-D Euler–Bernoulli beam."""
+under test): random SPD, 1-D/2-D Laplacians, a spring–mass chain; the 1-D Euler–Bernoulli beam
+comes from :mod:`benchmarks._beam` (shared with the reduction benchmark)."""
 
 from __future__ import annotations
 
 import numpy as np
 import scipy.sparse as sp
+
+from benchmarks._beam import beam_1d  # noqa: F401  (re-exported for the tests)
 
 SPEC_A = np.array([[5, -4, 1, 0], [-4, 6, -4, 1], [1, -4, 6, -4], [0, 1, -4, 5]], dtype=float)
 SPEC_B = np.array([0.0, 1.0, 0.0, 0.0])
@@ -42,35 +45,6 @@ def spring_mass_chain(n: int, k: float = 1000.0, m: float = 2.0,
             K[e - 1, e] -= ks[e]
             K[e, e - 1] -= ks[e]
     return K, np.diag(ms)
-
-
-def beam_1d(n_el: int, length: float = 1.0, EI: float = 1.0, rhoA: float = 1.0,
-            clamped: bool = True) -> tuple[sp.csr_array, sp.csr_array]:
-    """Euler–Bernoulli beam (DOF w, θ per node), standard 4×4 elements, consistent mass.
-
-    Clamped at x = 0 (those 2 DOF removed) or free–free (singular K, two rigid-body modes).
-    """
-    h = length / n_el
-    ke = EI / h**3 * np.array([[12, 6 * h, -12, 6 * h], [6 * h, 4 * h * h, -6 * h, 2 * h * h],
-                               [-12, -6 * h, 12, -6 * h], [6 * h, 2 * h * h, -6 * h, 4 * h * h]])
-    me = rhoA * h / 420 * np.array([[156, 22 * h, 54, -13 * h],
-                                    [22 * h, 4 * h * h, 13 * h, -3 * h * h],
-                                    [54, 13 * h, 156, -22 * h],
-                                    [-13 * h, -3 * h * h, -22 * h, 4 * h * h]])
-    N = 2 * (n_el + 1)
-    rows, cols, kv, mv = [], [], [], []
-    for e in range(n_el):
-        dof = np.arange(2 * e, 2 * e + 4)
-        rows.append(np.repeat(dof, 4))
-        cols.append(np.tile(dof, 4))
-        kv.append(ke.ravel())
-        mv.append(me.ravel())
-    r, c = np.concatenate(rows), np.concatenate(cols)
-    K = sp.csr_array((np.concatenate(kv), (r, c)), shape=(N, N))
-    M = sp.csr_array((np.concatenate(mv), (r, c)), shape=(N, N))
-    if clamped:
-        K, M = K[2:, :][:, 2:], M[2:, :][:, 2:]
-    return sp.csr_array(K), sp.csr_array(M)
 
 
 def banded_spd(n: int, half_band: int, rng: np.random.Generator) -> sp.csr_array:

@@ -7,8 +7,8 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from benchmarks._fe_naive import naive_dense_assembly
 from pipeline.fe.assembly import FEModel, assemble, lumped_mass_blocks
-from pipeline.fe.element import local_mass, local_stiffness
 from pipeline.fe.modal import natural_frequencies
 from pipeline.fe.reference_poses import t3r3_elbow_up
 from pipeline.fe.structure import structure_from_config
@@ -17,30 +17,19 @@ from .fe_support import structure_config
 
 
 def _naive_dense(s, nodes):
-    """Full (6·n_nodes)² K, M by a plain loop with explicit direction cosines."""
-    n = 6 * s.n_nodes
-    K, M = np.zeros((n, n)), np.zeros((n, n))
+    """Full K, M by the plain loop, with direction cosines computed here (not by the code under
+    test)."""
+    R, L = [], []
     for e, (a, b) in enumerate(s.elements):
         d = nodes[b] - nodes[a]
-        L = np.linalg.norm(d)
-        x = d / L
+        L.append(np.linalg.norm(d))
+        x = d / L[-1]
         z = np.cross(x, s.ref_points[e] - nodes[a])
         if np.linalg.norm(z) < 1e-8 * np.linalg.norm(s.ref_points[e] - nodes[a]):
             z = np.cross(x, np.eye(3)[np.argmin(np.abs(x))])
         z /= np.linalg.norm(z)
-        R = np.vstack([x, np.cross(z, x), z])
-        T = np.kron(np.eye(4), R)
-        arr = lambda v: np.array([v])  # noqa: E731
-        kl = local_stiffness(arr(L), arr(s.E[e]), arr(s.G[e]), arr(s.A[e]), arr(s.Iy[e]),
-                             arr(s.Iz[e]), arr(s.J[e]))[0]
-        ml = local_mass(arr(L), arr(s.rho[e]), arr(s.A[e]), arr(s.Ip[e]))[0]
-        dofs = np.r_[6 * a:6 * a + 6, 6 * b:6 * b + 6]
-        K[np.ix_(dofs, dofs)] += T.T @ kl @ T
-        M[np.ix_(dofs, dofs)] += T.T @ ml @ T
-    for node, mass in zip(s.mass_nodes, s.masses):
-        M[6 * node:6 * node + 3, 6 * node:6 * node + 3] += mass * np.eye(3)
-    free = ~s.fixed.ravel()
-    return K[np.ix_(free, free)], M[np.ix_(free, free)]
+        R.append(np.vstack([x, np.cross(z, x), z]))
+    return naive_dense_assembly(s, np.array(R), np.array(L))
 
 
 @pytest.mark.parametrize("name", ["portal_frame", "cantilever_tip_mass"])
