@@ -8,20 +8,16 @@ plugin does); "own (solve_qp)" adds the checked Python entry point. Ratios are a
 
 from __future__ import annotations
 
-import argparse
-import warnings
-
 import numpy as np
 import qpsolvers
 
+from benchmarks._cli import bench_settings
+from benchmarks._maros import load
 from benchmarks._util import fmt_time, median_time, print_table, write_results
-from pipeline.optim.qp import qp_solve, solve_qp
+from pipeline.optim.qp import box_rows, qp_solve, solve_qp
+from plugins.rates.qp import TIGHT_OPTIONS
 
 MAROS = ["HS21", "HS35", "HS76", "HS118", "LOTSCHD", "DUALC1"]
-_TIGHT = {"piqp": {"eps_abs": 1e-10, "eps_rel": 0.0}, "proxqp": {"eps_abs": 1e-10, "eps_rel": 0.0},
-          "osqp": {"eps_abs": 1e-10, "eps_rel": 0.0, "verbose": False, "polishing": True},
-          "highs": {"qp_regularization_value": 0.0}}
-
 
 def random_qp(n: int, k: int, seed: int = 0):
     """A rate-sized strictly convex QP (H = JᵀJ + small ridge, box bounds, k rows), some active."""
@@ -33,26 +29,12 @@ def random_qp(n: int, k: int, seed: int = 0):
     return H, f, A, np.abs(rng.normal(size=k)), -np.ones(n), np.ones(n)
 
 
-def _dense_G(A, b, lb, ub):
-    n = lb.shape[0]
-    eye = np.eye(n)
-    fin_u, fin_l = np.isfinite(ub), np.isfinite(lb)
-    return (np.vstack([A.reshape(-1, n), eye[fin_u], -eye[fin_l]]),
-            np.concatenate([b, ub[fin_u], -lb[fin_l]]))
-
-
 def main(argv: list[str] | None = None) -> None:
-    ap = argparse.ArgumentParser(description=__doc__)
-    ap.add_argument("--quick", action="store_true", help="short smoke run")
-    args = ap.parse_args(argv)
-    warnings.simplefilter("ignore")
-    repeats, min_time = (3, 0.01) if args.quick else (9, 0.1)
-    backends = ["daqp", "quadprog"] if args.quick else sorted(qpsolvers.available_solvers)
+    quick, repeats, min_time = bench_settings(__doc__, argv)
+    backends = ["daqp", "quadprog"] if quick else sorted(qpsolvers.available_solvers)
     problems = [(f"random n={n}, {2 * n} bounds + {k} rows", random_qp(n, k))
-                for n, k in ([(6, 2)] if args.quick else [(3, 2), (6, 2), (8, 4)])]
-    if not args.quick:
-        from tests.test_qp_maros import load
-
+                for n, k in ([(6, 2)] if quick else [(3, 2), (6, 2), (8, 4)])]
+    if not quick:
         for name in MAROS:
             P, q, r, G, h, A, b, lb, ub = load(name)
             problems.append((f"maros {name}", (P, q, G, h, lb, ub, A, b)))
@@ -73,13 +55,14 @@ def main(argv: list[str] | None = None) -> None:
                  "own (solve_qp)": median_time(lambda: solve_qp(H, f, A_ub, b_ub, A_eq, b_eq, lb,
                                                                 ub), repeats, min_time=min_time)}
         x_own = own()[1]
-        G, h = _dense_G(A_ub, b_ub, lb, ub)
+        G, h, _ = box_rows(lb, ub, A_ub, b_ub, np.zeros((0, n)), np.zeros(0))
         Aq, bq = (A_eq, b_eq) if A_eq.shape[0] else (None, None)
         errs = {}
         for be in backends:
             if be == "quadprog" and not pd:
                 continue   # quadprog needs a positive-definite H
-            call = lambda: qpsolvers.solve_qp(H, f, G, h, Aq, bq, solver=be, **_TIGHT.get(be, {}))
+            call = lambda: qpsolvers.solve_qp(H, f, G, h, Aq, bq, solver=be,
+                                               **TIGHT_OPTIONS.get(be, {}))
             x = call()
             if x is None:
                 continue

@@ -8,14 +8,13 @@ Run: ``.venv/bin/python -m benchmarks.bench_rates [--quick]``; figures go to
 
 from __future__ import annotations
 
-import argparse
-import warnings
 from pathlib import Path
 
 import numpy as np
 import qpsolvers
 import yaml
 
+from benchmarks._cli import bench_settings
 from benchmarks._util import fmt_time, median_time, print_table, write_results
 from pipeline.rates.analysis import rate_analysis
 from pipeline.rates.problem import RateOptions, acceleration_problem, task_jacobian, velocity_problem
@@ -94,12 +93,8 @@ def _plate_q(robot, samples):
 
 
 def main(argv: list[str] | None = None) -> None:
-    ap = argparse.ArgumentParser(description=__doc__)
-    ap.add_argument("--quick", action="store_true", help="short smoke run")
-    args = ap.parse_args(argv)
-    warnings.simplefilter("ignore")
-    repeats, min_time = (3, 0.01) if args.quick else (9, 0.1)
-    cases = CASES[1:3] if args.quick else CASES
+    quick, repeats, min_time = bench_settings(__doc__, argv)
+    cases = CASES[1:3] if quick else CASES
     results: dict = {"per_solve_s": {}, "per_sample_s": {}, "full_sample_s": {}}
     rows = []
     for case, rcfg, dim, q_deg in cases:
@@ -107,7 +102,7 @@ def main(argv: list[str] | None = None) -> None:
         q, pv, pa, opts = problems(robot, dim, q_deg)
         data = make_data(robot)
         base = None
-        for name, solver in solvers(args.quick):
+        for name, solver in solvers(quick):
             t_solve = median_time(lambda: solver.solve(pv), repeats, min_time=min_time)
             t_sample = median_time(lambda: (solver.solve(pv), solver.solve(pa)), repeats,
                                    min_time=min_time)
@@ -120,7 +115,7 @@ def main(argv: list[str] | None = None) -> None:
             results["per_sample_s"].setdefault(case, {})[name] = t_sample
             results["full_sample_s"].setdefault(case, {})[name] = t_full
             rows.append([case, name, fmt_time(t_solve), fmt_time(t_sample), fmt_time(t_full)])
-        for r in rows[-len(solvers(args.quick)):]:
+        for r in rows[-len(solvers(quick)):]:
             r.append(f"{results['per_solve_s'][case][r[1]] / base:.2f}" if base else "-")
     print_table("rate solvers: one velocity solve, velocity + acceleration (solver only), full "
                 "sample (J, J̇q̇, problems, both solves); ratio = per-solve time / qp/daqp",
@@ -137,7 +132,7 @@ def main(argv: list[str] | None = None) -> None:
     plate_rows = []
     results["plate_t3r3_rate_stage_s"] = {}
     names = ["qp/active_set (own)", "simplex (own)", "qp/daqp", "lsm"]
-    for name, solver in [s for s in solvers(args.quick) if s[0] in names]:
+    for name, solver in [s for s in solvers(quick) if s[0] in names]:
         t = median_time(lambda: rate_analysis(robot, solver, samples, q, opts), repeats,
                         min_time=min_time)
         results["plate_t3r3_rate_stage_s"][name] = t

@@ -27,8 +27,11 @@ from pipeline.rates.least_squares import least_squares_qp, normal_equations
 OWN_BACKENDS = ("active_set", "wolfe")
 
 # tight settings per qpsolvers backend (the defaults of the first-order/interior solvers stop
-# at ~1e-5..1e-8, far from the 1e-9 agreement the rates need)
-_TIGHT: dict[str, dict[str, Any]] = {
+# at ~1e-5..1e-8, far from the 1e-9 agreement the rates need), quiet where an option allows it.
+# Two prints no option stops: OSQP 1.1 writes "Polishing not needed…" on every solve without
+# active rows whatever ``verbose`` says (osqp/osqp#785), and HiGHS prints its banner once per
+# process from the ``Highs()`` constructor, before qpsolvers can set ``output_flag``.
+TIGHT_OPTIONS: dict[str, dict[str, Any]] = {
     "osqp": {"eps_abs": 1e-10, "eps_rel": 0.0, "polishing": True, "max_iter": 200000,
              "verbose": False, "raise_error": False},
     "highs": {"qp_regularization_value": 0.0, "output_flag": False},  # its default 1e-7 shifts x
@@ -103,7 +106,7 @@ class QPRateSolver:
         H, f, eps = normal_equations(J, b, float(self.regularization))
         P = H + eps * np.eye(n)
         G, h, _ = box_rows(lower, upper, A_ub, b_ub, np.zeros((0, n)), np.zeros(0))
-        options = dict(_TIGHT.get(self.backend, {}))
+        options = dict(TIGHT_OPTIONS.get(self.backend, {}))
         options.update(self.backend_options or {})
         if G.shape[0] == 0:
             G, h = None, None
