@@ -127,3 +127,25 @@ def test_unsupported_frame_has_six_rigid_modes():
         f, phi = natural_frequencies(m.K, m.M, 8, method=method)
         assert np.all(f[:6] < 1e-3 * f[6]) and f[6] > 0.5
         np.testing.assert_allclose(phi.T @ (m.M @ phi), np.eye(8), atol=1e-8)
+
+
+def test_free_frame_rigid_modes_robust_to_the_start_vector():
+    """The sparse shift-invert solver finds exactly six rigid modes whatever ARPACK's start
+    vector (a tiny shift once gave spurious near-zero modes for 10 % of random starts)."""
+    import scipy.sparse as sp
+    import scipy.sparse.linalg as spla
+
+    from pipeline.fe.modal import default_shift
+
+    cfg = structure_config("portal_frame")
+    cfg["supports"] = {}
+    m = assemble(structure_from_config(cfg))
+    K, M = sp.csc_matrix(m.K), sp.csc_matrix(m.M)
+    s = default_shift(K, M)
+    lu = spla.splu((K - s * M).tocsc())
+    op = spla.LinearOperator(K.shape, matvec=lu.solve, dtype=float)
+    for trial in range(20):
+        v0 = np.random.default_rng(trial).normal(size=K.shape[0])
+        lam = np.sort(spla.eigsh(K, k=8, M=M, sigma=s, which="LM", OPinv=op, v0=v0)[0])
+        f = np.sqrt(np.clip(lam, 0, None)) / (2 * np.pi)
+        assert np.all(f[:6] < 1e-3 * f[6]) and f[6] > 0.5, (trial, f)

@@ -29,13 +29,15 @@ def _dense(A) -> np.ndarray:
     return A.toarray() if sp.issparse(A) else np.asarray(A, float)
 
 
-def default_shift(K, M, relative: float = 1e-10) -> float:
+def default_shift(K, M, relative: float = 1e-6) -> float:
     """A shift σ = −relative·min(K_ii/M_ii) < 0 below every eigenvalue.
 
     Each K_ii/M_ii is a Rayleigh quotient, so min(K_ii/M_ii) ≥ λ₁ and K − σM is positive
     definite even with rigid-body modes. The dense solver uses relative = 10⁻⁴ (its eigenvalue
     error grows like ε·(λ + |σ|), but it needs |σ| not too small next to the elastic modes of a
-    free structure); the sparse one 10⁻¹⁰ (Lanczos convergence wants σ close to λ₁).
+    free structure); the sparse one 10⁻⁶: closer to λ₁ speeds Lanczos up, but with rigid-body
+    modes a tiny |σ| makes (K − σM)⁻¹ so ill-conditioned that ARPACK returned spurious
+    near-zero modes (10 % of random start vectors at 10⁻¹⁰ on a free portal frame).
     """
     kd, md = np.asarray(K.diagonal(), float), np.asarray(M.diagonal(), float)
     ok = (md > 0) & (kd > 0)
@@ -111,7 +113,8 @@ def natural_frequencies(K, M, n_modes: int = 6, method: str = "auto",
         try:
             lu = spla.splu((Ks - s * Ms).tocsc())
             op = spla.LinearOperator(Ks.shape, matvec=lu.solve, dtype=float)
-            lam, phi = spla.eigsh(Ks, k=n_modes, M=Ms, sigma=s, which="LM", OPinv=op)
+            v0 = np.random.default_rng(0).standard_normal(n)  # reproducible results
+            lam, phi = spla.eigsh(Ks, k=n_modes, M=Ms, sigma=s, which="LM", OPinv=op, v0=v0)
         except (RuntimeError, spla.ArpackError) as exc:
             raise SolverError(f"sparse shift-invert eigensolver failed ({exc}); try "
                               "method='dense' for a small model or another sigma.") from None
