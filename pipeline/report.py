@@ -132,6 +132,10 @@ def _solve_time_table(name: str, rep: dict[str, Any], out_root: Path) -> list[li
     header = [rows["group"]] + [f"{c} (ours)" for c in cols["values"]] + \
              [f"{c} (study)" for c in cols["values"]] + ["ratio study/ours"]
     table = [header]
+    # one throwaway run first: the first run of a process also pays for loading the JIT
+    # kernels and the FE/IK set-up, which would bias the first row
+    run_once([f"experiment={name}", f"{rows['group']}={rows['values'][0]}",
+              f"{cols['group']}={cols['values'][0]}", "+report_warm_up=true"], out_root)
     for r in rows["values"]:
         ours = []
         for c in cols["values"]:
