@@ -1,0 +1,70 @@
+"""Every compiled function of the IK area is cacheable on disk (no recompilation per process).
+
+Numba refuses to cache code that embeds process addresses ("dynamic globals": ctypes pointers,
+large or non-contiguous global arrays, object-mode calls); such a function is recompiled by every
+``flexarm`` process. After exercising the compiled paths (DH solve, URDF chain solve, compiled
+tracking, the simplex), each overload of each dispatcher in these modules must be free of dynamic
+globals and loadable from its cache file.
+"""
+
+from __future__ import annotations
+
+import importlib
+import warnings
+
+import numpy as np
+from numba.core.dispatcher import Dispatcher
+
+from pipeline.optim.simplex import linprog
+from pipeline.protocols import PoseTarget
+from pipeline.robot import kinematics
+from pipeline.robot.build import robot_from_config
+from pipeline.tasks.samples import TaskSamples
+from plugins.ik.sla import SLA
+
+from .conftest import robot_config
+
+MODULES = ("pipeline.optim.simplex", "pipeline.robot.dh_numba", "pipeline.ik.so3",
+           "pipeline.ik.sla_core", "pipeline.ik.chain", "pipeline.ik.constraints",
+           "pipeline.ik.evaluators")
+
+
+def _exercise(robots) -> None:
+    linprog(np.array([-1.0, -1.0]), np.array([[1.0, 2.0]]), np.array([4.0]))
+    for robot in (robots["puma560"],
+                  robot_from_config({"kind": "urdf", "source": "example_robot_data:panda"})):
+        data = kinematics.make_data(robot)
+        q = np.clip(0.3 * np.ones(robot.n), robot.lower, robot.upper)
+        T = kinematics.tool_pose(robot, data, q)
+        res = SLA().solve(robot, PoseTarget(T[:3, 3], T[:3, :3]), q + 0.02)
+        assert res.success, res.message
+    robot = robots["t3r3"]
+    data = kinematics.make_data(robot)
+    q = robot.from_display_units(np.array(robot_config("t3r3")["seed"], float))
+    p0 = kinematics.tool_pose(robot, data, q)[:3, 3]
+    pos = p0 + np.linspace(0.0, 0.01, 4)[:, None] * np.array([1.0, 0.0, 0.0])
+    samples = TaskSamples("line", np.arange(4.0), pos, np.zeros_like(pos), np.zeros_like(pos),
+                          None, False)
+    out = SLA().solve_sequence(robot, samples, 0, q)
+    assert out is not None and all(r.success for r in out)
+
+
+def test_compiled_ik_functions_are_cached_on_disk(robots):
+    with warnings.catch_warnings():
+        warnings.filterwarnings("error", message="Cannot cache compiled function")
+        _exercise(robots)
+    checked, seen = set(), set()
+    for name in MODULES:
+        for attr, disp in vars(importlib.import_module(name)).items():
+            if not isinstance(disp, Dispatcher) or id(disp) in seen:
+                continue
+            seen.add(id(disp))
+            assert disp._cache is not None and type(disp._cache).__name__ == "FunctionCache", \
+                f"{name}.{attr} is not compiled with cache=True"
+            for sig, cres in disp.overloads.items():
+                assert not cres.library.has_dynamic_globals, f"{name}.{attr}{sig}"
+                assert disp._cache.load_overload(sig, disp.targetctx) is not None, \
+                    f"{name}.{attr}{sig} is not in the on-disk cache"
+                checked.add(attr)
+    # the compiled entry points (their callees are linked into them and cached with them)
+    assert {"sla_solve_dh", "sla_solve_chain", "sla_track_dh", "simplex_solve"} <= checked
