@@ -93,10 +93,12 @@ def plot_figure(name: str, out_root: Path) -> Path:
             suffix = {"q": "", "qd": "/s", "qdd": "/s²"}[key]
             values = f[f"/kinematics/{key}"][()]
             types = [s.decode() for s in f["/robot/joint_types"][()]]
+            units = set()
             for j1 in rep["joints"]:
                 scale, unit = _joint_units(types, j1 - 1)
+                units.add(unit + suffix)
                 ax.plot(t, values[:, j1 - 1] * scale, marker=".", label=f"joint {j1} ({unit}{suffix})")
-            ax.set_ylabel(f"{key} ({'mixed' if len(rep['joints']) > 1 else unit + suffix})")
+            ax.set_ylabel(f"{key} ({units.pop() if len(units) == 1 else 'see legend'})")
         elif kind in ("ee_speed", "ee_acceleration"):
             key = "velocity" if kind == "ee_speed" else "acceleration"
             ax.plot(t, np.linalg.norm(f[f"/task/{key}"][()][:, :3], axis=1), marker=".")
