@@ -36,6 +36,12 @@ def test_t3r3_transient_over_the_first_plate_side(tmp_path):
         assert tip.shape == (24, 3) and np.all(tip[0] == 0)
         assert 1e-5 < np.abs(tip).max() < 1e-2  # a millimetre-scale elastic response
         assert f["/kinematics/qd"].shape == f["/kinematics/q"].shape
+        missing = []
+        f.visititems(lambda n, o: missing.append(n) if isinstance(o, h5py.Dataset)
+                     and "units" not in o.attrs else None)
+        assert not missing  # every stored dataset states its units
+        for key in ("task_s", "kinematics_s", "transient_s", "ik_solve_median_s"):
+            assert f["/timing"].attrs[key] >= 0
 
 
 def test_unreachable_task_point_fails_the_run_and_marks_the_sample(tmp_path):
