@@ -10,6 +10,8 @@ from scipy.optimize import minimize
 
 from pipeline.errors import ConfigError
 from pipeline.ik.constraints import parse_constraints
+from pipeline.ik.problem import make_problem
+from pipeline.ik.sla_core import MAX_ITER, sla_options
 from pipeline.ik.so3 import so3_log
 from pipeline.optim.sla import sla_minimize
 from pipeline.protocols import PoseTarget
@@ -257,3 +259,33 @@ def test_infeasible_nonlinear_constraint_reported(robots):
     res = SLA(constraints=cs).solve(robot, target, q)
     assert not res.success
     assert "constraint" in res.message
+
+
+# PUMA-560 targets within 1° of the stretched-elbow fold (θ3 ≈ 92.7°), seeded a few degrees
+# away on the far side: the linearisation has a saddle on the fold (the LP steps onto it and
+# then crawls), found among random reachable targets of the benchmark; (q_true, seed) in deg.
+FOLD_CASES = [
+    ([-25.388, 2.4169, 93.1125, 16.3034, 4.0725, -208.9872],
+     [-24.2886, 4.7322, 95.7806, 16.9162, 2.8476, -209.9074]),
+    ([-9.5827, 1.5376, 92.5958, 22.3934, -89.4152, 247.3564],
+     [-9.788, 5.2036, 93.5076, 21.2664, -90.6804, 253.9688]),
+    ([-98.8354, -175.6768, 92.0806, -84.0332, 45.0319, -37.6391],
+     [-101.2537, -172.8336, 94.0102, -79.1468, 50.2698, -40.3533]),
+]
+
+
+@pytest.mark.parametrize("q_true, seed", FOLD_CASES)
+def test_puma_targets_at_the_elbow_fold(robots, q_true, seed):
+    robot = robots["puma560"]
+    T = kinematics.tool_pose(robot, kinematics.make_data(robot), np.radians(q_true))
+    target = PoseTarget(T[:3, 3], T[:3, :3])
+    res = SLA().solve(robot, target, np.radians(seed))
+    _check(robot, res, target)
+    # the case is a real fold case: without the crawl restart the loop runs out of iterations
+    prob = make_problem(robot, target, np.radians(seed), None, None)
+    _, params, loop = prob.evaluator()
+    opts = sla_options(tol=5e-11, delta0=np.radians(11.5), delta_max=np.radians(23.0),
+                       crawl_iters=10**9)
+    out = loop(params, prob.q_start, prob.q_prev, robot.lower, robot.upper, np.arange(6),
+               np.ones(6), 3, opts)
+    assert out[1] == MAX_ITER and out[3] > 1e-8

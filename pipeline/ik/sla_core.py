@@ -17,7 +17,9 @@ falls. For redundant problems the minimum-norm Newton part of the step is always
 null-space part is cut by an exact line search of U2, followed by up to three second-order
 (minimum-norm Newton) corrections; the move limit Δ adapts to the progress (doubles after full
 steps that hit it, shrinks ×¼ after rejections, follows the line-searched step). A stall (Δ below
-its minimum) or a singular start is retried from a small deterministic perturbation.
+its minimum), a crawl (``crawl_iters`` accepted steps without halving the merit: a saddle of the
+linearisation on a singular fold, e.g. the stretched elbow) or a singular start is retried from a
+small deterministic perturbation inside the limits.
 
 :func:`sla_loop` is the loop, written once; :func:`bind_loop` makes a copy bound to one kinematics
 evaluator — compiled with numba for a compiled evaluator (:func:`pipeline.ik.evaluators.sla_solve_dh`,
@@ -37,15 +39,19 @@ from ..optim.simplex import OPTIMAL, simplex_solve
 CONVERGED, MAX_ITER, STALLED, CONSTRAINTS = 0, 1, 2, 3
 
 # indices of the options vector
-TOL, STEP_TOL, DELTA0, DELTA_MAX, DELTA_MIN, MAX_ITERS, MAX_PERTURB = range(7)
+TOL, STEP_TOL, DELTA0, DELTA_MAX, DELTA_MIN, MAX_ITERS, MAX_PERTURB, CRAWL_ITERS = range(8)
 
 
 def sla_options(tol: float = 1e-10, step_tol: float = 1e-9, delta0: float = 0.2,
                 delta_max: float = 1.0, delta_min: float = 1e-13, max_iter: int = 200,
-                max_perturb: int = 3) -> np.ndarray:
-    """The options vector of :func:`sla_loop` (move limits Δ in rad or m)."""
-    return np.array([tol, step_tol, delta0, delta_max, delta_min, max_iter, max_perturb],
-                    dtype=float)
+                max_perturb: int = 3, crawl_iters: int = 12) -> np.ndarray:
+    """The options vector of :func:`sla_loop` (move limits Δ in rad or m).
+
+    ``crawl_iters``: accepted steps without halving the merit θ + violation (while the task is
+    not met) after which the iterate is treated as stalled and perturbed (a saddle of the
+    linearisation, typically on a singular fold such as the stretched elbow)."""
+    return np.array([tol, step_tol, delta0, delta_max, delta_min, max_iter, max_perturb,
+                     crawl_iters], dtype=float)
 
 
 @njit(cache=True)
@@ -333,6 +339,7 @@ def sla_loop(params, q_start, q_prev, lower, upper, active, weights, rows, opts)
     delta_min = opts[DELTA_MIN]
     max_iter = int(opts[MAX_ITERS])
     max_perturb = int(opts[MAX_PERTURB])
+    crawl_iters = int(opts[CRAWL_ITERS])
     n = q_start.shape[0]
     q = q_start.copy()
     F, JF, C, JC, ceq = evaluate(params, q)
@@ -350,7 +357,21 @@ def sla_loop(params, q_start, q_prev, lower, upper, active, weights, rows, opts)
     it = 0
     dlo = np.empty(n)
     dhi = np.empty(n)
+    restart = 0.0  # > 0: step aside by this much (rad / m) before the next iteration
+    ref_merit = theta + viol  # merit at the last halving (crawl detection)
+    crawl = 0
     while True:
+        if restart > 0.0:
+            perturbs += 1
+            q = perturbation(q, lower, upper, active, restart, perturbs)
+            restart = 0.0
+            F, JF, C, JC, ceq = evaluate(params, q)
+            theta = task_norm(F, rows)
+            viol = violation(C, ceq)
+            e = q - q_prev
+            u2 = np.sum(weights * e * e)
+            ref_merit = theta + viol
+            crawl = 0
         feasible = theta < tol and viol < tol
         if feasible and (not redundant or last_step < step_tol):
             return q, CONVERGED, it, theta, viol, perturbs
@@ -387,13 +408,7 @@ def sla_loop(params, q_start, q_prev, lower, upper, active, weights, rows, opts)
                 return q, CONVERGED, it, theta, viol, perturbs
             if s < 1e-12 and perturbs < max_perturb:
                 # singular start or a constraint blocking every move: step aside and retry
-                perturbs += 1
-                q = perturbation(q, lower, upper, active, max(1e-3, delta), perturbs)
-                F, JF, C, JC, ceq = evaluate(params, q)
-                theta = task_norm(F, rows)
-                viol = violation(C, ceq)
-                e = q - q_prev
-                u2 = np.sum(weights * e * e)
+                restart = max(1e-3, delta)
                 continue
             return q, (CONSTRAINTS if viol >= tol else STALLED), it, theta, viol, perturbs
         q_new = q + d
@@ -432,6 +447,19 @@ def sla_loop(params, q_start, q_prev, lower, upper, active, weights, rows, opts)
             q, F, JF, C, JC, ceq = q_new, F2, JF2, C2, JC2, ceq2
             theta, viol, e, u2 = theta2, viol2, e2, u2_new
             last_step = step
+            if theta + viol <= 0.5 * ref_merit or (theta < tol and viol < tol):
+                ref_merit = theta + viol
+                crawl = 0
+            else:
+                crawl += 1
+                if crawl >= crawl_iters:
+                    # accepted steps that hardly reduce the residual: a saddle of the
+                    # linearisation (singular fold); step aside like a stall
+                    if perturbs >= max_perturb:
+                        return q, STALLED, it, theta, viol, perturbs
+                    restart = 0.05 * 2.0 ** perturbs
+                    delta = opts[DELTA0]
+                    continue
             if t < 1.0:
                 # the movement line search cut the step: Δ follows the step actually needed
                 delta = min(delta_max, max(2.0 * step, 1e3 * delta_min))
@@ -447,14 +475,8 @@ def sla_loop(params, q_start, q_prev, lower, upper, active, weights, rows, opts)
                     return q, STALLED, it, theta, viol, perturbs
                 # stalled at a local minimum of the residual (typically on a singular fold):
                 # step aside by 3°, 6°, 12°… and restart the move limit
-                perturbs += 1
-                q = perturbation(q, lower, upper, active, 0.05 * 2.0 ** (perturbs - 1), perturbs)
+                restart = 0.05 * 2.0 ** perturbs
                 delta = opts[DELTA0]
-                F, JF, C, JC, ceq = evaluate(params, q)
-                theta = task_norm(F, rows)
-                viol = violation(C, ceq)
-                e = q - q_prev
-                u2 = np.sum(weights * e * e)
 
 
 evaluate = None  # the kinematics evaluator of sla_loop; bound per copy by bind_loop
