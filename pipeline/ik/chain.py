@@ -13,6 +13,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
+from ..robot.dh_numba import rigid_mul
 from ..robot.model import RobotModel
 
 _AXES = {"RX": (0, "R"), "RY": (1, "R"), "RZ": (2, "R"), "PX": (0, "P"), "PY": (1, "P"),
@@ -48,19 +49,21 @@ def chain_arrays(robot: RobotModel) -> tuple | None:
 
 
 @njit(cache=True)
-def _joint_motion(axis, prismatic, q):
-    """The 4×4 motion of one joint: rotation by q about ``axis`` or translation q·axis."""
-    M = np.eye(4)
-    if prismatic:
-        M[:3, 3] = q * axis
-        return M
-    c, s = np.cos(q), np.sin(q)
+def _joint_motion(axis, prismatic, q, M):
+    """The 4×4 motion of one joint into ``M``: rotation by q about ``axis`` or translation
+    q·axis."""
     x, y, z = axis[0], axis[1], axis[2]
-    C = 1.0 - c
-    M[0, 0], M[0, 1], M[0, 2] = c + x * x * C, x * y * C - z * s, x * z * C + y * s
-    M[1, 0], M[1, 1], M[1, 2] = y * x * C + z * s, c + y * y * C, y * z * C - x * s
-    M[2, 0], M[2, 1], M[2, 2] = z * x * C - y * s, z * y * C + x * s, c + z * z * C
-    return M
+    if prismatic:
+        M[0, 0], M[0, 1], M[0, 2], M[0, 3] = 1.0, 0.0, 0.0, q * x
+        M[1, 0], M[1, 1], M[1, 2], M[1, 3] = 0.0, 1.0, 0.0, q * y
+        M[2, 0], M[2, 1], M[2, 2], M[2, 3] = 0.0, 0.0, 1.0, q * z
+    else:
+        c, s = np.cos(q), np.sin(q)
+        C = 1.0 - c
+        M[0, 0], M[0, 1], M[0, 2], M[0, 3] = c + x * x * C, x * y * C - z * s, x * z * C + y * s, 0.0
+        M[1, 0], M[1, 1], M[1, 2], M[1, 3] = y * x * C + z * s, c + y * y * C, y * z * C - x * s, 0.0
+        M[2, 0], M[2, 1], M[2, 2], M[2, 3] = z * x * C - y * s, z * y * C + x * s, c + z * z * C, 0.0
+    M[3, 0], M[3, 1], M[3, 2], M[3, 3] = 0.0, 0.0, 0.0, 1.0
 
 
 @njit(cache=True)
@@ -70,11 +73,16 @@ def chain_frames(placements, axes, prismatic, fplace, q):
     joints = np.empty((n, 4, 4))
     links = np.empty((n + 1, 4, 4))
     links[0] = fplace[0]
-    T = np.eye(4)
+    placed = np.empty((4, 4))
+    motion = np.empty((4, 4))
     for i in range(n):
-        T = T @ placements[i] @ _joint_motion(axes[i], prismatic[i], q[i])
-        joints[i] = T
-        links[i + 1] = T @ fplace[i + 1]
+        if i == 0:
+            placed[:] = placements[0]
+        else:
+            rigid_mul(joints[i - 1], placements[i], placed)
+        _joint_motion(axes[i], prismatic[i], q[i], motion)
+        rigid_mul(placed, motion, joints[i])
+        rigid_mul(joints[i], fplace[i + 1], links[i + 1])
     return joints, links
 
 
@@ -84,14 +92,21 @@ def chain_point_jacobian(joints, axes, prismatic, links, link, point, n_rows):
     ``link`` (0…n)."""
     n = prismatic.shape[0]
     L = links[link]
-    p = L[:3, :3] @ point + L[:3, 3]
+    p = np.empty(3)
+    for i in range(3):
+        p[i] = L[i, 0] * point[0] + L[i, 1] * point[1] + L[i, 2] * point[2] + L[i, 3]
     jac = np.zeros((n_rows, n))
+    w = np.empty(3)
+    r = np.empty(3)
     for j in range(min(link, n)):
-        w = joints[j, :3, :3] @ axes[j]
+        A = joints[j]
+        for i in range(3):
+            w[i] = A[i, 0] * axes[j, 0] + A[i, 1] * axes[j, 1] + A[i, 2] * axes[j, 2]
         if prismatic[j]:
             jac[0, j], jac[1, j], jac[2, j] = w[0], w[1], w[2]
         else:
-            r = p - joints[j, :3, 3]
+            for i in range(3):
+                r[i] = p[i] - A[i, 3]
             jac[0, j] = w[1] * r[2] - w[2] * r[1]
             jac[1, j] = w[2] * r[0] - w[0] * r[2]
             jac[2, j] = w[0] * r[1] - w[1] * r[0]

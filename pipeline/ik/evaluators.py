@@ -23,7 +23,7 @@ import numpy as np
 import pinocchio as pin
 from numba import njit
 
-from ..robot.dh_numba import dh_arrays, dh_frames, frames_point_jacobian
+from ..robot.dh_numba import dh_arrays, dh_frames, frames_point_jacobian, rigid_mul
 from ..robot.model import RobotModel
 from .chain import chain_frames, chain_point_jacobian
 from .constraints import LINEAR, ConstraintSet, evaluate_python, geometric_value
@@ -33,15 +33,50 @@ from .so3 import task_residual
 _LWA = pin.ReferenceFrame.LOCAL_WORLD_ALIGNED
 
 
-def dh_params(robot: RobotModel, tool: np.ndarray, p_target: np.ndarray, R_target: np.ndarray,
-              rows: int, cs: ConstraintSet) -> tuple:
-    """The ``params`` tuple of :func:`dh_evaluate` (all arrays contiguous, SI units; the
-    equality flags as float 0/1)."""
-    modified, table, prismatic, base = dh_arrays(robot)
-    return (modified, table, prismatic, base, np.ascontiguousarray(tool, dtype=float),
+def _pack(kinematics: tuple, tool: np.ndarray, p_target: np.ndarray, R_target: np.ndarray,
+          rows: int, cs: ConstraintSet) -> tuple:
+    """The ``params`` tuple of an evaluator: its kinematics arrays, then tool, target, rows and
+    the packed constraints (all arrays contiguous, SI units; the equality flags as float 0/1:
+    bool arrays do not box back reliably)."""
+    return (*kinematics, np.ascontiguousarray(tool, dtype=float),
             np.ascontiguousarray(p_target, dtype=float), np.ascontiguousarray(R_target, dtype=float),
             rows, cs.kind, cs.link, np.ascontiguousarray(cs.point), np.ascontiguousarray(cs.vec),
             cs.scalar, np.ascontiguousarray(cs.linear), cs.equality.astype(np.float64))
+
+
+def dh_params(robot: RobotModel, tool: np.ndarray, p_target: np.ndarray, R_target: np.ndarray,
+              rows: int, cs: ConstraintSet) -> tuple:
+    """The ``params`` tuple of :func:`dh_evaluate`: (modified, table, prismatic, base, tool,
+    p_t, R_t, rows, kind, link, point, vec, scalar, linear, equality)."""
+    return _pack(dh_arrays(robot), tool, p_target, R_target, rows, cs)
+
+
+def chain_params(arrays: tuple, tool: np.ndarray, p_target: np.ndarray, R_target: np.ndarray,
+                 rows: int, cs: ConstraintSet) -> tuple:
+    """The ``params`` tuple of :func:`chain_evaluate` from :func:`pipeline.ik.chain.chain_arrays`:
+    (placements, axes, prismatic, fplace, tool, p_t, R_t, rows, kind, …, equality)."""
+    return _pack(arrays, tool, p_target, R_target, rows, cs)
+
+
+@njit(cache=True)
+def _rows(link_pose, tool, jac, q, p_t, R_t, rows, kind, vec, scalar, linear, pos, jpos):
+    """Task residual and constraint rows from the kinematics: last link pose (4, 4), tool
+    Jacobian (6, n), and the positions (p, 3) / position Jacobians (p, 3, n) of the geometric
+    constraint points (rows of LINEAR constraints unused). Returns (F, J_F, c, J_c)."""
+    T = np.empty((4, 4))
+    rigid_mul(link_pose, tool, T)
+    F, JF = task_residual(T, jac, p_t, R_t, rows)
+    p = kind.shape[0]
+    n = q.shape[0]
+    C = np.empty(p)
+    JC = np.empty((p, n))
+    for i in range(p):
+        if kind[i] == LINEAR:
+            C[i] = np.sum(linear[i] * q) - scalar[i]
+            JC[i] = linear[i]
+        else:
+            C[i], JC[i] = geometric_value(kind[i], pos[i], jpos[i], vec[i], scalar[i])
+    return F, JF, C, JC
 
 
 @njit(cache=True)
@@ -51,30 +86,16 @@ def dh_evaluate(params, q):
      kind, link, point, vec, scalar, linear, equality) = params
     n = table.shape[0]
     frames = dh_frames(modified, table, prismatic, base, q)
-    T = frames[n] @ tool
     _, jac = frames_point_jacobian(frames, modified, prismatic, n, tool[:3, 3].copy(), 6)
-    F, JF = task_residual(T, jac, p_t, R_t, rows)
     p = kind.shape[0]
-    C = np.empty(p)
-    JC = np.empty((p, n))
+    pos = np.empty((p, 3))
+    jpos = np.empty((p, 3, n))
     for i in range(p):
-        if kind[i] == LINEAR:
-            C[i] = linear[i] @ q - scalar[i]
-            JC[i] = linear[i]
-        else:
-            pos, Jp = frames_point_jacobian(frames, modified, prismatic, link[i], point[i], 3)
-            C[i], JC[i] = geometric_value(kind[i], pos, Jp, vec[i], scalar[i])
-    return F, JF, C, JC, equality  # float 0/1 flags (bool arrays do not box back reliably)
-
-
-def chain_params(arrays: tuple, tool: np.ndarray, p_target: np.ndarray, R_target: np.ndarray,
-                 rows: int, cs: ConstraintSet) -> tuple:
-    """The ``params`` tuple of :func:`chain_evaluate` from :func:`pipeline.ik.chain.chain_arrays`."""
-    placements, axes, prismatic, fplace = arrays
-    return (placements, axes, prismatic, fplace, np.ascontiguousarray(tool, dtype=float),
-            np.ascontiguousarray(p_target, dtype=float), np.ascontiguousarray(R_target, dtype=float),
-            rows, cs.kind, cs.link, np.ascontiguousarray(cs.point), np.ascontiguousarray(cs.vec),
-            cs.scalar, np.ascontiguousarray(cs.linear), cs.equality.astype(np.float64))
+        if kind[i] != LINEAR:
+            pos[i], jpos[i] = frames_point_jacobian(frames, modified, prismatic, link[i], point[i], 3)
+    F, JF, C, JC = _rows(frames[n], tool, jac, q, p_t, R_t, rows, kind, vec, scalar, linear,
+                         pos, jpos)
+    return F, JF, C, JC, equality
 
 
 @njit(cache=True)
@@ -85,19 +106,16 @@ def chain_evaluate(params, q):
      kind, link, point, vec, scalar, linear, equality) = params
     n = q.shape[0]
     joints, links = chain_frames(placements, axes, prismatic, fplace, q)
-    T = links[n] @ tool
     _, jac = chain_point_jacobian(joints, axes, prismatic, links, n, tool[:3, 3].copy(), 6)
-    F, JF = task_residual(T, jac, p_t, R_t, rows)
     p = kind.shape[0]
-    C = np.empty(p)
-    JC = np.empty((p, n))
+    pos = np.empty((p, 3))
+    jpos = np.empty((p, 3, n))
     for i in range(p):
-        if kind[i] == LINEAR:
-            C[i] = linear[i] @ q - scalar[i]
-            JC[i] = linear[i]
-        else:
-            pos, Jp = chain_point_jacobian(joints, axes, prismatic, links, link[i], point[i], 3)
-            C[i], JC[i] = geometric_value(kind[i], pos, Jp, vec[i], scalar[i])
+        if kind[i] != LINEAR:
+            pos[i], jpos[i] = chain_point_jacobian(joints, axes, prismatic, links, link[i],
+                                                   point[i], 3)
+    F, JF, C, JC = _rows(links[n], tool, jac, q, p_t, R_t, rows, kind, vec, scalar, linear,
+                         pos, jpos)
     return F, JF, C, JC, equality
 
 

@@ -34,7 +34,7 @@ import types
 import numpy as np
 from numba import njit
 
-from ..optim.simplex import OPTIMAL, simplex_solve
+from ..optim.simplex import INFEASIBLE, OPTIMAL, simplex_solve
 
 CONVERGED, MAX_ITER, STALLED, CONSTRAINTS = 0, 1, 2, 3
 
@@ -189,7 +189,9 @@ def sla_lp_step(grad, F, JF, C, JC, ceq, dlo, dhi, active):
     gradient as objective; when that is infeasible within the move limits (or blocked by a
     joint limit), the elastic LP of :func:`_lp_elastic` (the largest ℓ₁ decrease of the
     linearised residual). Variables are scaled by ρ = the largest task residual or constraint
-    violation, so that the simplex tolerances stay relative down to sub-nm steps.
+    violation, so that the simplex tolerances stay relative down to sub-nm steps. Without extra
+    constraints and with at most one redundant joint, the full-step LP is solved in closed form
+    (:func:`_lp_full_closed`, same optimum).
 
     Args:
         grad: (n,) gradient of the movement term U2 at q*. F (m,), JF (m, n): task residual and
@@ -206,7 +208,11 @@ def sla_lp_step(grad, F, JF, C, JC, ceq, dlo, dhi, active):
         rho = max(rho, abs(C[i]) if ceq[i] else C[i])
     if rho < 1e-300:
         rho = 1e-300
-    status, d = _lp_full(grad, F, JF, C, JC, ceq, dlo, dhi, active, rho)
+    status = NOT_APPLICABLE
+    if C.shape[0] == 0:
+        status, d = _lp_full_closed(grad, F, JF, dlo, dhi, active, rho)
+    if status == NOT_APPLICABLE:
+        status, d = _lp_full(grad, F, JF, C, JC, ceq, dlo, dhi, active, rho)
     if status == OPTIMAL:
         return status, d, 1.0
     return _lp_elastic(F, JF, C, JC, ceq, dlo, dhi, active, rho)
@@ -277,32 +283,51 @@ def effective_joints(JF, JC, active):
 
 
 @njit(cache=True)
-def min_norm_correction(F, JF, active):
-    """Δq (n,) = −J⁺F over the active joints (minimum-norm Newton step, J of full row rank);
-    zero when J J ᵀ is singular."""
-    n = JF.shape[1]
-    m = F.shape[0]
+def _active_columns(JF, active):
+    """The columns (m, k) of J_F of the active joints."""
+    m = JF.shape[0]
     k = active.shape[0]
     Ja = np.empty((m, k))
     for a in range(k):
-        Ja[:, a] = JF[:, active[a]]
-    out = np.zeros(n)
-    # Cholesky of G = Ja Jaᵀ (m × m, m ≤ 6) by hand: no LAPACK call overhead in the hot loop
+        for i in range(m):
+            Ja[i, a] = JF[i, active[a]]
+    return Ja
+
+
+@njit(cache=True)
+def _gram_cholesky(Ja):
+    """Cholesky factor L (m, m) of G = Ja Jaᵀ (m ≤ 6, by hand: no LAPACK call overhead in the
+    hot loop) and the smallest pivot ratio min L_ii² / max G_ii (0 when G is singular)."""
+    m, k = Ja.shape
     L = np.zeros((m, m))
+    gmax = 0.0
     for i in range(m):
         for j in range(i + 1):
             acc = 0.0
             for a in range(k):
                 acc += Ja[i, a] * Ja[j, a]
+            if i == j:
+                gmax = max(gmax, acc)
             for r in range(j):
                 acc -= L[i, r] * L[j, r]
             if i == j:
                 if acc <= 1e-300:
-                    return out  # J without full row rank: no correction
+                    return L, 0.0
                 L[i, i] = np.sqrt(acc)
             else:
                 L[i, j] = acc / L[j, j]
-    y = F.copy()
+    ratio = np.inf
+    for i in range(m):
+        ratio = min(ratio, L[i, i] * L[i, i] / gmax)
+    return L, ratio
+
+
+@njit(cache=True)
+def _row_space_step(Ja, L, b):
+    """x (k,) = Jaᵀ (Ja Jaᵀ)⁻¹ b from the Cholesky factor L of Ja Jaᵀ: the minimum-norm solution
+    of Ja x = b."""
+    m, k = Ja.shape
+    y = b.copy()
     for i in range(m):
         for r in range(i):
             y[i] -= L[i, r] * y[r]
@@ -311,10 +336,92 @@ def min_norm_correction(F, JF, active):
         for r in range(i + 1, m):
             y[i] -= L[r, i] * y[r]
         y[i] /= L[i, i]
-    c = Ja.T @ y
+    x = np.zeros(k)
     for a in range(k):
-        out[active[a]] = -c[a]
+        for i in range(m):
+            x[a] += Ja[i, a] * y[i]
+    return x
+
+
+@njit(cache=True)
+def min_norm_correction(F, JF, active):
+    """Δq (n,) = −J⁺F over the active joints (minimum-norm Newton step, J of full row rank);
+    zero when J Jᵀ is singular."""
+    out = np.zeros(JF.shape[1])
+    Ja = _active_columns(JF, active)
+    L, ratio = _gram_cholesky(Ja)
+    if ratio == 0.0:
+        return out
+    x = _row_space_step(Ja, L, F)
+    for a in range(active.shape[0]):
+        out[active[a]] = -x[a]
     return out
+
+
+NOT_APPLICABLE = -1
+
+
+@njit(cache=True)
+def _lp_full_closed(grad, F, JF, dlo, dhi, active, rho):
+    """The full-step LP of :func:`_lp_full` in closed form when there are no extra constraints
+    and the active task Jacobian is square or has one redundant joint (null space of dimension
+    ≤ 1) and is well conditioned: Δq = Δq₀ + t·z with Δq₀ = −J⁺F (one refinement step) and z
+    the unit null vector; the LP over t is an interval, optimal at the end the movement gradient
+    points away from (t = 0 clipped when g·z = 0).
+
+    Returns (OPTIMAL | INFEASIBLE | NOT_APPLICABLE, Δq (n,)); bounds are met to 1e-9·ρ as in
+    the simplex, then Δq is clipped into them.
+    """
+    n = JF.shape[1]
+    m = F.shape[0]
+    k = active.shape[0]
+    d = np.zeros(n)
+    if k < m or k > m + 1:
+        return NOT_APPLICABLE, d
+    Ja = _active_columns(JF, active)
+    L, ratio = _gram_cholesky(Ja)
+    if ratio < 1e-12:
+        return NOT_APPLICABLE, d  # near-singular: the simplex factorises J itself
+    d0 = -_row_space_step(Ja, L, F)
+    r = F.copy()
+    for i in range(m):
+        for a in range(k):
+            r[i] += Ja[i, a] * d0[a]
+    d0 -= _row_space_step(Ja, L, r)
+    tol = 1e-9 * rho
+    z = np.zeros(k)
+    if k == m + 1:
+        best = -1.0
+        e = np.zeros(k)
+        for b in range(k):  # the unit vector with the largest null-space part
+            e[:] = 0.0
+            e[b] = 1.0
+            cand = e - _row_space_step(Ja, L, Ja[:, b].copy())
+            size = np.sqrt(np.sum(cand * cand))
+            if size > best:
+                best = size
+                z = cand / size
+    t_lo = -np.inf
+    t_hi = np.inf
+    for a in range(k):
+        lo = dlo[active[a]] - tol - d0[a]
+        hi = dhi[active[a]] + tol - d0[a]
+        if abs(z[a]) > 1e-12:
+            t1, t2 = lo / z[a], hi / z[a]
+            t_lo = max(t_lo, min(t1, t2))
+            t_hi = min(t_hi, max(t1, t2))
+        elif lo > 0.0 or hi < 0.0:
+            return INFEASIBLE, d
+    if t_lo > t_hi:
+        return INFEASIBLE, d
+    gz = 0.0
+    for a in range(k):
+        gz += grad[active[a]] * z[a]
+    t = t_hi if gz < 0.0 else (t_lo if gz > 0.0 else min(max(0.0, t_lo), t_hi))
+    for a in range(k):
+        j = active[a]
+        d[j] = min(dhi[j], max(dlo[j], d0[a] + t * z[a]))
+    return OPTIMAL, d
 
 
 def sla_loop(params, q_start, q_prev, lower, upper, active, weights, rows, opts):

@@ -43,12 +43,23 @@ def so3_log(R):
 def so3_left_jacobian_inv(phi):
     """J_l⁻¹(φ) (3, 3): maps angular velocity to the rate of the rotation vector φ (3,)."""
     theta = np.sqrt(phi[0] ** 2 + phi[1] ** 2 + phi[2] ** 2)
-    P = np.array([[0.0, -phi[2], phi[1]], [phi[2], 0.0, -phi[0]], [-phi[1], phi[0], 0.0]])
     if theta < 1e-5:
         coef = 1.0 / 12.0 + theta * theta / 720.0
     else:
         coef = 1.0 / (theta * theta) - (1.0 + np.cos(theta)) / (2.0 * theta * np.sin(theta))
-    return np.eye(3) - 0.5 * P + coef * (P @ P)
+    # I − ½[φ]× + coef·[φ]×², with [φ]×² = φφᵀ − θ²I (no small-matrix BLAS calls)
+    out = np.empty((3, 3))
+    for i in range(3):
+        for j in range(3):
+            out[i, j] = coef * phi[i] * phi[j]
+        out[i, i] += 1.0 - coef * theta * theta
+    out[0, 1] += 0.5 * phi[2]
+    out[0, 2] -= 0.5 * phi[1]
+    out[1, 0] -= 0.5 * phi[2]
+    out[1, 2] += 0.5 * phi[0]
+    out[2, 0] += 0.5 * phi[1]
+    out[2, 1] -= 0.5 * phi[0]
+    return out
 
 
 @njit(cache=True)
@@ -73,8 +84,16 @@ def task_residual(T, jac, p_target, R_target, rows):
             JF[i] = jac[i]
         k = 3
     if rows & 2:
-        phi = so3_log(np.ascontiguousarray(T[:3, :3]) @ R_target.T)
+        R = np.empty((3, 3))  # R·R_tᵀ
+        for i in range(3):
+            for j in range(3):
+                R[i, j] = T[i, 0] * R_target[j, 0] + T[i, 1] * R_target[j, 1] + \
+                    T[i, 2] * R_target[j, 2]
+        phi = so3_log(R)
         Jinv = so3_left_jacobian_inv(phi)
-        F[k:k + 3] = phi
-        JF[k:k + 3] = Jinv @ np.ascontiguousarray(jac[3:6])
+        for i in range(3):
+            F[k + i] = phi[i]
+            for j in range(n):
+                JF[k + i, j] = Jinv[i, 0] * jac[3, j] + Jinv[i, 1] * jac[4, j] + \
+                    Jinv[i, 2] * jac[5, j]
     return F, JF

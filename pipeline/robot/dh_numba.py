@@ -36,8 +36,9 @@ _ARRAYS: dict[int, tuple] = {}  # per robot (models are immutable); treat the ar
 
 
 @njit(cache=True)
-def _mul44(A, B, out):
-    """out = A·B for rigid 4×4 transforms (last row 0 0 0 1)."""
+def rigid_mul(A, B, out):
+    """out = A·B for rigid 4×4 transforms (last row 0 0 0 1); ``out`` must not alias A or B
+    (no BLAS call: cheaper than ``@`` on 4×4 arrays in compiled code)."""
     for i in range(3):
         for j in range(4):
             out[i, j] = A[i, 0] * B[0, j] + A[i, 1] * B[1, j] + A[i, 2] * B[2, j]
@@ -79,7 +80,7 @@ def dh_frames(modified, table, prismatic, base, q):
         else:
             theta += q[i]
         _row_transform(modified, table[i, 0], table[i, 1], d, theta, row)
-        _mul44(frames[i], row, frames[i + 1])
+        rigid_mul(frames[i], row, frames[i + 1])
     return frames
 
 
@@ -117,6 +118,6 @@ def dh_tool_pose_jacobian(modified, table, prismatic, base, tool, q):
     frames = dh_frames(modified, table, prismatic, base, q)
     n = table.shape[0]
     T = np.empty((4, 4))
-    _mul44(frames[n], tool, T)
+    rigid_mul(frames[n], tool, T)
     _, jac = frames_point_jacobian(frames, modified, prismatic, n, tool[:3, 3].copy(), 6)
     return T, jac
