@@ -17,6 +17,7 @@ compiled SLA evaluates directly (plane, sphere, linear) plus the Python hooks.
 
 from __future__ import annotations
 
+import functools
 import importlib
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
@@ -62,8 +63,9 @@ class ConstraintSet:
         return int(self.kind.shape[0])
 
 
+@functools.lru_cache(maxsize=32)
 def empty_constraints(n: int) -> ConstraintSet:
-    """No extra constraints for an n-joint robot."""
+    """No extra constraints for an n-joint robot (shared: treat its arrays as read-only)."""
     return ConstraintSet(np.zeros(0, np.int64), np.zeros(0, np.int64), np.zeros((0, 3)),
                          np.zeros((0, 3)), np.zeros(0), np.zeros((0, n)), np.zeros(0, np.bool_))
 

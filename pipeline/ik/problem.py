@@ -12,6 +12,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 import numpy as np
+from numba import njit
 
 from ..protocols import IKResult, PoseTarget
 from ..robot.dh_numba import dh_arrays, dh_frames, frames_point_jacobian
@@ -96,8 +97,8 @@ def make_problem(robot: RobotModel, target: PoseTarget, q_start: np.ndarray,
     """Prepare a solve; ``orientation=False`` ignores a target rotation (position only)."""
     q0 = np.asarray(q_start, dtype=float).reshape(robot.n)
     notes = []
-    q_clip = np.clip(q0, robot.lower, robot.upper)
-    if not np.array_equal(q_clip, q0):
+    q_clip = np.minimum(np.maximum(q0, robot.lower), robot.upper)
+    if not inside_limits(q0, robot.lower, robot.upper, 0.0):
         bad = np.flatnonzero(q_clip != q0)
         notes.append(f"start outside the joint limits at joint(s) {', '.join(str(j + 1) for j in bad)}"
                      " (clipped)")
@@ -155,8 +156,20 @@ def finish(problem: IKProblem, q: np.ndarray, iterations: int, method_ok: bool,
     pos = float(np.linalg.norm(F[:3]))
     residual = max(pos, float(np.linalg.norm(F[3:]))) if problem.rows == 3 else pos
     viol = float(max([0.0] + [abs(c) if e else c for c, e in zip(C, eq)]))
-    return make_result(q, residual, viol, problem.robot.within_limits(q), iterations, method_ok,
+    robot = problem.robot
+    return make_result(q, residual, viol, inside_limits(q, robot.lower, robot.upper, 1e-12),
+                       iterations, method_ok,
                        method_message, tol, problem.notes)
+
+
+@njit(cache=True)
+def inside_limits(q, lower, upper, tol):
+    """Whether lower − tol ≤ q ≤ upper + tol for every joint (compiled: no NumPy call overhead;
+    same test as RobotModel.within_limits)."""
+    for j in range(q.shape[0]):
+        if not lower[j] - tol <= q[j] <= upper[j] + tol:
+            return False
+    return True
 
 
 def make_result(q: np.ndarray, residual: float, viol: float, inside: bool, iterations: int,

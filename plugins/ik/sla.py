@@ -21,8 +21,8 @@ from typing import Any
 import numpy as np
 
 from pipeline.ik.constraints import ConstraintSet, parse_constraints
-from pipeline.ik.problem import (IKProblem, finish, make_problem, make_result, position_joints,
-                                 wrist_targets)
+from pipeline.ik.problem import (IKProblem, finish, inside_limits, make_problem, make_result,
+                                 position_joints, wrist_targets)
 from pipeline.ik.evaluators import sla_track_dh
 from pipeline.ik.sla_core import CONVERGED, MAX_ITER, STALLED, sla_options
 from pipeline.protocols import IKResult, PoseTarget
@@ -81,19 +81,34 @@ class SLA:
         self._cache: dict = {}
 
     def _options(self) -> np.ndarray:
-        return sla_options(tol=float(self.tol) * 0.5,
-                           step_tol=float(self.step_tol),
-                           delta0=np.radians(float(self.move_limit_deg)),
-                           delta_max=np.radians(float(self.max_move_deg)),
-                           max_iter=int(self.max_iter))
+        """The loop's options vector (built once per set of option values)."""
+        key = ("options", self.tol, self.step_tol, self.move_limit_deg, self.max_move_deg,
+               self.max_iter)
+        opts = self._cache.get(key)
+        if opts is None:
+            opts = sla_options(tol=float(self.tol) * 0.5, step_tol=float(self.step_tol),
+                               delta0=np.radians(float(self.move_limit_deg)),
+                               delta_max=np.radians(float(self.max_move_deg)),
+                               max_iter=int(self.max_iter))
+            self._cache[key] = opts
+        return opts
+
+    def _joint_arrays(self, n: int) -> tuple[np.ndarray, np.ndarray]:
+        """(all joint indices (n,), movement weights (n,)), built once per n and weights."""
+        key = ("joints", n, None if self.weights is None else tuple(self.weights))
+        hit = self._cache.get(key)
+        if hit is None:
+            w = np.ones(n) if self.weights is None else np.asarray(self.weights, float)
+            hit = (np.arange(n), w)
+            self._cache[key] = hit
+        return hit
 
     def _run(self, problem: IKProblem, q: np.ndarray, active: np.ndarray, **override):
         _, params, loop = problem.evaluator(**override)
         robot = problem.robot
-        w = np.ones(robot.n) if self.weights is None else np.asarray(self.weights, float)
         rows = override.get("rows", problem.rows)
-        return loop(params, q, problem.q_prev, robot.lower, robot.upper, active, w, rows,
-                    self._options())
+        return loop(params, q, problem.q_prev, robot.lower, robot.upper, active,
+                    self._joint_arrays(robot.n)[1], rows, self._options())
 
     def solve(self, robot: RobotModel, target: PoseTarget, q_start: np.ndarray,
               q_previous: np.ndarray | None = None) -> IKResult:
@@ -117,10 +132,10 @@ class SLA:
         else:
             # all joints on the real task: the loop's own final residual is the check
             q, status, it_total, theta, viol, _ = self._run(problem, problem.q_start,
-                                                            np.arange(n))
-            return make_result(q, theta, viol, robot.within_limits(q), it_total,
-                               status == CONVERGED, _STATUS_TEXT[int(status)], float(self.tol),
-                               problem.notes)
+                                                            self._joint_arrays(n)[0])
+            inside = inside_limits(q, robot.lower, robot.upper, 1e-12)
+            return make_result(q, theta, viol, inside, it_total, status == CONVERGED,
+                               _STATUS_TEXT[int(status)], float(self.tol), problem.notes)
         return finish(problem, q, it_total, status == CONVERGED, _STATUS_TEXT[int(status)],
                       float(self.tol))
 
@@ -139,11 +154,11 @@ class SLA:
         rows = params[7]
         rot = samples.rotation[first:] if samples.rotation is not None and rows == 3 else \
             np.broadcast_to(np.eye(3), (N, 3, 3))
-        w = np.ones(robot.n) if self.weights is None else np.asarray(self.weights, float)
+        joints, w = self._joint_arrays(robot.n)
         Q, status, iters, theta, viol = sla_track_dh(
             params[:5], np.ascontiguousarray(samples.position[first:]), np.ascontiguousarray(rot),
             rows, params[8:], problem.q_start, problem.q_start, robot.lower, robot.upper,
-            np.arange(robot.n), w, self._options())
+            joints, w, self._options())
         tol = float(self.tol)
         inside = np.all((Q >= robot.lower - 1e-12) & (Q <= robot.upper + 1e-12), axis=1)
         return [make_result(Q[k], theta[k], viol[k], bool(inside[k]), iters[k],
