@@ -55,88 +55,33 @@ def sla_options(tol: float = 1e-10, step_tol: float = 1e-9, delta0: float = 0.2,
 
 
 @njit(cache=True)
-def _lp_full(grad, F, JF, C, JC, ceq, dlo, dhi, active, rho):
-    """The full-step SLA LP in the scaled variables y = Δq/ρ (split y = y⁺ − y⁻): linearised task
-    and constraint rows, movement gradient as objective. Returns (status, Δq (n,))."""
-    n = grad.shape[0]
-    k = active.shape[0]
-    m = F.shape[0]
-    p = C.shape[0]
+def _count_equalities(m, ceq):
+    """Number of equality rows: the m task rows and the equality constraints."""
     n_eq = m
-    for i in range(p):
+    for i in range(ceq.shape[0]):
         if ceq[i]:
             n_eq += 1
-    n_ub = p - (n_eq - m)
-    c = np.zeros(2 * k)
-    lb = np.zeros(2 * k)
-    ub = np.empty(2 * k)
-    gmax = 0.0
-    for a in range(k):
-        gmax = max(gmax, abs(grad[active[a]]))
-    for a in range(k):
-        j = active[a]
-        if gmax > 0.0:
-            c[a] = grad[j] / gmax
-            c[k + a] = -grad[j] / gmax
-        ub[a] = max(dhi[j], 0.0) / rho
-        ub[k + a] = max(-dlo[j], 0.0) / rho
-    A_eq = np.zeros((n_eq, 2 * k))
-    b_eq = np.zeros(n_eq)
-    A_ub = np.zeros((n_ub, 2 * k))
-    b_ub = np.zeros(n_ub)
-    for i in range(m):
-        for a in range(k):
-            A_eq[i, a] = JF[i, active[a]]
-            A_eq[i, k + a] = -JF[i, active[a]]
-        b_eq[i] = -F[i] / rho
-    r_eq = m
-    r_ub = 0
-    for i in range(p):
-        if ceq[i]:
-            row = A_eq[r_eq]
-            b_eq[r_eq] = -C[i] / rho
-            r_eq += 1
-        else:
-            row = A_ub[r_ub]
-            b_ub[r_ub] = -C[i] / rho
-            r_ub += 1
-        for a in range(k):
-            row[a] = JC[i, active[a]]
-            row[k + a] = -JC[i, active[a]]
-    status, x, _, _ = simplex_solve(c, A_ub, b_ub, A_eq, b_eq, lb, ub, 0)
-    d = np.zeros(n)
-    for a in range(k):
-        d[active[a]] = rho * (x[a] - x[k + a])
-    return status, d
+    return n_eq
 
 
 @njit(cache=True)
-def _lp_elastic(F, JF, C, JC, ceq, dlo, dhi, active, rho):
-    """The partial step when the full linearised task step does not fit the move limits:
-    min ‖F + J_F Δq‖₁ + 10·(constraint violations) + 10⁻⁹‖Δq/ρ‖₁ over the box, in y = Δq/ρ.
+def _split_rows(F, JF, C, JC, ceq, dlo, dhi, active, rho, nv):
+    """The linearised rows in the scaled split step y = Δq/ρ = y⁺ − y⁻ (columns 0…2k−1 of nv):
+    task and equality constraints J Δq = −(F, h) as A_eq, inequalities J_g Δq ≤ −g as A_ub, and
+    the bounds (lb = 0, ub from the box dlo ≤ Δq ≤ dhi; +inf for the other columns).
 
-    Returns (status, Δq (n,), achieved task fraction 1 − ‖F + J_F Δq‖₁/‖F‖₁).
+    Returns (A_eq, b_eq, A_ub, b_ub, lb, ub).
     """
-    n = dlo.shape[0]
     k = active.shape[0]
     m = F.shape[0]
     p = C.shape[0]
-    n_eq = m
-    for i in range(p):
-        if ceq[i]:
-            n_eq += 1
+    n_eq = _count_equalities(m, ceq)
     n_ub = p - (n_eq - m)
-    # variables: y+ (k), y- (k), r+ (n_eq), r- (n_eq), u (n_ub)
-    nv = 2 * k + 2 * n_eq + n_ub
-    c = np.zeros(nv)
     lb = np.zeros(nv)
     ub = np.full(nv, np.inf)
     for a in range(k):
-        j = active[a]
-        c[a] = 1e-9  # ties only: joints without influence stay put; near a singularity the
-        c[k + a] = 1e-9  # needed step is ≫ the residual and must not be penalised
-        ub[a] = max(dhi[j], 0.0) / rho
-        ub[k + a] = max(-dlo[j], 0.0) / rho
+        ub[a] = max(dhi[active[a]], 0.0) / rho
+        ub[k + a] = max(-dlo[active[a]], 0.0) / rho
     A_eq = np.zeros((n_eq, nv))
     b_eq = np.zeros(n_eq)
     A_ub = np.zeros((n_ub, nv))
@@ -156,12 +101,61 @@ def _lp_elastic(F, JF, C, JC, ceq, dlo, dhi, active, rho):
         else:
             row = A_ub[r_ub]
             b_ub[r_ub] = -C[i] / rho
-            row[2 * k + 2 * n_eq + r_ub] = -1.0
-            c[2 * k + 2 * n_eq + r_ub] = 10.0
             r_ub += 1
         for a in range(k):
             row[a] = JC[i, active[a]]
             row[k + a] = -JC[i, active[a]]
+    return A_eq, b_eq, A_ub, b_ub, lb, ub
+
+
+@njit(cache=True)
+def _unsplit(x, active, rho, n):
+    """Δq (n,) = ρ(y⁺ − y⁻) from the LP solution x."""
+    k = active.shape[0]
+    d = np.zeros(n)
+    for a in range(k):
+        d[active[a]] = rho * (x[a] - x[k + a])
+    return d
+
+
+@njit(cache=True)
+def _lp_full(grad, F, JF, C, JC, ceq, dlo, dhi, active, rho):
+    """The full-step SLA LP in the scaled variables y = Δq/ρ (split y = y⁺ − y⁻): linearised task
+    and constraint rows, movement gradient as objective. Returns (status, Δq (n,))."""
+    k = active.shape[0]
+    A_eq, b_eq, A_ub, b_ub, lb, ub = _split_rows(F, JF, C, JC, ceq, dlo, dhi, active, rho, 2 * k)
+    c = np.zeros(2 * k)
+    gmax = 0.0
+    for a in range(k):
+        gmax = max(gmax, abs(grad[active[a]]))
+    if gmax > 0.0:
+        for a in range(k):
+            c[a] = grad[active[a]] / gmax
+            c[k + a] = -grad[active[a]] / gmax
+    status, x, _, _ = simplex_solve(c, A_ub, b_ub, A_eq, b_eq, lb, ub, 0)
+    return status, _unsplit(x, active, rho, grad.shape[0])
+
+
+@njit(cache=True)
+def _lp_elastic(F, JF, C, JC, ceq, dlo, dhi, active, rho):
+    """The partial step when the full linearised task step does not fit the move limits:
+    min ‖F + J_F Δq‖₁ + 10·(constraint violations) + 10⁻⁹‖Δq/ρ‖₁ over the box, in y = Δq/ρ.
+
+    Returns (status, Δq (n,), achieved task fraction 1 − ‖F + J_F Δq‖₁/‖F‖₁).
+    """
+    k = active.shape[0]
+    m = F.shape[0]
+    n_eq = _count_equalities(m, ceq)
+    n_ub = C.shape[0] - (n_eq - m)
+    # variables: y+ (k), y- (k), r+ (n_eq), r- (n_eq), u (n_ub)
+    nv = 2 * k + 2 * n_eq + n_ub
+    A_eq, b_eq, A_ub, b_ub, lb, ub = _split_rows(F, JF, C, JC, ceq, dlo, dhi, active, rho, nv)
+    c = np.zeros(nv)
+    c[:2 * k] = 1e-9  # ties only: joints without influence stay put; near a singularity the
+    # needed step is ≫ the residual and must not be penalised
+    for r in range(n_ub):
+        A_ub[r, 2 * k + 2 * n_eq + r] = -1.0
+        c[2 * k + 2 * n_eq + r] = 10.0
     for i in range(n_eq):
         A_eq[i, 2 * k + i] = -1.0
         A_eq[i, 2 * k + n_eq + i] = 1.0
@@ -169,9 +163,7 @@ def _lp_elastic(F, JF, C, JC, ceq, dlo, dhi, active, rho):
         c[2 * k + i] = w
         c[2 * k + n_eq + i] = w
     status, x, _, _ = simplex_solve(c, A_ub, b_ub, A_eq, b_eq, lb, ub, 0)
-    d = np.zeros(n)
-    for a in range(k):
-        d[active[a]] = rho * (x[a] - x[k + a])
+    d = _unsplit(x, active, rho, dlo.shape[0])
     before = 0.0
     after = 0.0
     for i in range(m):
@@ -450,11 +442,7 @@ def sla_loop(params, q_start, q_prev, lower, upper, active, weights, rows, opts)
     n = q_start.shape[0]
     q = q_start.copy()
     F, JF, C, JC, ceq = evaluate(params, q)
-    n_eq = F.shape[0]
-    for i in range(ceq.shape[0]):
-        if ceq[i]:
-            n_eq += 1
-    redundant = effective_joints(JF, JC, active) > n_eq
+    redundant = effective_joints(JF, JC, active) > _count_equalities(F.shape[0], ceq)
     theta = task_norm(F, rows)
     viol = violation(C, ceq)
     e = q - q_prev
