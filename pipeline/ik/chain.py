@@ -13,7 +13,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from ..robot.dh_numba import rigid_mul
+from ..robot.dh_numba import joint_column, rigid_mul, transform_point
 from ..robot.model import RobotModel
 
 _AXES = {"RX": (0, "R"), "RY": (1, "R"), "RZ": (2, "R"), "PX": (0, "P"), "PY": (1, "P"),
@@ -91,25 +91,12 @@ def chain_point_jacobian(joints, axes, prismatic, links, link, point, n_rows):
     """Position (3,) and Jacobian (n_rows, n) ([v; ω] rows) of ``point`` (3,) fixed in link
     ``link`` (0…n)."""
     n = prismatic.shape[0]
-    L = links[link]
-    p = np.empty(3)
-    for i in range(3):
-        p[i] = L[i, 0] * point[0] + L[i, 1] * point[1] + L[i, 2] * point[2] + L[i, 3]
+    p = transform_point(links[link], point)
     jac = np.zeros((n_rows, n))
-    w = np.empty(3)
-    r = np.empty(3)
     for j in range(min(link, n)):
         A = joints[j]
-        for i in range(3):
-            w[i] = A[i, 0] * axes[j, 0] + A[i, 1] * axes[j, 1] + A[i, 2] * axes[j, 2]
-        if prismatic[j]:
-            jac[0, j], jac[1, j], jac[2, j] = w[0], w[1], w[2]
-        else:
-            for i in range(3):
-                r[i] = p[i] - A[i, 3]
-            jac[0, j] = w[1] * r[2] - w[2] * r[1]
-            jac[1, j] = w[2] * r[0] - w[0] * r[2]
-            jac[2, j] = w[0] * r[1] - w[1] * r[0]
-            if n_rows == 6:
-                jac[3, j], jac[4, j], jac[5, j] = w[0], w[1], w[2]
+        w = axes[j]
+        joint_column(jac, j, prismatic[j], A[0, 0] * w[0] + A[0, 1] * w[1] + A[0, 2] * w[2],
+                     A[1, 0] * w[0] + A[1, 1] * w[1] + A[1, 2] * w[2],
+                     A[2, 0] * w[0] + A[2, 1] * w[1] + A[2, 2] * w[2], A[0, 3], A[1, 3], A[2, 3], p)
     return p, jac

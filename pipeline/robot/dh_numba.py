@@ -85,6 +85,31 @@ def dh_frames(modified, table, prismatic, base, q):
 
 
 @njit(cache=True)
+def transform_point(T, point):
+    """T·point (3,) for a 4×4 transform T and a point (3,)."""
+    p = np.empty(3)
+    for i in range(3):
+        p[i] = T[i, 0] * point[0] + T[i, 1] * point[1] + T[i, 2] * point[2] + T[i, 3]
+    return p
+
+
+@njit(cache=True)
+def joint_column(jac, j, prismatic, wx, wy, wz, ox, oy, oz, p):
+    """Column j of the point Jacobian ``jac`` (3 or 6 rows [v; ω]) at point p (3,) of a joint
+    with unit axis w and a point o on it (world): w for a prismatic joint, w × (p − o) and w
+    for a revolute one."""
+    if prismatic:
+        jac[0, j], jac[1, j], jac[2, j] = wx, wy, wz
+        return
+    rx, ry, rz = p[0] - ox, p[1] - oy, p[2] - oz
+    jac[0, j] = wy * rz - wz * ry
+    jac[1, j] = wz * rx - wx * rz
+    jac[2, j] = wx * ry - wy * rx
+    if jac.shape[0] == 6:
+        jac[3, j], jac[4, j], jac[5, j] = wx, wy, wz
+
+
+@njit(cache=True)
 def frames_point_jacobian(frames, modified, prismatic, link, point, n_rows):
     """Position (3,) and Jacobian (n_rows, n) of ``point`` (3,) fixed in link ``link`` (0…n).
 
@@ -92,23 +117,11 @@ def frames_point_jacobian(frames, modified, prismatic, link, point, n_rows):
     along/about z of frame j (standard) or frame j+1 (modified).
     """
     n = prismatic.shape[0]
-    F = frames[link]
-    p = np.empty(3)
-    for i in range(3):
-        p[i] = F[i, 0] * point[0] + F[i, 1] * point[1] + F[i, 2] * point[2] + F[i, 3]
+    p = transform_point(frames[link], point)
     jac = np.zeros((n_rows, n))
     for j in range(min(link, n)):
         A = frames[j + 1] if modified else frames[j]
-        zx, zy, zz = A[0, 2], A[1, 2], A[2, 2]
-        if prismatic[j]:
-            jac[0, j], jac[1, j], jac[2, j] = zx, zy, zz
-        else:
-            rx, ry, rz = p[0] - A[0, 3], p[1] - A[1, 3], p[2] - A[2, 3]
-            jac[0, j] = zy * rz - zz * ry
-            jac[1, j] = zz * rx - zx * rz
-            jac[2, j] = zx * ry - zy * rx
-            if n_rows == 6:
-                jac[3, j], jac[4, j], jac[5, j] = zx, zy, zz
+        joint_column(jac, j, prismatic[j], A[0, 2], A[1, 2], A[2, 2], A[0, 3], A[1, 3], A[2, 3], p)
     return p, jac
 
 
