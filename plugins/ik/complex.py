@@ -10,19 +10,19 @@ residual can reach the tolerance (the minimum-movement term only breaks ties).
 
 from __future__ import annotations
 
-from typing import Any
+from dataclasses import dataclass
 
 import numpy as np
 
-from pipeline.ik.problem import finish, make_problem
+from pipeline.ik.plugin_base import IKPlugin
+from pipeline.ik.problem import finish
 from pipeline.ik.sla_core import task_norm, violation
 from pipeline.protocols import IKResult, PoseTarget
 from pipeline.robot.model import RobotModel
 
-from .sla import resolve_constraints
 
-
-class Complex:
+@dataclass(kw_only=True, eq=False)
+class Complex(IKPlugin):
     """Box's complex method.
 
     Args:
@@ -34,23 +34,15 @@ class Complex:
         orientation: use the target rotation when given. constraints: extra constraints.
     """
 
-    def __init__(self, tol: float = 1e-10, max_evals: int = 200000, alpha: float = 1.3,
-                 radius_deg: float = 5.0, movement_weight: float = 1e-24, seed_random: int = 0,
-                 orientation: bool = True, constraints: Any = None) -> None:
-        self.tol = tol
-        self.max_evals = max_evals
-        self.alpha = alpha
-        self.radius_deg = radius_deg
-        self.movement_weight = movement_weight
-        self.seed_random = seed_random
-        self.orientation = orientation
-        self.constraints = constraints
-        self._cache: dict = {}
+    max_evals: int = 200000
+    alpha: float = 1.3
+    radius_deg: float = 5.0
+    movement_weight: float = 1e-24
+    seed_random: int = 0
 
     def solve(self, robot: RobotModel, target: PoseTarget, q_start: np.ndarray,
               q_previous: np.ndarray | None = None) -> IKResult:
-        cs = resolve_constraints(self.constraints, robot, self._cache)
-        problem = make_problem(robot, target, q_start, q_previous, cs, bool(self.orientation))
+        problem = self.problem(robot, target, q_start, q_previous)
         evaluate, params, _ = problem.evaluator()
         lo, hi, w = robot.lower, robot.upper, float(self.movement_weight)
         tol = float(self.tol) * 0.5

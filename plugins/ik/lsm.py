@@ -9,20 +9,20 @@ reduce ‖F‖. No minimum-movement term (the small λ keeps steps short instead
 
 from __future__ import annotations
 
-from typing import Any
+from dataclasses import dataclass
 
 import numpy as np
 
-from pipeline.ik.problem import finish, make_problem
+from pipeline.ik.plugin_base import IKPlugin
+from pipeline.ik.problem import finish
 from pipeline.ik.sla_core import task_norm, violation
 from pipeline.linalg.householder import HouseholderQR
 from pipeline.protocols import IKResult, PoseTarget
 from pipeline.robot.model import RobotModel
 
-from .sla import resolve_constraints
 
-
-class LSM:
+@dataclass(kw_only=True, eq=False)
+class LSM(IKPlugin):
     """Levenberg–Marquardt IK with Householder-QR steps.
 
     Args:
@@ -32,19 +32,12 @@ class LSM:
             (checked by rejection only).
     """
 
-    def __init__(self, tol: float = 1e-10, max_iter: int = 200, damping: float = 1e-6,
-                 orientation: bool = True, constraints: Any = None) -> None:
-        self.tol = tol
-        self.max_iter = max_iter
-        self.damping = damping
-        self.orientation = orientation
-        self.constraints = constraints
-        self._cache: dict = {}
+    max_iter: int = 200
+    damping: float = 1e-6
 
     def solve(self, robot: RobotModel, target: PoseTarget, q_start: np.ndarray,
               q_previous: np.ndarray | None = None) -> IKResult:
-        cs = resolve_constraints(self.constraints, robot, self._cache)
-        problem = make_problem(robot, target, q_start, q_previous, cs, bool(self.orientation))
+        problem = self.problem(robot, target, q_start, q_previous)
         evaluate, params, _ = problem.evaluator()
         tol = float(self.tol) * 0.5
         q = problem.q_start.copy()

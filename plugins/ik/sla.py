@@ -15,14 +15,14 @@ centre, then the wrist joints for the orientation); otherwise all joints are sol
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
-from typing import Any
+from collections.abc import Sequence
+from dataclasses import dataclass
 
 import numpy as np
 
-from pipeline.ik.constraints import ConstraintSet, parse_constraints
-from pipeline.ik.problem import (IKProblem, finish, inside_limits, make_problem, make_result,
-                                 position_joints, wrist_targets)
+from pipeline.ik.plugin_base import IKPlugin
+from pipeline.ik.problem import (IKProblem, finish, inside_limits, make_result, position_joints,
+                                 wrist_targets)
 from pipeline.ik.evaluators import sla_track_dh
 from pipeline.ik.sla_core import CONVERGED, MAX_ITER, STALLED, sla_options
 from pipeline.protocols import IKResult, PoseTarget
@@ -34,19 +34,8 @@ _STATUS_TEXT = {CONVERGED: "converged", MAX_ITER: "iteration limit reached",
                 3: "constraints cannot be satisfied from this start"}
 
 
-def resolve_constraints(constraints: ConstraintSet | Sequence[Mapping[str, Any]] | None,
-                        robot: RobotModel, cache: dict) -> ConstraintSet | None:
-    """A ConstraintSet for ``robot`` from a packed set or a raw config list (parsed once)."""
-    if constraints is None or isinstance(constraints, ConstraintSet):
-        return constraints
-    hit = cache.get(id(robot))
-    if hit is None or hit[0] is not robot:
-        hit = (robot, parse_constraints(list(constraints), robot))
-        cache[id(robot)] = hit
-    return hit[1]
-
-
-class SLA:
+@dataclass(kw_only=True, eq=False)
+class SLA(IKPlugin):
     """SLA position IK.
 
     Args:
@@ -63,22 +52,13 @@ class SLA:
         constraints: extra constraints (a ConstraintSet from build_ik, or the raw config list).
     """
 
-    def __init__(self, tol: float = 1e-10, step_tol: float = 1e-9,
-                 move_limit_deg: float = 11.5, max_move_deg: float = 23.0, max_iter: int = 200,
-                 orientation: bool = True, decoupled: bool = False,
-                 position_joints: int | None = None, weights: Sequence[float] | None = None,
-                 constraints: Any = None) -> None:
-        self.tol = tol
-        self.step_tol = step_tol
-        self.move_limit_deg = move_limit_deg
-        self.max_move_deg = max_move_deg
-        self.max_iter = max_iter
-        self.orientation = orientation
-        self.decoupled = decoupled
-        self.position_joints = position_joints
-        self.weights = weights
-        self.constraints = constraints
-        self._cache: dict = {}
+    step_tol: float = 1e-9
+    move_limit_deg: float = 11.5
+    max_move_deg: float = 23.0
+    max_iter: int = 200
+    decoupled: bool = False
+    position_joints: int | None = None
+    weights: Sequence[float] | None = None
 
     def _options(self) -> np.ndarray:
         """The loop's options vector (built once per set of option values)."""
@@ -112,8 +92,7 @@ class SLA:
 
     def solve(self, robot: RobotModel, target: PoseTarget, q_start: np.ndarray,
               q_previous: np.ndarray | None = None) -> IKResult:
-        cs = resolve_constraints(self.constraints, robot, self._cache)
-        problem = make_problem(robot, target, q_start, q_previous, cs, bool(self.orientation))
+        problem = self.problem(robot, target, q_start, q_previous)
         n = robot.n
         if self.decoupled:
             k = int(self.position_joints or position_joints(robot))
@@ -144,11 +123,10 @@ class SLA:
         """Samples ``first``… of a task in one compiled call (each from the last converged
         solution, the first from ``q_start``), or None when this solver/robot needs the
         per-sample path (URDF robots, Python hooks, the decoupled solution)."""
-        cs = resolve_constraints(self.constraints, robot, self._cache)
+        cs = self.constraint_set(robot)
         if robot.dh is None or self.decoupled or (cs is not None and cs.hooks):
             return None
-        target = samples.target(first)
-        problem = make_problem(robot, target, q_start, None, cs, bool(self.orientation))
+        problem = self.problem(robot, samples.target(first), q_start)
         _, params, _ = problem.evaluator()
         N = len(samples) - first
         rows = params[7]
