@@ -15,7 +15,6 @@ Figures go to runs/bench/ik.json (medians, ratios against rtb ik_LM / sla, machi
 
 from __future__ import annotations
 
-import argparse
 import statistics
 import time
 from pathlib import Path
@@ -24,6 +23,7 @@ import numpy as np
 import pinocchio as pin
 import yaml
 
+from benchmarks._cli import bench_settings
 from benchmarks._util import fmt_time, machine, print_table, write_results
 from pipeline.ik.so3 import so3_log
 from pipeline.ik.tracking import track
@@ -185,14 +185,12 @@ def tracking(name: str, complex_points: int) -> dict:
 
 
 def main() -> None:
-    parser = argparse.ArgumentParser()
-    parser.add_argument("--quick", action="store_true", help="short smoke run")
-    args = parser.parse_args()
-    count = 100 if args.quick else 2000
+    quick, _, _ = bench_settings(__doc__.splitlines()[0])
+    count = 100 if quick else 2000
     rng = np.random.default_rng(2026)
     results: dict = {"tolerance": TOL, "tracking_plate": {}, "random_targets": {}}
     for name in ("t3r3", "puma560"):
-        results["tracking_plate"][name] = tracking(name, 2 if args.quick else 5)
+        results["tracking_plate"][name] = tracking(name, 2 if quick else 5)
     rows = []
     for name, res in results["tracking_plate"].items():
         base = res["sla"]["median_s_per_point"]

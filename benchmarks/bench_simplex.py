@@ -14,7 +14,6 @@ Figures go to runs/bench/simplex.json (medians, ratios against HiGHS, machine fa
 
 from __future__ import annotations
 
-import argparse
 from pathlib import Path
 
 import highspy
@@ -22,6 +21,7 @@ import numpy as np
 from numba import njit
 from scipy.optimize import linprog as scipy_linprog
 
+from benchmarks._cli import bench_settings
 from benchmarks._util import fmt_time, machine, median_time, print_table, write_results
 from pipeline.optim.mps import read_mps
 from pipeline.optim.simplex import linprog, simplex_solve
@@ -132,11 +132,9 @@ def netlib(names: list[str], repeats: int) -> dict:
 
 
 def main() -> None:
-    parser = argparse.ArgumentParser()
-    parser.add_argument("--quick", action="store_true", help="short smoke run")
-    args = parser.parse_args()
-    repeats = 3 if args.quick else 7
-    names = ["afiro", "sc50a", "adlittle"] if args.quick else \
+    quick, _, _ = bench_settings(__doc__.splitlines()[0])
+    repeats = 3 if quick else 7
+    names = ["afiro", "sc50a", "adlittle"] if quick else \
         ["afiro", "sc50a", "sc50b", "adlittle", "blend", "kb2", "recipe", "sc105", "share2b",
          "stocfor1", "scagr7", "sc205", "lotfi", "boeing2", "israel", "share1b"]
     results = {"tiny_sla_lps": tiny(repeats), "netlib": netlib(names, repeats)}
