@@ -48,8 +48,17 @@ def test_closed_form_defers_to_simplex():
     J = rng.normal(size=(6, 8))  # two redundant joints: the simplex decides
     F = rng.normal(size=6) * 1e-3
     box = np.full(8, 0.3)
-    status, _ = _lp_full_closed(np.zeros(8), F, J, -box, box, np.arange(8), 1e-3)
+    grad = rng.normal(size=8)
+    status, _ = _lp_full_closed(grad, F, J, -box, box, np.arange(8), 1e-3)
     assert status == NOT_APPLICABLE
+    # zero movement gradient: every feasible step is optimal, the minimum-norm one is returned
+    status, d = _lp_full_closed(np.zeros(8), F, J, -box, box, np.arange(8), 1e-3)
+    assert status == OPTIMAL
+    np.testing.assert_allclose(d, -np.linalg.pinv(J) @ F, rtol=0, atol=1e-14)
+    ref = linprog(np.zeros(8), A_eq=J, b_eq=-F, bounds=list(zip(-box, box)), method="highs")
+    assert ref.status == 0  # HiGHS agrees that the LP is feasible
+    status, _ = _lp_full_closed(np.zeros(8), 1e3 * F, J, -box, box, np.arange(8), 1.0)
+    assert status == NOT_APPLICABLE  # the minimum-norm step leaves the box: the simplex decides
     J6 = J[:, :6].copy()
     J6[:, 5] = J6[:, 4]  # rank deficient: the simplex factorises J itself
     status, _ = _lp_full_closed(np.zeros(6), F, J6, -box[:6], box[:6], np.arange(6), 1e-3)

@@ -359,7 +359,9 @@ def _lp_full_closed(grad, F, JF, dlo, dhi, active, rho):
     and the active task Jacobian is square or has one redundant joint (null space of dimension
     ≤ 1) and is well conditioned: Δq = Δq₀ + t·z with Δq₀ = −J⁺F (one refinement step) and z
     the unit null vector; the LP over t is an interval, optimal at the end the movement gradient
-    points away from (t = 0 clipped when g·z = 0).
+    points away from (t = 0 clipped when g·z = 0). With a zero movement gradient (the first
+    iteration from the previous configuration) every feasible step is optimal: Δq₀ is returned
+    for any number of redundant joints when it fits the box (else the simplex decides).
 
     Returns (OPTIMAL | INFEASIBLE | NOT_APPLICABLE, Δq (n,)); bounds are met to 1e-9·ρ as in
     the simplex, then Δq is clipped into them.
@@ -368,7 +370,10 @@ def _lp_full_closed(grad, F, JF, dlo, dhi, active, rho):
     m = F.shape[0]
     k = active.shape[0]
     d = np.zeros(n)
-    if k < m or k > m + 1:
+    zero_grad = True
+    for a in range(k):
+        zero_grad = zero_grad and grad[active[a]] == 0.0
+    if k < m or (k > m + 1 and not zero_grad):
         return NOT_APPLICABLE, d
     Ja = _active_columns(JF, active)
     L, ratio = _gram_cholesky(Ja)
@@ -382,7 +387,11 @@ def _lp_full_closed(grad, F, JF, dlo, dhi, active, rho):
     d0 -= _row_space_step(Ja, L, r)
     tol = 1e-9 * rho
     z = np.zeros(k)
-    if k == m + 1:
+    if k > m + 1:  # zero gradient: the minimum-norm step if it fits
+        for a in range(k):
+            if not dlo[active[a]] - tol <= d0[a] <= dhi[active[a]] + tol:
+                return NOT_APPLICABLE, d
+    elif k == m + 1:
         best = -1.0
         e = np.zeros(k)
         for b in range(k):  # the unit vector with the largest null-space part

@@ -139,6 +139,7 @@ class SLA(IKPlugin):
             joints, w, self._options())
         tol = float(self.tol)
         inside = np.all((Q >= robot.lower - 1e-12) & (Q <= robot.upper + 1e-12), axis=1)
-        return [make_result(Q[k], theta[k], viol[k], bool(inside[k]), iters[k],
-                            status[k] == CONVERGED, _STATUS_TEXT[int(status[k])], tol)
-                for k in range(N)]
+        # plain Python scalars: no NumPy scalar conversions per sample
+        return [make_result(q, th, vi, ins, it, st == CONVERGED, _STATUS_TEXT[st], tol)
+                for q, th, vi, ins, it, st in zip(Q, theta.tolist(), viol.tolist(), inside.tolist(),
+                                                  iters.tolist(), status.tolist())]
