@@ -6,11 +6,12 @@ Run: ``.venv/bin/python -m benchmarks.bench_ik [--quick]``. Side by side in one 
    robot (T3R3, PUMA-560): median time per point;
 2. random reachable full-pose targets of the PUMA-560 (DH) and the Panda (URDF), each seeded
    near its answer (q_true + N(0, 0.05 rad) inside the limits): sla, lsm, a Pinocchio
-   damped-least-squares loop, and (PUMA) the Robotics Toolbox ``ikine_LM`` (Python) and ``ik_LM``
-   (C++) on the same arm built as an rtb DHRobot from our DH table. Success = our own check:
+   damped-least-squares loop, and the Robotics Toolbox ``ikine_LM`` (Python) and ``ik_LM``
+   (C++) on the same arm (PUMA: an rtb DHRobot from our DH table; Panda: an rtb ETS robot from
+   the serial chain Pinocchio loaded, FK checked equal). Success = our own check:
    ‖Δp‖ < 1e-10 m and ‖log(R Rₜᵀ)‖ < 1e-10 rad by Pinocchio FK, and the joint limits hold.
 
-Figures go to runs/bench/ik.json (medians, ratios against rtb ik_LM / sla, machine facts).
+Figures go to runs/bench/ik.json (medians, ratios against rtb ik_LM (C++) and sla, machine facts).
 """
 
 from __future__ import annotations
@@ -25,6 +26,7 @@ import yaml
 
 from benchmarks._cli import bench_settings
 from benchmarks._util import fmt_time, machine, print_table, write_results
+from pipeline.ik.chain import chain_arrays
 from pipeline.ik.so3 import so3_log
 from pipeline.ik.tracking import track
 from pipeline.protocols import PoseTarget
@@ -58,6 +60,24 @@ def rtb_puma(robot):
     links = [rtb.RevoluteMDH(a=dh.a[i], alpha=dh.alpha[i], d=dh.d[i], offset=dh.theta[i],
                              qlim=[robot.lower[i], robot.upper[i]]) for i in range(robot.n)]
     return rtb.DHRobot(links, name="puma560_flexarm")
+
+
+def rtb_chain(robot):
+    """A URDF robot's serial chain (as Pinocchio loaded it) as a Robotics Toolbox ETS robot:
+    joint placements, axis-aligned joints with our limits, then the last link frame and tool."""
+    import roboticstoolbox as rtb
+    from spatialmath import SE3
+
+    placements, axes, prismatic, fplace = chain_arrays(robot)
+    ets = rtb.ETS()
+    for i in range(robot.n):
+        k = int(np.argmax(np.abs(axes[i])))
+        joint = (rtb.ET.tx, rtb.ET.ty, rtb.ET.tz)[k] if prismatic[i] else \
+            (rtb.ET.Rx, rtb.ET.Ry, rtb.ET.Rz)[k]
+        ets *= rtb.ET.SE3(SE3(placements[i], check=False))
+        ets *= joint(qlim=[robot.lower[i], robot.upper[i]])
+    ets *= rtb.ET.SE3(SE3(fplace[robot.n] @ robot.tool, check=False))
+    return rtb.Robot(ets, name=f"{robot.name}_flexarm")
 
 
 def pin_dls(robot, target: PoseTarget, q0: np.ndarray, damping: float = 1e-12,
@@ -128,28 +148,27 @@ def random_targets(name: str, robot, count: int, rng) -> dict:
         "lsm": lambda t, s: (lambda r: (r.q, r.iterations))(lsm.solve(robot, t, s)),
         "pinocchio_dls": lambda t, s: pin_dls(robot, t, s),
     }
-    if name == "puma560":
-        bot = rtb_puma(robot)
-        q_chk = cases[0][1]
-        assert np.allclose(bot.fkine(q_chk).A, kinematics.tool_pose(robot, kinematics.make_data(robot),
-                                                                      q_chk), atol=1e-12)
+    bot = rtb_puma(robot) if robot.dh is not None else rtb_chain(robot)
+    q_chk = cases[0][1]
+    assert np.allclose(bot.fkine(q_chk).A, kinematics.tool_pose(robot, kinematics.make_data(robot),
+                                                                  q_chk), atol=1e-12)
 
-        def rtb_c(t, s):
-            Tep = np.eye(4)
-            Tep[:3, :3], Tep[:3, 3] = t.rotation, t.position
-            sol = bot.ik_LM(Tep, q0=s, ilimit=100, slimit=1, tol=1e-22, joint_limits=True)
-            return np.asarray(sol.q), int(sol.iterations)
+    def rtb_c(t, s):
+        Tep = np.eye(4)
+        Tep[:3, :3], Tep[:3, 3] = t.rotation, t.position
+        sol = bot.ik_LM(Tep, q0=s, ilimit=100, slimit=1, tol=1e-22, joint_limits=True)
+        return np.asarray(sol.q), int(sol.iterations)
 
-        def rtb_py(t, s):
-            import spatialmath as sm
+    def rtb_py(t, s):
+        import spatialmath as sm
 
-            sol = bot.ikine_LM(sm.SE3(np.block([[t.rotation, t.position[:, None]],
-                                                [np.zeros((1, 3)), np.ones((1, 1))]]), check=False),
-                               q0=s, ilimit=100, slimit=1, tol=1e-22, joint_limits=True)
-            return np.asarray(sol.q), int(sol.iterations)
+        sol = bot.ikine_LM(sm.SE3(np.block([[t.rotation, t.position[:, None]],
+                                            [np.zeros((1, 3)), np.ones((1, 1))]]), check=False),
+                           q0=s, ilimit=100, slimit=1, tol=1e-22, joint_limits=True)
+        return np.asarray(sol.q), int(sol.iterations)
 
-        methods["rtb_ik_LM_cpp"] = rtb_c
-        methods["rtb_ikine_LM_python"] = rtb_py
+    methods["rtb_ik_LM_cpp"] = rtb_c
+    methods["rtb_ikine_LM_python"] = rtb_py
     out = {}
     for m, fn in methods.items():
         sub = cases if m != "rtb_ikine_LM_python" else cases[: max(20, len(cases) // 10)]
@@ -205,13 +224,14 @@ def main() -> None:
         results["random_targets"][name] = random_targets(name, robot, count, rng)
     rows = []
     for name, res in results["random_targets"].items():
-        base = res.get("rtb_ik_LM_cpp", res["sla"])["median_s"]
+        base = res["rtb_ik_LM_cpp"]["median_s"]
         for m, v in res.items():
+            v["ratio_to_rtb_ik_LM"] = v["median_s"] / base
             rows.append([name, m, v["n"], fmt_time(v["median_s"]), v["iterations"],
-                         f"{100 * v['success']:.2f}%", f"{v['median_s'] / base:.2f}"])
+                         f"{100 * v['success']:.2f}%", f"{v['ratio_to_rtb_ik_LM']:.2f}"])
     print_table("IK random reachable full-pose targets, seeded near the answer (tol 1e-10)",
                 ["robot", "method", "targets", "median/solve", "iters", "success",
-                 "× rtb ik_LM (PUMA) / sla"], rows)
+                 "× rtb ik_LM"], rows)
     results["machine"] = machine()
     print("\nwritten", write_results("ik", results))
 
