@@ -1,4 +1,5 @@
-"""The SLA full-step LP in closed form (square or one-redundant task Jacobian) against HiGHS."""
+"""The SLA full-step LP in closed form (square or one-redundant task Jacobian) against HiGHS, and
+the fold escape direction against NumPy's SVD."""
 
 from __future__ import annotations
 
@@ -6,7 +7,7 @@ import numpy as np
 import pytest
 from scipy.optimize import linprog
 
-from pipeline.ik.sla_core import NOT_APPLICABLE, _lp_full_closed, sla_lp_step
+from pipeline.ik.sla_core import NOT_APPLICABLE, _lp_full_closed, fold_escape, sla_lp_step
 from pipeline.optim.simplex import INFEASIBLE, OPTIMAL
 
 
@@ -68,3 +69,20 @@ def test_closed_form_defers_to_simplex():
                                   -box[:6], box[:6], np.arange(6))
     assert status == OPTIMAL and 0.0 <= frac < 1.0
     assert np.abs(F + J6 @ d).sum() < np.abs(F).sum()
+
+
+def test_fold_escape_moves_along_the_worst_conditioned_direction():
+    rng = np.random.default_rng(5)
+    U, _ = np.linalg.qr(rng.normal(size=(6, 6)))
+    V, _ = np.linalg.qr(rng.normal(size=(7, 7)))
+    sigma = np.array([3.0, 2.0, 1.5, 1.0, 0.5, 1e-6])  # one near-singular task direction
+    J = U @ np.hstack([np.diag(sigma), np.zeros((6, 1))]) @ V.T
+    q = rng.normal(size=7) * 0.1
+    lim = np.full(7, 10.0)
+    step = fold_escape(q, J, -lim, lim, np.arange(7), 0.05, 1) - q
+    assert np.linalg.norm(step) == pytest.approx(0.05, rel=1e-12)
+    assert abs(step @ V[:, 5]) == pytest.approx(0.05, rel=1e-9)  # ± the singular vector of 1e-6
+    np.testing.assert_allclose(fold_escape(q, J, -lim, lim, np.arange(7), 0.05, 2) - q, -step,
+                               atol=1e-15)
+    clipped = fold_escape(q, J, q - 1e-3, q + 1e-3, np.arange(7), 0.05, 1)
+    assert np.all(np.abs(clipped - q) <= 1e-3 + 1e-15)  # stays inside the limits

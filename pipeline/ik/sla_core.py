@@ -17,9 +17,10 @@ falls. For redundant problems the minimum-norm Newton part of the step is always
 null-space part is cut by an exact line search of U2, followed by up to three second-order
 (minimum-norm Newton) corrections; the move limit Δ adapts to the progress (doubles after full
 steps that hit it, shrinks ×¼ after rejections, follows the line-searched step). A stall (Δ below
-its minimum), a crawl (``crawl_iters`` accepted steps without halving the merit: a saddle of the
-linearisation on a singular fold, e.g. the stretched elbow) or a singular start is retried from a
-small deterministic perturbation inside the limits.
+its minimum) or a singular start is retried from a small deterministic perturbation inside the
+limits; a crawl (``crawl_iters`` accepted steps without halving the merit: a saddle of the
+linearisation on a singular fold, e.g. the stretched elbow) steps off the fold along J's
+worst-conditioned direction (:func:`fold_escape`, alternating sign, growing size).
 
 :func:`sla_loop` is the loop, written once; :func:`bind_loop` makes a copy bound to one kinematics
 evaluator — compiled with numba for a compiled evaluator (:func:`pipeline.ik.evaluators.sla_solve_dh`,
@@ -44,12 +45,13 @@ TOL, STEP_TOL, DELTA0, DELTA_MAX, DELTA_MIN, MAX_ITERS, MAX_PERTURB, CRAWL_ITERS
 
 def sla_options(tol: float = 1e-10, step_tol: float = 1e-9, delta0: float = 0.2,
                 delta_max: float = 1.0, delta_min: float = 1e-13, max_iter: int = 200,
-                max_perturb: int = 3, crawl_iters: int = 12) -> np.ndarray:
+                max_perturb: int = 4, crawl_iters: int = 12) -> np.ndarray:
     """The options vector of :func:`sla_loop` (move limits Δ in rad or m).
 
     ``crawl_iters``: accepted steps without halving the merit θ + violation (while the task is
-    not met) after which the iterate is treated as stalled and perturbed (a saddle of the
-    linearisation, typically on a singular fold such as the stretched elbow)."""
+    not met) after which the iterate is treated as stalled on a singular fold (a saddle of the
+    linearisation, such as the stretched elbow) and moved off it; ``max_perturb``: restarts per
+    solve (stalls, crawls and singular starts together)."""
     return np.array([tol, step_tol, delta0, delta_max, delta_min, max_iter, max_perturb,
                      crawl_iters], dtype=float)
 
@@ -248,6 +250,23 @@ def perturbation(q, lower, upper, active, size, count):
         if v > upper[j] or v < lower[j]:
             v = q[j] - sign * size
         out[j] = min(upper[j], max(lower[j], v))
+    return out
+
+
+@njit(cache=True)
+def fold_escape(q, JF, lower, upper, active, size, count):
+    """A move by ``size`` along the worst-conditioned task direction of J_F: the right singular
+    vector of its smallest (non-null-space) singular value, along which the linearisation has a
+    saddle on a singular fold. The sign alternates with ``count``; clipped into the limits."""
+    Ja = _active_columns(JF, active)
+    m, k = Ja.shape
+    _, _, Vt = np.linalg.svd(Ja)
+    v = Vt[min(m, k) - 1]
+    sign = 1.0 if count % 2 == 1 else -1.0
+    out = q.copy()
+    for a in range(k):
+        j = active[a]
+        out[j] = min(upper[j], max(lower[j], q[j] + sign * size * v[a]))
     return out
 
 
@@ -462,13 +481,18 @@ def sla_loop(params, q_start, q_prev, lower, upper, active, weights, rows, opts)
     dlo = np.empty(n)
     dhi = np.empty(n)
     restart = 0.0  # > 0: step aside by this much (rad / m) before the next iteration
+    off_fold = False  # the step aside is along the worst-conditioned direction (crawl)
     ref_merit = theta + viol  # merit at the last halving (crawl detection)
     crawl = 0
     while True:
         if restart > 0.0:
             perturbs += 1
-            q = perturbation(q, lower, upper, active, restart, perturbs)
+            if off_fold:
+                q = fold_escape(q, JF, lower, upper, active, restart, perturbs)
+            else:
+                q = perturbation(q, lower, upper, active, restart, perturbs)
             restart = 0.0
+            off_fold = False
             F, JF, C, JC, ceq = evaluate(params, q)
             theta = task_norm(F, rows)
             viol = violation(C, ceq)
@@ -562,6 +586,7 @@ def sla_loop(params, q_start, q_prev, lower, upper, active, weights, rows, opts)
                     if perturbs >= max_perturb:
                         return q, STALLED, it, theta, viol, perturbs
                     restart = 0.05 * 2.0 ** perturbs
+                    off_fold = True
                     delta = opts[DELTA0]
                     continue
             if t < 1.0:
