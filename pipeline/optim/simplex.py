@@ -23,6 +23,8 @@ from dataclasses import dataclass
 import numpy as np
 from numba import njit
 
+from .common import SolverStatus
+
 OPTIMAL, ITERATION_LIMIT, INFEASIBLE, UNBOUNDED = 0, 1, 2, 3
 STATUS_NAMES = ("optimal", "iteration_limit", "infeasible", "unbounded")
 
@@ -34,8 +36,8 @@ _DEGENERATE_SWITCH = 30  # consecutive degenerate pivots before Bland's rule
 
 
 @dataclass
-class LPResult:
-    """Outcome of :func:`linprog`.
+class LPResult(SolverStatus, names=STATUS_NAMES):
+    """Outcome of :func:`linprog` (``status_name`` and ``success`` from :class:`SolverStatus`).
 
     Attributes:
         x: (n,) the solution (the last iterate when not optimal).
@@ -48,15 +50,6 @@ class LPResult:
     fun: float
     status: int
     iterations: int
-
-    @property
-    def status_name(self) -> str:
-        """``"optimal"``, ``"iteration_limit"``, ``"infeasible"`` or ``"unbounded"``."""
-        return STATUS_NAMES[self.status]
-
-    @property
-    def success(self) -> bool:
-        return self.status == OPTIMAL
 
 
 @njit(cache=True)
