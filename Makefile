@@ -6,6 +6,7 @@ PIP    := $(BIN)/python -m pip
 STAMP  := $(VENV)/.installed-test
 BENCH_STAMP := $(VENV)/.installed-bench
 ARGS   ?=
+SHELL  := /bin/bash
 
 .PHONY: install run test test-all bench bench-quick verify tables figures report clean help
 
@@ -43,7 +44,8 @@ test-all: install
 bench: $(BENCH_STAMP)
 	@for b in benchmarks/bench_*.py; do \
 	  m=$$(basename $$b .py); echo "=== $$m"; \
-	  $(BIN)/python -m benchmarks.$$m $(ARGS) || exit 1; done
+	  set -o pipefail; $(BIN)/python -m benchmarks.$$m $(ARGS) 2>&1 \
+	    | sed '/^Polishing not needed/d' || exit 1; done   # OSQP prints this despite verbose=False
 
 bench-quick: $(BENCH_STAMP)
 	@$(MAKE) --no-print-directory bench ARGS=--quick
