@@ -13,8 +13,9 @@ ProgressCallback = Callable[[int, int], None]
 
 @contextmanager
 def progress_bar(description: str, enabled: bool = True) -> Iterator[ProgressCallback | None]:
-    """Yield a ``callback(done, total)`` that drives a tqdm bar, or ``None`` when disabled."""
-    if not enabled:
+    """Yield a ``callback(done, total)`` that drives a tqdm bar, or ``None`` when disabled or
+    when stderr is not a terminal (logs then get the runner's per-stage lines instead)."""
+    if not enabled or not sys.stderr.isatty():
         yield None
         return
     bar: tqdm | None = None
