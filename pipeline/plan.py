@@ -16,6 +16,7 @@ from .protocols import LinearSolver, Reduction
 from .registry import available, instantiate_plugin
 from .robot.build import robot_from_config
 from .robot.model import RobotModel
+from .validate import as_positive
 from .tasks.samples import TaskSamples
 
 STAGE_ORDER = ("task", "kinematics", "modal", "reduction", "transient", "constrained")
@@ -113,6 +114,38 @@ def _reduction_plugins(cfg: Mapping[str, Any]) -> list[tuple[int, Any]]:
     return plugins
 
 
+def _check_structure_choice(cfg: Mapping[str, Any]) -> None:
+    """``structure=NAME`` given explicitly but no such config: say so (the default
+    ``structure: ${robot}`` is optional, so a typo would otherwise silently drop the FE stages)."""
+    choices = cfg.get("_choices", {})
+    chosen = choices.get("structure")
+    if chosen and not cfg.get("structure") and chosen != choices.get("robot"):
+        raise ConfigError(f"structure={chosen}: no such structure config; available: "
+                          f"{', '.join(available('structure'))}.")
+
+
+def _check_stage_options(cfg: Mapping[str, Any]) -> None:
+    """The ``modal`` and ``transient`` option blocks of the primary config."""
+    modal, tr = cfg.get("modal") or {}, cfg.get("transient") or {}
+    n_modes = modal.get("n_modes", 6)
+    if not isinstance(n_modes, int) or isinstance(n_modes, bool) or n_modes < 1:
+        raise ConfigError(f"modal.n_modes: expected a positive integer, got {n_modes!r}.")
+    limit = modal.get("max_configs")
+    if limit is not None and (not isinstance(limit, int) or limit < 1):
+        raise ConfigError(f"modal.max_configs: expected null or a positive integer, got {limit!r}.")
+    as_positive(tr.get("dt", 0.01495), "transient.dt")
+    steps = tr.get("n_steps")
+    if steps is not None and (not isinstance(steps, int) or isinstance(steps, bool) or steps < 1):
+        raise ConfigError(f"transient.n_steps: expected null or a positive integer, got {steps!r}.")
+    beta, gamma = tr.get("beta", 0.25), tr.get("gamma", 0.5)
+    if not (isinstance(beta, (int, float)) and isinstance(gamma, (int, float))
+            and beta > 0 and gamma >= 0.5):
+        raise ConfigError(f"transient.beta={beta!r}, gamma={gamma!r}: Newmark needs beta > 0 and "
+                          "gamma >= 0.5 (0.25, 0.5 = average acceleration, unconditionally stable).")
+    if tr.get("initial", "rest") not in ("rest", "static"):
+        raise ConfigError(f"transient.initial: {tr.get('initial')!r} is not 'rest' or 'static'.")
+
+
 def make_plan(cfg: Mapping[str, Any]) -> Plan:
     """Check ``cfg`` (a resolved plain dict) and build everything a run needs.
 
@@ -125,6 +158,8 @@ def make_plan(cfg: Mapping[str, Any]) -> Plan:
                           "finite.")
     from .tasks.build import task_from_config
 
+    _check_structure_choice(cfg)
+    _check_stage_options(cfg)
     robot = robot_from_config(cfg["robot"])
     samples = task_from_config(cfg["task"], cfg["robot"].get("workpieces"))
     stages = resolve_stages(cfg, samples)

@@ -52,6 +52,12 @@ def test_task_stage_run_writes_complete_files_and_compare_reads_them(tmp_path, c
     (["robot=urdf", "robot.source=/nonexistent/arm.urdf"], "does not exist"),
     (["task=pose", "task.position=[nan,0,0]"], "NaN or infinite"),
     (["stages=[task,bogus]"], "unknown stage"),
+    (["structure=nosuch"], "structure=nosuch: no such structure config"),
+    (["transient.dt=-1"], "transient.dt: must be > 0"),
+    (["transient.gamma=0.3"], "gamma >= 0.5"),
+    (["modal.n_modes=0"], "modal.n_modes"),
+    (["ik.seed=[1,2]"], "ik.seed: expected an array of shape 6"),
+    (["rates.backend=nosuch"], "Installed backends"),
 ])
 def test_bad_input_is_rejected_before_anything_is_written(tmp_path, overrides, fragment):
     res = flexarm(tmp_path, *overrides)
