@@ -59,6 +59,25 @@ def run_task(ctx: RunContext, plan: Plan, data: ResultData) -> None:
         data.add("/task/labels", np.array(s.labels, dtype=object), "")
 
 
+# result path → (field of the IKTrack / RateHistory, units)
+IK_PATHS = {"/kinematics/q": ("q", "rad|m (per joint type)"),
+            "/kinematics/residual": ("residual", "m"),
+            "/kinematics/iterations": ("iterations", "1"),
+            "/kinematics/success": ("success", "1"),
+            "/kinematics/solve_time_s": ("solve_time_s", "s")}
+RATE_PATHS = {"/kinematics/qd": ("qd", "rad/s|m/s"),
+              "/kinematics/qdd": ("qdd", "rad/s^2|m/s^2"),
+              "/kinematics/residual_velocity": ("residual_velocity", "m/s"),
+              "/kinematics/residual_acceleration": ("residual_acceleration", "m/s^2"),
+              "/kinematics/rates_success": ("success", "1"),
+              "/kinematics/rates_solve_time_s": ("solve_time_s", "s")}
+
+
+def _add_fields(data: ResultData, result: object, paths: dict[str, tuple[str, str]]) -> None:
+    for path, (field_name, units) in paths.items():
+        data.add(path, getattr(result, field_name), units)
+
+
 def run_kinematics(ctx: RunContext, plan: Plan, data: ResultData) -> None:
     """Position IK along the task, then velocities and accelerations (timed tasks)."""
     from .ik.tracking import track
@@ -72,11 +91,7 @@ def run_kinematics(ctx: RunContext, plan: Plan, data: ResultData) -> None:
         ik = track(ctx.robot, plan.ik, ctx.samples, seed=opts.seed, previous=opts.previous,
                    stop_on_failure=opts.stop_on_failure, progress=cb, multistart=opts.multistart)
     ctx.ik = ik
-    data.add("/kinematics/q", ik.q, "rad|m (per joint type)")
-    data.add("/kinematics/residual", ik.residual, "m")
-    data.add("/kinematics/iterations", ik.iterations, "1")
-    data.add("/kinematics/success", ik.success, "1")
-    data.add("/kinematics/solve_time_s", ik.solve_time_s, "s")
+    _add_fields(data, ik, IK_PATHS)
     data.add("/kinematics/messages", np.array(ik.messages, dtype=object), "")
     if plan.rates is not None and bool(np.all(ik.success)):
         from .rates.analysis import rate_analysis
@@ -87,12 +102,7 @@ def run_kinematics(ctx: RunContext, plan: Plan, data: ResultData) -> None:
             rates = rate_analysis(ctx.robot, plan.rates, ctx.samples, ik.q, plan.rate_options,
                                   progress=cb)
         ctx.rates = rates
-        data.add("/kinematics/qd", rates.qd, "rad/s|m/s")
-        data.add("/kinematics/qdd", rates.qdd, "rad/s^2|m/s^2")
-        data.add("/kinematics/residual_velocity", rates.residual_velocity, "m/s")
-        data.add("/kinematics/residual_acceleration", rates.residual_acceleration, "m/s^2")
-        data.add("/kinematics/rates_success", rates.success, "1")
-        data.add("/kinematics/rates_solve_time_s", rates.solve_time_s, "s")
+        _add_fields(data, rates, RATE_PATHS)
     d = kinematics.make_data(ctx.robot)
     poses = np.array([kinematics.tool_pose(ctx.robot, d, q) for q in ik.q])
     data.add("/kinematics/tool_pose", poses, "m (4x4 homogeneous)")
@@ -112,9 +122,8 @@ def run_kinematics(ctx: RunContext, plan: Plan, data: ResultData) -> None:
 STAGES: dict[str, Stage] = {
     "task": Stage("task", ("task config",), ("/task/*",), run_task),
     "kinematics": Stage("kinematics", ("/task", "ik", "rates"),
-                        ("/kinematics/q", "/kinematics/qd", "/kinematics/qdd",
-                         "/kinematics/residual", "/kinematics/iterations",
-                         "/kinematics/success", "/kinematics/solve_time_s"), run_kinematics),
+                        (*IK_PATHS, *RATE_PATHS, "/kinematics/messages",
+                         "/kinematics/tool_pose"), run_kinematics),
 }
 
 
