@@ -1,7 +1,7 @@
 """Beam structures (any frame of beams) and their config schema.
 
 A :class:`Structure` is the FE description of a frame: nodes, 2-node beam elements with section
-and material, lumped masses, supports. Two kinds share one schema (``configs/structure/*.yaml``):
+and material, lumped masses, supports. Three kinds share one schema (``configs/structure/*.yaml``):
 
 ``kind: frame`` — fixed nodes in world coordinates::
 
@@ -31,6 +31,9 @@ and material, lumped masses, supports. Two kinds share one schema (``configs/str
 point in link i's frame; each member has a ``link`` (default: the link both end nodes share) in
 whose frame its interior nodes are fixed; offsets, inertias and ``ref_point`` of members are
 then in link frames (``reference_point`` stays a world point).
+
+``kind: lattice`` — a parametric space-frame boom (n_bays, bay_length, width, cells, member
+families), expanded into a ``kind: frame`` config; schema in :mod:`pipeline.fe.lattice`.
 
 Nodes are merged by name (a node shared by members is one node). Element masses for loads are
 lumped half to each node.
@@ -378,7 +381,8 @@ def frame_structure_from_config(cfg: Mapping) -> Structure:
 
 
 def structure_from_config(cfg: Mapping, robot: Any = None) -> Structure:
-    """Build a :class:`Structure` from a ``structure`` config (``kind: frame`` or ``robot``).
+    """Build a :class:`Structure` from a ``structure`` config (``kind: frame``, ``robot`` or
+    ``lattice``).
 
     Args:
         cfg: the plain mapping of ``configs/structure/<name>.yaml`` (OmegaConf containers are
@@ -400,4 +404,8 @@ def structure_from_config(cfg: Mapping, robot: Any = None) -> Structure:
         from .robot_structure import robot_structure_from_config
 
         return robot_structure_from_config(cfg, robot)
-    raise ConfigError(f"structure.kind: {kind!r} is not 'frame' or 'robot'.")
+    if kind == "lattice":
+        from .lattice import lattice_structure_from_config
+
+        return lattice_structure_from_config(cfg)
+    raise ConfigError(f"structure.kind: {kind!r} is not 'frame', 'robot' or 'lattice'.")

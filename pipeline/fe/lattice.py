@@ -1,0 +1,176 @@
+"""Parametric 3-D lattice (space-frame) boom: ``kind: lattice`` structure configs.
+
+A straight truss arm along +X made of bays of length ``bay_length``; its square cross-section
+(side ``width``, centred on the X axis) is divided into ``cells`` × ``cells`` square cells, so
+every station x_i = i·bay_length (i = 0 … n_bays) carries (cells+1)² joints. Members (all
+2-node Euler–Bernoulli beams, rigidly jointed) by family:
+
+- ``longeron``: joint (j, k) of station i−1 → the same joint of station i;
+- ``diagonal``: in every longitudinal grid plane, (j, k)@i−1 → (j+1, k)@i and (j, k)@i−1 →
+  (j, k+1)@i (cells = 1: one diagonal per side face and bay);
+- ``batten``: the grid lines of the section at stations 1 … n_bays;
+- ``section_diagonal`` (optional family): (j, k) → (j+1, k+1) in each cell of those sections.
+
+The root station is ``root: clamped`` (default; all its DOF fixed, no battens there) or
+``root: free``. An optional ``tip_mass`` is split equally over the joints of the last station
+(translational DOF). The reported tip is joint (0, 0) of the last station. Schema::
+
+    name: lattice_boom
+    kind: lattice
+    n_bays: 40                 # bays along X (free DOF ≈ 6·(cells+1)²·n_bays for 1 element
+    bay_length: 0.5            #   per member); m
+    width: 0.5                 # side of the square section between longeron axes (m)
+    cells: 1                   # cells per section side; 1 = four longerons
+    root: clamped              # clamped | free
+    refine: 1                  # multiplies every family's n_elements
+    materials: {aluminium: {E: 6.9e10, rho: 2700, nu: 0.33}}
+    sections:                  # any section of pipeline.fe.sections, e.g. tubes
+      chord: {shape: hollow_circle, outer: 0.05, inner: 0.044}
+      lacing: {shape: hollow_circle, outer: 0.03, inner: 0.026}
+    members:                   # family: {section, material, n_elements (default 1)}
+      longeron: {section: chord, material: aluminium}
+      batten: {section: lacing, material: aluminium}
+      diagonal: {section: lacing, material: aluminium}
+      section_diagonal: {section: lacing, material: aluminium}   # optional family
+    tip_mass: 10.0             # kg, optional
+
+The boom is expanded into an equivalent ``kind: frame`` config (:func:`lattice_frame_config`)
+and built by :func:`~pipeline.fe.structure.frame_structure_from_config`, so it is the very
+Structure a hand-written frame YAML would give. Every member's reference point lies off its
+axis (midpoint + the global axis least aligned with it), so orientations are always defined.
+Element lengths stay of the order of the section, whatever n_bays.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import Any
+
+import numpy as np
+
+from ..errors import ConfigError
+from ..validate import as_positive
+from .structure import Structure, frame_structure_from_config
+
+FAMILIES = ("longeron", "diagonal", "batten", "section_diagonal")
+REQUIRED_FAMILIES = FAMILIES[:3]
+
+
+def _positive_int(cfg: Mapping, key: str, default: int | None = None) -> int:
+    value = cfg.get(key, default)
+    if not isinstance(value, (int, np.integer)) or isinstance(value, bool) or value < 1:
+        raise ConfigError(f"structure.{key}: must be an integer >= 1, got {value!r}.")
+    return int(value)
+
+
+def _families(cfg: Mapping) -> dict[str, dict[str, Any]]:
+    raw = cfg.get("members")
+    if not isinstance(raw, Mapping):
+        raise ConfigError("structure.members (kind: lattice): give a mapping family: {section, "
+                          "material[, n_elements]} for the families "
+                          f"{list(REQUIRED_FAMILIES)} "
+                          "(and optionally section_diagonal).")
+    unknown = sorted(set(map(str, raw)) - set(FAMILIES))
+    missing = [f for f in REQUIRED_FAMILIES if f not in raw]
+    if unknown or missing:
+        raise ConfigError(f"structure.members (kind: lattice): unknown families {unknown}, "
+                          f"missing {missing}; the families are {list(FAMILIES)} "
+                          "(section_diagonal optional).")
+    out = {}
+    for fam, spec in raw.items():
+        if not isinstance(spec, Mapping) or "section" not in spec or "material" not in spec:
+            raise ConfigError(f"structure.members.{fam}: expected {{section, material[, "
+                              f"n_elements]}}, got {spec!r}.")
+        out[str(fam)] = {"section": spec["section"], "material": spec["material"],
+                         "n_elements": spec.get("n_elements", 1)}
+    return out
+
+
+def _reference_point(a: np.ndarray, b: np.ndarray) -> list[float]:
+    """Midpoint of a–b plus the global unit axis least aligned with it (always off the axis)."""
+    d = b - a
+    axis = np.eye(3)[int(np.argmin(np.abs(d) / np.linalg.norm(d)))]
+    return (0.5 * (a + b) + axis).tolist()
+
+
+def lattice_frame_config(cfg: Mapping) -> dict[str, Any]:
+    """Expand a ``kind: lattice`` config into the equivalent ``kind: frame`` config (a dict)."""
+    n_bays = _positive_int(cfg, "n_bays")
+    cells = _positive_int(cfg, "cells", 1)
+    bay = as_positive(cfg.get("bay_length"), "structure.bay_length")
+    width = as_positive(cfg.get("width"), "structure.width")
+    root = str(cfg.get("root", "clamped"))
+    if root not in ("clamped", "free"):
+        raise ConfigError(f"structure.root: use 'clamped' or 'free', got {root!r}.")
+    families = _families(cfg)
+    grid = width * (np.arange(cells + 1) / cells - 0.5)
+
+    def name(i: int, j: int, k: int) -> str:
+        return f"s{i}_{j}_{k}"
+
+    def pos(i: int, j: int, k: int) -> np.ndarray:
+        return np.array([i * bay, grid[j], grid[k]])
+
+    nodes = {name(i, j, k): pos(i, j, k).tolist()
+             for i in range(n_bays + 1) for j in range(cells + 1) for k in range(cells + 1)}
+    members: list[dict[str, Any]] = []
+
+    def add(fam: str, a: tuple[int, int, int], b: tuple[int, int, int]) -> None:
+        if fam in families:
+            members.append({"name": f"{fam}:{name(*a)}-{name(*b)}", "from": name(*a),
+                            "to": name(*b), "ref_point": _reference_point(pos(*a), pos(*b)),
+                            **families[fam]})
+
+    joints = [(j, k) for j in range(cells + 1) for k in range(cells + 1)]
+    for i in range(1, n_bays + 1):          # bay by bay: small bandwidth of K and M
+        for j, k in joints:
+            add("longeron", (i - 1, j, k), (i, j, k))
+        for j, k in joints:
+            if j < cells:
+                add("diagonal", (i - 1, j, k), (i, j + 1, k))
+            if k < cells:
+                add("diagonal", (i - 1, j, k), (i, j, k + 1))
+        for j, k in joints:
+            if j < cells:
+                add("batten", (i, j, k), (i, j + 1, k))
+            if k < cells:
+                add("batten", (i, j, k), (i, j, k + 1))
+            if j < cells and k < cells:
+                add("section_diagonal", (i, j, k), (i, j + 1, k + 1))
+    tip_joints = [name(n_bays, j, k) for j, k in joints]
+    masses = []
+    if cfg.get("tip_mass") is not None:
+        m = as_positive(cfg["tip_mass"], "structure.tip_mass") / len(tip_joints)
+        masses = [{"node": n, "mass": m} for n in tip_joints]
+    supports = {name(0, j, k): "all" for j, k in joints} if root == "clamped" else {}
+    return {"name": str(cfg.get("name", "lattice")), "kind": "frame",
+            "refine": cfg.get("refine", 1), "materials": cfg.get("materials"),
+            "sections": cfg.get("sections"), "nodes": nodes, "members": members,
+            "masses": masses, "supports": supports, "tip": tip_joints[0]}
+
+
+def lattice_structure_from_config(cfg: Mapping) -> Structure:
+    """Build the :class:`Structure` of a ``kind: lattice`` config (see the module docstring)."""
+    return frame_structure_from_config(lattice_frame_config(cfg))
+
+
+def equivalent_beam(cfg: Mapping) -> dict[str, float]:
+    """Euler–Bernoulli properties of the boom seen as one beam along X (for checks).
+
+    Returns ``EI`` (N·m², bending about the section's neutral axis: longerons' E·(A·d² + I),
+    d their distance from it), ``mass_per_length`` (kg/m, all members), ``length`` (m) and
+    ``tip_mass`` (kg).
+    """
+    s = lattice_structure_from_config(cfg)
+    members = np.asarray(s.element_member)
+    long_el = np.array([s.member_names[m].startswith("longeron:") for m in members])
+    mid = 0.5 * (s.nodes[s.elements[:, 0]] + s.nodes[s.elements[:, 1]])
+    lengths = np.linalg.norm(s.nodes[s.elements[:, 1]] - s.nodes[s.elements[:, 0]], axis=1)
+    # per longeron element: E (A z² + I) weighted by its share of one bay's length
+    n_bays, bay = int(cfg["n_bays"]), float(cfg["bay_length"])
+    w = lengths[long_el] / bay
+    EI = float(np.sum(w * s.E[long_el] * (s.A[long_el] * mid[long_el, 2] ** 2 + s.Iy[long_el]))
+               / n_bays)
+    length = n_bays * bay
+    return {"EI": EI, "mass_per_length": float(np.sum(s.rho * s.A * lengths)) / length,
+            "length": length, "tip_mass": float(np.sum(s.masses))}
