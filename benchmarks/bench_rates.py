@@ -46,7 +46,8 @@ def _robot(cfg):
 
 
 def solvers(quick: bool) -> list[tuple[str, object]]:
-    names = ["daqp", "quadprog"] if quick else sorted(qpsolvers.available_solvers)
+    """(name, solver) of the own solvers and every installed qp backend (``quick`` unused)."""
+    names = sorted(qpsolvers.available_solvers)   # every backend, also in --quick
     out = [("qp/active_set (own)", QPRateSolver())]
     out += [(f"qp/{b}", QPRateSolver(backend=b)) for b in names]
     out += [("simplex (own)", SimplexRateSolver()), ("sla", SLARateSolver()),

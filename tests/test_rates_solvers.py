@@ -20,9 +20,12 @@ SOLVERS = all_solvers()
 IDS = [s[0] for s in SOLVERS]
 
 
-# interior-point / proximal backends stop at a KKT residual ~1e-11; with the 1e-6 regularisation
-# of the null space of a redundant J that leaves x errors ~1e-5 (their solver tolerance here)
-LOOSE = {"qp-piqp": 1e-4, "qp-proxqp": 1e-3}
+# every qp backend, own or qpsolvers (the latter finished by the shared active-set polish), ends
+# at the exact KKT point: errors ≤ 3e-13 on the square cases, ≤ 2e-10 against pinv and ≤ 5e-11
+# against the own solver on the redundant and singular ones (measured); the bounds below keep a
+# margin of ~5–30× over those figures
+EXACT = 1e-11      # square, non-singular: x against J⁻¹b
+AGREE = 1e-9       # redundant / singular / constrained: x against pinv or the own solver
 BASE = {"t3r3": [0, 30, -60, 0, 40, 0], "puma560": [0, -45, 135, 0, 45, 0],
         "cesar7": [20, -30, 20, 60, 10, -40, 30], "t3r3_arm": [0, 30, -60]}
 
@@ -38,7 +41,7 @@ def _generic_state(robot, seed):
 @pytest.mark.parametrize("case", ["t3r3-pose", "puma560-pose", "arm3-position"])
 def test_square_nonsingular_returns_inverse(robots, case, sid):
     solver = dict(SOLVERS)[sid]
-    tol = 1e-8 if sid == "qp-proxqp" else 1e-9   # proxqp stops at ~1e-9 here
+    tol = EXACT
     name, kind = case.split("-")
     robot = arm3() if name == "arm3" else robots[name]
     dim = 6 if kind == "pose" else 3
@@ -62,8 +65,8 @@ def test_square_with_inactive_bounds(robots, solver):
     pv, pa = problems_at(robot, q, qd, qdd, 6, RateOptions(), dt=0.01)
     assert np.all(np.isfinite(pv.lower))
     rv, ra = solver.solve(pv), solver.solve(pa)
-    np.testing.assert_allclose(rv.x, qd, atol=1e-9)
-    np.testing.assert_allclose(ra.x, qdd, atol=1e-9)
+    np.testing.assert_allclose(rv.x, qd, rtol=0, atol=EXACT)
+    np.testing.assert_allclose(ra.x, qdd, rtol=0, atol=EXACT)
 
 
 @pytest.mark.parametrize("sid", [i for i in IDS if i != "simplex"])
@@ -77,7 +80,7 @@ def test_redundant_unconstrained_is_minimum_norm(robots, case, sid):
     assert pv.J.shape[0] < pv.J.shape[1]
     r = solver.solve(pv)
     assert r.success, r.message
-    np.testing.assert_allclose(r.x, np.linalg.pinv(pv.J) @ pv.b, atol=LOOSE.get(sid, 1e-8))
+    np.testing.assert_allclose(r.x, np.linalg.pinv(pv.J) @ pv.b, rtol=0, atol=AGREE)
 
 
 def test_redundant_simplex_solves_with_few_moving_joints(robots):
@@ -123,8 +126,7 @@ def test_redundant_constrained_qp_backends_agree_and_hold_constraints(robots):
         assert not r.success and "not removed" in r.message
         xs[b] = r.x
     for b, x in xs.items():
-        np.testing.assert_allclose(x, xs["active_set"], atol=LOOSE.get(f"qp-{b}", 1e-6),
-                                   err_msg=b)
+        np.testing.assert_allclose(x, xs["active_set"], rtol=0, atol=AGREE, err_msg=b)
 
 
 @pytest.mark.parametrize("sid", ["simplex", "sla"])
@@ -186,6 +188,8 @@ def test_singular_t3r3_rates_stay_bounded(robots, q3, solver):
     assert r.residual > 0.1 and not r.success          # the unremoved residual is reported
     # the tangential part is realised: the residual is (nearly) the radial component only
     assert r.residual <= 0.5 + 1e-3
+    if isinstance(solver, QPRateSolver):   # every backend follows the own solver's path
+        np.testing.assert_allclose(r.x, QPRateSolver().solve(p).x, rtol=0, atol=AGREE)
 
 
 def test_singular_lsm_reports_failure_or_violation(robots):
@@ -211,7 +215,9 @@ def test_puma_wrist_singularity_bounded(robots, solver):
     assert np.all(np.abs(r.x) <= robot.max_velocity + 1e-9)
     assert r.residual > 1e-3 and not r.success   # rotation about the lost axis is impossible
     if isinstance(solver, QPRateSolver):
-        assert r.residual == pytest.approx(QPRateSolver().solve(p).residual, rel=1e-5)
+        own = QPRateSolver().solve(p)
+        assert r.residual == pytest.approx(own.residual, rel=1e-9)
+        np.testing.assert_allclose(r.x, own.x, rtol=0, atol=AGREE)
 
 
 @pytest.mark.parametrize("solver", [s[1] for s in SOLVERS], ids=IDS)

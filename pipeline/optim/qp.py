@@ -93,7 +93,10 @@ def make_workspace(n, mc):
 
 @njit(cache=True)
 def _working_set_system(Hinv, C, active, k, HiN, S, no_tol):
-    """HiN ← H⁻¹N and S ← chol(NᵀH⁻¹N) of the working set N = C[active[:k]]ᵀ."""
+    """HiN ← H⁻¹N and S ← chol(NᵀH⁻¹N) of the working set N = C[active[:k]]ᵀ.
+
+    Returns False when NᵀH⁻¹N is not positive definite (linearly dependent working rows).
+    """
     n = Hinv.shape[0]
     for a in range(k):
         row = active[a]
@@ -109,8 +112,7 @@ def _working_set_system(Hinv, C, active, k, HiN, S, no_tol):
             for j in range(n):
                 s += C[row, j] * HiN[j, b]
             S[a, b] = s
-    if k > 0:
-        cholesky_leading(S, k, no_tol)
+    return k == 0 or cholesky_leading(S, k, no_tol)
 
 
 @njit(cache=True)
@@ -383,26 +385,141 @@ def qp_solve(H, f, A_ub, b_ub, A_eq, b_eq, lb, ub, prox, max_outer, max_iter, to
     total = 0
     status = OPTIMAL
     last_step = np.inf
-    for outer in range(max(1, max_outer) if prox > 0.0 else 1):
+    for _ in range(max(1, max_outer) if prox > 0.0 else 1):
         for i in range(n):
             fk[i] = f[i] - prox * xk[i]
         status, it = gi_solve(Hr, Hinv, fk, C, d, n_eq, x, lam, max_iter, tol, work)
         total += it
         if status != OPTIMAL:
             break
-        step = 0.0
-        size = 1.0
-        for i in range(n):
-            step = max(step, abs(x[i] - xk[i]))
-            size = max(size, abs(x[i]))
-            xk[i] = x[i]
-        # the rounds contract linearly: the remaining error is about step·ρ/(1 − ρ) with the
-        # observed rate ρ = step / last_step
-        rate = step / last_step if outer > 0 else 1.0
-        if step <= 1e-14 * size or (rate < 0.5 and step * rate / (1.0 - rate) <= 1e-15 * size):
+        done, last_step = proximal_converged(x, xk, last_step)
+        if done:
             break
-        last_step = step
     return status, x, lam, total
+
+
+@njit(cache=True)
+def proximal_converged(x, xk, last_step):
+    """Stopping rule of the proximal outer rounds, shared by every QP backend.
+
+    Compares the new solution x (n,) with the previous centre xk (n,), then sets xk ← x.
+    The rounds contract linearly: the remaining error is about step·ρ/(1 − ρ) with the observed
+    rate ρ = step / last_step (``last_step`` = inf before the second round). Returns
+    (converged, step) — pass ``step`` back as ``last_step`` of the next round.
+    """
+    step = 0.0
+    size = 1.0
+    for i in range(x.shape[0]):
+        step = max(step, abs(x[i] - xk[i]))
+        size = max(size, abs(x[i]))
+        xk[i] = x[i]
+    rate = step / last_step if last_step < np.inf else 1.0
+    done = step <= 1e-14 * size or (rate < 0.5 and step * rate / (1.0 - rate) <= 1e-15 * size)
+    return done, step
+
+
+@njit(cache=True)
+def polish_active_set(H, f, C, d, n_eq, x, z, tol):
+    """Exact KKT point of the active set that an approximate solution (x, z) identifies.
+
+    Other QP solvers (interior-point, ADMM, proximal) stop at a KKT residual ~1e-10, which a
+    nearly singular H (regularised redundant J) turns into x errors ~1e-4. This step takes their
+    active set — row i is active if its multiplier outweighs its slack, z_i > h·(d_i − C_i x),
+    with h = 1/‖H⁻¹‖_∞ ≤ λ_min(H) since slack errors reach 1/λ_min times multiplier errors — and
+    solves the equality-constrained KKT system of those rows exactly (rounds of
+    :func:`refine_kkt` from (x, z)), as OSQP's polishing does. Weakly active rows (z ≈ 0 and
+    slack ≈ 0, which no threshold classifies reliably) are then corrected one at a time: a
+    negative multiplier drops its row, else the most violated row joins; at most mc + n
+    corrections.
+
+    Args:
+        H (n, n) positive definite, f (n,), C (mc, n), d (mc,), n_eq: as for :func:`gi_solve`.
+        x (n,), z (mc,): the approximate solution and its multipliers (z ≥ 0 for inequalities).
+        tol: relative feasibility tolerance (as in :func:`gi_solve`) of the polished point; its
+            multipliers must be ≥ −tol·max(1, max|u|).
+
+    Returns:
+        (accepted, x_polished (n,), multipliers (mc,)); (False, x, z) unchanged when the rows
+        become dependent, exceed n, or the corrections do not settle.
+    """
+    n = H.shape[0]
+    mc = C.shape[0]
+    Hinv = np.empty((n, n))
+    if not spd_inverse(H, Hinv):
+        return False, x, z
+    scale, active, u, HiN, S, _, _, is_active, no_tol = make_workspace(n, mc)
+    h = 0.0
+    for i in range(n):
+        s = 0.0
+        for j in range(n):
+            s += abs(Hinv[i, j])
+        h = max(h, s)
+    h = 1.0 / h
+    k = 0
+    for i in range(mc):
+        nrm = 0.0
+        slack = d[i]
+        for j in range(n):
+            nrm = max(nrm, abs(C[i, j]))
+            slack -= C[i, j] * x[j]
+        scale[i] = tol * max(1.0, abs(d[i])) * max(1.0, nrm)
+        if i < n_eq or z[i] > h * slack:
+            if k == n:
+                return False, x, z   # more active rows than unknowns: degenerate, keep (x, z)
+            active[k] = i
+            u[k] = z[i]
+            is_active[i] = True
+            k += 1
+    xp = x.copy()
+    for _ in range(mc + n + 1):
+        if not _working_set_system(Hinv, C, active, k, HiN, S, no_tol):
+            return False, x, z
+        for a in range(k):   # squared pivot vs the row's own n_aᵀH⁻¹n_a: (nearly) dependent?
+            own = 0.0
+            for j in range(n):
+                own += C[active[a], j] * HiN[j, a]
+            if S[a, a] * S[a, a] <= _TOL_DEP * own:
+                return False, x, z
+        refine_kkt(H, Hinv, f, C, d, active, k, xp, u, HiN, S, no_tol, 3)
+        umax = 1.0
+        for a in range(k):
+            umax = max(umax, abs(u[a]))
+        drop = -1
+        for a in range(k):
+            if active[a] >= n_eq and u[a] < -tol * umax and (drop < 0 or u[a] < u[drop]):
+                drop = a
+        if drop >= 0:
+            is_active[active[drop]] = False
+            for a in range(drop, k - 1):
+                active[a] = active[a + 1]
+                u[a] = u[a + 1]
+            k -= 1
+            continue
+        add = -1
+        worst = 0.0
+        for i in range(mc):
+            if is_active[i]:
+                continue
+            s = -d[i]
+            for j in range(n):
+                s += C[i, j] * xp[j]
+            if i < n_eq:
+                s = abs(s)
+            if s > scale[i] and s / scale[i] > worst:
+                worst = s / scale[i]
+                add = i
+        if add < 0:
+            lam = np.zeros(mc)
+            for a in range(k):
+                lam[active[a]] = u[a]
+            return True, xp, lam
+        if k == n:
+            return False, x, z
+        active[k] = add
+        u[k] = 0.0
+        is_active[add] = True
+        k += 1
+    return False, x, z
 
 
 # --------------------------------------------------------------------------- Python entry point

@@ -8,8 +8,14 @@ proximal rounds of :mod:`pipeline.rates.least_squares` (x_0 = the problem's x_re
   (:mod:`pipeline.optim.qp`; it takes the place of the study's Wolfe method and reaches the same
   KKT point). The whole solve, rounds included, is one compiled call.
 - every solver of ``qpsolvers.available_solvers`` (daqp, osqp, piqp, proxqp, quadprog, highs…),
-  called through ``qpsolvers.solve_qp`` with the finite bounds as inequality rows and tight
-  tolerances (``backend_options`` overrides them).
+  called through ``qpsolvers.solve_problem`` with the finite bounds as inequality rows and tight
+  tolerances (``backend_options`` overrides them). With ``polish`` (default) each round's
+  solution is finished by :func:`~pipeline.optim.qp.polish_active_set`: the exact KKT point of
+  the active set the backend identified (its multipliers against its slacks), kept only if it is
+  feasible with multipliers ≥ 0. This takes the interior-point/ADMM/proximal backends from their
+  ~1e-10 KKT residual (x errors up to ~1e-4 where ε makes H nearly singular) to the same
+  1e-12-level solution as the active-set ones. The rounds stop by the own solver's rule
+  (:func:`~pipeline.optim.qp.proximal_converged`), so every backend follows the same path.
 """
 
 from __future__ import annotations
@@ -19,7 +25,8 @@ from typing import Any
 import numpy as np
 
 from pipeline.errors import ConfigError
-from pipeline.optim.qp import INFEASIBLE, OPTIMAL, STATUS_NAMES, box_rows
+from pipeline.optim.qp import (INFEASIBLE, OPTIMAL, STATUS_NAMES, box_rows, polish_active_set,
+                               proximal_converged)
 from pipeline.protocols import RateProblem, RateResult
 from pipeline.rates.arrays import make_result, problem_arrays, raise_bad_value
 from pipeline.rates.least_squares import least_squares_qp, normal_equations
@@ -58,19 +65,22 @@ class QPRateSolver:
         regularization: ε relative to trace(JᵀJ)/n (keeps redundant/singular cases convex).
         max_outer: proximal rounds (each one QP solve); stops earlier when x no longer moves.
         residual_tol: success needs ‖J x − b‖ ≤ residual_tol·(1 + ‖b‖).
-        tolerance: feasibility tolerance of the own solver.
-        backend_options: extra keyword arguments for ``qpsolvers.solve_qp``.
+        tolerance: relative feasibility tolerance of the own solver and of the polish step.
+        backend_options: extra keyword arguments for ``qpsolvers.solve_problem``.
+        polish: finish each qpsolvers round with the exact KKT point of its active set
+            (no effect on the own solver, which ends at such a point anyway).
     """
 
     def __init__(self, backend: str = "active_set", regularization: float = 1e-6,
                  max_outer: int = 10, residual_tol: float = 1e-9, tolerance: float = 1e-10,
-                 backend_options: dict[str, Any] | None = None) -> None:
+                 backend_options: dict[str, Any] | None = None, polish: bool = True) -> None:
         self.backend = backend
         self.regularization = regularization
         self.max_outer = max_outer
         self.residual_tol = residual_tol
         self.tolerance = tolerance
         self.backend_options = backend_options
+        self.polish = polish
 
     def check(self) -> None:
         """Raise :class:`ConfigError` for an unavailable backend or a bad parameter."""
@@ -105,28 +115,36 @@ class QPRateSolver:
         n = J.shape[1]
         H, f, eps = normal_equations(J, b, float(self.regularization))
         P = H + eps * np.eye(n)
-        G, h, _ = box_rows(lower, upper, A_ub, b_ub, np.zeros((0, n)), np.zeros(0))
+        C, d, _ = box_rows(lower, upper, A_ub, b_ub, np.zeros((0, n)), np.zeros(0))
         options = dict(TIGHT_OPTIONS.get(self.backend, {}))
         options.update(self.backend_options or {})
-        if G.shape[0] == 0:
-            G, h = None, None
+        P_in, G_in, h_in = P, (C if C.shape[0] else None), (d if C.shape[0] else None)
         if self.backend not in qpsolvers.dense_solvers:  # sparse-only solvers: give them CSC
             import scipy.sparse as sp
 
-            P = sp.csc_matrix(P)
-            G = None if G is None else sp.csc_matrix(G)
+            P_in = sp.csc_matrix(P)
+            G_in = None if G_in is None else sp.csc_matrix(G_in)
         xk = x_ref.copy()
-        x = None
-        rounds = 0
+        last_step = np.inf
+        rounds = polished = 0
         for rounds in range(1, int(self.max_outer) + 1):
-            x = qpsolvers.solve_qp(P, f - eps * xk, G, h, solver=self.backend, **options)
-            if x is None:
+            q = f - eps * xk
+            sol = qpsolvers.solve_problem(qpsolvers.Problem(P_in, q, G_in, h_in),
+                                          solver=self.backend, **options)
+            if sol.x is None or not sol.found:
                 return make_result(arrays, xk, False, rounds,
                                    f"{self.backend}: {STATUS_NAMES[INFEASIBLE]} or failed",
                                    self.residual_tol)
-            step = float(np.max(np.abs(x - xk)))
-            xk = np.asarray(x, dtype=float)
-            if step <= 1e-12 * max(1.0, float(np.max(np.abs(xk)))):
+            x = np.array(sol.x, dtype=float)
+            if self.polish:
+                z = np.zeros(C.shape[0]) if sol.z is None or not C.shape[0] else sol.z
+                ok, x, _ = polish_active_set(P, q, C, d, 0, x, np.asarray(z, dtype=float),
+                                             float(self.tolerance))
+                polished += bool(ok)
+            done, last_step = proximal_converged(x, xk, last_step)
+            if done:
                 break
-        return make_result(arrays, xk, True, rounds, f"{self.backend}: optimal",
+        np.clip(xk, lower, upper, out=xk)   # as the own solver: bounds met exactly
+        note = f" ({polished}/{rounds} rounds polished)" if self.polish else ""
+        return make_result(arrays, xk, True, rounds, f"{self.backend}: optimal{note}",
                            self.residual_tol)
