@@ -8,7 +8,7 @@ BENCH_STAMP := $(VENV)/.installed-bench
 ARGS   ?=
 SHELL  := /bin/bash
 
-.PHONY: install run test test-all bench bench-quick verify tables figures report clean help
+.PHONY: install run test test-all bench bench-quick verify tables figures report clean clean-numba help
 
 help:
 	@echo "make run      set up .venv and run the default job (T3R3 on the plate task)"
@@ -17,6 +17,7 @@ help:
 	@echo "make verify   FE verification suite (closed forms, Newmark checks)"
 	@echo "make tables / figures   regenerate the reference study's tables / figures into runs/report/"
 	@echo "make clean    remove caches and run outputs (keeps .venv)"
+	@echo "make clean-numba   drop numba's compiled caches (after editing a kernel another module calls)"
 
 $(BIN)/python:
 	$(PYTHON) -m venv $(VENV)
@@ -65,3 +66,6 @@ clean:
 	rm -rf .pytest_cache .hypothesis comparison.csv
 	find . -path ./$(VENV) -prune -o -name __pycache__ -type d -exec rm -rf {} +
 	find runs -mindepth 1 -not -name README.md -delete 2>/dev/null || true
+
+clean-numba:
+	find pipeline plugins -path '*/__pycache__/*' \( -name '*.nbi' -o -name '*.nbc' \) -delete
