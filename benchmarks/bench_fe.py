@@ -1,6 +1,7 @@
 """FE benchmarks: T3R3 assembly + modal, a 1,000-configuration workspace map, a 10⁴–10⁵-DOF arm
-(sparse shift-invert modal and Newmark steps without dense matrices) and the T3R3 forced
-response per linear solver (the study's Table 3.2).
+(sparse shift-invert modal and Newmark steps without dense matrices), a 10⁴–10⁵-DOF lattice
+boom (sparse only, f1 checked against the equivalent Euler–Bernoulli cantilever) and the T3R3
+forced response per linear solver (the study's Table 3.2).
 
 Run: ``.venv/bin/python -m benchmarks.bench_fe [--quick]``; figures go to runs/bench/fe.json.
 Baselines measured in the same run: a plain-loop dense assembly with LAPACK's full generalised
@@ -30,7 +31,9 @@ import yaml  # noqa: E402
 from benchmarks._fe_naive import naive_dense_assembly  # noqa: E402
 from benchmarks._util import fmt_time, median_time, print_table, write_results  # noqa: E402
 from pipeline.fe.assembly import FEModel  # noqa: E402
+from pipeline.fe.lattice import equivalent_beam  # noqa: E402
 from pipeline.fe.modal import natural_frequencies  # noqa: E402
+from pipeline.fe.newmark import newmark  # noqa: E402
 from pipeline.fe.reference_poses import t3r3_elbow_up  # noqa: E402
 from pipeline.fe.stages import modal_stage, transient_stage  # noqa: E402
 from pipeline.fe.structure import structure_from_config  # noqa: E402
@@ -150,6 +153,43 @@ def bench_large(robot, refine: int, solvers: dict, n_steps: int, f1_coarse: floa
     return out
 
 
+def bench_lattice(n_bays: int, cells: int, width: float, solvers: dict, n_steps: int) -> dict:
+    """Lattice boom (configs/structure/lattice_boom.yaml resized): build, assembly, 6 sparse
+    modes, f1 vs the equivalent Euler–Bernoulli cantilever, and ``n_steps`` undamped Newmark
+    steps (fixed matrices, started on mode 1) per sparse solver. Nothing is ever densified."""
+    cfg = copy.deepcopy(_load("structure", "lattice_boom"))
+    cfg.update(n_bays=n_bays, cells=cells, width=width)
+    cfg.pop("tip_mass", None)                     # the closed form has no tip mass
+    t0 = time.perf_counter()
+    s = structure_from_config(cfg)
+    model = FEModel(s)
+    t_build = time.perf_counter() - t0
+    t0 = time.perf_counter()
+    mats = model.assemble()
+    t_asm = time.perf_counter() - t0
+    assert sp.issparse(mats.K) and sp.issparse(mats.M)
+    t0 = time.perf_counter()
+    f, phi = natural_frequencies(mats.K, mats.M, 6, method="sparse")
+    t_modal = time.perf_counter() - t0
+    eq = equivalent_beam(cfg)
+    f_eb = 1.875104**2 / (2 * np.pi * eq["length"] ** 2) * np.sqrt(eq["EI"] / eq["mass_per_length"])
+    out = {"n_bays": n_bays, "cells": cells, "width_m": width, "length_m": eq["length"],
+           "n_dof": mats.n_dof, "nnz_K": int(mats.K.nnz), "build_and_symbolic_s": t_build,
+           "assembly_s": t_asm, "sparse_modal_6_s": t_modal, "frequencies_hz": f.tolist(),
+           "f1_euler_bernoulli_hz": f_eb, "f1_rel_diff_vs_euler_bernoulli": float(f[0] / f_eb - 1),
+           "newmark": {}}
+    dt = 0.02 / f[0]
+    zeros = np.zeros((n_steps, mats.n_dof))
+    for name, solver in solvers.items():
+        t0 = time.perf_counter()
+        r = newmark((mats.M, mats.K), zeros, n_steps, dt, solver, v0=phi[:, 0],
+                    record=mats.tip_dofs)
+        out["newmark"][name] = {"steps": n_steps, "wall_s": time.perf_counter() - t0,
+                                "energy_error": r.energy_error,
+                                "tip_max_m": float(np.abs(r.u).max())}
+    return out
+
+
 def bench_transient_solvers(robot, s, solvers: dict) -> dict:
     """The study's forced-response run (23 steps of 0.01495 s) per linear solver."""
     dt, n = 0.01495, 24
@@ -214,6 +254,23 @@ def main(argv: list[str] | None = None) -> None:
     print_table("Finely meshed T3R3 arm (sparse only)",
                 ["DOF", "nnz K", "assembly", "modal 6", "f1 Hz", "f1 vs 66 DOF"] + list(results["large"][0]["newmark"]),
                 rows)
+    lattice_solvers = {"superlu": solvers["superlu"]}
+    if "skyline_ldlt" in solvers:
+        sky = type(solvers["skyline_ldlt"])
+        lattice_solvers.update({"skyline_ldlt": sky(), "skyline_ldlt_rcm": sky(ordering="rcm")})
+    # 4 longerons, 24 DOF per bay (10⁴ DOF); 5×5 longerons, 150 DOF per station (10⁵ DOF; a
+    # 4-longeron boom of 10⁵ DOF would be 4,167 bays long, κ(K) ~ n_bays⁴: ARPACK stalls)
+    sizes = ((60, 1, 0.5),) if args.quick else ((417, 1, 0.5), (667, 4, 2.0))
+    results["lattice"] = [bench_lattice(n, c, w, lattice_solvers, 5) for n, c, w in sizes]
+    print_table("Lattice boom (sparse only)",
+                ["DOF", "bays x cells", "nnz K", "build", "assembly", "modal 6", "f1 Hz",
+                 "f1 vs EB"] + [f"Newmark 5 st {k}" for k in lattice_solvers],
+                [[L["n_dof"], f"{L['n_bays']}x{L['cells']}", L["nnz_K"],
+                  fmt_time(L["build_and_symbolic_s"]), fmt_time(L["assembly_s"]),
+                  fmt_time(L["sparse_modal_6_s"]), f"{L['frequencies_hz'][0]:.5f}",
+                  f"{L['f1_rel_diff_vs_euler_bernoulli']:+.1e}"]
+                 + [f"{fmt_time(v['wall_s'])} (E err {v['energy_error']:.0e})"
+                    for v in L["newmark"].values()] for L in results["lattice"]])
     results["transient_by_solver"] = bench_transient_solvers(robot, s, solvers)
     print_table("T3R3 forced response, 23 Newmark steps (Table 3.2 analogue)",
                 ["solver", "re-assembled K_eff", "fixed K_eff", "ratio vs SuperLU", "max Δtip m"],

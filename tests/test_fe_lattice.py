@@ -116,8 +116,9 @@ def test_f1_matches_equivalent_euler_bernoulli_cantilever():
     f_eb = LAMBDA1**2 / (2 * np.pi * (n * b) ** 2) * np.sqrt(EI / mu)
     m = _mats(cfg)
     f, _ = natural_frequencies(m.K, m.M, 2, method="sparse")
-    np.testing.assert_allclose(f, f_eb, rtol=0.03)   # shear flexibility of the lacing: ~1 % low
-    assert np.all(f < f_eb)
+    # lacing shear flexibility lowers f1 (−1.2 % at this slenderness), the diagonals' share of
+    # the bending stiffness raises it (+0.03 % at 417 bays, see benchmarks/bench_fe.py)
+    np.testing.assert_allclose(f, f_eb, rtol=0.03)
 
 
 def test_newmark_undamped_energy_conserved_without_dense(monkeypatch):

@@ -7,6 +7,7 @@ Modules (one job each):
 - :mod:`~pipeline.fe.transform` — direction cosines with a reference point, local → global;
 - :mod:`~pipeline.fe.structure` — the :class:`Structure` and the ``structure`` config schema
   (``kind: frame``); :mod:`~pipeline.fe.robot_structure` — ``kind: robot`` (nodes on links);
+  :mod:`~pipeline.fe.lattice` — ``kind: lattice`` (parametric space-frame boom, 10⁴–10⁵ DOF);
 - :mod:`~pipeline.fe.assembly` — :class:`FEModel` / :func:`assemble` → :class:`FEMatrices`;
 - :mod:`~pipeline.fe.loads` — gravity and inertia loads through point Jacobians;
 - :mod:`~pipeline.fe.modal` — :func:`natural_frequencies` (dense or sparse shift-invert);
