@@ -79,7 +79,26 @@ def test_dependent_or_too_many_rows_are_refused_unchanged():
     x, z = np.array([1.0, 1.0]), np.array([1.0, 1.0, 1.0])
     C = np.array([[1.0, 1.0], [2.0, 2.0], [1.0, 0.0]])      # rows 0 and 1 are parallel
     ok, xp, lam = polish_active_set(H, f, C, np.array([2.0, 4.0, 1.0]), 0, x, z, 1e-10)
-    assert not ok and xp is x and lam is z                  # 3 active rows > n = 2
+    assert not ok and xp is x and lam is z   # 3 flagged > n = 2: rows 0, 1 kept, dependent
     ok, xp, _ = polish_active_set(H, f, C[:2], np.array([2.0, 4.0]), 0, x, z[:2], 1e-10)
     assert not ok and xp is x                               # dependent working set
     assert np.linalg.matrix_rank(C[:2]) == 1
+
+
+def test_more_flagged_rows_than_unknowns_keeps_the_most_confident():
+    """A loose solution flags a spurious extra row (small multiplier, small slack) on top of a
+    vertex: the n most confident rows start the working set and the polish still reaches the
+    exact optimum (found by hypothesis: seed 8789, n 8, k 7, one equality)."""
+    from tests.test_qp_solver import _random_problem as problem
+
+    H, f, A, b, Aeq, beq, lb, ub = problem(8789, 8, 7, 1)
+    C, d, ne = box_rows(lb, ub, A, b, Aeq, beq)
+    G, h = C[ne:], d[ne:]
+    rough = qpsolvers.solve_problem(qpsolvers.Problem(H, f, G, h, A=Aeq, b=beq), solver="osqp",
+                                    eps_abs=1e-5, eps_rel=1e-5, polishing=False, verbose=False)
+    z = np.concatenate([rough.y, rough.z])
+    ref = qpsolvers.solve_qp(H, f, G, h, Aeq, beq, solver="quadprog")
+    assert np.sum(z[ne:] > 0) + ne > 8  # the loose answer flags more rows than unknowns
+    ok, x, _ = polish_active_set(H, f, C, d, ne, rough.x, z, 1e-10)
+    assert ok
+    np.testing.assert_allclose(x, ref, rtol=0, atol=1e-10)

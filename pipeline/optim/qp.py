@@ -440,7 +440,8 @@ def polish_active_set(H, f, C, d, n_eq, x, z, tol):
 
     Returns:
         (accepted, x_polished (n,), multipliers (mc,)); (False, x, z) unchanged when the rows
-        become dependent, exceed n, or the corrections do not settle.
+        become dependent or the corrections do not settle. When (x, z) flags more than n rows,
+        the n with the largest multiplier-to-slack ratio start the working set.
     """
     n = H.shape[0]
     mc = C.shape[0]
@@ -455,7 +456,8 @@ def polish_active_set(H, f, C, d, n_eq, x, z, tol):
             s += abs(Hinv[i, j])
         h = max(h, s)
     h = 1.0 / h
-    k = 0
+    # confidence of each row being active: multiplier over (scaled) slack; equalities first
+    confidence = np.full(mc, -np.inf)
     for i in range(mc):
         nrm = 0.0
         slack = d[i]
@@ -463,13 +465,20 @@ def polish_active_set(H, f, C, d, n_eq, x, z, tol):
             nrm = max(nrm, abs(C[i, j]))
             slack -= C[i, j] * x[j]
         scale[i] = tol * max(1.0, abs(d[i])) * max(1.0, nrm)
-        if i < n_eq or z[i] > h * slack:
-            if k == n:
-                return False, x, z   # more active rows than unknowns: degenerate, keep (x, z)
-            active[k] = i
-            u[k] = z[i]
-            is_active[i] = True
-            k += 1
+        if i < n_eq:
+            confidence[i] = np.inf
+        elif z[i] > h * slack:
+            confidence[i] = z[i] / max(h * slack, 1e-300)
+    # at most n rows start active (a vertex); when the approximate solution flags more, the
+    # least confident ones are left to the corrections below (they join again if violated)
+    k = 0
+    for i in np.argsort(-confidence, kind="mergesort"):  # stable: ties keep row order
+        if k == n or confidence[i] == -np.inf:
+            break
+        active[k] = i
+        u[k] = z[i]
+        is_active[i] = True
+        k += 1
     xp = x.copy()
     for _ in range(mc + n + 1):
         if not _working_set_system(Hinv, C, active, k, HiN, S, no_tol):
