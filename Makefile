@@ -52,13 +52,13 @@ bench-quick: $(BENCH_STAMP)
 	@$(MAKE) --no-print-directory bench ARGS=--quick
 
 verify: install
-	$(BIN)/python -m pipeline.fe.verify
+	$(BIN)/python -m flexarm.pipeline.fe.verify
 
 tables: install
-	$(BIN)/python -m pipeline.report tables
+	$(BIN)/python -m flexarm.pipeline.report tables
 
 figures: install
-	$(BIN)/python -m pipeline.report figures
+	$(BIN)/python -m flexarm.pipeline.report figures
 
 report: tables figures
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from pipeline.fe.element import local_mass, local_stiffness
+from flexarm.pipeline.fe.element import local_mass, local_stiffness
 
 
 def naive_dense_assembly(s, R: np.ndarray, L: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

@@ -14,7 +14,7 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
-from pipeline.machine import machine  # noqa: F401  (re-exported for the scripts)
+from flexarm.pipeline.machine import machine  # noqa: F401  (re-exported for the scripts)
 
 BENCH_DIR = Path(__file__).resolve().parents[1] / "runs" / "bench"
 

@@ -30,15 +30,15 @@ import yaml  # noqa: E402
 
 from benchmarks._fe_naive import naive_dense_assembly  # noqa: E402
 from benchmarks._util import fmt_time, median_time, print_table, write_results  # noqa: E402
-from pipeline.fe.assembly import FEModel  # noqa: E402
-from pipeline.fe.lattice import equivalent_beam  # noqa: E402
-from pipeline.fe.modal import natural_frequencies  # noqa: E402
-from pipeline.fe.newmark import newmark  # noqa: E402
-from pipeline.fe.reference_poses import t3r3_elbow_up  # noqa: E402
-from pipeline.fe.stages import modal_stage, transient_stage  # noqa: E402
-from pipeline.fe.structure import structure_from_config  # noqa: E402
-from pipeline.fe.transform import direction_cosines  # noqa: E402
-from pipeline.robot.build import robot_from_config  # noqa: E402
+from flexarm.pipeline.fe.assembly import FEModel  # noqa: E402
+from flexarm.pipeline.fe.lattice import equivalent_beam  # noqa: E402
+from flexarm.pipeline.fe.modal import natural_frequencies  # noqa: E402
+from flexarm.pipeline.fe.newmark import newmark  # noqa: E402
+from flexarm.pipeline.fe.reference_poses import t3r3_elbow_up  # noqa: E402
+from flexarm.pipeline.fe.stages import modal_stage, transient_stage  # noqa: E402
+from flexarm.pipeline.fe.structure import structure_from_config  # noqa: E402
+from flexarm.pipeline.fe.transform import direction_cosines  # noqa: E402
+from flexarm.pipeline.robot.build import robot_from_config  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 SOLVERS = {"skyline_ldlt": "SkylineLDLT", "ldlt": "LDLT", "cholesky": "Cholesky", "qr": "QR",
@@ -62,7 +62,7 @@ def _plugins() -> dict:
     A = sp.csr_matrix(np.array([[4.0, 1.0, 0.0], [1.0, 3.0, 1.0], [0.0, 1.0, 2.0]]))
     for mod, cls in SOLVERS.items():
         try:
-            solver = getattr(importlib.import_module(f"plugins.linsolver.{mod}"), cls)()
+            solver = getattr(importlib.import_module(f"flexarm.plugins.linsolver.{mod}"), cls)()
         except (ImportError, AttributeError):
             continue
         for M in (A, A.toarray()):

@@ -26,16 +26,16 @@ import yaml
 
 from benchmarks._cli import bench_settings
 from benchmarks._util import fmt_time, machine, print_table, write_results
-from pipeline.ik.chain import chain_arrays
-from pipeline.ik.so3 import so3_log
-from pipeline.ik.tracking import track
-from pipeline.protocols import PoseTarget
-from pipeline.robot import kinematics
-from pipeline.robot.build import robot_from_config
-from pipeline.tasks.build import task_from_config
-from plugins.ik.complex import Complex
-from plugins.ik.lsm import LSM
-from plugins.ik.sla import SLA
+from flexarm.pipeline.ik.chain import chain_arrays
+from flexarm.pipeline.ik.so3 import so3_log
+from flexarm.pipeline.ik.tracking import track
+from flexarm.pipeline.protocols import PoseTarget
+from flexarm.pipeline.robot import kinematics
+from flexarm.pipeline.robot.build import robot_from_config
+from flexarm.pipeline.tasks.build import task_from_config
+from flexarm.plugins.ik.complex import Complex
+from flexarm.plugins.ik.lsm import LSM
+from flexarm.plugins.ik.sla import SLA
 
 ROOT = Path(__file__).resolve().parents[1]
 TOL = 1e-10

@@ -24,11 +24,11 @@ import scipy.linalg as sla
 import scipy.sparse as sp
 
 from benchmarks._util import fmt_time, median_time, print_table, write_results
-from plugins.linsolver.cholesky import Cholesky
-from plugins.linsolver.ldlt import LDLT
-from plugins.linsolver.qr import QR
-from plugins.linsolver.scipy_lapack import ScipyLapack
-from plugins.linsolver.skyline_ldlt import SkylineLDLT
+from flexarm.plugins.linsolver.cholesky import Cholesky
+from flexarm.plugins.linsolver.ldlt import LDLT
+from flexarm.plugins.linsolver.qr import QR
+from flexarm.plugins.linsolver.scipy_lapack import ScipyLapack
+from flexarm.plugins.linsolver.skyline_ldlt import SkylineLDLT
 
 DENSE_LIMIT = 2000          # dense plugins are O(n³): measured up to this size only
 

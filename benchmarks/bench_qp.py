@@ -14,8 +14,8 @@ import qpsolvers
 from benchmarks._cli import bench_settings
 from benchmarks._maros import load
 from benchmarks._util import fmt_time, median_time, print_table, write_results
-from pipeline.optim.qp import box_rows, qp_solve, solve_qp
-from plugins.rates.qp import TIGHT_OPTIONS
+from flexarm.pipeline.optim.qp import box_rows, qp_solve, solve_qp
+from flexarm.plugins.rates.qp import TIGHT_OPTIONS
 
 MAROS = ["HS21", "HS35", "HS76", "HS118", "LOTSCHD", "DUALC1"]
 

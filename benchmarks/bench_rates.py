@@ -16,15 +16,15 @@ import yaml
 
 from benchmarks._cli import bench_settings
 from benchmarks._util import fmt_time, median_time, print_table, write_results
-from pipeline.rates.analysis import rate_analysis
-from pipeline.rates.problem import RateOptions, acceleration_problem, task_jacobian, velocity_problem
-from pipeline.robot.build import robot_from_config
-from pipeline.robot.kinematics import make_data, tool_bias_acceleration, tool_jacobian, tool_pose
-from pipeline.tasks.build import task_from_config
-from plugins.rates.lsm import LSMRateSolver
-from plugins.rates.qp import QPRateSolver
-from plugins.rates.simplex import SimplexRateSolver
-from plugins.rates.sla import SLARateSolver
+from flexarm.pipeline.rates.analysis import rate_analysis
+from flexarm.pipeline.rates.problem import RateOptions, acceleration_problem, task_jacobian, velocity_problem
+from flexarm.pipeline.robot.build import robot_from_config
+from flexarm.pipeline.robot.kinematics import make_data, tool_bias_acceleration, tool_jacobian, tool_pose
+from flexarm.pipeline.tasks.build import task_from_config
+from flexarm.plugins.rates.lsm import LSMRateSolver
+from flexarm.plugins.rates.qp import QPRateSolver
+from flexarm.plugins.rates.simplex import SimplexRateSolver
+from flexarm.plugins.rates.sla import SLARateSolver
 
 ROOT = Path(__file__).resolve().parents[1]
 ARM3 = {"name": "t3r3_arm", "kind": "dh", "convention": "standard",

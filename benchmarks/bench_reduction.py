@@ -24,8 +24,8 @@ import scipy.sparse.linalg as spla
 
 from benchmarks._beam import beam_1d
 from benchmarks._util import fmt_time, median_time, print_table, write_results
-from plugins.reduction.cms import CraigBampton
-from plugins.reduction.guyan import Guyan
+from flexarm.plugins.reduction.cms import CraigBampton
+from flexarm.plugins.reduction.guyan import Guyan
 
 
 def cantilever(n_el: int) -> tuple[sp.csr_array, sp.csr_array]:

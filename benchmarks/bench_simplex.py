@@ -23,8 +23,8 @@ from scipy.optimize import linprog as scipy_linprog
 
 from benchmarks._cli import bench_settings
 from benchmarks._util import fmt_time, machine, median_time, print_table, write_results
-from pipeline.optim.mps import read_mps
-from pipeline.optim.simplex import linprog, simplex_solve
+from flexarm.pipeline.optim.mps import read_mps
+from flexarm.pipeline.optim.simplex import linprog, simplex_solve
 
 NETLIB = Path(__file__).resolve().parents[1] / "tests" / "data" / "netlib"
 

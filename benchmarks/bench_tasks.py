@@ -20,8 +20,8 @@ import numpy as np
 from scipy.spatial.transform import Rotation, Slerp
 
 from benchmarks._util import fmt_time, median_time, print_table, write_results
-from pipeline.tasks.build import task_from_config
-from pipeline.tasks.timing import cycloidal
+from flexarm.pipeline.tasks.build import task_from_config
+from flexarm.pipeline.tasks.timing import cycloidal
 
 PLATE = {"name": "plate", "placement": {"center": [1.5, 0.0, 0.5], "normal": [1, 0, 0],
                                         "first_side": [0, 0, 1]},

@@ -7,7 +7,7 @@ the protocol method. Plugins never import the runner or the result store.
 
 Adding a plugin (checklist):
 1. one module ``plugins/<kind>/<name>.py`` with one class implementing the protocol below;
-2. ``configs/<kind>/<name>.yaml`` with ``_target_: plugins.<kind>.<name>.<Class>`` and defaults;
+2. ``configs/<kind>/<name>.yaml`` with ``_target_: flexarm.plugins.<kind>.<name>.<Class>`` and defaults;
 3. add it to the conformance test of its kind (``tests/test_conformance_<kind>.py``) and to the
    benchmarks;
 4. third-party packages instead register an entry point in the group ``flexarm.plugins`` named

@@ -7,7 +7,7 @@ configs are run once per invocation); outputs are ``runs/report/<name>.png`` and
 ``runs/report/<name>.md`` / ``.csv``. Every table puts the study's value (where SPEC gives one)
 beside ours.
 
-Usage: ``python -m pipeline.report figures|tables|all [--only NAME …]``.
+Usage: ``python -m flexarm.pipeline.report figures|tables|all [--only NAME …]``.
 """
 
 from __future__ import annotations
@@ -194,7 +194,7 @@ def make_table(name: str, out_root: Path) -> Path:
 
 def main(argv: list[str] | None = None) -> int:
     """Command-line entry point; returns the exit code."""
-    ap = argparse.ArgumentParser(prog="python -m pipeline.report", description=__doc__.splitlines()[0])
+    ap = argparse.ArgumentParser(prog="python -m flexarm.pipeline.report", description=__doc__.splitlines()[0])
     ap.add_argument("what", choices=["figures", "tables", "all"])
     ap.add_argument("--only", nargs="*", help="experiment names (default: all of that kind)")
     ap.add_argument("--out", type=Path, default=REPORT_DIR)

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from pipeline.ik.problem import link_point_positions
+from flexarm.pipeline.ik.problem import link_point_positions
 
 ELBOW_MIN_Z = 0.9
 

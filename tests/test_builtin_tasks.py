@@ -9,11 +9,11 @@ import dataclasses
 import numpy as np
 import pytest
 
-from pipeline.ik.tracking import track
-from pipeline.plan import make_plan
-from pipeline.rates.analysis import rate_analysis
-from pipeline.report import compose_config
-from pipeline.robot import kinematics as kin
+from flexarm.pipeline.ik.tracking import track
+from flexarm.pipeline.plan import make_plan
+from flexarm.pipeline.rates.analysis import rate_analysis
+from flexarm.pipeline.report import compose_config
+from flexarm.pipeline.robot import kinematics as kin
 
 from .conftest import BUILTIN_ROBOTS
 

@@ -11,7 +11,7 @@ import h5py
 import numpy as np
 import pytest
 
-from pipeline.compare import main as compare_main
+from flexarm.pipeline.compare import main as compare_main
 
 BIN = Path(sys.executable).parent
 

@@ -13,8 +13,8 @@ from .test_cli import flexarm
 PLUGIN_CODE = '''
 """An external position-IK plugin: damped least squares on the tool position."""
 import numpy as np
-from pipeline.protocols import IKResult
-from pipeline.robot import kinematics as kin
+from flexarm.pipeline.protocols import IKResult
+from flexarm.pipeline.robot import kinematics as kin
 
 
 class DampedLeastSquares:

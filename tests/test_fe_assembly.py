@@ -8,10 +8,10 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from benchmarks._fe_naive import naive_dense_assembly
-from pipeline.fe.assembly import FEModel, assemble, lumped_mass_blocks
-from pipeline.fe.modal import natural_frequencies
-from pipeline.fe.reference_poses import t3r3_elbow_up
-from pipeline.fe.structure import structure_from_config
+from flexarm.pipeline.fe.assembly import FEModel, assemble, lumped_mass_blocks
+from flexarm.pipeline.fe.modal import natural_frequencies
+from flexarm.pipeline.fe.reference_poses import t3r3_elbow_up
+from flexarm.pipeline.fe.structure import structure_from_config
 
 from .fe_support import structure_config
 
@@ -135,7 +135,7 @@ def test_free_frame_rigid_modes_robust_to_the_start_vector():
     import scipy.sparse as sp
     import scipy.sparse.linalg as spla
 
-    from pipeline.fe.modal import default_shift
+    from flexarm.pipeline.fe.modal import default_shift
 
     cfg = structure_config("portal_frame")
     cfg["supports"] = {}

@@ -7,9 +7,9 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from pipeline.errors import ModelError
-from pipeline.fe.element import local_mass, local_stiffness
-from pipeline.fe.transform import direction_cosines, to_global
+from flexarm.pipeline.errors import ModelError
+from flexarm.pipeline.fe.element import local_mass, local_stiffness
+from flexarm.pipeline.fe.transform import direction_cosines, to_global
 
 
 def _shapes(xi, L):

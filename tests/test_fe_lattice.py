@@ -9,13 +9,13 @@ import numpy as np
 import pytest
 import scipy.sparse as sp
 
-from pipeline.errors import ConfigError
-from pipeline.fe.assembly import assemble
-from pipeline.fe.lattice import equivalent_beam, lattice_frame_config
-from pipeline.fe.modal import natural_frequencies
-from pipeline.fe.newmark import newmark
-from pipeline.fe.sections import hollow_circle
-from pipeline.fe.structure import structure_from_config
+from flexarm.pipeline.errors import ConfigError
+from flexarm.pipeline.fe.assembly import assemble
+from flexarm.pipeline.fe.lattice import equivalent_beam, lattice_frame_config
+from flexarm.pipeline.fe.modal import natural_frequencies
+from flexarm.pipeline.fe.newmark import newmark
+from flexarm.pipeline.fe.sections import hollow_circle
+from flexarm.pipeline.fe.structure import structure_from_config
 
 from .fe_support import SciPySolver, structure_config
 

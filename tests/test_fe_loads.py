@@ -5,12 +5,12 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from pipeline.fe.assembly import FEModel
-from pipeline.fe.loads import nodal_loads, point_accelerations
-from pipeline.fe.reference_poses import t3r3_elbow_up
-from pipeline.fe.structure import structure_from_config
-from pipeline.robot import dh as dh_oracle
-from pipeline.robot import kinematics as kin
+from flexarm.pipeline.fe.assembly import FEModel
+from flexarm.pipeline.fe.loads import nodal_loads, point_accelerations
+from flexarm.pipeline.fe.reference_poses import t3r3_elbow_up
+from flexarm.pipeline.fe.structure import structure_from_config
+from flexarm.pipeline.robot import dh as dh_oracle
+from flexarm.pipeline.robot import kinematics as kin
 
 from .fe_support import beam_config, structure_config
 

@@ -7,12 +7,12 @@ import numpy as np
 import pytest
 from scipy.optimize import brentq
 
-from pipeline.errors import ConfigError, ModelError
-from pipeline.fe.assembly import assemble
-from pipeline.fe.modal import natural_frequencies
-from pipeline.fe.sections import solid_rectangle
-from pipeline.fe.static import static_deflection
-from pipeline.fe.structure import structure_from_config
+from flexarm.pipeline.errors import ConfigError, ModelError
+from flexarm.pipeline.fe.assembly import assemble
+from flexarm.pipeline.fe.modal import natural_frequencies
+from flexarm.pipeline.fe.sections import solid_rectangle
+from flexarm.pipeline.fe.static import static_deflection
+from flexarm.pipeline.fe.structure import structure_from_config
 
 from .fe_support import beam_config, mode_family
 

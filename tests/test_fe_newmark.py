@@ -6,11 +6,11 @@ import numpy as np
 import pytest
 import scipy.sparse as sp
 
-from pipeline.errors import ConfigError
-from pipeline.fe.assembly import assemble
-from pipeline.fe.modal import natural_frequencies
-from pipeline.fe.newmark import combine, newmark, rayleigh_coefficients
-from pipeline.fe.structure import structure_from_config
+from flexarm.pipeline.errors import ConfigError
+from flexarm.pipeline.fe.assembly import assemble
+from flexarm.pipeline.fe.modal import natural_frequencies
+from flexarm.pipeline.fe.newmark import combine, newmark, rayleigh_coefficients
+from flexarm.pipeline.fe.structure import structure_from_config
 
 from .fe_support import SciPySolver, beam_config
 

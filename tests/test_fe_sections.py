@@ -5,8 +5,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from pipeline.errors import ConfigError
-from pipeline.fe import sections as S
+from flexarm.pipeline.errors import ConfigError
+from flexarm.pipeline.fe import sections as S
 
 
 def _pixel_moments(mask, y, z, dA):

@@ -5,10 +5,10 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from pipeline.errors import ConfigError
-from pipeline.fe.reference_poses import T3R3_TIP_POSITIONS, t3r3_elbow_up
-from pipeline.fe.stages import fe_reference, modal_stage, transient_stage
-from pipeline.fe.structure import structure_from_config
+from flexarm.pipeline.errors import ConfigError
+from flexarm.pipeline.fe.reference_poses import T3R3_TIP_POSITIONS, t3r3_elbow_up
+from flexarm.pipeline.fe.stages import fe_reference, modal_stage, transient_stage
+from flexarm.pipeline.fe.structure import structure_from_config
 
 from .fe_support import SciPySolver, beam_config, structure_config
 

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from pipeline.fe import verify
+from flexarm.pipeline.fe import verify
 
 
 def test_verification_suite_passes(capsys):

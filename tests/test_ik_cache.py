@@ -15,18 +15,18 @@ import warnings
 import numpy as np
 from numba.core.dispatcher import Dispatcher
 
-from pipeline.optim.simplex import linprog
-from pipeline.protocols import PoseTarget
-from pipeline.robot import kinematics
-from pipeline.robot.build import robot_from_config
-from pipeline.tasks.samples import TaskSamples
-from plugins.ik.sla import SLA
+from flexarm.pipeline.optim.simplex import linprog
+from flexarm.pipeline.protocols import PoseTarget
+from flexarm.pipeline.robot import kinematics
+from flexarm.pipeline.robot.build import robot_from_config
+from flexarm.pipeline.tasks.samples import TaskSamples
+from flexarm.plugins.ik.sla import SLA
 
 from .conftest import robot_config
 
-MODULES = ("pipeline.optim.simplex", "pipeline.robot.dh_numba", "pipeline.ik.so3",
-           "pipeline.ik.sla_core", "pipeline.ik.chain", "pipeline.ik.constraints",
-           "pipeline.ik.evaluators")
+MODULES = ("flexarm.pipeline.optim.simplex", "flexarm.pipeline.robot.dh_numba", "flexarm.pipeline.ik.so3",
+           "flexarm.pipeline.ik.sla_core", "flexarm.pipeline.ik.chain", "flexarm.pipeline.ik.constraints",
+           "flexarm.pipeline.ik.evaluators")
 
 
 def _exercise(robots) -> None:

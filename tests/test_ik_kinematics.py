@@ -11,9 +11,9 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from scipy.spatial.transform import Rotation
 
-from pipeline.robot import kinematics
-from pipeline.robot.dh_numba import dh_arrays, dh_frames, dh_tool_pose_jacobian, frames_point_jacobian
-from pipeline.ik.so3 import so3_left_jacobian_inv, so3_log, task_residual
+from flexarm.pipeline.robot import kinematics
+from flexarm.pipeline.robot.dh_numba import dh_arrays, dh_frames, dh_tool_pose_jacobian, frames_point_jacobian
+from flexarm.pipeline.ik.so3 import so3_left_jacobian_inv, so3_log, task_residual
 
 from .conftest import BUILTIN_ROBOTS, random_q
 
@@ -117,8 +117,8 @@ def test_task_residual_jacobian_finite_differences(robots):
 
 @pytest.mark.parametrize("source", ["ur5", "panda", "dh:puma560", "dh:stanford7"])
 def test_chain_kinematics_matches_pinocchio(robots, source):
-    from pipeline.ik.chain import chain_arrays, chain_frames, chain_point_jacobian
-    from pipeline.robot.build import robot_from_config
+    from flexarm.pipeline.ik.chain import chain_arrays, chain_frames, chain_point_jacobian
+    from flexarm.pipeline.robot.build import robot_from_config
 
     if source.startswith("dh:"):
         robot = robots[source[3:]]

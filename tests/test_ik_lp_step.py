@@ -7,8 +7,8 @@ import numpy as np
 import pytest
 from scipy.optimize import linprog
 
-from pipeline.ik.sla_core import NOT_APPLICABLE, _lp_full_closed, fold_escape, sla_lp_step
-from pipeline.optim.simplex import INFEASIBLE, OPTIMAL
+from flexarm.pipeline.ik.sla_core import NOT_APPLICABLE, _lp_full_closed, fold_escape, sla_lp_step
+from flexarm.pipeline.optim.simplex import INFEASIBLE, OPTIMAL
 
 
 def _case(rng, k, box):

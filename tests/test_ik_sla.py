@@ -8,16 +8,16 @@ import numpy as np
 import pytest
 from scipy.optimize import minimize
 
-from pipeline.errors import ConfigError
-from pipeline.ik.constraints import parse_constraints
-from pipeline.ik.problem import make_problem
-from pipeline.ik.sla_core import MAX_ITER, sla_options
-from pipeline.ik.so3 import so3_log
-from pipeline.optim.sla import sla_minimize
-from pipeline.protocols import PoseTarget
-from pipeline.robot import kinematics
-from pipeline.robot.build import robot_from_config
-from plugins.ik.sla import SLA
+from flexarm.pipeline.errors import ConfigError
+from flexarm.pipeline.ik.constraints import parse_constraints
+from flexarm.pipeline.ik.problem import make_problem
+from flexarm.pipeline.ik.sla_core import MAX_ITER, sla_options
+from flexarm.pipeline.ik.so3 import so3_log
+from flexarm.pipeline.optim.sla import sla_minimize
+from flexarm.pipeline.protocols import PoseTarget
+from flexarm.pipeline.robot import kinematics
+from flexarm.pipeline.robot.build import robot_from_config
+from flexarm.plugins.ik.sla import SLA
 
 from .conftest import BUILTIN_ROBOTS, random_q
 

@@ -7,15 +7,15 @@ import numpy as np
 import pytest
 import yaml
 
-from pipeline.errors import ConfigError
-from pipeline.ik.config import build_ik
-from pipeline.ik.tracking import TrackingOptions, track
-from pipeline.protocols import PoseTarget, PositionIK
-from pipeline.robot import kinematics
-from pipeline.tasks.samples import TaskSamples
-from plugins.ik.complex import Complex
-from plugins.ik.lsm import LSM
-from plugins.ik.sla import SLA
+from flexarm.pipeline.errors import ConfigError
+from flexarm.pipeline.ik.config import build_ik
+from flexarm.pipeline.ik.tracking import TrackingOptions, track
+from flexarm.pipeline.protocols import PoseTarget, PositionIK
+from flexarm.pipeline.robot import kinematics
+from flexarm.pipeline.tasks.samples import TaskSamples
+from flexarm.plugins.ik.complex import Complex
+from flexarm.plugins.ik.lsm import LSM
+from flexarm.plugins.ik.sla import SLA
 
 from .conftest import BUILTIN_ROBOTS, CONFIGS, robot_config
 

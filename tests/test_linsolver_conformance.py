@@ -12,8 +12,8 @@ import yaml
 from hypothesis import given, settings, strategies as st
 
 from tests._linalg_matrices import SPEC_A, SPEC_B, SPEC_Q, beam_1d, laplacian_2d, random_spd
-from pipeline.errors import SolverError
-from pipeline.protocols import Factorization, LinearSolver
+from flexarm.pipeline.errors import SolverError
+from flexarm.pipeline.protocols import Factorization, LinearSolver
 
 CONFIG_DIR = Path(__file__).resolve().parents[1] / "configs" / "linsolver"
 CONFIGS = ["skyline_ldlt", "ldlt", "cholesky", "qr", "scipy_lapack"]

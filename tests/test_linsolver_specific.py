@@ -9,14 +9,14 @@ import scipy.linalg as sla
 import scipy.sparse as sp
 from hypothesis import given, settings, strategies as st
 
-from pipeline.errors import ConfigError, SolverError
-from pipeline.linalg import skyline as sk
-from pipeline.linalg.householder import HouseholderQR
-from plugins.linsolver.cholesky import Cholesky
-from plugins.linsolver.ldlt import LDLT
-from plugins.linsolver.qr import QR
-from plugins.linsolver.scipy_lapack import ScipyLapack
-from plugins.linsolver.skyline_ldlt import SkylineLDLT
+from flexarm.pipeline.errors import ConfigError, SolverError
+from flexarm.pipeline.linalg import skyline as sk
+from flexarm.pipeline.linalg.householder import HouseholderQR
+from flexarm.plugins.linsolver.cholesky import Cholesky
+from flexarm.plugins.linsolver.ldlt import LDLT
+from flexarm.plugins.linsolver.qr import QR
+from flexarm.plugins.linsolver.scipy_lapack import ScipyLapack
+from flexarm.plugins.linsolver.skyline_ldlt import SkylineLDLT
 from tests._linalg_matrices import SPEC_A, banded_spd, beam_1d, laplacian_1d, random_spd
 
 

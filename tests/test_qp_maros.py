@@ -7,7 +7,7 @@ import pytest
 import qpsolvers
 
 from benchmarks._maros import load
-from pipeline.optim.qp import OPTIMAL, solve_qp
+from flexarm.pipeline.optim.qp import OPTIMAL, solve_qp
 
 # reference optima: Maros & Meszaros 00README.QP, 8 digits (see data/maros/README.txt; loader in benchmarks/_maros.py)
 REFERENCE = {"HS21": -9.9960000e+01, "HS35": 1.1111111e-01, "HS35MOD": 2.5000000e-01,

@@ -7,7 +7,7 @@ import qpsolvers
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from pipeline.optim.qp import box_rows, polish_active_set
+from flexarm.pipeline.optim.qp import box_rows, polish_active_set
 from tests.test_qp_solver import _kkt_violation, _random_problem
 
 

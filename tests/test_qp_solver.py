@@ -8,7 +8,7 @@ import qpsolvers
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from pipeline.optim.qp import INFEASIBLE, NOT_CONVEX, OPTIMAL, box_rows, solve_qp
+from flexarm.pipeline.optim.qp import INFEASIBLE, NOT_CONVEX, OPTIMAL, box_rows, solve_qp
 
 
 def _random_problem(seed: int, n: int, k: int, n_eq: int = 0):

@@ -7,17 +7,17 @@ import numpy as np
 import pytest
 import yaml
 
-from pipeline.errors import ConfigError
-from pipeline.rates.analysis import RateHistory, rate_analysis, sample_steps
-from pipeline.rates.problem import RateOptions
-from pipeline.robot.kinematics import (make_data, tool_bias_acceleration, tool_jacobian,
+from flexarm.pipeline.errors import ConfigError
+from flexarm.pipeline.rates.analysis import RateHistory, rate_analysis, sample_steps
+from flexarm.pipeline.rates.problem import RateOptions
+from flexarm.pipeline.robot.kinematics import (make_data, tool_bias_acceleration, tool_jacobian,
                                        tool_pose)
-from pipeline.tasks.build import task_from_config
-from pipeline.tasks.samples import TaskSamples
-from plugins.rates.lsm import LSMRateSolver
-from plugins.rates.qp import QPRateSolver
-from plugins.rates.simplex import SimplexRateSolver
-from plugins.rates.sla import SLARateSolver
+from flexarm.pipeline.tasks.build import task_from_config
+from flexarm.pipeline.tasks.samples import TaskSamples
+from flexarm.plugins.rates.lsm import LSMRateSolver
+from flexarm.plugins.rates.qp import QPRateSolver
+from flexarm.plugins.rates.simplex import SimplexRateSolver
+from flexarm.plugins.rates.sla import SLARateSolver
 from tests.conftest import CONFIGS, robot_config
 from tests.test_rates_support import FREE, arm3, newton_position_ik, track
 
@@ -106,7 +106,7 @@ PLATE_SEEDS = {"t3r3": [0, 45, -60, 0, 0, 0], "puma560": [0, 0, 90, 0, 0, 0]}
 
 
 def _plate(name):
-    from pipeline.robot.build import robot_from_config
+    from flexarm.pipeline.robot.build import robot_from_config
 
     rcfg = robot_config(name)
     robot = robot_from_config(rcfg)

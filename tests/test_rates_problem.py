@@ -8,12 +8,12 @@ import numpy as np
 import pytest
 import yaml
 
-from pipeline.errors import ConfigError, PluginNotFound
-from pipeline.rates.config import OPTION_KEYS, build_rates
-from pipeline.rates.problem import (LinearRow, RateOptions, acceleration_bounds,
+from flexarm.pipeline.errors import ConfigError, PluginNotFound
+from flexarm.pipeline.rates.config import OPTION_KEYS, build_rates
+from flexarm.pipeline.rates.problem import (LinearRow, RateOptions, acceleration_bounds,
                                     acceleration_problem, task_jacobian, velocity_bounds,
                                     velocity_problem)
-from plugins.rates.qp import installed_backends
+from flexarm.plugins.rates.qp import installed_backends
 
 CONFIGS = Path(__file__).resolve().parents[1] / "configs" / "rates"
 
@@ -132,7 +132,7 @@ def test_config_errors(robots, changes, match):
 
 def test_unknown_plugin_target(robots):
     with pytest.raises(PluginNotFound):
-        build_rates({"_target_": "plugins.rates.nothing.Nothing"}, robots["t3r3"])
+        build_rates({"_target_": "flexarm.plugins.rates.nothing.Nothing"}, robots["t3r3"])
 
 
 def test_speed_limit_needs_a_nonlinear_solver(robots):

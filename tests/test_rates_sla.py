@@ -6,10 +6,10 @@ import numpy as np
 import pytest
 import scipy.optimize as so
 
-from pipeline.protocols import RateProblem
-from pipeline.rates.problem import RateOptions, speed_limit_constraint, task_jacobian, velocity_problem
-from pipeline.robot.kinematics import make_data, tool_jacobian
-from plugins.rates.sla import SLARateSolver
+from flexarm.pipeline.protocols import RateProblem
+from flexarm.pipeline.rates.problem import RateOptions, speed_limit_constraint, task_jacobian, velocity_problem
+from flexarm.pipeline.robot.kinematics import make_data, tool_jacobian
+from flexarm.plugins.rates.sla import SLARateSolver
 from tests.test_rates_support import arm3
 
 START = np.array([0.0, -4e-3, -1e-3])   # the study's starting point
@@ -87,7 +87,7 @@ def test_with_bounds_and_subset_of_joints():
 
 
 def test_start_of_wrong_length_is_a_config_error():
-    from pipeline.errors import ConfigError
+    from flexarm.pipeline.errors import ConfigError
 
     with pytest.raises(ConfigError, match="start"):
         SLARateSolver(start=[0.0, 1.0]).solve(_arm_problem([0.05, -0.04, 0.03]))

@@ -8,13 +8,13 @@ import scipy.optimize as so
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from pipeline.errors import SolverError
-from pipeline.protocols import RateProblem, RateSolver
-from pipeline.rates.problem import RateOptions, task_jacobian
-from pipeline.robot.kinematics import make_data, tool_jacobian
+from flexarm.pipeline.errors import SolverError
+from flexarm.pipeline.protocols import RateProblem, RateSolver
+from flexarm.pipeline.rates.problem import RateOptions, task_jacobian
+from flexarm.pipeline.robot.kinematics import make_data, tool_jacobian
 from tests.test_rates_support import (FREE, QP_BACKENDS, all_solvers, arm3, bounded_solvers,
                                       problems_at)
-from plugins.rates.qp import QPRateSolver
+from flexarm.plugins.rates.qp import QPRateSolver
 
 SOLVERS = all_solvers()
 IDS = [s[0] for s in SOLVERS]
@@ -173,7 +173,7 @@ def _stretched_t3r3(robots, q3):
     J = task_jacobian(tool_jacobian(robot, data, q), 3)
     b = np.array([-0.5, 0.3, 0.2])                 # a radial component the arm cannot give
     opts = RateOptions()
-    from pipeline.rates.problem import velocity_problem
+    from flexarm.pipeline.rates.problem import velocity_problem
     return robot, velocity_problem(robot, J, b, q, 0.01, opts)
 
 
@@ -207,7 +207,7 @@ def test_puma_wrist_singularity_bounded(robots, solver):
     data = make_data(robot)
     J = tool_jacobian(robot, data, q)
     assert np.linalg.matrix_rank(J, tol=1e-9) == 5
-    from pipeline.rates.problem import velocity_problem
+    from flexarm.pipeline.rates.problem import velocity_problem
     p = velocity_problem(robot, J, np.array([0.1, 0.0, 0.05, 0.0, 1.0, 0.3]), q, 0.01,
                          RateOptions())
     r = solver.solve(p)

@@ -5,13 +5,13 @@ from __future__ import annotations
 import numpy as np
 import qpsolvers
 
-from pipeline.rates.problem import RateOptions, acceleration_problem, task_jacobian, velocity_problem
-from pipeline.robot.build import robot_from_config
-from pipeline.robot.kinematics import make_data, tool_bias_acceleration, tool_jacobian
-from plugins.rates.lsm import LSMRateSolver
-from plugins.rates.qp import QPRateSolver
-from plugins.rates.simplex import SimplexRateSolver
-from plugins.rates.sla import SLARateSolver
+from flexarm.pipeline.rates.problem import RateOptions, acceleration_problem, task_jacobian, velocity_problem
+from flexarm.pipeline.robot.build import robot_from_config
+from flexarm.pipeline.robot.kinematics import make_data, tool_bias_acceleration, tool_jacobian
+from flexarm.plugins.rates.lsm import LSMRateSolver
+from flexarm.plugins.rates.qp import QPRateSolver
+from flexarm.plugins.rates.simplex import SimplexRateSolver
+from flexarm.plugins.rates.sla import SLARateSolver
 
 FREE = RateOptions(use_rate_limits=False, use_position_limits=False)
 QP_BACKENDS = ["active_set"] + sorted(qpsolvers.available_solvers)
@@ -50,7 +50,7 @@ def problems_at(robot, q, qd, qdd, task_dim, options=FREE, dt=None):
 
 def newton_position_ik(robot, target, q_start, joints=3, tol=1e-14, max_iter=200):
     """Tool position IK by Newton steps on the first ``joints`` joints (the others fixed)."""
-    from pipeline.robot.kinematics import tool_pose
+    from flexarm.pipeline.robot.kinematics import tool_pose
 
     data = make_data(robot)
     q = np.array(q_start, dtype=float)

@@ -13,12 +13,12 @@ import scipy.sparse as sp
 import yaml
 from hypothesis import given, settings, strategies as st
 
-from pipeline.errors import ConfigError, ModelError, SolverError
-from pipeline.linalg import condensation
-from pipeline.protocols import ReducedModel, Reduction
-from plugins.reduction.cms import CraigBampton
-from plugins.reduction.guyan import Guyan
-from plugins.reduction.none import NoReduction
+from flexarm.pipeline.errors import ConfigError, ModelError, SolverError
+from flexarm.pipeline.linalg import condensation
+from flexarm.pipeline.protocols import ReducedModel, Reduction
+from flexarm.plugins.reduction.cms import CraigBampton
+from flexarm.plugins.reduction.guyan import Guyan
+from flexarm.plugins.reduction.none import NoReduction
 from tests._linalg_matrices import beam_1d, spring_mass_chain
 
 CONFIG_DIR = Path(__file__).resolve().parents[1] / "configs" / "reduction"
@@ -263,7 +263,7 @@ def test_large_sparse_cms_modes_are_eigenvectors():
 
 
 def test_cms_sparse_eigen_path_matches_dense(monkeypatch):
-    from plugins.reduction import cms
+    from flexarm.plugins.reduction import cms
     monkeypatch.setattr(cms, "DENSE_EIGEN_LIMIT", 50)        # force ARPACK on 196 free DOF
     monkeypatch.setattr(condensation, "SPARSE_MIN_DOFS", 0)  # and keep the input sparse
     K, M = beam_1d(100)

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import pytest
 
-from pipeline.report import experiment_names, main
+from flexarm.pipeline.report import experiment_names, main
 
 
 def test_every_figure_and_table_of_spec_9_has_an_experiment():

@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import pytest
 
-from pipeline.errors import ConfigError
-from pipeline.robot.build import robot_from_config
+from flexarm.pipeline.errors import ConfigError
+from flexarm.pipeline.robot.build import robot_from_config
 
 GOOD = {"kind": "dh", "dh": [[0, 1.0, 0, 0], [0, 1.0, 0, 0]], "joint_types": ["R", "R"],
         "lower": [-90, -90], "upper": [90, 90]}

@@ -9,10 +9,10 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from pipeline.robot import dh as dh_oracle
-from pipeline.robot import kinematics as kin
-from pipeline.robot.build import robot_from_config
-from pipeline.robot.urdf import resolve_urdf
+from flexarm.pipeline.robot import dh as dh_oracle
+from flexarm.pipeline.robot import kinematics as kin
+from flexarm.pipeline.robot.build import robot_from_config
+from flexarm.pipeline.robot.urdf import resolve_urdf
 
 from .conftest import BUILTIN_ROBOTS, random_q
 

@@ -9,7 +9,7 @@ from hypothesis import strategies as st
 from numba import njit
 from scipy.optimize import linprog as highs_linprog
 
-from pipeline.optim.simplex import (INFEASIBLE, ITERATION_LIMIT, OPTIMAL, UNBOUNDED, linprog,
+from flexarm.pipeline.optim.simplex import (INFEASIBLE, ITERATION_LIMIT, OPTIMAL, UNBOUNDED, linprog,
                                     simplex_solve)
 
 HIGHS_STATUS = {0: OPTIMAL, 2: INFEASIBLE, 3: UNBOUNDED}

@@ -10,8 +10,8 @@ import highspy
 import numpy as np
 import pytest
 
-from pipeline.optim.mps import read_mps
-from pipeline.optim.simplex import OPTIMAL, linprog
+from flexarm.pipeline.optim.mps import read_mps
+from flexarm.pipeline.optim.simplex import OPTIMAL, linprog
 
 DATA = Path(__file__).parent / "data" / "netlib"
 REFERENCE = json.loads((DATA / "highs_verify.json").read_text())

@@ -10,8 +10,8 @@ import pytest
 import scipy.sparse as sp
 from mcap.reader import make_reader
 
-from pipeline.store.hdf5 import ResultData, read_csr, write_result
-from pipeline.store.mcap_writer import rotation_to_quaternion, write_mcap
+from flexarm.pipeline.store.hdf5 import ResultData, read_csr, write_result
+from flexarm.pipeline.store.mcap_writer import rotation_to_quaternion, write_mcap
 
 
 def test_hdf5_roundtrip_units_and_attrs(tmp_path):

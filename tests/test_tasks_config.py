@@ -8,8 +8,8 @@ import numpy as np
 import pytest
 import yaml
 
-from pipeline.errors import ConfigError
-from pipeline.tasks.build import TASK_NAMES, TASK_STAGES, supported_stages, task_from_config
+from flexarm.pipeline.errors import ConfigError
+from flexarm.pipeline.tasks.build import TASK_NAMES, TASK_STAGES, supported_stages, task_from_config
 
 CONFIGS = Path(__file__).resolve().parents[1] / "configs"
 ROBOTS = sorted(p.stem for p in (CONFIGS / "robot").glob("*.yaml"))

@@ -7,8 +7,8 @@ import itertools
 import numpy as np
 import pytest
 
-from pipeline.tasks.build import task_from_config
-from pipeline.tasks.timing import quintic
+from flexarm.pipeline.tasks.build import task_from_config
+from flexarm.pipeline.tasks.timing import quintic
 
 R_CESAR = [[0, 1, 0], [1, 0, 0], [0, 0, -1]]
 

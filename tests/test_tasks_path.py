@@ -7,8 +7,8 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from pipeline.tasks.path import interval_count, rotation_exp, rotation_log, straight_path
-from pipeline.tasks.timing import cycloidal, quintic, trapezoidal
+from flexarm.pipeline.tasks.path import interval_count, rotation_exp, rotation_log, straight_path
+from flexarm.pipeline.tasks.timing import cycloidal, quintic, trapezoidal
 
 
 def quat_to_matrix(q: np.ndarray) -> np.ndarray:

@@ -6,9 +6,9 @@ import numpy as np
 import pytest
 from omegaconf import OmegaConf
 
-from pipeline.errors import ConfigError
-from pipeline.tasks.build import task_from_config
-from pipeline.tasks.plate import plate_corners, weld_points
+from flexarm.pipeline.errors import ConfigError
+from flexarm.pipeline.tasks.build import task_from_config
+from flexarm.pipeline.tasks.plate import plate_corners, weld_points
 
 L = 0.4572
 T3R3_PLATE = {"center": [1.5, 0.0, 0.5], "normal": [1, 0, 0], "first_side": [0, 0, 1]}

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 import yaml
 
-from pipeline.tasks.build import task_from_config
+from flexarm.pipeline.tasks.build import task_from_config
 
 # SPEC §3.2 (reference Table 2.5), typed in from the spec text.
 SPEC_POINTS = [

@@ -9,8 +9,8 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from pipeline.errors import ConfigError
-from pipeline.tasks.timing import TIMING_LAWS, cycloidal, quintic, timing_law, trapezoidal
+from flexarm.pipeline.errors import ConfigError
+from flexarm.pipeline.tasks.timing import TIMING_LAWS, cycloidal, quintic, timing_law, trapezoidal
 
 LAWS = {
     "cycloidal": cycloidal,

@@ -1,5 +1,5 @@
 # Box's complex method baseline (SPEC §4.2), derivative free and slow.
-_target_: plugins.ik.complex.Complex
+_target_: flexarm.plugins.ik.complex.Complex
 seed: null
 previous: null
 stop_on_failure: false

@@ -1,5 +1,5 @@
 # Least-squares baseline (SPEC §4.2): Levenberg–Marquardt with Householder-QR steps.
-_target_: plugins.ik.lsm.LSM
+_target_: flexarm.plugins.ik.lsm.LSM
 seed: null
 previous: null
 stop_on_failure: false

@@ -1,5 +1,5 @@
 # Successive Linear Approximation position IK (SPEC §4.1), the reference method.
-_target_: plugins.ik.sla.SLA
+_target_: flexarm.plugins.ik.sla.SLA
 # tracking / problem options (read by pipeline.ik.config.build_ik, not the constructor)
 seed: null              # first sample's start, deg (R) / m (P); null = the robot config's seed
 previous: null          # minimum-movement reference of the first sample; null = the seed

@@ -1,5 +1,5 @@
 # Rate solver lsm: Householder-QR least squares, no inequality constraints (baseline).
-_target_: plugins.rates.lsm.LSMRateSolver
+_target_: flexarm.plugins.rates.lsm.LSMRateSolver
 rank_tol: 1.0e-12
 residual_tol: 1.0e-9
 # Pipeline options of the rates group (popped before instantiation; SI units):

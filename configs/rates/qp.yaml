@@ -1,5 +1,5 @@
 # Rate solver qp: min |J x - b|^2 + eps |x - x_k|^2 (proximal rounds) under bounds and rows.
-_target_: plugins.rates.qp.QPRateSolver
+_target_: flexarm.plugins.rates.qp.QPRateSolver
 backend: active_set         # active_set (alias wolfe): own solver | daqp | osqp | piqp | proxqp | quadprog | highs
 regularization: 1.0e-6      # eps relative to trace(J^T J)/n
 max_outer: 10               # proximal rounds (stops when x no longer moves)

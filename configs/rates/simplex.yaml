@@ -1,5 +1,5 @@
 # Rate solver simplex: min |J x - b|_1 + delta |x - x_ref|_1 with the shared simplex.
-_target_: plugins.rates.simplex.SimplexRateSolver
+_target_: flexarm.plugins.rates.simplex.SimplexRateSolver
 delta: 1.0e-6               # relative to max |J_ij|; selects a solution of redundant arms
 max_iter: 0                 # pivot limit; 0 = automatic
 residual_tol: 1.0e-9

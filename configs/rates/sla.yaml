@@ -1,5 +1,5 @@
 # Rate solver sla: successive linearisation of nonlinear constraints (e.g. speed_limit).
-_target_: plugins.rates.sla.SLARateSolver
+_target_: flexarm.plugins.rates.sla.SLARateSolver
 regularization: 1.0e-6
 max_iter: 100
 tol: 1.0e-10

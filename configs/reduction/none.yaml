@@ -1,2 +1,2 @@
-_target_: plugins.reduction.none.NoReduction
+_target_: flexarm.plugins.reduction.none.NoReduction
 n_retained: null          # ignored: the full model

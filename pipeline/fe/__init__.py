@@ -15,7 +15,7 @@ Modules (one job each):
 - :mod:`~pipeline.fe.static` — static deflection with a clear error for missing supports;
 - :mod:`~pipeline.fe.stages` — what the runner calls (:func:`modal_stage`,
   :func:`transient_stage`, :func:`fe_reference`);
-- :mod:`~pipeline.fe.verify` — the verification suite (``python -m pipeline.fe.verify``);
+- :mod:`~pipeline.fe.verify` — the verification suite (``python -m flexarm.pipeline.fe.verify``);
 - :mod:`~pipeline.fe.reference_poses` — closed-form elbow-up T3R3 poses for checks/benchmarks.
 """
 

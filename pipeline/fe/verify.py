@@ -1,4 +1,4 @@
-"""Verification suite of the FE core: ``python -m pipeline.fe.verify [--quick]``.
+"""Verification suite of the FE core: ``python -m flexarm.pipeline.fe.verify [--quick]``.
 
 Prints every check with its reference value, our value, the relative error and PASS/FAIL, and
 exits non-zero when a check fails. References are closed forms (Euler–Bernoulli frequencies,

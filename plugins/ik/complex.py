@@ -14,11 +14,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from pipeline.ik.plugin_base import IKPlugin
-from pipeline.ik.problem import finish
-from pipeline.ik.sla_core import task_norm, violation
-from pipeline.protocols import IKResult, PoseTarget
-from pipeline.robot.model import RobotModel
+from flexarm.pipeline.ik.plugin_base import IKPlugin
+from flexarm.pipeline.ik.problem import finish
+from flexarm.pipeline.ik.sla_core import task_norm, violation
+from flexarm.pipeline.protocols import IKResult, PoseTarget
+from flexarm.pipeline.robot.model import RobotModel
 
 
 @dataclass(kw_only=True, eq=False)

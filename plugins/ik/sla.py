@@ -20,14 +20,14 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from pipeline.ik.plugin_base import IKPlugin
-from pipeline.ik.problem import (IKProblem, finish, inside_limits, make_result, position_joints,
+from flexarm.pipeline.ik.plugin_base import IKPlugin
+from flexarm.pipeline.ik.problem import (IKProblem, finish, inside_limits, make_result, position_joints,
                                  wrist_targets)
-from pipeline.ik.evaluators import sla_track_dh
-from pipeline.ik.sla_core import CONVERGED, MAX_ITER, STALLED, sla_options
-from pipeline.protocols import IKResult, PoseTarget
-from pipeline.robot.model import RobotModel
-from pipeline.tasks.samples import TaskSamples
+from flexarm.pipeline.ik.evaluators import sla_track_dh
+from flexarm.pipeline.ik.sla_core import CONVERGED, MAX_ITER, STALLED, sla_options
+from flexarm.pipeline.protocols import IKResult, PoseTarget
+from flexarm.pipeline.robot.model import RobotModel
+from flexarm.pipeline.tasks.samples import TaskSamples
 
 _STATUS_TEXT = {CONVERGED: "converged", MAX_ITER: "iteration limit reached",
                 STALLED: "stalled (move limit below its minimum)",

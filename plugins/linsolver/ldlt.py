@@ -4,9 +4,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from pipeline.errors import SolverError
-from pipeline.linalg.checks import singular_message, solve_columns, symmetric_dense_copy
-from pipeline.linalg.dense_ldlt import ldlt_inplace, ldlt_solve_inplace
+from flexarm.pipeline.errors import SolverError
+from flexarm.pipeline.linalg.checks import singular_message, solve_columns, symmetric_dense_copy
+from flexarm.pipeline.linalg.dense_ldlt import ldlt_inplace, ldlt_solve_inplace
 
 NAME = "ldlt"
 

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from pipeline.linalg.householder import HouseholderQR
+from flexarm.pipeline.linalg.householder import HouseholderQR
 
 
 class QR:

@@ -9,8 +9,8 @@ import scipy.linalg as sla
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
-from pipeline.errors import ConfigError, SolverError
-from pipeline.linalg.checks import as_dense, check_matrix, check_symmetric, singular_message
+from flexarm.pipeline.errors import ConfigError, SolverError
+from flexarm.pipeline.linalg.checks import as_dense, check_matrix, check_symmetric, singular_message
 
 NAME = "scipy_lapack"
 ASSUME = ("auto", "spd", "general")

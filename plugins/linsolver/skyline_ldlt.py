@@ -14,9 +14,9 @@ import numpy as np
 import scipy.sparse as sp
 from scipy.sparse.csgraph import reverse_cuthill_mckee
 
-from pipeline.errors import ConfigError, SolverError
-from pipeline.linalg import skyline as sk
-from pipeline.linalg.checks import SYMMETRY_RTOL, check_matrix, singular_message, solve_columns
+from flexarm.pipeline.errors import ConfigError, SolverError
+from flexarm.pipeline.linalg import skyline as sk
+from flexarm.pipeline.linalg.checks import SYMMETRY_RTOL, check_matrix, singular_message, solve_columns
 
 NAME = "skyline_ldlt"
 ORDERINGS = ("natural", "rcm")

@@ -11,11 +11,11 @@ from __future__ import annotations
 
 import numpy as np
 
-from pipeline.errors import SolverError
-from pipeline.linalg.householder import HouseholderQR, apply_reflectors, householder_inplace
-from pipeline.linalg.triangular import solve_lower
-from pipeline.protocols import RateProblem, RateResult
-from pipeline.rates.arrays import make_result, problem_arrays
+from flexarm.pipeline.errors import SolverError
+from flexarm.pipeline.linalg.householder import HouseholderQR, apply_reflectors, householder_inplace
+from flexarm.pipeline.linalg.triangular import solve_lower
+from flexarm.pipeline.protocols import RateProblem, RateResult
+from flexarm.pipeline.rates.arrays import make_result, problem_arrays
 
 
 def minimum_norm_solution(J: np.ndarray, r: np.ndarray, rank_tol: float) -> np.ndarray:

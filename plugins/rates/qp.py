@@ -24,12 +24,12 @@ from typing import Any
 
 import numpy as np
 
-from pipeline.errors import ConfigError
-from pipeline.optim.qp import (INFEASIBLE, OPTIMAL, STATUS_NAMES, box_rows, polish_active_set,
+from flexarm.pipeline.errors import ConfigError
+from flexarm.pipeline.optim.qp import (INFEASIBLE, OPTIMAL, STATUS_NAMES, box_rows, polish_active_set,
                                proximal_converged)
-from pipeline.protocols import RateProblem, RateResult
-from pipeline.rates.arrays import make_result, problem_arrays, raise_bad_value
-from pipeline.rates.least_squares import least_squares_qp, normal_equations
+from flexarm.pipeline.protocols import RateProblem, RateResult
+from flexarm.pipeline.rates.arrays import make_result, problem_arrays, raise_bad_value
+from flexarm.pipeline.rates.least_squares import least_squares_qp, normal_equations
 
 OWN_BACKENDS = ("active_set", "wolfe")
 

@@ -6,11 +6,11 @@ term that selects a solution of redundant arms). Bounds and rows as for ``qp``.
 
 from __future__ import annotations
 
-from pipeline.errors import ConfigError
-from pipeline.optim.simplex import OPTIMAL, STATUS_NAMES
-from pipeline.protocols import RateProblem, RateResult
-from pipeline.rates.arrays import make_result, problem_arrays, raise_bad_value
-from pipeline.rates.least_absolute import least_absolute_lp
+from flexarm.pipeline.errors import ConfigError
+from flexarm.pipeline.optim.simplex import OPTIMAL, STATUS_NAMES
+from flexarm.pipeline.protocols import RateProblem, RateResult
+from flexarm.pipeline.rates.arrays import make_result, problem_arrays, raise_bad_value
+from flexarm.pipeline.rates.least_absolute import least_absolute_lp
 
 
 class SimplexRateSolver:

@@ -11,12 +11,12 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from pipeline.errors import ConfigError
-from pipeline.optim.qp import OPTIMAL, STATUS_NAMES
-from pipeline.protocols import RateProblem, RateResult
-from pipeline.rates.arrays import make_result, problem_arrays
-from pipeline.rates.least_squares import least_squares_qp
-from pipeline.rates.successive import sla_solve
+from flexarm.pipeline.errors import ConfigError
+from flexarm.pipeline.optim.qp import OPTIMAL, STATUS_NAMES
+from flexarm.pipeline.protocols import RateProblem, RateResult
+from flexarm.pipeline.rates.arrays import make_result, problem_arrays
+from flexarm.pipeline.rates.least_squares import least_squares_qp
+from flexarm.pipeline.rates.successive import sla_solve
 
 
 class SLARateSolver:

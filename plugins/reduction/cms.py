@@ -7,11 +7,11 @@ import scipy.linalg as sla
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
-from pipeline.errors import ConfigError, SolverError
-from pipeline.linalg.condensation import (check_count, check_indices, check_pair,
+from flexarm.pipeline.errors import ConfigError, SolverError
+from flexarm.pipeline.linalg.condensation import (check_count, check_indices, check_pair,
                                           condensed_stiffness, dense_if_small, project,
                                           ratio_ranking, static_modes)
-from pipeline.protocols import ReducedModel
+from flexarm.pipeline.protocols import ReducedModel
 
 WHO = "reduction=cms"
 DENSE_EIGEN_LIMIT = 600     # below this many free DOF the fixed-interface modes come from eigh

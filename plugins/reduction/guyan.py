@@ -4,11 +4,11 @@ from __future__ import annotations
 
 import numpy as np
 
-from pipeline.errors import ConfigError
-from pipeline.linalg.condensation import (check_count, check_indices, check_pair,
+from flexarm.pipeline.errors import ConfigError
+from flexarm.pipeline.linalg.condensation import (check_count, check_indices, check_pair,
                                           condensed_stiffness, dense_if_small, iterative_masters,
                                           project, ratio_ranking, static_modes)
-from pipeline.protocols import ReducedModel
+from flexarm.pipeline.protocols import ReducedModel
 
 SELECTIONS = ("ratio", "iterative")
 WHO = "reduction=guyan"

@@ -5,8 +5,8 @@ from __future__ import annotations
 import numpy as np
 import scipy.sparse as sp
 
-from pipeline.linalg.condensation import check_pair
-from pipeline.protocols import ReducedModel
+from flexarm.pipeline.linalg.condensation import check_pair
+from flexarm.pipeline.protocols import ReducedModel
 
 
 class NoReduction:
