@@ -15,9 +15,11 @@ defaults:
 # null = every stage the selected task, robot and structure support.
 stages: null
 
+allow_unreachable: false # true: continue past unreachable task samples (the result is partial)
+
 modal:
   n_modes: 6
-  max_configs: null      # null = every task sample; an int subsamples long tasks evenly
+  max_configs: 100       # configurations analysed, evenly spread over the task (null = every sample)
 
 transient:
   dt: 0.01495            # s, Newmark time step (the study's)
@@ -33,6 +35,12 @@ transient:
 
 progress: true           # progress bars on stderr for long stages
 
+limits:                  # size budgets checked before any stage runs (raise them on purpose)
+  max_samples: 200000
+  max_free_dofs: 300000
+  max_transient_steps: 100000
+  max_memory_gb: 8.0
+
 hydra:
   run:
     dir: runs/${now:%Y-%m-%d}/${now:%H-%M-%S}
@@ -42,3 +50,6 @@ hydra:
   job:
     name: flexarm
     chdir: false
+  callbacks:
+    sweep_summary:       # one line per multirun: n complete / partial / refused / failed
+      _target_: flexarm.pipeline.sweep.SweepSummary

@@ -39,27 +39,54 @@ def _fail(message: str, code: int) -> None:
     sys.exit(code)
 
 
+def _job(plain: dict, run_dir: Path) -> tuple[str, int, str]:
+    """Plan and run one job; returns (status, exit code, message). A user mistake is
+    ``refused`` (exit 2, nothing run); a bug outside the stages is ``failed`` with its traceback
+    in the log."""
+    from .plan import make_plan
+    from .runner import run_plan
+
+    try:
+        plan = make_plan(plain)
+    except ConfigError as exc:
+        return "refused", EXIT_BAD_INPUT, str(exc)
+    try:
+        outcome = run_plan(plan, plain, run_dir)
+    except ConfigError as exc:  # the run directory cannot be used
+        return "refused", EXIT_BAD_INPUT, str(exc)
+    except FlexarmError as exc:
+        return "failed", EXIT_STAGE_FAILED, f"{exc} (run dir: {run_dir})"
+    return outcome.status, outcome.exit_code, f"{outcome.summary}; wrote {outcome.path}"
+
+
 @hydra.main(version_base="1.3", config_path=str(CONFIG_DIR), config_name="config")
 def _app(cfg: DictConfig) -> None:
-    from .runner import run
+    from hydra.types import RunMode
+
+    from .sweep import record_job
 
     hc = HydraConfig.get()
     run_dir = Path(hc.runtime.output_dir)
+    sweeping = hc.mode == RunMode.MULTIRUN
     try:
         plain = OmegaConf.to_container(cfg, resolve=True)
+        plain["_choices"] = {k: v for k, v in hc.runtime.choices.items()
+                             if not k.startswith("hydra")}
+        status, code, message = _job(plain, run_dir)
     except OmegaConfBaseException as exc:
-        _fail(f"config: {exc}".replace("\n", " "), EXIT_BAD_INPUT)
-    plain["_choices"] = {k: v for k, v in hc.runtime.choices.items() if not k.startswith("hydra")}
-    try:
-        path = run(plain, run_dir)
-    except ConfigError as exc:
-        _fail(str(exc), EXIT_BAD_INPUT)
-    except FlexarmError as exc:
-        _fail(f"{exc} (run dir: {run_dir})", EXIT_STAGE_FAILED)
+        status, code, message = "refused", EXIT_BAD_INPUT, f"config: {exc}".replace("\n", " ")
     except Exception:  # a bug, not a user mistake: keep the traceback in the log
         log.error("internal error:\n%s", traceback.format_exc())
-        raise
-    print(f"flexarm: wrote {path}")
+        status, code, message = "failed", EXIT_STAGE_FAILED, "internal error (see the log)"
+        if not sweeping:
+            raise
+    if sweeping:  # record and go on: one bad job must not stop the sweep
+        record_job(run_dir, status, code, message)
+        (log.info if code == 0 else log.error)("job %s: %s", hc.job.num, message)
+        return
+    if code:
+        _fail(message, code)
+    print(f"flexarm: {message}")
 
 
 def main() -> None:
@@ -70,6 +97,10 @@ def main() -> None:
         print(f"flexarm: error: {exc}", file=sys.stderr)
         sys.exit(EXIT_BAD_INPUT)
     _app()
+    from .sweep import SWEEP_HAD_FAILURES
+
+    if SWEEP_HAD_FAILURES["value"]:
+        sys.exit(EXIT_STAGE_FAILED)
 
 
 if __name__ == "__main__":

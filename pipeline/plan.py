@@ -1,42 +1,78 @@
-"""Check a run before it starts: build the robot, the task, the plugins and the stage list.
+"""Plan a run before it starts: build and check everything its stages need, or refuse.
 
-Everything a user can get wrong in the config is detected here, before any stage runs, so a
-rejected run leaves no result file at all (ARCHITECTURE.md, "Result store").
+:func:`make_plan` turns the resolved config into a :class:`Plan` — the robot, the task samples,
+every plugin, the FE structure, the typed stage options and the ordered stage list. Everything a
+user can get wrong is detected here, before any stage runs, and raised as a
+:class:`~pipeline.errors.ConfigError` (the CLI exits with code 2 and writes nothing).
 """
 
 from __future__ import annotations
 
 import math
 from collections.abc import Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any
 
-from .errors import ConfigError
-from .protocols import LinearSolver, Reduction
+from .budget import check_budget, precheck
+from .errors import ConfigError, ModelError
+from .fe.structure import Structure
+from .ik.tracking import TrackingOptions
+from .options import GROUP_KEYS, STAGE_ORDER, RunOptions
+from .protocols import LinearSolver, PositionIK, RateSolver, Reduction
+from .rates.problem import RateOptions
 from .registry import available, instantiate_plugin
 from .robot.build import robot_from_config
 from .robot.model import RobotModel
-from .validate import as_positive
+from .schema import check_keys, parse
 from .tasks.samples import TaskSamples
 
-STAGE_ORDER = ("task", "kinematics", "modal", "reduction", "transient", "constrained")
 NOT_YET_AVAILABLE = {"constrained": "the LP/Karmarkar issue (SPEC §7)"}
+#: stages each stage reads from (pulled in when a later stage is requested alone)
+UPSTREAM = {"kinematics": ("task",), "modal": ("task", "kinematics"),
+            "reduction": ("task", "kinematics"), "transient": ("task", "kinematics"),
+            "constrained": ("task", "kinematics", "transient")}
+FE_STAGES = ("modal", "reduction", "transient", "constrained")
+#: root keys besides the groups and the RunOptions fields (Hydra's and the CLI's own)
+META_KEYS = ("hydra", "experiment")
 
 
-@dataclass
+@dataclass(frozen=True)
+class Reductions:
+    """The reduction plugins of a run: ``name`` (the group choice) and one plugin per size."""
+
+    name: str
+    sizes: tuple[int, ...]
+    plugins: tuple[Reduction, ...]
+
+
+@dataclass(frozen=True)
 class Plan:
-    """A checked run: the models, plugins and the ordered stage list."""
+    """A checked run: models, plugins, options and the ordered stage list (nothing untyped).
+
+    Attributes:
+        robot, samples: the robot model and the task samples.
+        stages: stage names in pipeline order.
+        options: the run's own options (stage options, budgets).
+        choices: the group choices (``robot: t3r3``, …) for provenance.
+        ik, tracking: position-IK plugin and tracking options (``kinematics``), else None.
+        rates, rate_options: rate solver and problem options (timed tasks), else None.
+        structure: the FE structure (any FE stage), else None.
+        linsolver: linear solver (``transient``), else None.
+        reductions: reduction plugins (``reduction``), else None.
+    """
 
     robot: RobotModel
     samples: TaskSamples
     stages: tuple[str, ...]
-    ik: Any = None
-    ik_options: Any = None
-    rates: Any = None
-    rate_options: Any = None
-    linsolver: Any = None
-    reduction: list[tuple[int, Any]] | None = None
-    reduction_name: str = "none"
+    options: RunOptions
+    choices: dict[str, str] = field(default_factory=dict)
+    ik: PositionIK | None = None
+    tracking: TrackingOptions | None = None
+    rates: RateSolver | None = None
+    rate_options: RateOptions | None = None
+    structure: Structure | None = None
+    linsolver: LinearSolver | None = None
+    reductions: Reductions | None = None
 
 
 def _find_non_finite(node: Any, path: str = "") -> str | None:
@@ -56,16 +92,21 @@ def _find_non_finite(node: Any, path: str = "") -> str | None:
     return None
 
 
-def _choice(cfg: Mapping[str, Any], group: str) -> str:
-    return str(cfg.get("_choices", {}).get(group) or cfg.get(group, {}).get("name") or "")
+def run_options(cfg: Mapping[str, Any]) -> RunOptions:
+    """The checked :class:`RunOptions` of the primary config; unknown root keys refused."""
+    own = {k: v for k, v in cfg.items()
+           if not str(k).startswith("_") and k not in GROUP_KEYS and k not in META_KEYS}
+    if isinstance(own.get("stages"), str):
+        own["stages"] = [own["stages"]]
+    check_keys(own, [*RunOptions.__dataclass_fields__, *GROUP_KEYS, *META_KEYS], "")
+    return parse(RunOptions, own, "")
 
 
-def resolve_stages(cfg: Mapping[str, Any], samples: TaskSamples) -> tuple[str, ...]:
-    """The stages to run, in pipeline order: ``cfg.stages`` checked against what the task and
+def resolve_stages(options: RunOptions, samples: TaskSamples, has_structure: bool,
+                   reduction_name: str) -> tuple[str, ...]:
+    """The stages to run, in pipeline order: ``stages`` checked against what the task and
     structure allow, plus the upstream stages they read from (``stages=[modal]`` also runs
     ``task`` and ``kinematics``); every supported stage when ``stages`` is null."""
-    has_structure = bool(cfg.get("structure"))
-    reduction_name = _choice(cfg, "reduction") or "none"
     supported = {"task": True, "kinematics": True, "modal": has_structure,
                  "reduction": has_structure, "transient": has_structure and samples.timed,
                  "constrained": False}
@@ -73,77 +114,73 @@ def resolve_stages(cfg: Mapping[str, Any], samples: TaskSamples) -> tuple[str, .
                         f"{', '.join(available('structure'))})",
                "reduction": "the robot has no structure config",
                "transient": "it needs a structure config and a timed task (plate, stepped_shaft, "
-                            "waypoints)" if not has_structure or not samples.timed else ""}
-    requested = cfg.get("stages")
+                            "waypoints)"}
+    requested = options.stages
     if requested is None:
-        default = [s for s in STAGE_ORDER if supported[s] and s not in NOT_YET_AVAILABLE]
-        if reduction_name == "none":
-            default.remove("reduction") if "reduction" in default else None
-        return tuple(default)
-    if isinstance(requested, str):
-        requested = [requested]
-    unknown = [s for s in requested if s not in STAGE_ORDER]
-    if unknown:
-        raise ConfigError(f"stages: unknown stage(s) {unknown}; the stages are "
-                          f"{list(STAGE_ORDER)} (in this order).")
+        return tuple(s for s in STAGE_ORDER if supported[s] and s not in NOT_YET_AVAILABLE
+                     and not (s == "reduction" and reduction_name == "none"))
+    if not requested:
+        raise ConfigError("stages=[]: no stage to run; list at least one of "
+                          f"{list(STAGE_ORDER)} or leave stages null for every supported one.")
     for s in requested:
         if s in NOT_YET_AVAILABLE:
             raise ConfigError(f"stages: the {s!r} stage is not available in this version (it "
                               f"arrives with {NOT_YET_AVAILABLE[s]}); remove it from stages.")
         if not supported[s]:
             raise ConfigError(f"stages: {s!r} cannot run for task={samples.name}: {why_not[s]}.")
-    needs = {"kinematics": {"task"}, "modal": {"task", "kinematics"},
-             "reduction": {"task", "kinematics"}, "transient": {"task", "kinematics"}}
     wanted = set(requested)
     for s in requested:
-        wanted |= needs.get(s, set())  # upstream stages a requested stage reads from
-    ordered = [s for s in STAGE_ORDER if s in wanted]
-    return tuple(ordered)
+        wanted |= set(UPSTREAM.get(s, ()))
+    return tuple(s for s in STAGE_ORDER if s in wanted)
 
 
-def _reduction_plugins(cfg: Mapping[str, Any]) -> list[tuple[int, Any]]:
+def _reductions(cfg: Mapping[str, Any], name: str) -> Reductions:
     """One reduction plugin per requested size (``reduction.n_retained`` may be a list)."""
     sizes = cfg.get("n_retained")
-    sizes = sizes if isinstance(sizes, (list, tuple)) else [sizes]
+    sizes = list(sizes) if isinstance(sizes, (list, tuple)) else [sizes]
     plugins = []
     for n in sizes:
-        if n is not None and (not isinstance(n, int) or n < 1):
+        if n is not None and (not isinstance(n, int) or isinstance(n, bool) or n < 1):
             raise ConfigError(f"reduction.n_retained: expected positive integers, got {n!r}.")
         node = dict(cfg) if n is None else {**cfg, "n_retained": n}
-        plugins.append((n or 0, instantiate_plugin("reduction", node, Reduction)))
-    return plugins
+        plugins.append(instantiate_plugin("reduction", node))
+    return Reductions(name, tuple(n or 0 for n in sizes), tuple(plugins))
 
 
-def _check_structure_choice(cfg: Mapping[str, Any]) -> None:
-    """``structure=NAME`` given explicitly but no such config: say so (the default
-    ``structure: ${robot}`` is optional, so a typo would otherwise silently drop the FE stages)."""
+def _structure(cfg: Mapping[str, Any], robot: RobotModel) -> Structure | None:
+    """The FE structure of ``cfg["structure"]`` (None when the config has none); an explicit
+    ``structure=NAME`` without such a config is refused (the default ``structure: ${robot}`` is
+    optional, so a typo would otherwise silently drop the FE stages)."""
+    from .fe.structure import structure_from_config
+
     choices = cfg.get("_choices", {})
     chosen = choices.get("structure")
-    if chosen and not cfg.get("structure") and chosen != choices.get("robot"):
+    node = cfg.get("structure")
+    if chosen and not node and chosen != choices.get("robot"):
         raise ConfigError(f"structure={chosen}: no such structure config; available: "
                           f"{', '.join(available('structure'))}.")
+    if not node:
+        return None
+    try:
+        return structure_from_config(node, robot)
+    except ModelError as exc:
+        raise ConfigError(f"structure: {exc}") from None
 
 
-def _check_stage_options(cfg: Mapping[str, Any]) -> None:
-    """The ``modal`` and ``transient`` option blocks of the primary config."""
-    modal, tr = cfg.get("modal") or {}, cfg.get("transient") or {}
-    n_modes = modal.get("n_modes", 6)
-    if not isinstance(n_modes, int) or isinstance(n_modes, bool) or n_modes < 1:
-        raise ConfigError(f"modal.n_modes: expected a positive integer, got {n_modes!r}.")
-    limit = modal.get("max_configs")
-    if limit is not None and (not isinstance(limit, int) or limit < 1):
-        raise ConfigError(f"modal.max_configs: expected null or a positive integer, got {limit!r}.")
-    as_positive(tr.get("dt", 0.01495), "transient.dt")
-    steps = tr.get("n_steps")
-    if steps is not None and (not isinstance(steps, int) or isinstance(steps, bool) or steps < 1):
-        raise ConfigError(f"transient.n_steps: expected null or a positive integer, got {steps!r}.")
-    beta, gamma = tr.get("beta", 0.25), tr.get("gamma", 0.5)
-    if not (isinstance(beta, (int, float)) and isinstance(gamma, (int, float))
-            and beta > 0 and gamma >= 0.5):
-        raise ConfigError(f"transient.beta={beta!r}, gamma={gamma!r}: Newmark needs beta > 0 and "
-                          "gamma >= 0.5 (0.25, 0.5 = average acceleration, unconditionally stable).")
-    if tr.get("initial", "rest") not in ("rest", "static"):
-        raise ConfigError(f"transient.initial: {tr.get('initial')!r} is not 'rest' or 'static'.")
+def _check_reach(robot: RobotModel, samples: TaskSamples) -> None:
+    """Refuse task positions no configuration can reach (outside the reach sphere)."""
+    from .robot.reach import beyond_reach, reach_sphere
+
+    far = beyond_reach(robot, samples.position)
+    if far.size:
+        centre, radius = reach_sphere(robot)
+        first = ", ".join(f"sample {k} at {samples.position[k].round(4).tolist()} m"
+                          for k in far[:3])
+        raise ConfigError(
+            f"task: {far.size} of {len(samples)} target positions are out of the reach of robot "
+            f"{robot.name} (farther than {radius:.4g} m from its first joint at "
+            f"{centre.round(4).tolist()} m): {first}{' …' if far.size > 3 else ''}. Move the "
+            "task (task.position, robot.workpieces.* placement) inside the workspace.")
 
 
 def make_plan(cfg: Mapping[str, Any]) -> Plan:
@@ -158,23 +195,32 @@ def make_plan(cfg: Mapping[str, Any]) -> Plan:
                           "finite.")
     from .tasks.build import task_from_config
 
-    _check_structure_choice(cfg)
-    _check_stage_options(cfg)
+    options = run_options(cfg)
+    precheck(cfg, options.limits)
+    choices = {str(k): str(v) for k, v in cfg.get("_choices", {}).items()}
     robot = robot_from_config(cfg["robot"])
     samples = task_from_config(cfg["task"], cfg["robot"].get("workpieces"))
-    stages = resolve_stages(cfg, samples)
-    plan = Plan(robot=robot, samples=samples, stages=stages)
+    _check_reach(robot, samples)
+    structure = _structure(cfg, robot)
+    reduction_name = choices.get("reduction") or "none"
+    stages = resolve_stages(options, samples, structure is not None, reduction_name)
+    parts: dict[str, Any] = {}
     if "kinematics" in stages:
         from .ik.config import build_ik
 
-        plan.ik, plan.ik_options = build_ik(cfg["ik"], robot, robot_seed=cfg["robot"].get("seed"))
+        parts["ik"], parts["tracking"] = build_ik(cfg["ik"], robot,
+                                                  robot_seed=cfg["robot"].get("seed"))
         if samples.timed:
             from .rates.config import build_rates
 
-            plan.rates, plan.rate_options = build_rates(cfg["rates"], robot)
+            parts["rates"], parts["rate_options"] = build_rates(cfg["rates"], robot)
+    if not any(s in stages for s in FE_STAGES):
+        structure = None
     if "transient" in stages:
-        plan.linsolver = instantiate_plugin("linsolver", cfg["linsolver"], LinearSolver)
+        parts["linsolver"] = instantiate_plugin("linsolver", cfg["linsolver"])
     if "reduction" in stages:
-        plan.reduction_name = _choice(cfg, "reduction") or "none"
-        plan.reduction = _reduction_plugins(cfg["reduction"])
+        parts["reductions"] = _reductions(cfg["reduction"], reduction_name)
+    plan = Plan(robot=robot, samples=samples, stages=stages, options=options, choices=choices,
+                structure=structure, **parts)
+    check_budget(plan)
     return plan

@@ -5,23 +5,38 @@ A plugin is a class selected by a Hydra config group (``ik``, ``rates``, ``linso
 constructor's keyword arguments). Constructors only store their parameters; the work happens in
 the protocol method. Plugins never import the runner or the result store.
 
-Adding a plugin (checklist):
-1. one module ``plugins/<kind>/<name>.py`` with one class implementing the protocol below;
-2. ``configs/<kind>/<name>.yaml`` with ``_target_: flexarm.plugins.<kind>.<name>.<Class>`` and defaults;
-3. add it to the conformance test of its kind (``tests/test_conformance_<kind>.py``) and to the
-   benchmarks;
-4. third-party packages instead register an entry point in the group ``flexarm.plugins`` named
-   ``<kind>.<name>`` pointing at the class (see :mod:`pipeline.registry`).
+Each kind has a required method (its Protocol) and *optional abilities* declared, with their
+defaults, on the kind's ``*Defaults`` class below (validation of the constructor arguments,
+batch tracking, nonlinear constraints, reuse of a factorisation's symbolic work). Built-in
+plugins derive from them; a third-party class that only implements the required method gets
+the defaults mixed in by the registry, so no caller ever probes a plugin with ``getattr``.
+
+Adding a plugin (checklist): one module ``plugins/<kind>/<name>.py`` with one class, and
+``configs/<kind>/<name>.yaml`` with ``_target_: flexarm.plugins.<kind>.<name>.<Class>`` and its
+keyword arguments. The conformance suite of the kind (``tests/test_conformance_*.py``) picks the
+new config up by itself. Third-party packages instead register an entry point in the group
+``flexarm.plugins`` named ``<kind>.<name>`` (see :mod:`pipeline.registry`). A config's
+``_target_`` may only name a registered class of its kind.
 """
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass, field
-from typing import Protocol, runtime_checkable
+from types import MappingProxyType
+from typing import Any, ClassVar, Protocol, runtime_checkable
 
 import numpy as np
 
 from .robot.model import RobotModel
+
+
+class PluginDefaults:
+    """Abilities every plugin kind shares."""
+
+    def validate(self) -> None:
+        """Check the constructor arguments; raise :class:`~pipeline.errors.ConfigError` naming
+        the key (called by the plan, before any stage runs). Default: nothing to check."""
 
 
 # --------------------------------------------------------------------------- position IK
@@ -55,6 +70,23 @@ class IKResult:
     residual: float
     iterations: int
     message: str = ""
+
+
+class PositionIKDefaults(PluginDefaults):
+    """Optional abilities of a position-IK plugin (defaults: none of them)."""
+
+    #: the plugin honours extra constraints (``ik.constraints``) given to ``use_constraints``
+    takes_constraints: ClassVar[bool] = False
+
+    def use_constraints(self, constraints: Any) -> None:
+        """Adopt the parsed extra constraints (only called when ``takes_constraints``)."""
+        raise NotImplementedError
+
+    def solve_sequence(self, robot: RobotModel, samples: Any, start: int,
+                       q_seed: np.ndarray) -> list[IKResult] | None:
+        """Batch tracking: solve ``samples[start:]`` in one call, each sample from the previous
+        solution (``q_seed`` for the first); ``None`` = not supported, the caller loops."""
+        return None
 
 
 @runtime_checkable
@@ -104,6 +136,16 @@ class RateResult:
     message: str = ""
 
 
+class RateSolverDefaults(PluginDefaults):
+    """Optional abilities of a rate solver (default: linear constraints only)."""
+
+    #: the solver honours ``RateProblem.nonlinear`` (e.g. ``rates.speed_limit``)
+    handles_nonlinear: ClassVar[bool] = False
+    #: the problem options of the ``rates`` node (see :class:`~pipeline.rates.plugin_base.RatePlugin`);
+    #: empty = every default
+    problem_options: Mapping[str, Any] = MappingProxyType({})
+
+
 @runtime_checkable
 class RateSolver(Protocol):
     """Velocity/acceleration solver of J x = b under linear (and optionally nonlinear) constraints."""
@@ -121,9 +163,31 @@ class Factorization(Protocol):
         """x with A x = b (least squares for over-determined QR); b (n,) or (n, k)."""
         ...
 
-    # Optional: ``refactorize(A) -> Factorization`` factorises a new matrix of the same size
-    # and pattern, reusing the symbolic work (profile, scatter maps); Newmark calls it when
-    # M(q), K(q) change every step (all built-in linear solvers provide it).
+
+
+class LinearSolverDefaults(PluginDefaults):
+    """Optional abilities of a linear solver."""
+
+    def refactorize(self, factorization: Factorization, A: Any) -> Factorization:
+        """Factorise a new matrix of the same size and pattern as ``factorization``'s, reusing
+        its symbolic work where the solver can (profile, scatter maps); Newmark calls it when
+        M(q), K(q) change every step. Default: a fresh :meth:`factorize`."""
+        return self.factorize(A)  # type: ignore[attr-defined]
+
+
+def refactorize(solver: LinearSolver, factorization: Factorization, A: Any) -> Factorization:
+    """``solver.refactorize`` for plugins that declare it (:class:`LinearSolverDefaults`), a
+    fresh ``factorize`` for any other object implementing :class:`LinearSolver`."""
+    if isinstance(solver, LinearSolverDefaults):
+        return solver.refactorize(factorization, A)
+    return solver.factorize(A)
+
+
+class ReusingLinearSolver(LinearSolverDefaults):
+    """For solvers whose factorisations have ``refactorize(A)`` (every built-in one)."""
+
+    def refactorize(self, factorization: Any, A: Any) -> Factorization:
+        return factorization.refactorize(A)
 
 
 @runtime_checkable
@@ -153,6 +217,10 @@ class ReducedModel:
     masters: np.ndarray
 
 
+class ReductionDefaults(PluginDefaults):
+    """Optional abilities of a model reduction (validation only)."""
+
+
 @runtime_checkable
 class Reduction(Protocol):
     """Reduce K, M (N×N, free DOF) to the plugin's ``n_retained`` coordinates."""
@@ -162,3 +230,12 @@ class Reduction(Protocol):
         """Reduce; ``interface`` (optional DOF indices) are the physical DOF a component-mode
         method must keep (e.g. the DOF of the nodes where links meet or loads act)."""
         ...
+
+
+#: plugin kind → (required protocol, class of optional abilities with their defaults)
+PLUGIN_KINDS: dict[str, tuple[type, type]] = {
+    "ik": (PositionIK, PositionIKDefaults),
+    "rates": (RateSolver, RateSolverDefaults),
+    "linsolver": (LinearSolver, LinearSolverDefaults),
+    "reduction": (Reduction, ReductionDefaults),
+}

@@ -13,17 +13,22 @@ in the plugin package's ``pyproject.toml``::
 
 from __future__ import annotations
 
+import importlib
 import importlib.metadata
+import inspect
 from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
+import yaml
 from hydra.core.config_store import ConfigStore
 
 from .errors import ConfigError, PluginNotFound
+from .protocols import PLUGIN_KINDS
+from .schema import check_keys, did_you_mean
 
 ENTRY_POINT_GROUP = "flexarm.plugins"
-PLUGIN_GROUPS = ("ik", "rates", "linsolver", "reduction")
+PLUGIN_GROUPS = tuple(PLUGIN_KINDS)
 CONFIG_DIR = Path(__file__).resolve().parents[1] / "configs"
 
 
@@ -66,39 +71,102 @@ def available(group: str) -> list[str]:
     return sorted(names)
 
 
-def instantiate_plugin(group: str, cfg: Mapping[str, Any], protocol: type,
-                       reserved: tuple[str, ...] = ()) -> Any:
-    """Build the plugin of ``group`` from its config node and check it implements ``protocol``.
+def registered_targets(group: str) -> dict[str, str]:
+    """``_target_`` strings a config of ``group`` may name → the plugin name: the targets of
+    the built-in YAML files and the entry points of the group. Nothing else is ever imported."""
+    out: dict[str, str] = {}
+    for path in sorted((CONFIG_DIR / group).glob("*.yaml")):
+        target = (yaml.safe_load(path.read_text()) or {}).get("_target_")
+        if target:
+            out[str(target)] = path.stem
+    for ep in _entry_points():
+        kind, _, name = ep.name.partition(".")
+        if kind == group and name:
+            module, _, attr = ep.value.partition(":")
+            out[f"{module}.{attr}" if attr else module] = name
+    return out
 
-    Args:
-        reserved: keys of the node that are options of the pipeline, not constructor arguments.
+
+def _plugin_class(group: str, target: str) -> type:
+    """The registered class ``target`` of ``group``, with the kind's optional abilities mixed
+    in when it does not derive from them; refused (never imported) when not registered."""
+    targets = registered_targets(group)
+    if target not in targets:
+        raise PluginNotFound(
+            f"{group}._target_={target!r} is not a registered {group} plugin"
+            f"{did_you_mean(target, targets)}; a config may only name the plugins of its kind "
+            f"({', '.join(sorted(targets))}). Available {group} plugins: "
+            f"{', '.join(available(group))}. Register a third-party class through the "
+            f"'{ENTRY_POINT_GROUP}' entry-point group.")
+    module, _, attr = target.rpartition(".")
+    try:
+        cls = getattr(importlib.import_module(module), attr)
+    except (ImportError, AttributeError) as exc:
+        raise PluginNotFound(f"{group}: cannot load plugin {target!r} ({exc}). Available "
+                             f"{group} plugins: {', '.join(available(group))}.") from None
+    if not isinstance(cls, type):
+        raise ConfigError(f"{group}: {target!r} is not a class.")
+    defaults = PLUGIN_KINDS[group][1]
+    return cls if issubclass(cls, defaults) else type(cls.__name__, (cls, defaults), {})
+
+
+def _constructor_keywords(cls: type) -> list[str] | None:
+    """Keyword arguments of ``cls``'s constructor, following ``**kwargs`` passed on to base
+    classes; ``None`` when some ``__init__`` takes arbitrary keywords of its own."""
+    names: list[str] = []
+    for klass in cls.__mro__:
+        if "__init__" not in vars(klass) or klass is object:
+            continue
+        params = inspect.signature(vars(klass)["__init__"]).parameters
+        names += [n for n, p in params.items() if n != "self"
+                  and p.kind in (p.KEYWORD_ONLY, p.POSITIONAL_OR_KEYWORD)]
+        if not any(p.kind is p.VAR_KEYWORD for p in params.values()):
+            return names
+    return None if names else []
+
+
+def _check_arguments(group: str, cls: type, kwargs: Mapping[str, Any]) -> None:
+    """Refuse keyword arguments the constructor does not take (with a "did you mean")."""
+    accepted = _constructor_keywords(cls)
+    if accepted is not None:
+        check_keys(kwargs, accepted, group)
+
+
+def instantiate_plugin(group: str, cfg: Mapping[str, Any], protocol: type | None = None,
+                       reserved: tuple[str, ...] = ()) -> Any:
+    """Build the plugin of ``group`` from its config node, check it implements the kind's
+    protocol and validate its arguments (:meth:`~pipeline.protocols.PluginDefaults.validate`).
+
+    ``_target_`` must be a registered class of ``group`` (:func:`registered_targets`); it is
+    refused before anything is imported or called otherwise. The other keys of the node are the
+    constructor's keyword arguments (except ``reserved`` ones, options read by the caller).
 
     Raises:
-        PluginNotFound: ``_target_`` missing or not importable (lists the available names).
-        ConfigError: the constructor rejects the arguments.
+        PluginNotFound: ``_target_`` missing, not registered or not importable.
+        ConfigError: unknown or rejected constructor arguments, or a failed validation.
     """
-    from hydra.errors import InstantiationException
-    from hydra.utils import instantiate
-    from omegaconf import OmegaConf
+    node = dict(cfg) if isinstance(cfg, Mapping) else {}
+    if not isinstance(cfg, dict):
+        from omegaconf import DictConfig, OmegaConf
 
-    node = OmegaConf.to_container(cfg, resolve=True) if not isinstance(cfg, dict) else dict(cfg)
-    for key in reserved:
-        node.pop(key, None)
-    target = node.get("_target_")
+        if isinstance(cfg, DictConfig):
+            node = OmegaConf.to_container(cfg, resolve=True)  # type: ignore[assignment]
+    target = node.pop("_target_", None)
     if not target:
         raise PluginNotFound(f"{group}: the selected config has no _target_; available "
                              f"{group} plugins: {', '.join(available(group))}.")
+    kwargs = {k: v for k, v in node.items() if not k.startswith("_") and k not in reserved}
+    cls = _plugin_class(group, str(target))
+    _check_arguments(group, cls, kwargs)
     try:
-        plugin = instantiate(node, _convert_="all")
-    except InstantiationException as exc:
-        cause = exc.__cause__ or exc
-        if isinstance(cause, (ImportError, AttributeError)) or "Error locating target" in str(exc):
-            raise PluginNotFound(f"{group}: cannot load plugin {target!r} ({cause}). Available "
-                                 f"{group} plugins: {', '.join(available(group))}.") from None
-        if isinstance(cause, ConfigError):
-            raise cause from None
-        raise ConfigError(f"{group}: plugin {target!r} rejects its config: {cause}") from None
+        plugin = cls(**kwargs)
+    except ConfigError:
+        raise
+    except (TypeError, ValueError) as exc:
+        raise ConfigError(f"{group}: plugin {target!r} rejects its config: {exc}") from None
+    protocol = protocol or PLUGIN_KINDS[group][0]
     if not isinstance(plugin, protocol):
         raise ConfigError(f"{group}: {target!r} does not implement {protocol.__name__} "
                           f"(see pipeline/protocols.py).")
+    plugin.validate()
     return plugin

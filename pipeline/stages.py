@@ -1,12 +1,14 @@
-"""The stages of a run: each reads plain data from the :class:`RunContext`, computes, and adds
-its arrays to the :class:`ResultData` under its result-store paths.
+"""The stages of a run: each reads the typed :class:`Plan` and the outputs of earlier stages
+(:class:`RunContext`), computes, and adds its arrays to the :class:`ResultData`.
 
-A stage declares what it reads and which result paths it writes (Drake-style), so the flow of a
-run can be read here in one place. Only the runner touches files.
+A stage declares the result paths it writes (derived from its path tables) and the earlier
+outputs it needs; the runner skips a stage whose inputs are missing or failed (saying why) and
+checks after each stage that it wrote exactly what it declared. Only the runner touches files.
 """
 
 from __future__ import annotations
 
+import fnmatch
 from collections.abc import Callable
 from dataclasses import dataclass
 
@@ -22,17 +24,36 @@ from .store.hdf5 import ResultData
 
 @dataclass(frozen=True)
 class Stage:
-    """A pipeline stage: ``run(ctx, plan, data)`` fills ``ctx`` and ``data``."""
+    """A pipeline stage.
+
+    Attributes:
+        name: stage name (``stages=[…]``).
+        run: ``run(plan, ctx, data)`` fills ``ctx`` (its typed output) and ``data``.
+        writes: result paths it always writes (``*`` matches a method name).
+        may_write: result paths it writes only in some runs (e.g. rates of timed tasks).
+        blocked: ``blocked(plan, ctx)`` → why the stage cannot run on what the earlier stages
+            produced (``None``: it can).
+    """
 
     name: str
-    reads: tuple[str, ...]
+    run: Callable[[Plan, RunContext, ResultData], None]
     writes: tuple[str, ...]
-    run: Callable[[RunContext, Plan, ResultData], None]
+    may_write: tuple[str, ...] = ()
+    blocked: Callable[[Plan, RunContext], str | None] = lambda plan, ctx: None
+
+    def check_writes(self, written: set[str]) -> None:
+        """Raise :class:`StageError` when the paths written differ from the declaration."""
+        declared = (*self.writes, *self.may_write)
+        extra = sorted(p for p in written if not any(fnmatch.fnmatch(p, d) for d in declared))
+        missing = sorted(d for d in self.writes if not any(fnmatch.fnmatch(p, d) for p in written))
+        if extra or missing:
+            raise StageError(f"stage {self.name!r} broke its declaration: undeclared paths "
+                             f"{extra}, missing paths {missing} (a bug; see pipeline/stages.py).")
 
 
-def store_robot(ctx: RunContext, data: ResultData) -> None:
+def store_robot(plan: Plan, data: ResultData) -> None:
     """``/robot``: name, joint types and limits (and the DH table of DH robots)."""
-    r = ctx.robot
+    r = plan.robot
     data.set_attrs("/robot", name=r.name, n_joints=r.n, source=r.source,
                    convention=r.dh.convention if r.dh is not None else "urdf")
     data.add("/robot/joint_types", np.array(list(r.joint_types), dtype=object), "")
@@ -43,12 +64,15 @@ def store_robot(ctx: RunContext, data: ResultData) -> None:
         data.add("/robot/dh", r.dh.as_array(), "rad,m,m,rad (alpha, a, d, theta)")
 
 
-def run_task(ctx: RunContext, plan: Plan, data: ResultData) -> None:
+# ----------------------------------------------------------------------------- task
+TASK_PATHS = {"/task/t": "s", "/task/position": "m"}
+
+
+def run_task(plan: Plan, ctx: RunContext, data: ResultData) -> None:
     """Task samples (built and checked by the plan) into ``/task``."""
     s = plan.samples
-    ctx.samples = s
-    data.add("/task/t", s.t, "s")
-    data.add("/task/position", s.position, "m")
+    for path, units in TASK_PATHS.items():
+        data.add(path, getattr(s, path.rsplit("/", 1)[1]), units)
     lin_ang = "m/s (rows 0-2), rad/s (rows 3-5)" if s.task_dim == 6 else "m/s"
     data.add("/task/velocity", s.velocity, lin_ang)
     data.add("/task/acceleration", s.acceleration, lin_ang.replace("/s", "/s^2"))
@@ -59,112 +83,142 @@ def run_task(ctx: RunContext, plan: Plan, data: ResultData) -> None:
         data.add("/task/labels", np.array(s.labels, dtype=object), "")
 
 
+# ----------------------------------------------------------------------------- kinematics
 # result path → (field of the IKTrack / RateHistory, units)
 IK_PATHS = {"/kinematics/q": ("q", "rad|m (per joint type)"),
             "/kinematics/residual": ("residual", "m"),
             "/kinematics/iterations": ("iterations", "1"),
             "/kinematics/success": ("success", "1"),
-            "/kinematics/solve_time_s": ("solve_time_s", "s")}
+            "/kinematics/solve_time_s": ("solve_time_s", "s"),
+            "/kinematics/messages": ("messages", "")}
 RATE_PATHS = {"/kinematics/qd": ("qd", "rad/s|m/s"),
               "/kinematics/qdd": ("qdd", "rad/s^2|m/s^2"),
               "/kinematics/residual_velocity": ("residual_velocity", "m/s"),
               "/kinematics/residual_acceleration": ("residual_acceleration", "m/s^2"),
               "/kinematics/rates_success": ("success", "1"),
               "/kinematics/rates_solve_time_s": ("solve_time_s", "s")}
+POSE_PATH = "/kinematics/tool_pose"
 
 
 def _add_fields(data: ResultData, result: object, paths: dict[str, tuple[str, str]]) -> None:
     for path, (field_name, units) in paths.items():
-        data.add(path, getattr(result, field_name), units)
+        value = getattr(result, field_name)
+        data.add(path, np.array(value, dtype=object) if isinstance(value, list) else value, units)
 
 
-def run_kinematics(ctx: RunContext, plan: Plan, data: ResultData) -> None:
-    """Position IK along the task, then velocities and accelerations (timed tasks)."""
+def _failure_summary(what: str, failed: np.ndarray, total: int, messages: list[str],
+                     residual: np.ndarray, units: str) -> str:
+    lines = "; ".join(f"sample {k} ({messages[k]}, residual {residual[k]:.3g} {units})"
+                      for k in failed[:5])
+    return f"{what} failed at {failed.size} of {total} task samples: {lines}" \
+           f"{' …' if failed.size > 5 else ''}"
+
+
+def run_kinematics(plan: Plan, ctx: RunContext, data: ResultData) -> None:
+    """Position IK along the task, then velocities and accelerations (timed tasks, only when
+    every sample has a position solution)."""
     from .ik.tracking import track
 
-    opts = plan.ik_options
+    opts, samples, robot = plan.tracking, plan.samples, plan.robot
     # An untimed track over the first samples, so that loading/compiling the JIT kernels is
     # not counted in the solve times.
-    track(ctx.robot, plan.ik, ctx.samples.head(8), seed=opts.seed, previous=opts.previous,
+    track(robot, plan.ik, samples.head(8), seed=opts.seed, previous=opts.previous,
           multistart=opts.multistart)
     with progress_bar("kinematics: position IK", ctx.progress) as cb:
-        ik = track(ctx.robot, plan.ik, ctx.samples, seed=opts.seed, previous=opts.previous,
+        ik = track(robot, plan.ik, samples, seed=opts.seed, previous=opts.previous,
                    stop_on_failure=opts.stop_on_failure, progress=cb, multistart=opts.multistart)
     ctx.ik = ik
     _add_fields(data, ik, IK_PATHS)
-    data.add("/kinematics/messages", np.array(ik.messages, dtype=object), "")
-    if plan.rates is not None and bool(np.all(ik.success)):
+    failed = np.flatnonzero(~np.asarray(ik.success))
+    if failed.size:
+        ctx.failures["kinematics"] = int(failed.size)
+        ctx.notes["kinematics"] = _failure_summary(
+            "position IK", failed, len(ik.success), ik.messages, ik.residual, "m") + (
+            ". Move the task inside the robot's reach and limits (robot.workpieces.* placement) "
+            "or change ik.seed; allow_unreachable=true continues with the reachable samples.")
+    if plan.rates is not None and not failed.size:
         from .rates.analysis import rate_analysis
 
         warm = min(len(ik.q), 8)  # untimed, as for the IK above
-        rate_analysis(ctx.robot, plan.rates, ctx.samples.head(warm), ik.q[:warm], plan.rate_options)
+        rate_analysis(robot, plan.rates, samples.head(warm), ik.q[:warm], plan.rate_options)
         with progress_bar("kinematics: rates", ctx.progress) as cb:
-            rates = rate_analysis(ctx.robot, plan.rates, ctx.samples, ik.q, plan.rate_options,
+            rates = rate_analysis(robot, plan.rates, samples, ik.q, plan.rate_options,
                                   progress=cb)
         ctx.rates = rates
         _add_fields(data, rates, RATE_PATHS)
-    d = kinematics.make_data(ctx.robot)
-    poses = np.array([kinematics.tool_pose(ctx.robot, d, q) for q in ik.q])
-    data.add("/kinematics/tool_pose", poses, "m (4x4 homogeneous)")
-    ctx.outputs["tool_pose"] = poses
-    failed = np.flatnonzero(~np.asarray(ik.success))
-    if failed.size and not ctx.cfg.get("allow_unreachable", False):
-        lines = "; ".join(f"sample {k} ({ik.messages[k]}, residual {ik.residual[k]:.3g} m)"
-                          for k in failed[:5])
-        raise StageError(
-            f"position IK failed at {failed.size} of {len(ik.success)} task samples: {lines}"
-            f"{' …' if failed.size > 5 else ''}. The file marks each sample in "
-            "/kinematics/success. Move the task inside the robot's reach and limits (e.g. "
-            "robot.workpieces.* placement), change ik.seed, or set allow_unreachable=true to "
-            "continue with the reachable samples.")
+        bad = np.flatnonzero(~np.asarray(rates.success))
+        if bad.size:
+            ctx.failures["rates"] = int(bad.size)
+            ctx.notes["rates"] = _failure_summary(
+                "the rate solve", bad, len(rates.success), rates.messages,
+                rates.residual_velocity, "m/s") + (" (joint-rate or acceleration limits too "
+                                                   "tight for the task, or a singularity)")
+    elif plan.rates is not None:
+        ctx.notes["rates"] = "rates not computed: position IK failed at some samples"
+    d = kinematics.make_data(robot)
+    poses = np.array([kinematics.tool_pose(robot, d, q) for q in ik.q])
+    data.add(POSE_PATH, poses, "m (4x4 homogeneous)")
+    ctx.tool_pose = poses
 
 
-STAGES: dict[str, Stage] = {
-    "task": Stage("task", ("task config",), ("/task/*",), run_task),
-    "kinematics": Stage("kinematics", ("/task", "ik", "rates"),
-                        (*IK_PATHS, *RATE_PATHS, "/kinematics/messages",
-                         "/kinematics/tool_pose"), run_kinematics),
-}
+def _ik_failed(plan: Plan, ctx: RunContext) -> str | None:
+    if ctx.ik is None:
+        return "the kinematics stage did not run"
+    if "kinematics" in ctx.failures and not plan.options.allow_unreachable:
+        return "position IK failed at some task samples (allow_unreachable=true uses the others)"
+    if not np.any(ctx.ik.success):
+        return "position IK failed at every task sample"
+    return None
+
+
+def _rates_failed(plan: Plan, ctx: RunContext) -> str | None:
+    why = _ik_failed(plan, ctx)
+    if why:
+        return why
+    if ctx.rates is None:
+        return "joint rates were not computed (position IK failed at some samples)"
+    if "rates" in ctx.failures:
+        return (f"the rate solve failed at {ctx.failures['rates']} samples; the loads would be "
+                "wrong (see /kinematics/rates_success)")
+    return None
 
 
 # ----------------------------------------------------------------------------- FE stages
-def _reference_configurations(ctx: RunContext) -> np.ndarray:
-    """The configurations the modal stage analyses: every (or every k-th) task sample."""
+def reference_configurations(plan: Plan, ctx: RunContext) -> np.ndarray:
+    """The configurations the modal stage analyses: the successful task samples, evenly
+    subsampled to ``modal.max_configs``."""
     q = ctx.ik.q[np.asarray(ctx.ik.success, bool)]
-    limit = ctx.cfg.get("modal", {}).get("max_configs")
-    if limit and len(q) > int(limit):
-        q = q[np.linspace(0, len(q) - 1, int(limit)).round().astype(int)]
+    limit = plan.options.modal.max_configs
+    if limit and len(q) > limit:
+        q = q[np.linspace(0, len(q) - 1, limit).round().astype(int)]
     return q
 
 
-def _structure(ctx: RunContext):
-    if ctx.structure is None:
-        from .fe.structure import structure_from_config
-
-        ctx.structure = structure_from_config(ctx.cfg["structure"], ctx.robot)
-    return ctx.structure
+FE_PATHS = ("/fe/nodes", "/fe/elements", "/fe/free_dofs", "/fe/K", "/fe/M")
 
 
-def _store_reference_fe(ctx: RunContext, data: ResultData, q0: np.ndarray) -> object:
+def _store_reference_fe(plan: Plan, ctx: RunContext, data: ResultData) -> None:
     from .fe.assembly import assemble
 
-    fe = assemble(_structure(ctx), q0)
+    fe = assemble(plan.structure, reference_configurations(plan, ctx)[0])
     data.add("/fe/nodes", fe.nodes, "m")
     data.add("/fe/elements", fe.elements, "1 (node indices)")
     data.add("/fe/free_dofs", fe.free_dofs, "1 (global DOF indices)")
     data.add_sparse("/fe/K", fe.K, "N/m, N, N*m (per DOF pair)")
     data.add_sparse("/fe/M", fe.M, "kg, kg*m, kg*m^2 (per DOF pair)")
-    data.set_attrs("/fe", n_free_dofs=int(fe.K.shape[0]), structure=_structure(ctx).name)
-    return fe
+    data.set_attrs("/fe", n_free_dofs=int(fe.K.shape[0]), structure=plan.structure.name)
+    ctx.fe_reference = fe
 
 
-def run_modal(ctx: RunContext, plan: Plan, data: ResultData) -> None:
+MODAL_PATHS = ("/modal/frequencies_hz", "/modal/tip", "/modal/q")
+
+
+def run_modal(plan: Plan, ctx: RunContext, data: ResultData) -> None:
     """Natural frequencies at the task's configurations (``/modal``) and the reference FE model."""
     from .fe.stages import modal_stage
 
-    configs = _reference_configurations(ctx)
-    ctx.outputs["fe_reference"] = _store_reference_fe(ctx, data, configs[0])
-    n_modes = int(ctx.cfg.get("modal", {}).get("n_modes", 6))
+    configs = reference_configurations(plan, ctx)
+    _store_reference_fe(plan, ctx, data)
     with progress_bar("modal", ctx.progress) as cb:
         done = [0]
 
@@ -172,40 +226,41 @@ def run_modal(ctx: RunContext, plan: Plan, data: ResultData) -> None:
             done[0] += increment
             cb(done[0], len(configs)) if cb else None
 
-        res = modal_stage(ctx.robot, _structure(ctx), configs, n_modes=n_modes, progress=step)
-    ctx.outputs["modal"] = res
+        res = modal_stage(plan.robot, plan.structure, configs,
+                          n_modes=plan.options.modal.n_modes, progress=step)
+    ctx.modal = res
     data.add("/modal/frequencies_hz", res.frequencies_hz, "Hz")
     data.add("/modal/tip", res.tip, "m")
     data.add("/modal/q", configs, "rad|m")
 
 
-def run_reduction(ctx: RunContext, plan: Plan, data: ResultData) -> None:
+def run_reduction(plan: Plan, ctx: RunContext, data: ResultData) -> None:
     """Reduced models of the reference configuration and their frequencies (``/reduction``)."""
     from .fe.modal import natural_frequencies
 
-    fe = ctx.outputs.get("fe_reference") or _store_reference_fe(
-        ctx, data, _reference_configurations(ctx)[0])
-    n_modes = int(ctx.cfg.get("modal", {}).get("n_modes", 6))
-    sizes, freqs = [], []
-    for n_retained, plugin in plan.reduction:
+    if ctx.fe_reference is None:
+        _store_reference_fe(plan, ctx, data)
+    fe, n_modes = ctx.fe_reference, plan.options.modal.n_modes
+    freqs = []
+    for plugin in plan.reductions.plugins:
         red = plugin.reduce(fe.K, fe.M)
         k = min(n_modes, red.K.shape[0])
         f, _ = natural_frequencies(red.K, red.M, n_modes=k, method="dense")
-        sizes.append(n_retained)
         freqs.append(np.pad(f, (0, n_modes - k), constant_values=np.nan))
-    base = f"/reduction/{plan.reduction_name}"
-    data.add(f"{base}/n_retained", np.array(sizes), "1")
+    base = f"/reduction/{plan.reductions.name}"
+    data.add(f"{base}/n_retained", np.array(plan.reductions.sizes), "1")
     data.add(f"{base}/frequencies_hz", np.array(freqs), "Hz (NaN where fewer coordinates than modes)")
 
 
-def _joint_motion_at(ctx: RunContext, t: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def _joint_motion_at(plan: Plan, ctx: RunContext,
+                     t: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """q, q̇, q̈ (len(t), n) at times ``t``: piecewise quintic Hermite interpolation of the
     kinematic solution (matches q, q̇, q̈ at every task sample)."""
     from scipy.interpolate import BPoly
 
-    s, q, qd, qdd = ctx.samples, ctx.ik.q, ctx.rates.qd, ctx.rates.qdd
-    out = np.empty((3, len(t), ctx.robot.n))
-    for j in range(ctx.robot.n):
+    s, q, qd, qdd = plan.samples, ctx.ik.q, ctx.rates.qd, ctx.rates.qdd
+    out = np.empty((3, len(t), plan.robot.n))
+    for j in range(plan.robot.n):
         poly = BPoly.from_derivatives(s.t, np.column_stack([q[:, j], qd[:, j], qdd[:, j]]))
         for d in range(3):
             out[d, :, j] = poly.derivative(d)(t) if d else poly(t)
@@ -220,51 +275,51 @@ def _warm_up_linsolver(solver) -> None:
     a = sp.csr_matrix(np.array([[4.0, -1.0, 0.0], [-1.0, 4.0, -1.0], [0.0, -1.0, 4.0]]))
     fact = solver.factorize(a)
     fact.solve(np.ones(3))
-    if hasattr(fact, "refactorize"):
-        fact.refactorize(a).solve(np.ones(3))
+    solver.refactorize(fact, a).solve(np.ones(3))
 
 
-def run_transient(ctx: RunContext, plan: Plan, data: ResultData) -> None:
+TRANSIENT_PATHS = ("/transient/t", "/transient/tip_displacement", "/transient/q")
+
+
+def transient_times(plan: Plan) -> np.ndarray:
+    """The Newmark step times (s): ``transient.dt`` apart from the task's start."""
+    opts = plan.options.transient
+    t0, t1 = float(plan.samples.t[0]), float(plan.samples.t[-1])
+    n_steps = opts.n_steps or int(np.floor((t1 - t0) / opts.dt + 1e-9))
+    if t0 + n_steps * opts.dt > t1 + 1e-9:
+        raise StageError(f"transient.n_steps={n_steps} with dt={opts.dt} s runs past the task's "
+                         f"end ({t1 - t0:.4g} s); lower n_steps or dt.")
+    return t0 + opts.dt * np.arange(n_steps + 1)
+
+
+def run_transient(plan: Plan, ctx: RunContext, data: ResultData) -> None:
     """Newmark response of the flexible arm to gravity and inertia loads along the task."""
     from .fe.stages import transient_stage
 
-    if ctx.rates is None:
-        raise StageError("transient needs joint rates and accelerations from the kinematics "
-                         "stage, which did not produce them (see /kinematics/success).")
-    opts = ctx.cfg.get("transient", {})
-    dt = float(opts.get("dt", 0.01495))
-    t0, t1 = float(ctx.samples.t[0]), float(ctx.samples.t[-1])
-    n_steps = opts.get("n_steps") or int(np.floor((t1 - t0) / dt + 1e-9))
-    if t0 + n_steps * dt > t1 + 1e-9:
-        raise StageError(f"transient.n_steps={n_steps} with dt={dt} s runs past the task's end "
-                         f"({t1 - t0:.4g} s); lower n_steps or dt.")
-    t = t0 + dt * np.arange(n_steps + 1)
-    q, qd, qdd = _joint_motion_at(ctx, t)
+    opts = plan.options.transient
+    t = transient_times(plan)
+    q, qd, qdd = _joint_motion_at(plan, ctx, t)
     _warm_up_linsolver(plan.linsolver)
-    res = transient_stage(ctx.robot, _structure(ctx), t, q, qd, qdd, plan.linsolver,
-                          beta=float(opts.get("beta", 0.25)), gamma=float(opts.get("gamma", 0.5)),
-                          damping=opts.get("damping"),
-                          update_matrices=bool(opts.get("update_matrices", True)),
-                          gravity=bool(opts.get("gravity", True)),
-                          inertia=bool(opts.get("inertia", True)),
-                          load_fit_degree=opts.get("load_fit_degree"),
-                          initial=str(opts.get("initial", "rest")))
-    ctx.outputs["transient"] = res
+    res = transient_stage(plan.robot, plan.structure, t, q, qd, qdd, plan.linsolver,
+                          beta=opts.beta, gamma=opts.gamma, damping=opts.damping,
+                          update_matrices=opts.update_matrices, gravity=opts.gravity,
+                          inertia=opts.inertia, load_fit_degree=opts.load_fit_degree,
+                          initial=opts.initial)
+    ctx.transient = res
     data.add("/transient/t", res.t, "s")
     data.add("/transient/tip_displacement", res.tip_displacement, "m")
     data.add("/transient/q", q, "rad|m")
-    data.set_attrs("/transient", dt=dt, n_steps=int(n_steps), beta=float(opts.get("beta", 0.25)),
-                   gamma=float(opts.get("gamma", 0.5)))
+    data.set_attrs("/transient", dt=opts.dt, n_steps=len(t) - 1, beta=opts.beta,
+                   gamma=opts.gamma)
 
 
-STAGES.update({
-    "modal": Stage("modal", ("/kinematics/q", "structure"),
-                   ("/fe/nodes", "/fe/elements", "/fe/K", "/fe/M", "/modal/frequencies_hz",
-                    "/modal/tip"), run_modal),
-    "reduction": Stage("reduction", ("/fe/K", "/fe/M", "reduction"),
-                       ("/reduction/<method>/n_retained", "/reduction/<method>/frequencies_hz"),
-                       run_reduction),
-    "transient": Stage("transient", ("/kinematics/q", "/kinematics/qd", "/kinematics/qdd",
-                                     "structure", "linsolver"),
-                       ("/transient/t", "/transient/tip_displacement"), run_transient),
-})
+STAGES: dict[str, Stage] = {
+    "task": Stage("task", run_task, (*TASK_PATHS, "/task/velocity", "/task/acceleration"),
+                  ("/task/rotation", "/task/labels")),
+    "kinematics": Stage("kinematics", run_kinematics, (*IK_PATHS, POSE_PATH), tuple(RATE_PATHS)),
+    "modal": Stage("modal", run_modal, (*FE_PATHS, *MODAL_PATHS), blocked=_ik_failed),
+    "reduction": Stage("reduction", run_reduction, ("/reduction/*/n_retained",
+                                                    "/reduction/*/frequencies_hz"),
+                       FE_PATHS, blocked=_ik_failed),
+    "transient": Stage("transient", run_transient, TRANSIENT_PATHS, blocked=_rates_failed),
+}

@@ -23,7 +23,7 @@ from .conftest import BUILTIN_ROBOTS
 def test_builtin_robot_solves_reference_task(robot, task):
     cfg = compose_config([f"robot={robot}", f"task={task}", "stages=[kinematics]"])
     plan = make_plan(cfg)
-    r, s, opts = plan.robot, plan.samples, plan.ik_options
+    r, s, opts = plan.robot, plan.samples, plan.tracking
     ik = track(r, plan.ik, s, seed=opts.seed, previous=opts.previous, multistart=opts.multistart)
     assert ik.success.all(), [m for m, ok in zip(ik.messages, ik.success) if not ok][:3]
     data = kin.make_data(r)

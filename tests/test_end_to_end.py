@@ -3,6 +3,8 @@ transient over the first plate side, and an unreachable task marked as failed.""
 
 from __future__ import annotations
 
+import json
+
 import h5py
 import numpy as np
 import pytest
@@ -44,12 +46,23 @@ def test_t3r3_transient_over_the_first_plate_side(tmp_path):
             assert f["/timing"].attrs[key] >= 0
 
 
-def test_unreachable_task_point_fails_the_run_and_marks_the_sample(tmp_path):
+def test_target_beyond_reach_is_refused_before_any_stage(tmp_path):
     res = flexarm(tmp_path, "robot=t3r3", "task=pose", "task.position=[4.0,0.0,0.5]",
                   "stages=[kinematics]")
-    assert res.returncode == 1
+    assert res.returncode == 2
+    assert "out of the reach of robot t3r3" in res.stderr and "Traceback" not in res.stderr
+    assert not (tmp_path / "run" / "result.h5").exists()
+
+
+def test_unreachable_task_point_gives_a_partial_result_and_marks_the_sample(tmp_path):
+    # inside the reach sphere but in the workspace hole (|L2 - L3| = 0.495 m around the shoulder)
+    res = flexarm(tmp_path, "robot=t3r3", "task=pose", "task.position=[0.2,0.0,0.1]",
+                  "stages=[kinematics]")
+    assert res.returncode == 3
     assert "position IK failed at 1 of 1" in res.stderr and "Traceback" not in res.stderr
     with h5py.File(tmp_path / "run" / "result.h5") as f:
-        assert f.attrs["status"] == "failed" and "kinematics" in f.attrs["error"]
+        assert f.attrs["status"] == "partial"
+        assert json.loads(f.attrs["failed_samples"]) == {"kinematics": 1}
+        assert "position IK failed" in json.loads(f.attrs["notes"])["kinematics"]
         assert not f["/kinematics/success"][0]
         assert f["/kinematics/residual"][0] > 0.1

@@ -123,7 +123,7 @@ def test_every_installed_backend_builds(robots, backend):
     ({"speed_limit": 0}, "speed_limit"),
     ({"speed_limit_joints": [0, 9]}, "speed_limit_joints"),
     ({"regularization": 0.0}, "regularization"),
-    ({"no_such_argument": 1}, "rejects its config"),
+    ({"no_such_argument": 1}, "no_such_argument: unknown key"),
 ])
 def test_config_errors(robots, changes, match):
     with pytest.raises(ConfigError, match=match):

@@ -2,7 +2,7 @@
 _target_: flexarm.plugins.rates.lsm.LSMRateSolver
 rank_tol: 1.0e-12
 residual_tol: 1.0e-9
-# Pipeline options of the rates group (popped before instantiation; SI units):
+# Problem options (keyword arguments of every rate plugin, pipeline/rates/plugin_base.py; SI):
 use_rate_limits: true       # |qd| <= robot.max_velocity, |qdd| <= robot.max_acceleration
 use_position_limits: true   # bounds from the joint-position limits over the next step
 dt: null                    # s, step of those bounds; null = the task sample spacing

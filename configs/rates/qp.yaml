@@ -7,7 +7,7 @@ residual_tol: 1.0e-9        # success: |J x - b| <= residual_tol (1 + |b|)
 tolerance: 1.0e-10          # feasibility tolerance of the own solver
 backend_options: null       # extra keyword arguments for qpsolvers.solve_problem
 polish: true                # finish each qpsolvers round with the exact KKT point of its active set
-# Pipeline options of the rates group (popped before instantiation; SI units):
+# Problem options (keyword arguments of every rate plugin, pipeline/rates/plugin_base.py; SI):
 use_rate_limits: true       # |qd| <= robot.max_velocity, |qdd| <= robot.max_acceleration
 use_position_limits: true   # bounds from the joint-position limits over the next step
 dt: null                    # s, step of those bounds; null = the task sample spacing

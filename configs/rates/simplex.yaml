@@ -3,7 +3,7 @@ _target_: flexarm.plugins.rates.simplex.SimplexRateSolver
 delta: 1.0e-6               # relative to max |J_ij|; selects a solution of redundant arms
 max_iter: 0                 # pivot limit; 0 = automatic
 residual_tol: 1.0e-9
-# Pipeline options of the rates group (popped before instantiation; SI units):
+# Problem options (keyword arguments of every rate plugin, pipeline/rates/plugin_base.py; SI):
 use_rate_limits: true       # |qd| <= robot.max_velocity, |qdd| <= robot.max_acceleration
 use_position_limits: true   # bounds from the joint-position limits over the next step
 dt: null                    # s, step of those bounds; null = the task sample spacing

@@ -7,7 +7,7 @@ move_limit: null            # initial move limit (units of x); null = automatic
 curvature: true             # add the constraint curvature to each subproblem
 start: null                 # starting rates (n numbers, SI); null = x_ref (0)
 residual_tol: 1.0e-9
-# Pipeline options of the rates group (popped before instantiation; SI units):
+# Problem options (keyword arguments of every rate plugin, pipeline/rates/plugin_base.py; SI):
 use_rate_limits: true       # |qd| <= robot.max_velocity, |qdd| <= robot.max_acceleration
 use_position_limits: true   # bounds from the joint-position limits over the next step
 dt: null                    # s, step of those bounds; null = the task sample spacing

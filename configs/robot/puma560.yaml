@@ -12,7 +12,7 @@ dh:
 joint_types: [R, R, R, R, R, R]
 lower: [-160, -225, -45, -110, -100, -266]
 upper: [160, 45, 225, 170, 100, 266]
-max_velocity: [400, 400, 400, 600, 600, 600]   # deg/s (m/s for P), project choice: above what the reference tasks need
+max_velocity: [500, 500, 500, 600, 600, 600]   # deg/s, project choice: above what the reference tasks need (stepped shaft: 335 deg/s on joint 1; 400 clipped one acceleration through the end-of-step rate bound)
 max_acceleration: [4000, 4000, 4000, 6000, 6000, 6000]   # deg/s^2 (m/s^2 for P), project choice
 position_joints: 3
 seed: [0, -45, 135, 0, 0, 0]

@@ -21,7 +21,7 @@ import numpy as np
 import scipy.sparse as sp
 
 from ..errors import ConfigError
-from ..protocols import Factorization, LinearSolver
+from ..protocols import Factorization, LinearSolver, refactorize
 
 Matrices = tuple  # (M, K), dense or sparse
 
@@ -90,9 +90,8 @@ class _Stepper:
     def factor(self, A) -> Factorization:
         key = A.data if sp.issparse(A) else np.asarray(A)
         if self.fact is None or key.shape != self.key.shape or not np.array_equal(key, self.key):
-            if self.fact is not None and hasattr(self.fact, "refactorize") \
-                    and self.key.shape == key.shape:
-                self.fact = self.fact.refactorize(A)   # optional: reuse symbolic work
+            if self.fact is not None and self.key.shape == key.shape:
+                self.fact = refactorize(self.solver, self.fact, A)   # reuse symbolic work
             else:
                 self.fact = self.solver.factorize(A)
             self.key = key.copy()

@@ -1,8 +1,9 @@
 """Build the rate solver and its :class:`~pipeline.rates.problem.RateOptions` from the config.
 
-The ``rates`` group node holds the plugin (``_target_`` plus its keyword arguments) and these
-pipeline options, which are popped before instantiation (units SI, since rows and norms mix
-joints of both types):
+The ``rates`` group node holds the plugin (``_target_`` plus its keyword arguments); the
+problem options below are keyword arguments of every rate plugin
+(:class:`~pipeline.rates.plugin_base.RatePlugin`; units SI, since rows and norms mix joints of
+both types):
 
 - ``use_rate_limits`` (bool, default true), ``use_position_limits`` (bool, default true);
 - ``dt``: s, step for the position-derived bounds (null: the task's sample spacing);
@@ -88,17 +89,14 @@ def rate_options(cfg: Mapping[str, Any], robot: RobotModel) -> RateOptions:
 
 
 def build_rates(cfg: Mapping[str, Any], robot: RobotModel) -> tuple[RateSolver, RateOptions]:
-    """The rate-solver plugin and the options of a ``rates`` config node.
+    """The rate-solver plugin of a ``rates`` config node and its checked problem options.
 
     Raises:
         ConfigError: a bad option, an unknown plugin, or (``qp``) an unavailable backend.
     """
-    options = rate_options(cfg, robot)
-    solver = instantiate_plugin("rates", cfg, RateSolver, reserved=OPTION_KEYS)
-    check = getattr(solver, "check", None)
-    if callable(check):
-        check()
-    if options.speed_limit is not None and not getattr(solver, "handles_nonlinear", False):
+    solver = instantiate_plugin("rates", cfg)
+    options = rate_options(solver.problem_options, robot)
+    if options.speed_limit is not None and not solver.handles_nonlinear:
         raise ConfigError(f"rates.speed_limit={options.speed_limit} is a nonlinear constraint; "
                           f"only a solver with nonlinear constraints (rates=sla) honours it, "
                           f"not {type(solver).__name__}. Select rates=sla or set "

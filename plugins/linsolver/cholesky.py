@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from flexarm.pipeline.protocols import ReusingLinearSolver
 from flexarm.pipeline.errors import SolverError
 from flexarm.pipeline.linalg.checks import singular_message, solve_columns, symmetric_dense_copy
 from flexarm.pipeline.linalg.dense_cholesky import cholesky_inplace, cholesky_solve_inplace
@@ -42,7 +43,7 @@ class CholeskyFactorization:
                              lambda B: cholesky_solve_inplace(self._L, self._diag, B))
 
 
-class Cholesky:
+class Cholesky(ReusingLinearSolver):
     """Full-storage Cholesky solver.
 
     Args:

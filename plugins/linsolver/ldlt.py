@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from flexarm.pipeline.protocols import ReusingLinearSolver
 from flexarm.pipeline.errors import SolverError
 from flexarm.pipeline.linalg.checks import singular_message, solve_columns, symmetric_dense_copy
 from flexarm.pipeline.linalg.dense_ldlt import ldlt_inplace, ldlt_solve_inplace
@@ -42,7 +43,7 @@ class LDLTFactorization:
         return self._d.copy()
 
 
-class LDLT:
+class LDLT(ReusingLinearSolver):
     """Full-storage LDLᵀ solver.
 
     Args:

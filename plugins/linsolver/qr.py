@@ -2,10 +2,11 @@
 
 from __future__ import annotations
 
+from flexarm.pipeline.protocols import ReusingLinearSolver
 from flexarm.pipeline.linalg.householder import HouseholderQR
 
 
-class QR:
+class QR(ReusingLinearSolver):
     """Householder-QR solver; ``factorize(A)`` with A (m, n), m ≥ n, full column rank.
 
     The factorization's ``solve(b)`` returns the least-squares solution (exact for square A) and

@@ -9,6 +9,7 @@ import scipy.linalg as sla
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
+from flexarm.pipeline.protocols import ReusingLinearSolver
 from flexarm.pipeline.errors import ConfigError, SolverError
 from flexarm.pipeline.linalg.checks import as_dense, check_matrix, check_symmetric, singular_message
 
@@ -96,7 +97,7 @@ class ScipyFactorization:
         return sla.lu_solve(self._lu, b, check_finite=False)
 
 
-class ScipyLapack:
+class ScipyLapack(ReusingLinearSolver):
     """SciPy/LAPACK reference solver.
 
     Args:
@@ -111,8 +112,11 @@ class ScipyLapack:
         self.assume = assume
         self.pivot_tol = pivot_tol
 
-    def factorize(self, A) -> ScipyFactorization:
+    def validate(self) -> None:
         if self.assume not in ASSUME:
             raise ConfigError(f"linsolver.assume={self.assume!r} is not known; use one of "
                               f"{', '.join(ASSUME)}.")
+
+    def factorize(self, A) -> ScipyFactorization:
+        self.validate()
         return ScipyFactorization(self.assume, float(self.pivot_tol)).refactorize(A)

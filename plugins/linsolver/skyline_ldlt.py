@@ -14,6 +14,7 @@ import numpy as np
 import scipy.sparse as sp
 from scipy.sparse.csgraph import reverse_cuthill_mckee
 
+from flexarm.pipeline.protocols import ReusingLinearSolver
 from flexarm.pipeline.errors import ConfigError, SolverError
 from flexarm.pipeline.linalg import skyline as sk
 from flexarm.pipeline.linalg.checks import SYMMETRY_RTOL, check_matrix, singular_message, solve_columns
@@ -166,7 +167,7 @@ class SkylineFactorization:
         return self._values[self.profile.diagonal_positions].copy()
 
 
-class SkylineLDLT:
+class SkylineLDLT(ReusingLinearSolver):
     """Skyline (profile) LDLᵀ solver for symmetric matrices, dense or scipy.sparse.
 
     Args:
@@ -182,9 +183,12 @@ class SkylineLDLT:
         self.check_symmetry = check_symmetry
         self.ordering = ordering
 
-    def factorize(self, A) -> SkylineFactorization:
+    def validate(self) -> None:
         if self.ordering not in ORDERINGS:
             raise ConfigError(f"linsolver.ordering={self.ordering!r} is not known; use one of "
                               f"{', '.join(ORDERINGS)}.")
+
+    def factorize(self, A) -> SkylineFactorization:
+        self.validate()
         return SkylineFactorization(float(self.pivot_tol), bool(self.check_symmetry),
                                     self.ordering).refactorize(A)

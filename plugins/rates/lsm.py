@@ -9,8 +9,11 @@ rank-deficient J (singular configuration) is reported as a failure with x = x_re
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 
+from flexarm.pipeline.rates.plugin_base import RatePlugin
 from flexarm.pipeline.errors import SolverError
 from flexarm.pipeline.linalg.householder import HouseholderQR, apply_reflectors, householder_inplace
 from flexarm.pipeline.linalg.triangular import solve_lower
@@ -34,7 +37,7 @@ def minimum_norm_solution(J: np.ndarray, r: np.ndarray, rank_tol: float) -> np.n
     return y[:, 0]
 
 
-class LSMRateSolver:
+class LSMRateSolver(RatePlugin):
     """The ``lsm`` rate solver.
 
     Args:
@@ -42,7 +45,9 @@ class LSMRateSolver:
         residual_tol: success needs ‖J x − b‖₂ ≤ residual_tol·(1 + ‖b‖).
     """
 
-    def __init__(self, rank_tol: float = 1e-12, residual_tol: float = 1e-9) -> None:
+    def __init__(self, rank_tol: float = 1e-12, residual_tol: float = 1e-9,
+                 **options: Any) -> None:
+        super().__init__(**options)
         self.rank_tol = rank_tol
         self.residual_tol = residual_tol
 

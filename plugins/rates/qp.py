@@ -24,6 +24,7 @@ from typing import Any
 
 import numpy as np
 
+from flexarm.pipeline.rates.plugin_base import RatePlugin
 from flexarm.pipeline.errors import ConfigError
 from flexarm.pipeline.optim.qp import (INFEASIBLE, OPTIMAL, STATUS_NAMES, box_rows, polish_active_set,
                                proximal_converged)
@@ -57,7 +58,7 @@ def installed_backends() -> list[str]:
     return list(OWN_BACKENDS) + sorted(qpsolvers.available_solvers)
 
 
-class QPRateSolver:
+class QPRateSolver(RatePlugin):
     """The ``qp`` rate solver (see the module docstring).
 
     Args:
@@ -73,7 +74,8 @@ class QPRateSolver:
 
     def __init__(self, backend: str = "active_set", regularization: float = 1e-6,
                  max_outer: int = 10, residual_tol: float = 1e-9, tolerance: float = 1e-10,
-                 backend_options: dict[str, Any] | None = None, polish: bool = True) -> None:
+                 backend_options: dict[str, Any] | None = None, polish: bool = True, **options: Any) -> None:
+        super().__init__(**options)
         self.backend = backend
         self.regularization = regularization
         self.max_outer = max_outer
@@ -82,7 +84,7 @@ class QPRateSolver:
         self.backend_options = backend_options
         self.polish = polish
 
-    def check(self) -> None:
+    def validate(self) -> None:
         """Raise :class:`ConfigError` for an unavailable backend or a bad parameter."""
         if self.backend not in installed_backends():
             raise ConfigError(

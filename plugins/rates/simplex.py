@@ -6,6 +6,9 @@ term that selects a solution of redundant arms). Bounds and rows as for ``qp``.
 
 from __future__ import annotations
 
+from typing import Any
+
+from flexarm.pipeline.rates.plugin_base import RatePlugin
 from flexarm.pipeline.errors import ConfigError
 from flexarm.pipeline.optim.simplex import OPTIMAL, STATUS_NAMES
 from flexarm.pipeline.protocols import RateProblem, RateResult
@@ -13,7 +16,7 @@ from flexarm.pipeline.rates.arrays import make_result, problem_arrays, raise_bad
 from flexarm.pipeline.rates.least_absolute import least_absolute_lp
 
 
-class SimplexRateSolver:
+class SimplexRateSolver(RatePlugin):
     """The ``simplex`` rate solver.
 
     Args:
@@ -23,12 +26,13 @@ class SimplexRateSolver:
     """
 
     def __init__(self, delta: float = 1e-6, max_iter: int = 0,
-                 residual_tol: float = 1e-9) -> None:
+                 residual_tol: float = 1e-9, **options: Any) -> None:
+        super().__init__(**options)
         self.delta = delta
         self.max_iter = max_iter
         self.residual_tol = residual_tol
 
-    def check(self) -> None:
+    def validate(self) -> None:
         """Raise :class:`ConfigError` for a bad parameter."""
         if not self.delta >= 0.0:
             raise ConfigError(f"rates.delta must be ≥ 0 (e.g. 1e-6), got {self.delta}.")

@@ -7,10 +7,13 @@ given) or at the problem's x_ref (default 0).
 
 from __future__ import annotations
 
+from typing import Any
+
 from collections.abc import Sequence
 
 import numpy as np
 
+from flexarm.pipeline.rates.plugin_base import RatePlugin
 from flexarm.pipeline.errors import ConfigError
 from flexarm.pipeline.optim.qp import OPTIMAL, STATUS_NAMES
 from flexarm.pipeline.protocols import RateProblem, RateResult
@@ -19,7 +22,7 @@ from flexarm.pipeline.rates.least_squares import least_squares_qp
 from flexarm.pipeline.rates.successive import sla_solve
 
 
-class SLARateSolver:
+class SLARateSolver(RatePlugin):
     """The ``sla`` rate solver.
 
     Args:
@@ -32,11 +35,12 @@ class SLARateSolver:
         residual_tol: success needs ‖J x − b‖₂ ≤ residual_tol·(1 + ‖b‖).
     """
 
-    handles_nonlinear = True   # build_rates accepts rates.speed_limit only with such a solver
+    handles_nonlinear = True   # honours rates.speed_limit (RateProblem.nonlinear)
 
     def __init__(self, regularization: float = 1e-6, max_iter: int = 100, tol: float = 1e-10,
                  move_limit: float | None = None, curvature: bool = True,
-                 start: Sequence[float] | None = None, residual_tol: float = 1e-9) -> None:
+                 start: Sequence[float] | None = None, residual_tol: float = 1e-9, **options: Any) -> None:
+        super().__init__(**options)
         self.regularization = regularization
         self.max_iter = max_iter
         self.tol = tol
@@ -45,7 +49,7 @@ class SLARateSolver:
         self.start = start
         self.residual_tol = residual_tol
 
-    def check(self) -> None:
+    def validate(self) -> None:
         """Raise :class:`ConfigError` for a bad parameter."""
         if not self.regularization > 0.0:
             raise ConfigError(f"rates.regularization must be > 0, got {self.regularization}.")

@@ -11,7 +11,7 @@ from flexarm.pipeline.errors import ConfigError, SolverError
 from flexarm.pipeline.linalg.condensation import (check_count, check_indices, check_pair,
                                           condensed_stiffness, dense_if_small, project,
                                           ratio_ranking, static_modes)
-from flexarm.pipeline.protocols import ReducedModel
+from flexarm.pipeline.protocols import ReducedModel, ReductionDefaults
 
 WHO = "reduction=cms"
 DENSE_EIGEN_LIMIT = 600     # below this many free DOF the fixed-interface modes come from eigh
@@ -55,7 +55,7 @@ def fixed_interface_modes(K_FF, M_FF, r: int) -> tuple[np.ndarray, np.ndarray]:
     return lam, phi * np.sign(phi[peak, np.arange(phi.shape[1])])
 
 
-class CraigBampton:
+class CraigBampton(ReductionDefaults):
     """Craig–Bampton reduction: n_I physical interface DOF + r fixed-interface normal modes,
     n_I + r = n_retained.
 
@@ -70,6 +70,12 @@ class CraigBampton:
     def __init__(self, n_retained: int = 8, n_modes: int | None = None) -> None:
         self.n_retained = n_retained
         self.n_modes = n_modes
+
+    def validate(self) -> None:
+        big = np.iinfo(np.int64).max
+        check_count(self.n_retained, "n_retained", 1, big)
+        if self.n_modes is not None:
+            check_count(self.n_modes, "n_modes", 0, big)
 
     def reduce(self, K, M, interface: np.ndarray | None = None) -> ReducedModel:
         """T_E = [Ψ Φ] (N, n_I + r): constraint modes Ψ (Ψ_I = I, Ψ_F = −K_FF⁻¹K_FI) and the

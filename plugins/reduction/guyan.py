@@ -8,13 +8,13 @@ from flexarm.pipeline.errors import ConfigError
 from flexarm.pipeline.linalg.condensation import (check_count, check_indices, check_pair,
                                           condensed_stiffness, dense_if_small, iterative_masters,
                                           project, ratio_ranking, static_modes)
-from flexarm.pipeline.protocols import ReducedModel
+from flexarm.pipeline.protocols import ReducedModel, ReductionDefaults
 
 SELECTIONS = ("ratio", "iterative")
 WHO = "reduction=guyan"
 
 
-class Guyan:
+class Guyan(ReductionDefaults):
     """Guyan reduction to ``n_retained`` physical master DOF.
 
     Args:
@@ -28,16 +28,20 @@ class Guyan:
         self.n_retained = n_retained
         self.selection = selection
 
+    def validate(self) -> None:
+        check_count(self.n_retained, "n_retained", 1, np.iinfo(np.int64).max)
+        if self.selection not in SELECTIONS:
+            raise ConfigError(f"reduction.selection={self.selection!r} is not known; use one of "
+                              f"{', '.join(SELECTIONS)}.")
+
     def reduce(self, K, M, interface: np.ndarray | None = None) -> ReducedModel:
         """T = [I; −K_ss⁻¹K_sm] (N, n_retained) in the original DOF order, K_r = TᵀKT (as the
         Schur complement K_mm − K_ms K_ss⁻¹ K_sm), M_r = TᵀMT. ``interface`` DOF, if given, are
         always masters."""
         N = check_pair(K, M, WHO)
         K, M = dense_if_small(K), dense_if_small(M)
+        self.validate()
         n = check_count(self.n_retained, "n_retained", 1, N)
-        if self.selection not in SELECTIONS:
-            raise ConfigError(f"reduction.selection={self.selection!r} is not known; use one of "
-                              f"{', '.join(SELECTIONS)}.")
         forced = check_indices([] if interface is None else interface, N, WHO)
         if forced.size > n:
             raise ConfigError(f"{WHO}: {forced.size} interface DOF do not fit into "

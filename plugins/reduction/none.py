@@ -6,10 +6,10 @@ import numpy as np
 import scipy.sparse as sp
 
 from flexarm.pipeline.linalg.condensation import check_pair
-from flexarm.pipeline.protocols import ReducedModel
+from flexarm.pipeline.protocols import ReducedModel, ReductionDefaults
 
 
-class NoReduction:
+class NoReduction(ReductionDefaults):
     """Identity reduction; ``n_retained`` is accepted (and ignored) for a uniform config."""
 
     def __init__(self, n_retained: int | None = None) -> None:

@@ -1,0 +1,98 @@
+"""Typed options of a run and of its stages: the one place their defaults live.
+
+``configs/config.yaml`` lists the same keys for users to read and override; a test checks that
+its values equal the defaults here. The plan parses them with :func:`pipeline.schema.parse`,
+so an unknown key, a wrong type or an impossible value is refused before any stage runs.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any, Literal
+
+from .schema import at_least, greater_than
+
+STAGE_ORDER = ("task", "kinematics", "modal", "reduction", "transient", "constrained")
+
+
+@dataclass(frozen=True)
+class ModalOptions:
+    """``modal``: natural frequencies at configurations of the task.
+
+    Attributes:
+        n_modes: frequencies per configuration.
+        max_configs: configurations analysed, evenly spread over the task's samples
+            (null = every sample).
+    """
+
+    n_modes: int = field(default=6, metadata=at_least(1))
+    max_configs: int | None = field(default=100, metadata=at_least(1))
+
+
+@dataclass(frozen=True)
+class TransientOptions:
+    """``transient``: Newmark response along the task.
+
+    Attributes:
+        dt: s, time step (the study's 0.01495). n_steps: steps (null = as many as fit).
+        beta, gamma: Newmark parameters (0.25, 0.5 = average acceleration).
+        damping: null, ``{modes: [i, j], ratios: [zi, zj]}``, ``[[i, zi], [j, zj]]`` or
+            ``{mass: a, stiffness: b}`` (Rayleigh).
+        update_matrices: re-assemble M(q), K(q) at every step.
+        gravity, inertia: which loads act.
+        load_fit_degree: the study's option, loads fitted by a polynomial in time (null: exact).
+        initial: ``rest`` (u = u̇ = 0) or ``static`` (start from the static sag).
+    """
+
+    dt: float = field(default=0.01495, metadata=greater_than(0.0))
+    n_steps: int | None = field(default=None, metadata=at_least(1))
+    beta: float = field(default=0.25, metadata=greater_than(0.0))
+    gamma: float = field(default=0.5, metadata=at_least(0.5))
+    damping: Any = None
+    update_matrices: bool = True
+    gravity: bool = True
+    inertia: bool = True
+    load_fit_degree: int | None = field(default=None, metadata=at_least(0))
+    initial: Literal["rest", "static"] = "rest"
+
+
+@dataclass(frozen=True)
+class Limits:
+    """``limits``: size budgets the plan checks before any stage runs (raise them on purpose).
+
+    Attributes:
+        max_samples: task samples. max_free_dofs: FE free DOF.
+        max_transient_steps: Newmark steps. max_memory_gb: estimated peak memory of the result
+            arrays and FE matrices (GB).
+    """
+
+    max_samples: int = field(default=200_000, metadata=at_least(1))
+    max_free_dofs: int = field(default=300_000, metadata=at_least(1))
+    max_transient_steps: int = field(default=100_000, metadata=at_least(1))
+    max_memory_gb: float = field(default=8.0, metadata=greater_than(0.0))
+
+
+#: root keys that name config groups (their contents are checked by their own builders)
+GROUP_KEYS = ("robot", "task", "ik", "rates", "linsolver", "reduction", "structure")
+
+
+@dataclass(frozen=True)
+class RunOptions:
+    """The primary config's own keys (the groups are parsed by their builders).
+
+    Attributes:
+        stages: which stages run (null = every stage the task and robot support).
+        allow_unreachable: continue past unreachable task samples (the result is ``partial``).
+        progress: progress bars on a terminal.
+        modal, transient, limits: stage options and size budgets.
+        report: what an ``experiment`` config draws or tabulates (read by the report).
+    """
+
+    stages: tuple[Literal["task", "kinematics", "modal", "reduction", "transient",
+                          "constrained"], ...] | None = None
+    allow_unreachable: bool = False
+    progress: bool = True
+    modal: ModalOptions = field(default_factory=ModalOptions)
+    transient: TransientOptions = field(default_factory=TransientOptions)
+    limits: Limits = field(default_factory=Limits)
+    report: Any = None
