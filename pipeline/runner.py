@@ -254,6 +254,9 @@ def run_plan(plan: Plan, cfg: Mapping[str, Any], run_dir: Path) -> RunOutcome:
         except (KeyboardInterrupt, Interrupted) as exc:
             status = "interrupted"
             error = f"interrupted by {exc.args[0] if exc.args else 'SIGINT'}"
+        except OSError as exc:  # a checkpoint could not be written (disk full, …)
+            status, error = "failed", f"cannot write into {run_dir}: {exc.strerror or exc}"
+            log.error(error)
         except StageError as exc:
             status, error = "failed", str(exc)
             cause = exc.__cause__

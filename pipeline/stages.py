@@ -229,6 +229,12 @@ def run_modal(plan: Plan, ctx: RunContext, data: ResultData) -> None:
         res = modal_stage(plan.robot, plan.structure, configs,
                           n_modes=plan.options.modal.n_modes, progress=step)
     ctx.modal = res
+    bad = np.flatnonzero(~np.all(np.isfinite(res.frequencies_hz) & (res.frequencies_hz > 0), axis=1))
+    if bad.size:
+        ctx.failures["modal"] = int(bad.size)
+        ctx.notes["modal"] = (f"{bad.size} of {len(configs)} configurations have non-finite or "
+                              f"zero frequencies (first: {bad[:5].tolist()}); a mechanism or an "
+                              "unsupported structure")
     data.add("/modal/frequencies_hz", res.frequencies_hz, "Hz")
     data.add("/modal/tip", res.tip, "m")
     data.add("/modal/q", configs, "rad|m")
@@ -306,6 +312,10 @@ def run_transient(plan: Plan, ctx: RunContext, data: ResultData) -> None:
                           inertia=opts.inertia, load_fit_degree=opts.load_fit_degree,
                           initial=opts.initial)
     ctx.transient = res
+    bad = np.flatnonzero(~np.all(np.isfinite(res.tip_displacement), axis=1))
+    if bad.size:
+        ctx.failures["transient"] = int(bad.size)
+        ctx.notes["transient"] = f"non-finite tip displacement from step {bad[0]} on"
     data.add("/transient/t", res.t, "s")
     data.add("/transient/tip_displacement", res.tip_displacement, "m")
     data.add("/transient/q", q, "rad|m")
