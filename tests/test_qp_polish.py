@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 import qpsolvers
-from hypothesis import given, settings
+from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
 from flexarm.pipeline.optim.qp import box_rows, polish_active_set
@@ -24,7 +24,7 @@ def test_polishes_a_loose_osqp_solution_to_the_quadprog_optimum(seed, n, k, n_eq
     eq = {"A": Aeq, "b": beq} if n_eq else {}
     rough = qpsolvers.solve_problem(qpsolvers.Problem(H, f, G, h, **eq), solver="osqp",
                                     eps_abs=1e-5, eps_rel=1e-5, polishing=False, verbose=False)
-    assert rough.found
+    assume(rough.found)  # OSQP at loose tolerances may stop at its iteration limit (seed=116, n=1, k=8)
     z = np.concatenate([rough.y if n_eq else np.zeros(0), rough.z])
     ok, x, lam = polish_active_set(H, f, C, d, ne, rough.x, z, 1e-10)
     assert ok
