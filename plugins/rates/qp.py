@@ -107,7 +107,7 @@ class QPRateSolver(RatePlugin):
             return make_result(arrays, x, status == OPTIMAL, it,
                                f"{self.backend}: {STATUS_NAMES[status]}", self.residual_tol,
                                stats=stats)
-        self.check()
+        self.validate()
         return self._solve_qpsolvers(problem_arrays(problem))
 
     def _solve_qpsolvers(self, arrays) -> RateResult:
