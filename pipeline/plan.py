@@ -183,6 +183,16 @@ def _check_reach(robot: RobotModel, samples: TaskSamples) -> None:
             "task (task.position, robot.workpieces.* placement) inside the workspace.")
 
 
+def _check_transient_span(options: RunOptions, samples: TaskSamples) -> None:
+    """``transient.n_steps`` × ``transient.dt`` must fit in the task's duration."""
+    opts = options.transient
+    span = float(samples.t[-1] - samples.t[0])
+    if opts.n_steps is not None and opts.n_steps * opts.dt > span + 1e-9:
+        raise ConfigError(f"transient.n_steps={opts.n_steps} with transient.dt={opts.dt} s runs "
+                          f"past the task's end ({span:.4g} s); lower n_steps or dt (null = as "
+                          "many steps as fit).")
+
+
 def make_plan(cfg: Mapping[str, Any]) -> Plan:
     """Check ``cfg`` (a resolved plain dict) and build everything a run needs.
 
@@ -204,6 +214,8 @@ def make_plan(cfg: Mapping[str, Any]) -> Plan:
     structure = _structure(cfg, robot)
     reduction_name = choices.get("reduction") or "none"
     stages = resolve_stages(options, samples, structure is not None, reduction_name)
+    if "transient" in stages:
+        _check_transient_span(options, samples)
     parts: dict[str, Any] = {}
     if "kinematics" in stages:
         from .ik.config import build_ik

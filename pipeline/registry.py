@@ -13,9 +13,11 @@ in the plugin package's ``pyproject.toml``::
 
 from __future__ import annotations
 
+import dataclasses
 import importlib
 import importlib.metadata
 import inspect
+import typing
 from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
@@ -25,7 +27,7 @@ from hydra.core.config_store import ConfigStore
 
 from .errors import ConfigError, PluginNotFound
 from .protocols import PLUGIN_KINDS
-from .schema import check_keys, did_you_mean
+from .schema import check_keys, checked_value, did_you_mean
 
 ENTRY_POINT_GROUP = "flexarm.plugins"
 PLUGIN_GROUPS = tuple(PLUGIN_KINDS)
@@ -110,26 +112,40 @@ def _plugin_class(group: str, target: str) -> type:
     return cls if issubclass(cls, defaults) else type(cls.__name__, (cls, defaults), {})
 
 
-def _constructor_keywords(cls: type) -> list[str] | None:
-    """Keyword arguments of ``cls``'s constructor, following ``**kwargs`` passed on to base
-    classes; ``None`` when some ``__init__`` takes arbitrary keywords of its own."""
-    names: list[str] = []
+def _constructor_signature(cls: type) -> tuple[dict[str, Any], bool]:
+    """Keyword arguments of ``cls``'s constructor → their type hints (``Any`` when unknown),
+    following ``**kwargs`` passed on to base classes; the flag says whether some ``__init__``
+    takes arbitrary keywords of its own (then names cannot be checked)."""
+    params: dict[str, Any] = {}
     for klass in cls.__mro__:
-        if "__init__" not in vars(klass) or klass is object:
+        init = vars(klass).get("__init__")
+        if init is None or klass is object:
             continue
-        params = inspect.signature(vars(klass)["__init__"]).parameters
-        names += [n for n, p in params.items() if n != "self"
-                  and p.kind in (p.KEYWORD_ONLY, p.POSITIONAL_OR_KEYWORD)]
-        if not any(p.kind is p.VAR_KEYWORD for p in params.values()):
-            return names
-    return None if names else []
+        try:  # dataclass constructors: the fields' hints
+            hints = typing.get_type_hints(klass if dataclasses.is_dataclass(klass) else init)
+        except Exception:  # unresolvable annotations: check names only
+            hints = {}
+        signature = inspect.signature(init).parameters
+        for name, p in signature.items():
+            if name != "self" and p.kind in (p.KEYWORD_ONLY, p.POSITIONAL_OR_KEYWORD):
+                params.setdefault(name, hints.get(name, Any))
+        if not any(p.kind is p.VAR_KEYWORD for p in signature.values()):
+            return params, False
+    return params, True
 
 
-def _check_arguments(group: str, cls: type, kwargs: Mapping[str, Any]) -> None:
-    """Refuse keyword arguments the constructor does not take (with a "did you mean")."""
-    accepted = _constructor_keywords(cls)
-    if accepted is not None:
-        check_keys(kwargs, accepted, group)
+def _checked_arguments(group: str, cls: type, kwargs: Mapping[str, Any]) -> dict[str, Any]:
+    """``kwargs`` checked against the constructor: unknown names refused (with a "did you
+    mean"), values of simply typed parameters (bool, int, float, str, X | None, …) checked."""
+    params, open_ended = _constructor_signature(cls)
+    if not open_ended:
+        check_keys(kwargs, params, group)
+    out = {}
+    for key, value in kwargs.items():
+        hint = params.get(key, Any)
+        out[key] = value if value is None and hint is Any else \
+            checked_value(hint, value, f"{group}.{key}")
+    return out
 
 
 def instantiate_plugin(group: str, cfg: Mapping[str, Any], protocol: type | None = None,
@@ -157,7 +173,7 @@ def instantiate_plugin(group: str, cfg: Mapping[str, Any], protocol: type | None
                              f"{group} plugins: {', '.join(available(group))}.")
     kwargs = {k: v for k, v in node.items() if not k.startswith("_") and k not in reserved}
     cls = _plugin_class(group, str(target))
-    _check_arguments(group, cls, kwargs)
+    kwargs = _checked_arguments(group, cls, kwargs)
     try:
         plugin = cls(**kwargs)
     except ConfigError:

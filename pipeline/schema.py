@@ -127,6 +127,22 @@ def _value(tp: Any, value: Any, where: str) -> Any:
     raise _bad(where, value, tp)
 
 
+SIMPLE_TYPES = (bool, int, float, str)
+
+
+def _is_simple(tp: Any) -> bool:
+    origin = typing.get_origin(tp)
+    if origin in (Union, types.UnionType):
+        return all(a is type(None) or _is_simple(a) for a in typing.get_args(tp))
+    return tp in SIMPLE_TYPES or origin is Literal
+
+
+def checked_value(tp: Any, value: Any, where: str) -> Any:
+    """``value`` checked against a type hint when it is a simple one (bool, int, float, str,
+    Literal, their unions with None); any other hint passes the value through unchanged."""
+    return _value(tp, value, where) if _is_simple(tp) else value
+
+
 def _check_range(value: Any, meta: Mapping[str, Any], where: str) -> None:
     if value is None or "min" not in meta:
         return

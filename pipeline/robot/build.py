@@ -20,6 +20,7 @@ from typing import Any
 import numpy as np
 
 from ..errors import ConfigError
+from ..schema import check_keys
 from ..validate import as_float_array
 from .dh import CONVENTIONS, DHTable
 from .model import RobotModel
@@ -107,9 +108,19 @@ def dh_robot_from_config(cfg: Mapping[str, Any]) -> RobotModel:
                       source=str(cfg.get("source", f"config:{name}")))
 
 
+#: keys of a robot config shared by both kinds (read by the plan, tasks and IK)
+COMMON_KEYS = ("kind", "name", "source", "seed", "workpieces", "position_joints")
+#: keys of each kind of robot config
+KEYS = {"dh": (*COMMON_KEYS, "convention", "dh", "joint_types", "joint_names", "lower", "upper",
+               "max_velocity", "max_acceleration", "base", "tool"),
+        "urdf": (*COMMON_KEYS, "tool_frame")}
+
+
 def robot_from_config(cfg: Mapping[str, Any]) -> RobotModel:
-    """Build the robot of a ``robot`` config group entry (DH or URDF)."""
+    """Build the robot of a ``robot`` config group entry (DH or URDF); unknown keys refused."""
     kind = str(cfg.get("kind", "dh"))
+    if kind in KEYS:
+        check_keys(cfg, KEYS[kind], "robot")
     if kind == "dh":
         return dh_robot_from_config(cfg)
     if kind == "urdf":
