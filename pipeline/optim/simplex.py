@@ -33,6 +33,7 @@ _TOL_OPT = 1e-9       # dual feasibility (reduced costs)
 _TOL_PIV = 1e-9       # smallest acceptable pivot |α_r|
 _REFACTOR = 50        # pivots between explicit recomputations of B⁻¹ and x_B
 _DEGENERATE_SWITCH = 30  # consecutive degenerate pivots before Bland's rule
+_DEVEX_SIZE = 60      # rows + columns above which pricing uses Devex weights (else Dantzig)
 
 
 @dataclass
@@ -53,57 +54,178 @@ class LPResult(SolverStatus, names=STATUS_NAMES):
 
 
 @njit(cache=True)
-def _refactor(AT, basis, Binv, x, b):
-    """Recompute B⁻¹ from the basis columns and x_B = B⁻¹(b − N x_N) (AT is Aᵀ, (ntot, m))."""
-    m = AT.shape[1]
-    B = np.empty((m, m))
-    for k in range(m):
-        B[:, k] = AT[basis[k]]
-    Binv[:, :] = np.linalg.inv(B)
-    _basic_values(AT, basis, Binv, x, b)
+def _csc(A):
+    """Compressed columns of a dense (m, ntot) matrix: (start (ntot+1,), row (nnz,), value (nnz,))."""
+    m, ntot = A.shape
+    nnz = 0
+    for i in range(m):
+        for j in range(ntot):
+            if A[i, j] != 0.0:
+                nnz += 1
+    start = np.zeros(ntot + 1, dtype=np.int64)
+    row = np.empty(nnz, dtype=np.int64)
+    val = np.empty(nnz)
+    k = 0
+    for j in range(ntot):
+        for i in range(m):
+            if A[i, j] != 0.0:
+                row[k] = i
+                val[k] = A[i, j]
+                k += 1
+        start[j + 1] = k
+    return start, row, val
 
 
 @njit(cache=True)
-def _basic_values(AT, basis, Binv, x, b):
+def _binv_column(start, row, val, Binv, j, alpha):
+    """alpha ← B⁻¹ a_j for the sparse column j (a sum over its nonzeros; no BLAS)."""
+    m = alpha.shape[0]
+    alpha[:] = 0.0
+    for p in range(start[j], start[j + 1]):
+        i = row[p]
+        a = val[p]
+        for k in range(m):
+            alpha[k] += Binv[k, i] * a
+
+
+@njit(cache=True)
+def _pivot_inverse(Binv, alpha, r):
+    """Product-form update of B⁻¹ when the column with B⁻¹a = alpha replaces basis position r.
+
+    Rows with alpha_k = 0 are untouched, so the cost is m·nnz(alpha).
+    """
+    m = alpha.shape[0]
+    piv = alpha[r]
+    for i in range(m):
+        Binv[r, i] /= piv
+    for k in range(m):
+        ak = alpha[k]
+        if k != r and ak != 0.0:
+            for i in range(m):
+                Binv[k, i] -= ak * Binv[r, i]
+
+
+@njit(cache=True)
+def _refactor(start, row, val, basis, is_basic, Binv, x, b, n_art0):
+    """Rebuild B⁻¹ of the basic set from scratch and recompute x_B = B⁻¹(b − N x_N).
+
+    Starts from the identity (every position a virtual unit column), places the unit columns
+    (slacks, artificials) on their rows, then brings each other basic column in by a
+    product-form pivot on the virtual position with the largest |B⁻¹a_j| — a Gauss–Jordan
+    inverse whose cost follows the sparsity of the basis. A column without an acceptable pivot
+    (a singular basis) leaves the basis and the artificial of a remaining row (index
+    ``n_art0`` + row) takes its place. Positions are renumbered; the set is kept otherwise.
+    """
+    m = basis.shape[0]
+    for k in range(m):
+        for i in range(m):
+            Binv[k, i] = 0.0
+        Binv[k, k] = 1.0
+    slot = np.full(m, -1, dtype=np.int64)
+    pending = np.empty(m, dtype=np.int64)
+    npend = 0
+    for k in range(m):
+        j = basis[k]
+        if start[j + 1] - start[j] == 1 and slot[row[start[j]]] < 0:
+            i = row[start[j]]
+            slot[i] = j
+            Binv[i, i] = 1.0 / val[start[j]]
+        else:
+            pending[npend] = j
+            npend += 1
+    alpha = np.empty(m)
+    for t in range(npend):
+        j = pending[t]
+        _binv_column(start, row, val, Binv, j, alpha)
+        r = -1
+        best = 0.0
+        big = 0.0
+        for k in range(m):
+            big = max(big, abs(alpha[k]))
+            if slot[k] < 0 and abs(alpha[k]) > best:
+                best = abs(alpha[k])
+                r = k
+        if r < 0 or best <= 1e-11 * max(big, 1.0):
+            is_basic[j] = False   # dependent on the columns placed so far
+            continue
+        _pivot_inverse(Binv, alpha, r)
+        slot[r] = j
+    for k in range(m):
+        if slot[k] < 0:
+            a = n_art0 + k
+            slot[k] = a
+            is_basic[a] = True
+            Binv[k, k] = 1.0 / val[start[a]]   # untouched row: the artificial is ±e_k
+    basis[:] = slot
+    _basic_values(start, row, val, basis, is_basic, Binv, x, b)
+
+
+@njit(cache=True)
+def _basic_values(start, row, val, basis, is_basic, Binv, x, b):
     """x_B = B⁻¹(b − N x_N) with the current B⁻¹."""
-    m = AT.shape[1]
+    m = basis.shape[0]
     r = b.copy()
-    for j in range(AT.shape[0]):
-        if x[j] != 0.0:
-            r -= AT[j] * x[j]
+    for j in range(start.shape[0] - 1):
+        if not is_basic[j] and x[j] != 0.0:
+            for p in range(start[j], start[j + 1]):
+                r[row[p]] -= val[p] * x[j]
     for k in range(m):
-        r += AT[basis[k]] * x[basis[k]]
-    xb = Binv @ r
-    for k in range(m):
-        x[basis[k]] = xb[k]
+        s = 0.0
+        for i in range(m):
+            s += Binv[k, i] * r[i]
+        x[basis[k]] = s
 
 
 @njit(cache=True)
-def _phase(AT, b, cost, lo, hi, basis, is_basic, Binv, x, max_iter, it0):
+def _reduced_costs(start, row, val, cost, basis, is_basic, Binv, d):
+    """d_j = c_j − yᵀa_j for the nonbasic j (0 for basic ones), y = B⁻ᵀc_B."""
+    m = basis.shape[0]
+    y = np.zeros(m)
+    for k in range(m):
+        ck = cost[basis[k]]
+        if ck != 0.0:
+            for i in range(m):
+                y[i] += ck * Binv[k, i]
+    for j in range(start.shape[0] - 1):
+        if is_basic[j]:
+            d[j] = 0.0
+            continue
+        s = cost[j]
+        for p in range(start[j], start[j + 1]):
+            s -= val[p] * y[row[p]]
+        d[j] = s
+
+
+@njit(cache=True)
+def _phase(start, row, val, b, cost, lo, hi, basis, is_basic, Binv, x, max_iter, it0, n_art0,
+           devex):
     """Run simplex iterations on min costᵀx, A x = b, lo ≤ x ≤ hi from a feasible basis.
 
-    AT is Aᵀ (ntot, m) so that columns of A are contiguous rows. Returns (status, iterations
-    so far) with status OPTIMAL, UNBOUNDED or ITERATION_LIMIT.
+    A is given by compressed columns (start, row, val). Reduced costs are updated with the
+    pivot row (ρ_r = row r of B⁻¹ times the nonbasic columns) and recomputed at every
+    refactorization. ``devex``: price by d_j²/w_j with Devex reference weights w_j, else by
+    |d_j| (Dantzig). Returns (status, iterations so far): OPTIMAL, UNBOUNDED or ITERATION_LIMIT.
     """
-    ntot, m = AT.shape
+    ntot = start.shape[0] - 1
+    m = basis.shape[0]
     it = it0
     since_refactor = 0
     degenerate_run = 0
     bland = False
     alpha = np.empty(m)
-    y = np.empty(m)
+    rho = np.empty(m)
+    d = np.empty(ntot)
+    w = np.ones(ntot)
+    _reduced_costs(start, row, val, cost, basis, is_basic, Binv, d)
+    fresh = True   # d was recomputed since the last pivot
     while True:
         if it >= max_iter:
             return ITERATION_LIMIT, it
         if since_refactor >= _REFACTOR:
-            _refactor(AT, basis, Binv, x, b)
+            _refactor(start, row, val, basis, is_basic, Binv, x, b, n_art0)
+            _reduced_costs(start, row, val, cost, basis, is_basic, Binv, d)
             since_refactor = 0
-        y[:] = 0.0
-        for k in range(m):
-            ck = cost[basis[k]]
-            if ck != 0.0:
-                for i in range(m):
-                    y[i] += ck * Binv[k, i]
+            fresh = True
         # ---- pricing
         enter = -1
         best = 0.0
@@ -111,15 +233,11 @@ def _phase(AT, b, cost, lo, hi, basis, is_basic, Binv, x, max_iter, it0):
         for j in range(ntot):
             if is_basic[j] or lo[j] == hi[j]:
                 continue
-            d = cost[j]
-            for i in range(m):
-                d -= AT[j, i] * y[i]
-            at_lo = x[j] <= lo[j]
-            at_hi = x[j] >= hi[j]
+            dj_ = d[j]
             dj = 0
-            if d < -_TOL_OPT and not at_hi:
+            if dj_ < -_TOL_OPT and not x[j] >= hi[j]:
                 dj = 1
-            elif d > _TOL_OPT and not at_lo:
+            elif dj_ > _TOL_OPT and not x[j] <= lo[j]:
                 dj = -1
             if dj == 0:
                 continue
@@ -127,18 +245,18 @@ def _phase(AT, b, cost, lo, hi, basis, is_basic, Binv, x, max_iter, it0):
                 enter = j
                 direction = dj
                 break
-            score = abs(d)
+            score = dj_ * dj_ / w[j] if devex else abs(dj_)
             if score > best:
                 best = score
                 enter = j
                 direction = dj
         if enter < 0:
-            return OPTIMAL, it
-        for k in range(m):
-            acc = 0.0
-            for i in range(m):
-                acc += Binv[k, i] * AT[enter, i]
-            alpha[k] = acc
+            if fresh:
+                return OPTIMAL, it
+            # confirm optimality with reduced costs from a fresh factorization
+            since_refactor = _REFACTOR
+            continue
+        _binv_column(start, row, val, Binv, enter, alpha)
         # ---- ratio test (Harris two-pass; basic x_k moves by -direction*alpha_k per unit step)
         t_max = np.inf
         for k in range(m):
@@ -202,18 +320,33 @@ def _phase(AT, b, cost, lo, hi, basis, is_basic, Binv, x, max_iter, it0):
                 x[v] = lo[v]
             else:
                 x[v] = hi[v]
+            # ---- reduced costs and Devex weights from the pivot row ρ_r A_N
+            piv = alpha[leave]
+            for i in range(m):
+                rho[i] = Binv[leave, i]
+            theta = d[enter] / piv
+            wq = w[enter]
+            for j in range(ntot):
+                if is_basic[j] or j == enter or lo[j] == hi[j]:
+                    continue
+                arj = 0.0
+                for p in range(start[j], start[j + 1]):
+                    arj += rho[row[p]] * val[p]
+                if arj != 0.0:
+                    d[j] -= theta * arj
+                    if devex:
+                        wj = (arj / piv) ** 2 * wq
+                        if wj > w[j]:
+                            w[j] = wj
+            d[enter] = 0.0
+            d[v] = -theta
+            w[v] = max(wq / (piv * piv), 1.0)
             is_basic[v] = False
             is_basic[enter] = True
             basis[leave] = enter
-            piv = alpha[leave]
-            for i in range(m):
-                Binv[leave, i] /= piv
-            for k in range(m):
-                ak = alpha[k]
-                if k != leave and ak != 0.0:
-                    for i in range(m):
-                        Binv[k, i] -= ak * Binv[leave, i]
+            _pivot_inverse(Binv, alpha, leave)
             since_refactor += 1
+            fresh = False
         it += 1
 
 
@@ -259,7 +392,12 @@ def simplex_solve(c, A_ub, b_ub, A_eq, b_eq, lb, ub, max_iter):
         A[i, n + i] = 1.0
         lo[n + i] = 0.0
         hi[n + i] = np.inf
-    r = b - np.ascontiguousarray(A[:, :n]) @ x[:n]
+    r = b.copy()
+    for i in range(m):
+        s = 0.0
+        for j in range(n):
+            s += A[i, j] * x[j]
+        r[i] -= s
     basis = np.empty(m, dtype=np.int64)
     is_basic = np.zeros(ntot, dtype=np.bool_)
     phase1_cost = np.zeros(ntot)
@@ -282,23 +420,25 @@ def simplex_solve(c, A_ub, b_ub, A_eq, b_eq, lb, ub, max_iter):
             hi[a] = np.inf
             phase1_cost[a] = 1.0
         is_basic[basis[i]] = True
-    AT = np.ascontiguousarray(A.T)
+    start, row, val = _csc(A)
+    devex = m + n > _DEVEX_SIZE
     it = 0
     need_phase1 = False
     for i in range(m):
         if phase1_cost[n + p + i] != 0.0:
             need_phase1 = True
     if need_phase1:
-        status, it = _phase(AT, b, phase1_cost, lo, hi, basis, is_basic, Binv, x, max_iter, 0)
+        status, it = _phase(start, row, val, b, phase1_cost, lo, hi, basis, is_basic, Binv, x,
+                            max_iter, 0, n + p, devex)
         if status == ITERATION_LIMIT:
-            return ITERATION_LIMIT, x[:n].copy(), c @ x[:n], it
+            return ITERATION_LIMIT, x[:n].copy(), _dot(c, x), it
         infeas = 0.0
         scale = 1.0
         for i in range(m):
             infeas += x[n + p + i]
             scale = max(scale, abs(b[i]))
         if infeas > 1e-8 * scale:
-            return INFEASIBLE, x[:n].copy(), c @ x[:n], it
+            return INFEASIBLE, x[:n].copy(), _dot(c, x), it
         for i in range(m):
             a = n + p + i
             hi[a] = 0.0
@@ -306,9 +446,11 @@ def simplex_solve(c, A_ub, b_ub, A_eq, b_eq, lb, ub, max_iter):
                 x[a] = 0.0
     cost = np.zeros(ntot)
     cost[:n] = c
-    status, it = _phase(AT, b, cost, lo, hi, basis, is_basic, Binv, x, max_iter, it)
+    status, it = _phase(start, row, val, b, cost, lo, hi, basis, is_basic, Binv, x, max_iter,
+                        it, n + p, devex)
     if it > 0:
-        _basic_values(AT, basis, Binv, x, b)  # basic values that satisfy the rows to round-off
+        # basic values that satisfy the rows to round-off
+        _basic_values(start, row, val, basis, is_basic, Binv, x, b)
     xs = x[:n].copy()
     # clip round-off outside the bounds
     for j in range(n):
@@ -316,7 +458,16 @@ def simplex_solve(c, A_ub, b_ub, A_eq, b_eq, lb, ub, max_iter):
             xs[j] = lb[j]
         elif xs[j] > ub[j]:
             xs[j] = ub[j]
-    return status, xs, c @ xs, it
+    return status, xs, _dot(c, xs), it
+
+
+@njit(cache=True)
+def _dot(c, x):
+    """Σ c_j x_j over the n = len(c) leading entries of x, in index order (no BLAS)."""
+    s = 0.0
+    for j in range(c.shape[0]):
+        s += c[j] * x[j]
+    return s
 
 
 def _block(A, b, n: int, name: str) -> tuple[np.ndarray, np.ndarray]:
