@@ -39,6 +39,7 @@ OPTIMAL, ITERATION_LIMIT, INFEASIBLE, NOT_CONVEX = 0, 1, 2, 3
 STATUS_NAMES = ("optimal", "iteration_limit", "infeasible", "not_convex")
 
 _TOL_DEP = 1e-12   # n_pᵀz below this fraction of n_pᵀH⁻¹n_p: n_p depends on the working set
+_FACTORED_N = 10   # unknowns above which qp_solve uses gi_solve_factored (Givens updates)
 
 
 # --------------------------------------------------------------------------- small dense kernels
@@ -223,7 +224,10 @@ def gi_solve(H, Hinv, f, C, d, n_eq, x, lam, max_iter, tol, work):
             if k == n:  # more equalities than unknowns: check the rest for consistency
                 viol = 0.0
                 for i in range(p, n_eq):
-                    viol = max(viol, abs(C[i] @ x - d[i]) - scale[i])
+                    s = -d[i]
+                    for j in range(n):
+                        s += C[i, j] * x[j]
+                    viol = max(viol, abs(s) - scale[i])
                 status = OPTIMAL if viol <= 0.0 else INFEASIBLE
                 if status == INFEASIBLE:
                     break
@@ -322,6 +326,412 @@ def gi_solve(H, Hinv, f, C, d, n_eq, x, lam, max_iter, tol, work):
     return status, it
 
 
+# --------------------------------------------------------------------------- medium size: J = L⁻ᵀQ
+@njit(cache=True)
+def _csr(C):
+    """Compressed rows of a dense (mc, n) matrix: (start (mc+1,), col (nnz,), value (nnz,))."""
+    mc, n = C.shape
+    nnz = 0
+    for i in range(mc):
+        for j in range(n):
+            if C[i, j] != 0.0:
+                nnz += 1
+    start = np.zeros(mc + 1, dtype=np.int64)
+    col = np.empty(nnz, dtype=np.int64)
+    val = np.empty(nnz)
+    k = 0
+    for i in range(mc):
+        for j in range(n):
+            if C[i, j] != 0.0:
+                col[k] = j
+                val[k] = C[i, j]
+                k += 1
+        start[i + 1] = k
+    return start, col, val
+
+
+@njit(cache=True)
+def _inverse_factor(H, JT):
+    """JT ← L⁻¹ with H = L Lᵀ (so that J = L⁻ᵀ and J Jᵀ = H⁻¹); False if H is not PD."""
+    n = H.shape[0]
+    L = H.copy()
+    if not cholesky_leading(L, n, np.zeros(n)):
+        return False
+    JT[:, :] = 0.0
+    for j in range(n):   # column j of L⁻¹ by forward substitution
+        JT[j, j] = 1.0 / L[j, j]
+        for i in range(j + 1, n):
+            s = 0.0
+            for m in range(j, i):
+                s -= L[i, m] * JT[m, j]
+            JT[i, j] = s / L[i, i]
+    return True
+
+
+@njit(cache=True)
+def _jt_times_row(JT, start, col, val, p, dv):
+    """dv ← Jᵀ c_p for the sparse constraint row p (J = JTᵀ)."""
+    n = JT.shape[0]
+    for i in range(n):
+        s = 0.0
+        for q in range(start[p], start[p + 1]):
+            s += JT[i, col[q]] * val[q]
+        dv[i] = s
+
+
+@njit(cache=True)
+def _givens(a, b):
+    """(c, s, h) with [c s; −s c]·(a, b) = (h, 0)."""
+    if b == 0.0:
+        return 1.0, 0.0, a
+    h = np.hypot(a, b)
+    return a / h, b / h, h
+
+
+@njit(cache=True)
+def _rotate_rows(M, i, c, s, first):
+    """Rows i, i+1 of M ← [c s; −s c]·(rows i, i+1), from column ``first`` on."""
+    for t in range(first, M.shape[1]):
+        a = M[i, t]
+        b = M[i + 1, t]
+        M[i, t] = c * a + s * b
+        M[i + 1, t] = -s * a + c * b
+
+
+@njit(cache=True)
+def _add_to_factor(JT, R, k, dv):
+    """Append the row whose Jᵀn_p is ``dv`` to the working set of size k (Givens on J[:, k:])."""
+    n = JT.shape[0]
+    for j in range(n - 1, k, -1):
+        c, s, h = _givens(dv[j - 1], dv[j])
+        if s != 0.0:
+            dv[j - 1] = h
+            dv[j] = 0.0
+            _rotate_rows(JT, j - 1, c, s, 0)
+    for i in range(k + 1):
+        R[i, k] = dv[i]
+
+
+@njit(cache=True)
+def _drop_from_factor(JT, R, k, l):
+    """Remove position l of the working set of size k: shift R's columns, restore the triangle."""
+    for c in range(l, k - 1):
+        for i in range(c + 2):
+            R[i, c] = R[i, c + 1]
+    for i in range(l, k - 1):
+        c, s, h = _givens(R[i, i], R[i + 1, i])
+        if s != 0.0:
+            R[i, i] = h
+            R[i + 1, i] = 0.0
+            for t in range(i + 1, k - 1):
+                a = R[i, t]
+                b = R[i + 1, t]
+                R[i, t] = c * a + s * b
+                R[i + 1, t] = -s * a + c * b
+            _rotate_rows(JT, i, c, s, 0)
+
+
+@njit(cache=True)
+def _solve_upper(R, k, y):
+    """y[:k] ← R⁻¹ y[:k] (R upper triangular)."""
+    for i in range(k - 1, -1, -1):
+        s = y[i]
+        for j in range(i + 1, k):
+            s -= R[i, j] * y[j]
+        y[i] = s / R[i, i]
+
+
+@njit(cache=True)
+def _solve_upper_transposed(R, k, y):
+    """y[:k] ← R⁻ᵀ y[:k]."""
+    for i in range(k):
+        s = y[i]
+        for j in range(i):
+            s -= R[j, i] * y[j]
+        y[i] = s / R[i, i]
+
+
+@njit(cache=True)
+def _kkt_solve(JT, R, k, g1, g2, dx, du):
+    """Solve H dx + N du = g1, Nᵀdx = g2 (g2 (≥k,)) with J Jᵀ = H⁻¹, JᵀN = [R; 0].
+
+    With dx = J w: w[:k] = R⁻ᵀg2, w[k:] = (Jᵀg1)[k:], du = R⁻¹((Jᵀg1)[:k] − w[:k]).
+    """
+    n = JT.shape[0]
+    w = np.empty(n)
+    for i in range(n):
+        s = 0.0
+        for j in range(n):
+            s += JT[i, j] * g1[j]
+        w[i] = s
+    for a in range(k):
+        du[a] = w[a]
+        w[a] = g2[a]
+    _solve_upper_transposed(R, k, w)
+    for a in range(k):
+        du[a] -= w[a]
+    _solve_upper(R, k, du)
+    dx[:] = 0.0
+    for i in range(n):
+        wi = w[i]
+        if wi != 0.0:
+            for j in range(n):
+                dx[j] += wi * JT[i, j]
+
+
+@njit(cache=True)
+def _kkt_point(H, JT, R, f, C, d, active, k, x, u, steps):
+    """(x, u) ← the KKT point of the working set (H x + f + N u = 0, Nᵀx = d_A), refined.
+
+    ``steps`` < 0: start from the current (x, u) (refinement only); else solve from scratch.
+    Every refinement round forms the residuals with H itself.
+    """
+    n = H.shape[0]
+    g1 = np.empty(n)
+    g2 = np.empty(max(k, 1))
+    dx = np.empty(n)
+    du = np.empty(max(k, 1))
+    rounds = steps
+    if steps >= 0:
+        for i in range(n):
+            g1[i] = -f[i]
+        for a in range(k):
+            g2[a] = d[active[a]]
+        _kkt_solve(JT, R, k, g1, g2, x, u)
+    else:
+        rounds = -steps
+    for _ in range(rounds):
+        for i in range(n):
+            s = -f[i]
+            for j in range(n):
+                s -= H[i, j] * x[j]
+            g1[i] = s
+        for a in range(k):
+            row = active[a]
+            s = d[row]
+            for j in range(n):
+                s -= C[row, j] * x[j]
+                g1[j] -= C[row, j] * u[a]
+            g2[a] = s
+        _kkt_solve(JT, R, k, g1, g2, dx, du)
+        for i in range(n):
+            x[i] += dx[i]
+        for a in range(k):
+            u[a] += du[a]
+
+
+@njit(cache=True)
+def _restart_working_set(H, JT, R, f, C, d, n_eq, active, k, x, u, is_active):
+    """(x, u) ← the KKT point of the working set, dropping rows whose multipliers are negative.
+
+    Any working set with multipliers ≥ 0 is a valid dual-feasible start of the method. Returns
+    (new size, rows dropped); JT/R/active/is_active are updated in place.
+    """
+    drops = 0
+    while True:
+        _kkt_point(H, JT, R, f, C, d, active, k, x, u, 0)
+        drop = -1
+        for a in range(k):
+            if active[a] >= n_eq and u[a] < 0.0 and (drop < 0 or u[a] < u[drop]):
+                drop = a
+        if drop < 0:
+            return k, drops
+        drops += 1
+        _drop_from_factor(JT, R, k, drop)
+        is_active[active[drop]] = False
+        for a in range(drop, k - 1):
+            active[a] = active[a + 1]
+        k -= 1
+
+
+@njit(cache=True)
+def make_factored_workspace(n, mc):
+    """State of :func:`gi_solve_factored` for n unknowns and mc rows: (JT, R, active, u,
+    is_active, scale, size) — keep it between calls with the same H and rows to warm-start."""
+    return (np.empty((n, n)), np.zeros((n, n)), np.empty(n, dtype=np.int64), np.zeros(n + 1),
+            np.zeros(mc, dtype=np.bool_), np.empty(mc), np.zeros(1, dtype=np.int64))
+
+
+@njit(cache=True)
+def gi_solve_factored(H, f, C, d, n_eq, x, lam, max_iter, tol, state, warm):
+    """Goldfarb–Idnani dual active set with the factorization J = L⁻ᵀQ, JᵀN = [R; 0].
+
+    The variant of :func:`gi_solve` for medium sizes: each added or dropped row updates J and
+    the triangle R by Givens rotations (O(n²) instead of rebuilding NᵀH⁻¹N), constraint rows are
+    used through their nonzeros, and the working set of a previous call can be reused.
+
+    Args:
+        H, f, C, d, n_eq, x, lam, max_iter, tol: as for :func:`gi_solve` (H positive definite).
+        state: from :func:`make_factored_workspace`; on entry with ``warm`` it holds the
+            factorization of H (JT) and of the working set of the previous call on the same H,
+            C, d; on return it holds this call's.
+        warm: reuse ``state`` (only f changed): start from the KKT point of the previous working
+            set after dropping rows whose multipliers turn negative. False: factor H and start
+            from the unconstrained minimum.
+
+    Returns:
+        (status, iterations): OPTIMAL, ITERATION_LIMIT, INFEASIBLE or NOT_CONVEX (H not PD).
+    """
+    n = H.shape[0]
+    mc = C.shape[0]
+    if max_iter <= 0:
+        max_iter = 10 * (mc + n) + 50
+    JT, R, active, u, is_active, scale, size = state
+    cstart, ccol, cval = _csr(C)
+    dv = np.empty(n)
+    z = np.empty(n)
+    r = np.empty(n + 1)
+    it = 0
+    if not warm:
+        if not _inverse_factor(H, JT):
+            return NOT_CONVEX, 0
+        for i in range(mc):
+            nrm = 0.0
+            for q in range(cstart[i], cstart[i + 1]):
+                nrm = max(nrm, abs(cval[q]))
+            scale[i] = tol * max(1.0, abs(d[i])) * max(1.0, nrm)
+        is_active[:] = False
+        k = 0
+        for i in range(n):   # x = −H⁻¹f = −J Jᵀ f
+            s = 0.0
+            for j in range(n):
+                s += JT[i, j] * f[j]
+            dv[i] = s
+        x[:] = 0.0
+        for i in range(n):
+            for j in range(n):
+                x[j] -= dv[i] * JT[i, j]
+        p = 0
+    else:
+        k, drops = _restart_working_set(H, JT, R, f, C, d, n_eq, active, size[0], x, u,
+                                        is_active)
+        it += drops
+        p = n_eq
+    lam[:] = 0.0
+    status = OPTIMAL
+    restarted = False
+    while True:
+        # ---- choose the row to add: equalities first (in order), then the most violated
+        if p < n_eq:
+            if k == n:  # more equalities than unknowns: check the rest for consistency
+                viol = 0.0
+                for i in range(p, n_eq):
+                    s = -d[i]
+                    for q in range(cstart[i], cstart[i + 1]):
+                        s += cval[q] * x[ccol[q]]
+                    viol = max(viol, abs(s) - scale[i])
+                if viol > 0.0:
+                    status = INFEASIBLE
+                    break
+                p = n_eq
+                continue
+            cand = p
+            p += 1
+        else:
+            cand = -1
+            worst = 0.0
+            for i in range(n_eq, mc):
+                if is_active[i]:
+                    continue
+                s = -d[i]
+                for q in range(cstart[i], cstart[i + 1]):
+                    s += cval[q] * x[ccol[q]]
+                v = s / (scale[i] / tol)
+                if s > scale[i] and v > worst:
+                    worst = v
+                    cand = i
+            if cand < 0:
+                break
+        is_eq = cand < n_eq
+        u_p = 0.0
+        # ---- add cand, dropping working rows until it becomes active
+        while True:
+            it += 1
+            if it > max_iter:
+                status = ITERATION_LIMIT
+                break
+            _jt_times_row(JT, cstart, ccol, cval, cand, dv)
+            npHnp = 0.0
+            zn = 0.0
+            for i in range(n):
+                npHnp += dv[i] * dv[i]
+                r[i] = dv[i]
+                if i >= k:
+                    zn += dv[i] * dv[i]
+            z[:] = 0.0
+            for i in range(k, n):
+                di = dv[i]
+                if di != 0.0:
+                    for j in range(n):
+                        z[j] += di * JT[i, j]
+            _solve_upper(R, k, r)   # r = R⁻¹ (Jᵀn_p)[:k]
+            viol = -d[cand]
+            for q in range(cstart[cand], cstart[cand + 1]):
+                viol += cval[q] * x[ccol[q]]
+            sign = 1.0
+            if is_eq and viol < 0.0:
+                sign = -1.0   # an equality may need the opposite direction
+            t1 = np.inf
+            drop = -1
+            for a in range(k):
+                if active[a] < n_eq:
+                    continue
+                ra = sign * r[a]
+                if ra > 1e-14 * (1.0 + abs(u[a])) and u[a] / ra < t1:
+                    t1 = u[a] / ra
+                    drop = a
+            dependent = zn <= _TOL_DEP * npHnp
+            t2 = np.inf
+            if dependent:
+                if is_eq and abs(viol) <= scale[cand]:
+                    break   # a redundant equality: skip it
+                if drop < 0 and not restarted:
+                    # round-off in x can fake a violation: restart cand from the exact KKT
+                    # point of the working set before declaring the rows inconsistent
+                    k, drops = _restart_working_set(H, JT, R, f, C, d, n_eq, active, k, x, u,
+                                                    is_active)
+                    it += drops
+                    restarted = True
+                    if is_eq:
+                        p -= 1
+                    break
+                if drop < 0:
+                    status = INFEASIBLE
+                    break
+                t = t1
+            else:
+                t2 = abs(viol) / zn
+                t = min(t1, t2)
+            for i in range(n):
+                x[i] -= sign * t * z[i]
+            for a in range(k):
+                u[a] -= sign * t * r[a]
+            u_p += sign * t
+            if not dependent and t2 <= t1:
+                _add_to_factor(JT, R, k, dv)
+                active[k] = cand
+                u[k] = u_p
+                is_active[cand] = True
+                k += 1
+                restarted = False
+                break
+            # partial step: drop the blocking row and retry cand
+            _drop_from_factor(JT, R, k, drop)
+            is_active[active[drop]] = False
+            for a in range(drop, k - 1):
+                active[a] = active[a + 1]
+                u[a] = u[a + 1]
+            k -= 1
+        if status != OPTIMAL:
+            break
+    size[0] = k
+    if status == OPTIMAL:
+        _kkt_point(H, JT, R, f, C, d, active, k, x, u, -2)
+    for a in range(k):
+        lam[active[a]] = u[a]
+    return status, it
+
+
 @njit(cache=True)
 def box_rows(lb, ub, A_ub, b_ub, A_eq, b_eq):
     """Stack equalities, finite bounds and general rows into (C, d, n_eq) for :func:`gi_solve`."""
@@ -376,19 +786,25 @@ def qp_solve(H, f, A_ub, b_ub, A_eq, b_eq, lb, ub, prox, max_outer, max_iter, to
     Hr = H.copy()
     for i in range(n):
         Hr[i, i] += prox
-    Hinv = np.empty((n, n))
-    if not spd_inverse(Hr, Hinv):
+    factored = n > _FACTORED_N
+    Hinv = np.empty((n, n) if not factored else (0, 0))
+    if not factored and not spd_inverse(Hr, Hinv):
         return NOT_CONVEX, x, lam, 0
     fk = f.copy()
     xk = x0.copy()
-    work = make_workspace(n, C.shape[0])
+    work = make_workspace(n if not factored else 0, C.shape[0] if not factored else 0)
+    state = make_factored_workspace(n if factored else 0, C.shape[0] if factored else 0)
     total = 0
     status = OPTIMAL
     last_step = np.inf
-    for _ in range(max(1, max_outer) if prox > 0.0 else 1):
+    for outer in range(max(1, max_outer) if prox > 0.0 else 1):
         for i in range(n):
             fk[i] = f[i] - prox * xk[i]
-        status, it = gi_solve(Hr, Hinv, fk, C, d, n_eq, x, lam, max_iter, tol, work)
+        if factored:   # later proximal rounds start from the previous working set
+            status, it = gi_solve_factored(Hr, fk, C, d, n_eq, x, lam, max_iter, tol, state,
+                                           outer > 0)
+        else:
+            status, it = gi_solve(Hr, Hinv, fk, C, d, n_eq, x, lam, max_iter, tol, work)
         total += it
         if status != OPTIMAL:
             break
