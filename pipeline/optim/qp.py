@@ -820,7 +820,8 @@ def proximal_converged(x, xk, last_step):
 
     Compares the new solution x (n,) with the previous centre xk (n,), then sets xk ← x.
     The rounds contract linearly: the remaining error is about step·ρ/(1 − ρ) with the observed
-    rate ρ = step / last_step (``last_step`` = inf before the second round). Returns
+    rate ρ = step / last_step (``last_step`` = inf before the second round); steps below
+    1e-11·max(1, |x|) that no longer shrink (ρ > 0.8) are the round-off floor. Returns
     (converged, step) — pass ``step`` back as ``last_step`` of the next round.
     """
     step = 0.0
@@ -831,6 +832,9 @@ def proximal_converged(x, xk, last_step):
         xk[i] = x[i]
     rate = step / last_step if last_step < np.inf else 1.0
     done = step <= 1e-14 * size or (rate < 0.5 and step * rate / (1.0 - rate) <= 1e-15 * size)
+    # round-off floor: steps of ~1e-12 that no longer shrink are drift along a direction in which
+    # the objective is flat to round-off (PSD H), not progress
+    done = done or (step <= 1e-11 * size and rate > 0.8)
     return done, step
 
 
@@ -947,6 +951,78 @@ def polish_active_set(H, f, C, d, n_eq, x, z, tol):
     return False, x, z
 
 
+@njit(cache=True)
+def auto_prox(H):
+    """The proximal weight :func:`solve_qp` picks for H (n, n): 0 if H is well positive
+    definite (λ_min > 1e-9·λ_max), else 1e-6·max(1, λ_max). Loops only (no BLAS/LAPACK), so the
+    choice does not depend on the thread count: λ_max from power iterations, λ_min from inverse
+    iterations on the Cholesky factor (a failed factorization means not positive definite).
+    """
+    n = H.shape[0]
+    if n == 0:
+        return 0.0
+    v = np.empty(n)
+    w = np.empty(n)
+    for i in range(n):
+        v[i] = 1.0 + i / n
+    lam_max = 0.0
+    for _ in range(8):
+        nv = 0.0
+        for i in range(n):
+            nv += v[i] * v[i]
+        nv = np.sqrt(nv)
+        if nv == 0.0:
+            break
+        for i in range(n):
+            v[i] /= nv
+        rq = 0.0
+        for i in range(n):
+            s = 0.0
+            for j in range(n):
+                s += H[i, j] * v[j]
+            w[i] = s
+            rq += v[i] * s
+        lam_max = max(lam_max, rq)
+        v[:] = w
+    for i in range(n):
+        lam_max = max(lam_max, H[i, i])
+    psd = 1e-6 * max(1.0, lam_max)
+    L = H.copy()
+    if not cholesky_leading(L, n, np.zeros(n)):
+        return psd
+    for i in range(n):
+        v[i] = 1.0 + i / n
+    for _ in range(4):
+        nv = 0.0
+        for i in range(n):
+            nv += v[i] * v[i]
+        nv = np.sqrt(nv)
+        for i in range(n):
+            v[i] /= nv
+        w[:] = v
+        cholesky_solve_inplace(L, n, w)   # w = H⁻¹v; vᵀw ≥ 1/λ_min-ish from above
+        rq = 0.0
+        for i in range(n):
+            rq += v[i] * w[i]
+        if not rq > 0.0 or 1.0 / rq <= 1e-9 * lam_max:
+            return psd
+        v[:] = w
+    return 0.0
+
+
+@njit(cache=True)
+def objective(H, f, x):
+    """½xᵀHx + fᵀx in a fixed summation order (no BLAS)."""
+    n = x.shape[0]
+    s = 0.0
+    for i in range(n):
+        t = 0.0
+        for j in range(n):
+            t += H[i, j] * x[j]
+        s += x[i] * (0.5 * t + f[i])
+    return s
+
+
 # --------------------------------------------------------------------------- Python entry point
 @dataclass
 class QPResult(SolverStatus, names=STATUS_NAMES):
@@ -987,8 +1063,8 @@ def solve_qp(H, f, A_ub=None, b_ub=None, A_eq=None, b_eq=None, lb=None, ub=None,
         H: (n, n) symmetric positive (semi-)definite. f: (n,).
         A_ub (p, n), b_ub (p,); A_eq (q, n), b_eq (q,): may be None.
         lb, ub: (n,) bounds (default −inf / +inf).
-        prox: proximal weight for PSD H; None: 0 if H is well positive definite
-            (λ_min > 1e-9·λ_max), else 1e-6·max(1, λ_max).
+        prox: proximal weight for PSD H; None: :func:`auto_prox` — 0 if H is well positive
+            definite (λ_min > 1e-9·λ_max), else 1e-6·max(1, λ_max).
         max_outer: proximal outer iterations (only with prox > 0).
         max_iter: active-set changes per outer iteration (0: automatic).
         tol: relative feasibility tolerance.
@@ -1001,12 +1077,19 @@ def solve_qp(H, f, A_ub=None, b_ub=None, A_eq=None, b_eq=None, lb=None, ub=None,
     H = 0.5 * (H + H.T)
     Aub, bub = _rows(A_ub, b_ub, n, "A_ub/b_ub")
     Aeq, beq = _rows(A_eq, b_eq, n, "A_eq/b_eq")
-    lo = np.full(n, -np.inf) if lb is None else np.broadcast_to(np.asarray(lb, float), (n,)).copy()
-    hi = np.full(n, np.inf) if ub is None else np.broadcast_to(np.asarray(ub, float), (n,)).copy()
+    lo = _bounds(lb, n, -np.inf)
+    hi = _bounds(ub, n, np.inf)
     if prox is None:
-        eig = np.linalg.eigvalsh(H) if n else np.ones(1)
-        prox = 0.0 if eig[0] > 1e-9 * max(eig[-1], 0.0) else 1e-6 * max(1.0, float(eig[-1]))
+        prox = auto_prox(H)
     status, x, lam, it = qp_solve(H, f, Aub, bub, Aeq, beq, lo, hi, float(prox), int(max_outer),
                                   int(max_iter), float(tol), np.zeros(n))
-    return QPResult(x=x, fun=float(0.5 * x @ H @ x + f @ x), status=int(status),
+    return QPResult(x=x, fun=float(objective(H, f, x)), status=int(status),
                     iterations=int(it), multipliers=lam)
+
+
+def _bounds(v, n: int, default: float) -> np.ndarray:
+    """(n,) float bounds from None (``default``), a scalar or an (n,) sequence."""
+    if v is None:
+        return np.full(n, default)
+    a = np.asarray(v, dtype=float)
+    return a.copy() if a.shape == (n,) else np.broadcast_to(a, (n,)).copy()
