@@ -9,6 +9,16 @@ import scipy.io
 import scipy.sparse as sp
 
 DATA = Path(__file__).resolve().parents[1] / "tests" / "data" / "maros"
+# reference optima (objective incl. r): Maros & Meszaros 00README.QP, 8 digits, see README.txt
+# there; HS268: the true optimum 0 (the table gives 5.7310705e-07)
+REFERENCE = {"HS21": -9.9960000e+01, "HS35": 1.1111111e-01, "HS35MOD": 2.5000000e-01,
+             "HS51": 8.8817842e-16, "HS52": 5.3266476e+00, "HS53": 4.0930233e+00,
+             "HS76": -4.6818182e+00, "HS118": 6.6482045e+02, "HS268": 0.0, "TAME": 0.0,
+             "ZECEVIC2": -4.1250000e+00, "QPTEST": 4.3718750e+00, "GENHS28": 9.2717369e-01,
+             "LOTSCHD": 2.3984159e+03, "DUALC1": 6.1552508e+03, "DUALC2": 3.5513077e+03,
+             "DUALC5": 4.2723233e+02, "DUALC8": 1.8309359e+04, "QAFIRO": -1.5907818e+00,
+             "CVXQP1_S": 1.1590718e+04, "QADLITTL": 4.8031886e+05, "QSHARE2B": 1.1703692e+04,
+             "DUAL1": 3.5012966e-02, "QPCBLEND": -7.8425409e-03}
 
 
 def load(name: str):

@@ -1,9 +1,13 @@
 """Benchmark of the own dense QP (pipeline.optim.qp) against the qpsolvers backends: random
-rate-sized QPs (n = 3, 6, 8 with bounds and a few rows) and small Maros–Meszaros problems.
+rate-sized QPs (n = 3, 6, 8 with bounds and a few rows) and small Maros–Meszaros problems; then
+every Maros–Meszaros problem in tests/data/maros (up to 200 variables) against DAQP.
 
 Run: ``.venv/bin/python -m benchmarks.bench_qp [--quick]``; figures go to ``runs/bench/qp.json``.
 "own (compiled)" is the ``qp_solve`` kernel called directly with prepared arrays (what the rate
 plugin does); "own (solve_qp)" adds the checked Python entry point. Ratios are against DAQP.
+In the Maros–Meszaros table both sides go through their Python entry points (``solve_qp`` and
+``qpsolvers.solve_qp(solver="daqp")``, default options), timed in alternating rounds; the
+accuracy is |objective − published optimum| / max(1, |optimum|).
 """
 
 from __future__ import annotations
@@ -12,7 +16,8 @@ import numpy as np
 import qpsolvers
 
 from benchmarks._cli import bench_settings
-from benchmarks._maros import load
+from benchmarks._maros import REFERENCE, load
+from benchmarks._paired import paired_median_times
 from benchmarks._util import fmt_time, median_time, print_table, write_results
 from flexarm.pipeline.optim.qp import box_rows, qp_solve, solve_qp
 from flexarm.plugins.rates.qp import TIGHT_OPTIONS
@@ -76,7 +81,43 @@ def main(argv: list[str] | None = None) -> None:
                          f"{errs[name]:.1e}" if name in errs else "-"])
     print_table("dense QP solves (median per solve)",
                 ["problem", "solver", "time", "ratio vs daqp", "|Δobj| vs own"], rows)
+    names = MAROS_QUICK if quick else sorted(REFERENCE, key=lambda k: load(k)[1].shape[0])
+    maros = maros_vs_daqp(names, repeats, min_time)
+    print_table("Maros–Meszaros: own solve_qp vs DAQP (median per solve, interleaved)",
+                ["problem", "n", "rows", "own", "daqp", "own/daqp", "own error", "daqp error",
+                 "own status"],
+                [[k, v["n"], v["rows"], fmt_time(v["own_s"]), fmt_time(v["daqp_s"]),
+                  f"{v['ratio']:.2f}", f"{v['own_error']:.1e}", f"{v['daqp_error']:.1e}",
+                  v["own_status"]] for k, v in maros.items()])
+    results["maros_vs_daqp"] = maros
     print(f"\nwrote {write_results('qp', results)}")
+
+
+MAROS_QUICK = ["HS21", "HS118", "DUALC1", "QAFIRO", "QPCBLEND"]
+
+
+def maros_vs_daqp(names: list[str], repeats: int, min_time: float) -> dict:
+    """Own ``solve_qp`` vs ``qpsolvers`` DAQP on Maros–Meszaros problems: times and accuracy."""
+    out = {}
+    for name in names:
+        P, q, r, G, h, A, b, lb, ub = load(name)
+        n = q.shape[0]
+        eye = np.eye(n)
+        GG = np.vstack([G.reshape(-1, n), eye[np.isfinite(ub)], -eye[np.isfinite(lb)]])
+        hh = np.concatenate([h, ub[np.isfinite(ub)], -lb[np.isfinite(lb)]])
+        Aq, bq = (A, b) if A.size else (None, None)
+        own = lambda: solve_qp(P, q, G, h, A, b, lb, ub)
+        daqp = lambda: qpsolvers.solve_qp(P, q, GG if GG.size else None, hh if GG.size else None,
+                                          Aq, bq, solver="daqp")
+        res, x = own(), daqp()
+        times = paired_median_times({"own": own, "daqp": daqp}, repeats, min_time)
+        ref = REFERENCE[name]
+        err = lambda obj: abs(obj + r - ref) / max(1.0, abs(ref))
+        out[name] = {"n": n, "rows": GG.shape[0] + A.shape[0], "own_s": times["own"],
+                     "daqp_s": times["daqp"], "ratio": times["own"] / times["daqp"],
+                     "own_error": err(res.fun), "daqp_error": err(0.5 * x @ P @ x + q @ x),
+                     "own_status": res.status_name, "own_iterations": res.iterations}
+    return out
 
 
 if __name__ == "__main__":

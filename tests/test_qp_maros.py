@@ -1,4 +1,5 @@
-"""The own QP on small Maros–Meszaros problems: published optima and qpsolvers (DAQP, PIQP)."""
+"""The own QP on the Maros–Meszaros problems in tests/data/maros (2–100 unknowns): published
+optima (benchmarks/_maros.py REFERENCE) and qpsolvers (DAQP, PIQP)."""
 
 from __future__ import annotations
 
@@ -6,15 +7,8 @@ import numpy as np
 import pytest
 import qpsolvers
 
-from benchmarks._maros import load
+from benchmarks._maros import REFERENCE, load
 from flexarm.pipeline.optim.qp import OPTIMAL, solve_qp
-
-# reference optima: Maros & Meszaros 00README.QP, 8 digits (see data/maros/README.txt; loader in benchmarks/_maros.py)
-REFERENCE = {"HS21": -9.9960000e+01, "HS35": 1.1111111e-01, "HS35MOD": 2.5000000e-01,
-             "HS51": 8.8817842e-16, "HS52": 5.3266476e+00, "HS53": 4.0930233e+00,
-             "HS76": -4.6818182e+00, "HS118": 6.6482045e+02, "HS268": 0.0, "TAME": 0.0,
-             "ZECEVIC2": -4.1250000e+00, "QPTEST": 4.3718750e+00, "GENHS28": 9.2717369e-01,
-             "LOTSCHD": 2.3984159e+03, "DUALC1": 6.1552508e+03}
 
 
 @pytest.mark.parametrize("name", sorted(REFERENCE))
@@ -35,7 +29,8 @@ def test_published_optimum(name):
 
 @pytest.mark.parametrize("solver", ["daqp", "piqp"])
 @pytest.mark.parametrize("name", ["HS21", "HS35", "HS76", "HS118", "ZECEVIC2", "LOTSCHD",
-                                  "DUALC1"])
+                                  "DUALC1", "DUALC2", "QAFIRO", "CVXQP1_S", "QADLITTL",
+                                  "QSHARE2B", "DUAL1", "QPCBLEND"])
 def test_same_objective_as_qpsolvers(name, solver):
     P, q, r, G, h, A, b, lb, ub = load(name)
     res = solve_qp(P, q, G, h, A, b, lb, ub)

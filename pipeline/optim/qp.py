@@ -40,6 +40,7 @@ STATUS_NAMES = ("optimal", "iteration_limit", "infeasible", "not_convex")
 
 _TOL_DEP = 1e-12   # n_pᵀz below this fraction of n_pᵀH⁻¹n_p: n_p depends on the working set
 _FACTORED_N = 10   # unknowns above which qp_solve uses gi_solve_factored (Givens updates)
+_FACTORED_ROWS = 6  # … or, with proximal rounds, rows per unknown above which it does
 
 
 # --------------------------------------------------------------------------- small dense kernels
@@ -774,6 +775,9 @@ def qp_solve(H, f, A_ub, b_ub, A_eq, b_eq, lb, ub, prox, max_outer, max_iter, to
     x_k ← solution) for PSD H, at most ``max_outer``, until the step (or the error predicted
     from the observed contraction) is below ~1e-14·max(1, |x|);
     ``prox`` = 0 requires H positive definite (one solve, ``x0`` unused).
+    Robot-sized problems use :func:`gi_solve` (explicit H⁻¹); more than ``_FACTORED_N`` unknowns,
+    or proximal rounds over more than ``_FACTORED_ROWS``·n rows, use :func:`gi_solve_factored`,
+    whose later rounds start from the previous working set.
     Returns (status, x (n,), multipliers (mc,), iterations).
     """
     n = H.shape[0]
@@ -786,7 +790,9 @@ def qp_solve(H, f, A_ub, b_ub, A_eq, b_eq, lb, ub, prox, max_outer, max_iter, to
     Hr = H.copy()
     for i in range(n):
         Hr[i, i] += prox
-    factored = n > _FACTORED_N
+    # Givens-updated factorization for medium n, and for proximal rounds over many rows (its
+    # working set carries over between rounds); the explicit inverse for robot-sized QPs
+    factored = n > _FACTORED_N or (prox > 0.0 and C.shape[0] > _FACTORED_ROWS * n)
     Hinv = np.empty((n, n) if not factored else (0, 0))
     if not factored and not spd_inverse(Hr, Hinv):
         return NOT_CONVEX, x, lam, 0
