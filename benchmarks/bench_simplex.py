@@ -6,8 +6,10 @@ Run: ``.venv/bin/python -m benchmarks.bench_simplex [--quick]``.
    solve with 10 extra inequality rows): our ``simplex_solve`` called from compiled code (no
    Python per solve), through ``linprog`` (Python entry), and HiGHS through
    ``scipy.optimize.linprog(method="highs")`` and ``highspy`` (model built per call).
-2. NETLIB problems (tests/data/netlib): our ``linprog`` vs highspy (simplex), time per solve and
-   the objective difference.
+2. NETLIB problems (tests/data/netlib): our ``linprog`` (dense arrays prepared once) vs highspy's
+   simplex on the model read once and passed per call (``passModel``; also with ``readModel``
+   per call), timed in alternating rounds; the objective's relative error against the published
+   optimum and against HiGHS.
 
 Figures go to runs/bench/simplex.json (medians, ratios against HiGHS, machine facts).
 """
@@ -22,11 +24,13 @@ from numba import njit
 from scipy.optimize import linprog as scipy_linprog
 
 from benchmarks._cli import bench_settings
+from benchmarks._netlib import DATA as NETLIB
+from benchmarks._netlib import PUBLISHED
+from benchmarks._paired import paired_median_times
 from benchmarks._util import fmt_time, machine, median_time, print_table, write_results
 from flexarm.pipeline.optim.mps import read_mps
 from flexarm.pipeline.optim.simplex import linprog, simplex_solve
 
-NETLIB = Path(__file__).resolve().parents[1] / "tests" / "data" / "netlib"
 
 
 def sla_like_lp(n_joints: int, m_task: int, n_ineq: int, seed: int):
@@ -112,22 +116,36 @@ def netlib(names: list[str], repeats: int) -> dict:
         args = (p.c, p.A_ub if p.A_ub.shape[0] else None, p.b_ub if p.A_ub.shape[0] else None,
                 p.A_eq if p.A_eq.shape[0] else None, p.b_eq if p.A_eq.shape[0] else None, p.lb, p.ub)
         res = linprog(*args)
+        reader = highspy.Highs()
+        reader.setOptionValue("output_flag", False)
+        reader.readModel(str(path))
+        model = reader.getLp()
 
-        def run_highs():
+        def highs(read: bool):
             h = highspy.Highs()
             h.setOptionValue("output_flag", False)
             h.setOptionValue("solver", "simplex")
-            h.readModel(str(path))
+            if read:
+                h.readModel(str(path))
+            else:
+                h.passModel(model)
             h.run()
-            return h.getInfo().objective_function_value
+            return h
 
-        ref = run_highs()
-        t_ours = median_time(lambda: linprog(*args), repeats=repeats, min_time=0.02)
-        t_highs = median_time(run_highs, repeats=repeats, min_time=0.02)
-        out[name] = {"ours_s": t_ours, "highspy_s": t_highs, "ratio_ours_over_highs": t_ours / t_highs,
-                     "iterations": res.iterations, "objective": res.fun + p.offset,
-                     "highs_objective": ref,
-                     "rel_diff": abs(res.fun + p.offset - ref) / max(1.0, abs(ref))}
+        ref = highs(False)
+        t = paired_median_times({"ours": lambda: linprog(*args), "highs": lambda: highs(False),
+                                 "highs_read": lambda: highs(True)}, repeats, min_time=0.02)
+        obj = res.fun + p.offset
+        ref_obj = ref.getInfo().objective_function_value
+        out[name] = {"rows": p.A_ub.shape[0] + p.A_eq.shape[0], "cols": p.c.shape[0],
+                     "ours_s": t["ours"], "highspy_s": t["highs"],
+                     "highspy_with_read_s": t["highs_read"],
+                     "ratio_ours_over_highs": t["ours"] / t["highs"],
+                     "iterations": res.iterations,
+                     "highs_iterations": ref.getInfo().simplex_iteration_count,
+                     "status": res.status_name, "objective": obj, "highs_objective": ref_obj,
+                     "rel_diff": abs(obj - ref_obj) / max(1.0, abs(ref_obj)),
+                     "rel_error_published": abs(obj - PUBLISHED[name]) / abs(PUBLISHED[name])}
     return out
 
 
@@ -144,10 +162,13 @@ def main() -> None:
     print_table("Tiny SLA-iteration LPs (median per solve)",
                 ["LP", "ours compiled", "ours linprog", "scipy HiGHS", "highspy", "pivots",
                  "HiGHS/ours"], rows)
-    rows = [[k, fmt_time(v["ours_s"]), fmt_time(v["highspy_s"]), f"{v['ratio_ours_over_highs']:.2f}",
-             v["iterations"], f"{v['rel_diff']:.1e}"] for k, v in results["netlib"].items()]
-    print_table("NETLIB (dense ours vs HiGHS simplex incl. reading the MPS file)",
-                ["problem", "ours", "HiGHS", "ours/HiGHS", "pivots", "rel. obj. diff"], rows)
+    rows = [[k, f"{v['rows']}×{v['cols']}", fmt_time(v["ours_s"]), fmt_time(v["highspy_s"]),
+             fmt_time(v["highspy_with_read_s"]), f"{v['ratio_ours_over_highs']:.2f}",
+             f"{v['iterations']}/{v['highs_iterations']}", f"{v['rel_error_published']:.1e}",
+             f"{v['rel_diff']:.1e}"] for k, v in results["netlib"].items()]
+    print_table("NETLIB (ours vs HiGHS simplex on the model passed in; interleaved medians)",
+                ["problem", "rows×cols", "ours", "HiGHS", "HiGHS+read", "ours/HiGHS",
+                 "pivots ours/HiGHS", "err vs published", "Δ vs HiGHS"], rows)
     results["machine"] = machine()
     print("\nwritten", write_results("simplex", results))
 

@@ -198,13 +198,14 @@ def _reduced_costs(start, row, val, cost, basis, is_basic, Binv, d):
 
 @njit(cache=True)
 def _phase(start, row, val, b, cost, lo, hi, basis, is_basic, Binv, x, max_iter, it0, n_art0,
-           devex):
+           devex, work):
     """Run simplex iterations on min costᵀx, A x = b, lo ≤ x ≤ hi from a feasible basis.
 
     A is given by compressed columns (start, row, val). Reduced costs are updated with the
     pivot row (ρ_r = row r of B⁻¹ times the nonbasic columns) and recomputed at every
     refactorization. ``devex``: price by d_j²/w_j with Devex reference weights w_j, else by
-    |d_j| (Dantzig). Returns (status, iterations so far): OPTIMAL, UNBOUNDED or ITERATION_LIMIT.
+    |d_j| (Dantzig). ``work`` = (alpha (m,), rho (m,), d (ntot,), w (ntot,)) scratch arrays.
+    Returns (status, iterations so far): OPTIMAL, UNBOUNDED or ITERATION_LIMIT.
     """
     ntot = start.shape[0] - 1
     m = basis.shape[0]
@@ -212,10 +213,8 @@ def _phase(start, row, val, b, cost, lo, hi, basis, is_basic, Binv, x, max_iter,
     since_refactor = 0
     degenerate_run = 0
     bland = False
-    alpha = np.empty(m)
-    rho = np.empty(m)
-    d = np.empty(ntot)
-    w = np.ones(ntot)
+    alpha, rho, d, w = work
+    w[:] = 1.0
     _reduced_costs(start, row, val, cost, basis, is_basic, Binv, d)
     fresh = True   # d was recomputed since the last pivot
     while True:
@@ -253,8 +252,9 @@ def _phase(start, row, val, b, cost, lo, hi, basis, is_basic, Binv, x, max_iter,
         if enter < 0:
             if fresh:
                 return OPTIMAL, it
-            # confirm optimality with reduced costs from a fresh factorization
-            since_refactor = _REFACTOR
+            # confirm optimality with reduced costs recomputed from y = B⁻ᵀc_B
+            _reduced_costs(start, row, val, cost, basis, is_basic, Binv, d)
+            fresh = True
             continue
         _binv_column(start, row, val, Binv, enter, alpha)
         # ---- ratio test (Harris two-pass; basic x_k moves by -direction*alpha_k per unit step)
@@ -422,6 +422,7 @@ def simplex_solve(c, A_ub, b_ub, A_eq, b_eq, lb, ub, max_iter):
         is_basic[basis[i]] = True
     start, row, val = _csc(A)
     devex = m + n > _DEVEX_SIZE
+    work = (np.empty(m), np.empty(m), np.empty(ntot), np.empty(ntot))
     it = 0
     need_phase1 = False
     for i in range(m):
@@ -429,7 +430,7 @@ def simplex_solve(c, A_ub, b_ub, A_eq, b_eq, lb, ub, max_iter):
             need_phase1 = True
     if need_phase1:
         status, it = _phase(start, row, val, b, phase1_cost, lo, hi, basis, is_basic, Binv, x,
-                            max_iter, 0, n + p, devex)
+                            max_iter, 0, n + p, devex, work)
         if status == ITERATION_LIMIT:
             return ITERATION_LIMIT, x[:n].copy(), _dot(c, x), it
         infeas = 0.0
@@ -447,7 +448,7 @@ def simplex_solve(c, A_ub, b_ub, A_eq, b_eq, lb, ub, max_iter):
     cost = np.zeros(ntot)
     cost[:n] = c
     status, it = _phase(start, row, val, b, cost, lo, hi, basis, is_basic, Binv, x, max_iter,
-                        it, n + p, devex)
+                        it, n + p, devex, work)
     if it > 0:
         # basic values that satisfy the rows to round-off
         _basic_values(start, row, val, basis, is_basic, Binv, x, b)
