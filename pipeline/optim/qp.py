@@ -352,18 +352,61 @@ def _csr(C):
 
 
 @njit(cache=True)
+def profile_cholesky(L):
+    """Lower Cholesky factor of the symmetric (n, n) L in place, skipping its envelope of zeros.
+
+    Row i of the factor is zero left of row i's first nonzero (the profile), so the sums run over
+    the overlap of two rows' profiles only: O(n²) for diagonal or banded H, n³/6 for dense.
+    The strict upper triangle is zeroed. Returns False if a pivot is ≤ 0 (not PD) or not finite.
+    """
+    n = L.shape[0]
+    first = np.empty(n, dtype=np.int64)
+    for i in range(n):
+        first[i] = i
+        for j in range(i):
+            if L[i, j] != 0.0:
+                first[i] = j
+                break
+        for j in range(i + 1, n):
+            L[i, j] = 0.0
+    for j in range(n):
+        s = L[j, j]
+        for m in range(first[j], j):
+            s -= L[j, m] * L[j, m]
+        if not (np.isfinite(s) and s > 0.0):
+            return False
+        ljj = np.sqrt(s)
+        L[j, j] = ljj
+        for i in range(j + 1, n):
+            if first[i] > j:
+                continue
+            t = L[i, j]
+            for m in range(max(first[i], first[j]), j):
+                t -= L[i, m] * L[j, m]
+            L[i, j] = t / ljj
+    return True
+
+
+@njit(cache=True)
 def _inverse_factor(H, JT):
     """JT ← L⁻¹ with H = L Lᵀ (so that J = L⁻ᵀ and J Jᵀ = H⁻¹); False if H is not PD."""
     n = H.shape[0]
     L = H.copy()
-    if not cholesky_leading(L, n, np.zeros(n)):
+    if not profile_cholesky(L):
         return False
+    first = np.empty(n, dtype=np.int64)   # first nonzero of each row of L
+    for i in range(n):
+        first[i] = i
+        for j in range(i):
+            if L[i, j] != 0.0:
+                first[i] = j
+                break
     JT[:, :] = 0.0
-    for j in range(n):   # column j of L⁻¹ by forward substitution
+    for j in range(n):   # column j of L⁻¹ by forward substitution (zeros of L skipped)
         JT[j, j] = 1.0 / L[j, j]
         for i in range(j + 1, n):
             s = 0.0
-            for m in range(j, i):
+            for m in range(max(j, first[i]), i):
                 s -= L[i, m] * JT[m, j]
             JT[i, j] = s / L[i, i]
     return True
@@ -401,16 +444,39 @@ def _rotate_rows(M, i, c, s, first):
 
 @njit(cache=True)
 def _add_to_factor(JT, R, k, dv):
-    """Append the row whose Jᵀn_p is ``dv`` to the working set of size k (Givens on J[:, k:])."""
+    """Append the row whose Jᵀn_p is ``dv`` to the working set of size k.
+
+    A Householder reflection of J[:, k:] maps dv[k:] to (α, 0, …, 0); only the rows of Jᵀ where
+    the reflector is nonzero change (a bound row touches few), O(n·nnz(dv[k:])).
+    """
     n = JT.shape[0]
-    for j in range(n - 1, k, -1):
-        c, s, h = _givens(dv[j - 1], dv[j])
-        if s != 0.0:
-            dv[j - 1] = h
-            dv[j] = 0.0
-            _rotate_rows(JT, j - 1, c, s, 0)
-    for i in range(k + 1):
+    norm2 = 0.0
+    for i in range(k, n):
+        norm2 += dv[i] * dv[i]
+    tail = norm2 - dv[k] * dv[k]
+    if tail > 0.0:
+        norm = np.sqrt(norm2)
+        alpha = -norm if dv[k] >= 0.0 else norm
+        v0 = dv[k] - alpha
+        vtv = tail + v0 * v0
+        beta = 2.0 / vtv
+        dv[k] = v0   # the reflector v in dv[k:]
+        w = np.zeros(n)
+        for i in range(k, n):
+            vi = dv[i]
+            if vi != 0.0:
+                for t in range(n):
+                    w[t] += vi * JT[i, t]
+        for i in range(k, n):
+            vi = dv[i]
+            if vi != 0.0:
+                c = beta * vi
+                for t in range(n):
+                    JT[i, t] -= c * w[t]
+        dv[k] = alpha
+    for i in range(k):
         R[i, k] = dv[i]
+    R[k, k] = dv[k]
 
 
 @njit(cache=True)
@@ -994,7 +1060,7 @@ def auto_prox(H):
         lam_max = max(lam_max, H[i, i])
     psd = 1e-6 * max(1.0, lam_max)
     L = H.copy()
-    if not cholesky_leading(L, n, np.zeros(n)):
+    if not profile_cholesky(L):
         return psd
     for i in range(n):
         v[i] = 1.0 + i / n
