@@ -859,31 +859,63 @@ def qp_solve(H, f, A_ub, b_ub, A_eq, b_eq, lb, ub, prox, max_outer, max_iter, to
     # Givens-updated factorization for medium n, and for proximal rounds over many rows (its
     # working set carries over between rounds); the explicit inverse for robot-sized QPs
     factored = n > _FACTORED_N or (prox > 0.0 and C.shape[0] > _FACTORED_ROWS * n)
-    Hinv = np.empty((n, n) if not factored else (0, 0))
-    if not factored and not spd_inverse(Hr, Hinv):
-        return NOT_CONVEX, x, lam, 0
+    rounds = max(1, max_outer) if prox > 0.0 else 1
+    if factored:
+        status, total = _rounds_factored(Hr, f, C, d, n_eq, prox, rounds, max_iter, tol, x0, x,
+                                         lam)
+    else:
+        status, total = _rounds_inverse(Hr, f, C, d, n_eq, prox, rounds, max_iter, tol, x0, x,
+                                        lam)
+    return status, x, lam, total
+
+
+@njit(cache=True)
+def _rounds_inverse(Hr, f, C, d, n_eq, prox, rounds, max_iter, tol, x0, x, lam):
+    """Proximal rounds of :func:`qp_solve` with :func:`gi_solve` (each round from scratch)."""
+    n = Hr.shape[0]
+    Hinv = np.empty((n, n))
+    if not spd_inverse(Hr, Hinv):
+        return NOT_CONVEX, 0
+    work = make_workspace(n, C.shape[0])
     fk = f.copy()
     xk = x0.copy()
-    work = make_workspace(n if not factored else 0, C.shape[0] if not factored else 0)
-    state = make_factored_workspace(n if factored else 0, C.shape[0] if factored else 0)
     total = 0
-    status = OPTIMAL
     last_step = np.inf
-    for outer in range(max(1, max_outer) if prox > 0.0 else 1):
+    for _ in range(rounds):
         for i in range(n):
             fk[i] = f[i] - prox * xk[i]
-        if factored:   # later proximal rounds start from the previous working set
-            status, it = gi_solve_factored(Hr, fk, C, d, n_eq, x, lam, max_iter, tol, state,
-                                           outer > 0)
-        else:
-            status, it = gi_solve(Hr, Hinv, fk, C, d, n_eq, x, lam, max_iter, tol, work)
+        status, it = gi_solve(Hr, Hinv, fk, C, d, n_eq, x, lam, max_iter, tol, work)
         total += it
         if status != OPTIMAL:
-            break
+            return status, total
         done, last_step = proximal_converged(x, xk, last_step)
         if done:
             break
-    return status, x, lam, total
+    return OPTIMAL, total
+
+
+@njit(cache=True)
+def _rounds_factored(Hr, f, C, d, n_eq, prox, rounds, max_iter, tol, x0, x, lam):
+    """Proximal rounds of :func:`qp_solve` with :func:`gi_solve_factored`; every round after
+    the first starts from the previous round's working set."""
+    n = Hr.shape[0]
+    state = make_factored_workspace(n, C.shape[0])
+    fk = f.copy()
+    xk = x0.copy()
+    total = 0
+    last_step = np.inf
+    for outer in range(rounds):
+        for i in range(n):
+            fk[i] = f[i] - prox * xk[i]
+        status, it = gi_solve_factored(Hr, fk, C, d, n_eq, x, lam, max_iter, tol, state,
+                                       outer > 0)
+        total += it
+        if status != OPTIMAL:
+            return status, total
+        done, last_step = proximal_converged(x, xk, last_step)
+        if done:
+            break
+    return OPTIMAL, total
 
 
 @njit(cache=True)
