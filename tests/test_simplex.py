@@ -89,15 +89,19 @@ def test_bad_input_raises():
 
 
 @st.composite
-def random_lp(draw):
-    n = draw(st.integers(1, 8))
-    p = draw(st.integers(0, 12))
-    q = draw(st.integers(0, min(n, 4)))
+def random_lp(draw, medium: bool = False):
+    """A random LP; ``medium``: 20–60 columns, 20–80 sparse rows (Devex pricing, refactorizations)."""
+    n = draw(st.integers(20, 60) if medium else st.integers(1, 8))
+    p = draw(st.integers(20, 80) if medium else st.integers(0, 12))
+    q = draw(st.integers(0, min(n, 10 if medium else 4)))
     seed = draw(st.integers(0, 2**32 - 1))
     kind = draw(st.sampled_from(["feasible", "feasible", "infeasible", "unbounded", "degenerate"]))
     rng = np.random.default_rng(seed)
     A = rng.normal(size=(p, n))
     Aeq = rng.normal(size=(q, n))
+    if medium:   # sparse rows, as in NETLIB
+        A *= rng.random(size=A.shape) < 0.15
+        Aeq *= rng.random(size=Aeq.shape) < 0.3
     lb = np.where(rng.random(n) < 0.3, -np.inf, rng.normal(size=n) - 1)
     ub = np.where(rng.random(n) < 0.3, np.inf, np.where(np.isinf(lb), rng.normal(size=n),
                                                       lb + 3 * rng.random(n)))
@@ -127,6 +131,16 @@ def _none(A, b):
 @settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(random_lp())
 def test_random_lps_against_highs(lp):
+    check_against_highs(lp)
+
+
+@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(random_lp(medium=True))
+def test_random_medium_lps_against_highs(lp):
+    check_against_highs(lp)
+
+
+def check_against_highs(lp):
     c, A, b, Aeq, beq, lb, ub = lp
     A_, b_ = _none(A, b)
     Aeq_, beq_ = _none(Aeq, beq)

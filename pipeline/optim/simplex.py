@@ -270,7 +270,9 @@ def _phase(start, row, val, b, cost, lo, hi, basis, is_basic, Binv, x, max_iter,
                 t = (hi[v] - x[v] + _TOL_FEAS) / delta
                 if t < t_max:
                     t_max = t
-        flip = hi[enter] - lo[enter]
+        # distance to the entering variable's other bound (it may sit between its bounds after
+        # a refactorization dropped it from a singular basis)
+        flip = hi[enter] - x[enter] if direction > 0 else x[enter] - lo[enter]
         leave = -1
         t_step = np.inf
         if t_max < np.inf:
