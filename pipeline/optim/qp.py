@@ -443,11 +443,13 @@ def _rotate_rows(M, i, c, s, first):
 
 
 @njit(cache=True)
-def _add_to_factor(JT, R, k, dv):
+def _add_to_factor(JT, R, k, dv, z):
     """Append the row whose Jᵀn_p is ``dv`` to the working set of size k.
 
     A Householder reflection of J[:, k:] maps dv[k:] to (α, 0, …, 0); only the rows of Jᵀ where
-    the reflector is nonzero change (a bound row touches few), O(n·nnz(dv[k:])).
+    the reflector v = dv[k:] − α·e₁ is nonzero change (a bound row touches few). ``z`` (n,) is
+    J[:, k:]·dv[k:] (the step direction, already computed), so vᵀJ[:, k:]ᵀ = z − α·J[:, k] costs
+    O(n) and the update O(n·nnz(v)).
     """
     n = JT.shape[0]
     norm2 = 0.0
@@ -461,12 +463,9 @@ def _add_to_factor(JT, R, k, dv):
         vtv = tail + v0 * v0
         beta = 2.0 / vtv
         dv[k] = v0   # the reflector v in dv[k:]
-        w = np.zeros(n)
-        for i in range(k, n):
-            vi = dv[i]
-            if vi != 0.0:
-                for t in range(n):
-                    w[t] += vi * JT[i, t]
+        w = np.empty(n)
+        for t in range(n):
+            w[t] = z[t] - alpha * JT[k, t]
         for i in range(k, n):
             vi = dv[i]
             if vi != 0.0:
@@ -775,7 +774,7 @@ def gi_solve_factored(H, f, C, d, n_eq, x, lam, max_iter, tol, state, warm):
                 u[a] -= sign * t * r[a]
             u_p += sign * t
             if not dependent and t2 <= t1:
-                _add_to_factor(JT, R, k, dv)
+                _add_to_factor(JT, R, k, dv, z)
                 active[k] = cand
                 u[k] = u_p
                 is_active[cand] = True
