@@ -17,6 +17,12 @@ dozen rows every step is a few hundred flops (explicit H⁻¹, small Cholesky of
 rounds of iterative refinement of the final KKT system (residuals with H itself) remove the
 round-off that the explicit inverse brings for ill-conditioned H.
 
+For more unknowns :func:`gi_solve_factored` keeps instead the factorization J = L⁻ᵀQ of
+Goldfarb & Idnani (JᵀHJ = I, JᵀN = [R; 0]), updated by a Householder reflection when a row joins
+and Givens rotations when one leaves — O(n²) per step — and reuses its working set between
+proximal rounds; :func:`qp_solve` chooses the core by size. No kernel calls BLAS or LAPACK, so
+the iterates do not depend on the BLAS thread count.
+
 H must be positive definite for the core. :func:`solve_qp` also accepts positive
 *semi*-definite H with proximal-point outer iterations (min f(x) + ρ/2‖x − x_k‖², x_k ← x), which
 converge to a solution of the unregularised problem.

@@ -1,4 +1,4 @@
-"""Two-phase revised simplex for small and medium dense LPs (shared by IK, rate and LP solvers).
+"""Two-phase revised simplex for small and medium LPs (shared by IK, rate and LP solvers).
 
 Problem: minimise cᵀx subject to A_ub x ≤ b_ub, A_eq x = b_eq, lb ≤ x ≤ ub (lb may be −inf, ub
 +inf). Inequality rows get slack columns s ≥ 0; every variable is handled directly with its bounds
@@ -7,10 +7,14 @@ that reaches the entering variable's other bound flips it without a basis change
 starts from the slack/artificial basis and minimises the sum of the artificials; phase 2 fixes
 the artificials at 0 (bounds [0, 0]) and minimises cᵀx.
 
-The basis inverse is kept explicitly (dense, product-form row updates) and recomputed from the
-basis columns every ``_REFACTOR`` pivots. Pricing is Dantzig's (largest scaled reduced cost) with
-a Harris two-pass ratio test; after a run of degenerate pivots the rule switches to Bland's
-(smallest index) until the objective moves again, which prevents cycling.
+The columns of [A | I | ±I] are kept compressed (nonzeros only). The basis inverse is dense with
+product-form updates (cost m·nnz(B⁻¹a_q)) and rebuilt every ``_REFACTOR`` pivots by a
+sparse-aware Gauss–Jordan (:func:`_refactor`). Reduced costs are updated from the pivot row and
+recomputed before optimality is declared. Pricing is Dantzig's (largest |d_j|) on small LPs
+(rows + columns ≤ ``_DEVEX_SIZE``, the SLA and rate LPs) and Devex (largest d_j²/w_j) on larger
+ones, with a Harris two-pass ratio test; after a run of degenerate pivots the rule switches to
+Bland's (smallest index) until the objective moves again, which prevents cycling. No kernel
+calls BLAS or LAPACK, so the pivot path does not depend on the BLAS thread count.
 
 :func:`simplex_solve` is the compiled core (callable from other ``@njit`` code);
 :func:`linprog` is the checked Python entry point returning an :class:`LPResult`.
