@@ -11,8 +11,9 @@ variables, the dense column the σ row. :meth:`BorderedLS.solve` returns the res
 F − M u of min ‖M u − F‖ for several right-hand sides F — the projection of F onto the null space
 of Mᵀ — without forming MᵀM:
 
-1. Householder QR of every block, M_bb = Q R (equal-shape blocks in one batched LAPACK call;
-   pivoted and rank-revealing where a block is rank deficient).
+1. Householder QR of every block, M_bb = Q R (equal-shape blocks in one batched LAPACK call).
+   When a block is numerically rank deficient (variables of a block going to zero), the whole
+   of M gets one pivoted, rank-revealing Householder QR instead (LAPACK gelsy).
 2. The dense rows: with s = R u, min ‖s − Qᵀf‖² + ‖G s − g‖², G = M_db R⁻¹ (k × m) has the
    closed form s = t + Gᵀ(I + GGᵀ)⁻¹(g − G t), t = Qᵀf; I + GGᵀ is k × k with eigenvalues ≥ 1.
 3. The dense column: the residual is affine in its multiplier μ (variable projection): solve for
@@ -54,10 +55,14 @@ class BorderedLS:
         self.groups, self.m, self.w = groups, m, w_blocks
         self.M_db, self.m_bc, self.m_dc = M_db, m_bc, m_dc
         self.factors = [self._factor(g) for g in groups]
+        self.dense = None
+        if any(f is None for f in self.factors):
+            self.dense = self._dense()
+            return
         k = M_db.shape[0]
         G = np.zeros((k, m))
-        for g, (Q, R, keep) in zip(self.groups, self.factors):
-            cols = np.take_along_axis(g.con, keep, axis=1) if keep is not None else g.con
+        for g, (_, R) in zip(self.groups, self.factors):
+            cols = g.con
             Mt = M_db[:, cols]                        # (k, K, r)
             # G_k = M_db,k R_k⁻¹ ⇔ R_kᵀ G_kᵀ = M_db,kᵀ (batched triangular systems)
             Gk = np.linalg.solve(np.swapaxes(R, 1, 2), np.moveaxis(Mt, 0, -1))
@@ -66,38 +71,43 @@ class BorderedLS:
         self.cap = np.linalg.cholesky(np.eye(k) + G @ G.T)
 
     def _factor(self, g: BlockGroup):
-        """(Q (K, n_k, r), R (K, r, r), kept columns (K, r) or None) of the blocks of ``g``."""
+        """(Q (K, n_k, m_k), R (K, m_k, m_k)) of the blocks of ``g``; ``None`` when a
+        block is (numerically) rank deficient or wide."""
         Mb = self.w[g.var][:, :, None] * np.swapaxes(g.A, 1, 2)      # (K, n_k, m_k)
         K, nk, mk = Mb.shape
-        if nk >= mk:
-            Q, R = np.linalg.qr(Mb)
-            d = np.abs(np.diagonal(R, axis1=1, axis2=2))
-            if np.all(d > _RANK_TOL * np.maximum(d.max(axis=1, keepdims=True), 1e-300)):
-                return Q, R, None
-        # rank-deficient (or wide) blocks: pivoted QR, one block at a time, common rank
-        out = [sla.qr(Mb[i], mode="economic", pivoting=True) for i in range(K)]
-        ranks = []
-        for _, R, _ in out:
-            d = np.abs(np.diag(R))
-            ranks.append(int(np.sum(d > _RANK_TOL * max(d[0] if d.size else 0.0, 1e-300))))
-        r = max(1, min(ranks))
-        Q = np.stack([q[:, :r] for q, _, _ in out])
-        R = np.stack([rr[:r, :r] for _, rr, _ in out])
-        keep = np.stack([p[:r] for _, _, p in out])
-        return Q, R, keep
+        if nk < mk:
+            return None
+        Q, R = np.linalg.qr(Mb)
+        d = np.abs(np.diagonal(R, axis1=1, axis2=2))
+        if not np.all(d > _RANK_TOL * np.maximum(d.max(axis=1, keepdims=True), 1e-300)):
+            return None
+        return Q, R
+
+    def _dense(self) -> np.ndarray:
+        """M as one dense matrix (the fallback when a block is rank deficient: a pivoted,
+        rank-revealing Householder QR of the whole matrix then keeps the projection exact)."""
+        n = self.w.size
+        M = np.zeros((n + self.M_db.shape[0], self.m + 1))
+        for g in self.groups:
+            M[g.var[:, :, None], g.con[:, None, :]] = (self.w[g.var][:, :, None]
+                                                       * np.swapaxes(g.A, 1, 2))
+        M[n:, :self.m] = self.M_db
+        M[:n, self.m] = self.m_bc
+        M[n:, self.m] = self.m_dc
+        return M
 
     def _rows_only(self, Fb: np.ndarray, Fd: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """(multipliers (m, p), residual (n + k, p)) of min ‖[M_bb; M_db] u − [Fb; Fd]‖."""
         p = Fb.shape[1]
         t = np.zeros((self.m, p))
-        for g, (Q, _, keep) in zip(self.groups, self.factors):
-            cols = np.take_along_axis(g.con, keep, axis=1) if keep is not None else g.con
+        for g, (Q, _) in zip(self.groups, self.factors):
+            cols = g.con
             t[cols] = np.einsum("kvr,kvp->krp", Q, Fb[g.var])
         corr = sla.cho_solve((self.cap, True), Fd - self.G @ t)
         s = t + self.G.T @ corr
         u = np.zeros((self.m, p))
-        for g, (_, R, keep) in zip(self.groups, self.factors):
-            cols = np.take_along_axis(g.con, keep, axis=1) if keep is not None else g.con
+        for g, (_, R) in zip(self.groups, self.factors):
+            cols = g.con
             u[cols] = np.linalg.solve(R, s[cols])
         res_b = Fb.copy()
         for g in self.groups:
@@ -109,6 +119,9 @@ class BorderedLS:
         """(u (m + 1, p), residual F − M u (n + k, p)) of min ‖M u − F‖ for F (n + k, p)."""
         n = self.w.size
         F = np.asarray(F, float).reshape(F.shape[0], -1)
+        if self.dense is not None:
+            u = sla.lstsq(self.dense, F, lapack_driver="gelsy")[0]
+            return u, F - self.dense @ u
         rhs = np.hstack([F, np.concatenate([self.m_bc, self.m_dc])[:, None]])
         u, r = self._rows_only(rhs[:n], rhs[n:])
         rc = r[:, -1]

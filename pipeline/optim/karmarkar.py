@@ -135,8 +135,8 @@ def _check(alpha: float, step: str) -> None:
 
 def _todd_burrell(rc: np.ndarray, re: np.ndarray) -> float:
     """The largest z with min_j (c̃ − Ãᵀu(z))_j ≥ z, u(z) = u_c − z u_e the least-squares
-    multipliers (−inf if none): since c̃ − Ãᵀu(z) = D⁻¹(r_c − z r_e) + z e, it is the largest z
-    with r_c − z r_e ≥ 0 componentwise."""
+    multipliers (−inf if none): with rc = c̃ − Ãᵀu_c and re = e − Ãᵀu_e it is the largest z
+    with rc − z re ≥ 0 componentwise."""
     pos, neg = re > 0, re < 0
     if np.any((re == 0) & (rc < 0)):
         return -np.inf
@@ -152,12 +152,20 @@ def _iterate(can: _Canonical, alpha: float, step: str, tol: float, max_iter: int
     w = np.full(N, 1.0 / N)
     z = float(can.cost.min())           # Todd–Burrell: any u gives min_j(c̃ − Ãᵀu)_j ≤ optimum
     radius = 1.0 / np.sqrt(N * (N - 1.0))
+    # with y_a = 0, c̃ᵀw = cᵀy ≤ max(0, max c) on the simplex: a larger bound proves infeasibility
+    z_feasible = max(0.0, float(can.cost[:-1].max()))
+    z_feasible += 1e-9 * (1.0 + abs(z_feasible))
     gap = np.inf
     for it in range(1, max_iter + 1):
         ls = can.projector(w)
         u, r = ls.solve(np.column_stack([w * can.cost, w]))
         rc, re = r[:, 0], r[:, 1]
-        z = max(z, _todd_burrell(rc, re))
+        # dual slacks computed from the multipliers themselves (any u gives a valid bound)
+        a = can.cost - can.times_transpose(u[:, 0])
+        g = 1.0 - can.times_transpose(u[:, 1])
+        z = max(z, _todd_burrell(a, g))
+        if z > z_feasible:
+            return w, it - 1, gap, "lower bound above every point without the artificial", True
         obj = float(can.cost @ w)
         gap = (obj - z) * (can.n + 1) * fscale / (1.0 + abs(obj) * (can.n + 1) * fscale)
         if gap <= tol and w[-1] <= tol * 1e-2 / (can.n + 1):
@@ -173,7 +181,9 @@ def _iterate(can: _Canonical, alpha: float, step: str, tol: float, max_iter: int
             theta = alpha / (N * pmax)
         y = 1.0 / N - theta * p
         # one more projection removes the round-off that would move the iterate off Ãw = 0
-        y = ls.solve(y[:, None])[1][:, 0]
+        y_proj = ls.solve(y[:, None])[1][:, 0]
+        if np.all(y_proj > 0.0):
+            y = y_proj
         w_new = w * y
         w_new /= w_new.sum()
         if not np.all(np.isfinite(w_new)) or np.any(w_new <= 0.0):
@@ -182,39 +192,45 @@ def _iterate(can: _Canonical, alpha: float, step: str, tol: float, max_iter: int
     return w, max_iter, gap, "iteration limit", False
 
 
-def _polish(A: sp.csr_matrix, b: np.ndarray, c: np.ndarray, x: np.ndarray, tol: float):
-    """A vertex near the interior point x (n,): the basis of its largest components, or None."""
+def _polish(A: sp.csr_matrix, b: np.ndarray, c: np.ndarray, x: np.ndarray,
+            tol: float) -> tuple[np.ndarray | None, bool]:
+    """(vertex, certified) near the interior point x (n,), or (None, False).
+
+    The basis: the largest components of x, taken greedily while linearly independent
+    (Gram–Schmidt); the vertex is kept when it is feasible and no worse than x. ``certified``:
+    its reduced costs c − Aᵀy (y = B⁻ᵀc_B) are ≥ −tol, i.e. it is optimal by LP duality.
+    """
     m, n = A.shape
-    order = np.argsort(-x)
-    cand = order[:min(n, 2 * m + 1)]
+    cand = np.argsort(-x)[:min(n, 2 * m + 1)]
     Ad = A[:, cand].toarray()
-    import scipy.linalg as sla
-    _, R, piv = sla.qr(Ad, mode="economic", pivoting=True)
-    d = np.abs(np.diag(R))
-    rank = int(np.sum(d > 1e-10 * max(d[0] if d.size else 0.0, 1e-300)))
-    # prefer the largest components among independent columns: greedy by order
-    basis = []
+    basis: list[int] = []
     Q = np.zeros((m, 0))
-    for j in cand:
-        col = Ad[:, np.flatnonzero(cand == j)[0]]
+    for k, j in enumerate(cand):
+        col = Ad[:, k]
         resid = col - Q @ (Q.T @ col)
+        resid -= Q @ (Q.T @ resid)
         nr = np.linalg.norm(resid)
         if nr > 1e-9 * max(np.linalg.norm(col), 1e-300):
             Q = np.column_stack([Q, resid / nr])
-            basis.append(j)
-            if len(basis) == rank:
+            basis.append(int(j))
+            if len(basis) == m:
                 break
-    basis = np.array(basis, int)
-    xb = np.linalg.lstsq(A[:, basis].toarray(), b, rcond=None)[0]
+    B = A[:, basis].toarray()
+    xb = np.linalg.lstsq(B, b, rcond=None)[0]
     z = np.zeros(n)
     z[basis] = xb
     scale = 1.0 + np.abs(b).max(initial=0.0)
     if z.min() < -1e-9 * (1.0 + np.abs(x).max()) or np.abs(A @ z - b).max() > 1e-9 * scale:
-        return None
+        return None, False
     z = np.maximum(z, 0.0)
     if c @ z > c @ x + tol * (1.0 + abs(c @ x)):
-        return None
-    return z
+        return None, False
+    y = np.linalg.lstsq(B.T, c[basis], rcond=None)[0]
+    reduced = c - A.T @ y
+    certified = bool(reduced.min(initial=0.0) >= -1e-9 * (1.0 + np.abs(c).max(initial=0.0))
+                     and np.abs(B.T @ y - c[basis]).max(initial=0.0)
+                     <= 1e-9 * (1.0 + np.abs(c).max(initial=0.0)))
+    return z, certified
 
 
 def karmarkar(c, A, b, alpha: float = 0.99, step: str = "long", sigma: float | None = None,
@@ -226,7 +242,7 @@ def karmarkar(c, A, b, alpha: float = 0.99, step: str = "long", sigma: float | N
         c: (n,) costs; A: (m, n) dense or sparse; b: (m,).
         alpha: step length (fraction of the distance to the boundary for ``step="long"``, of
             the inscribed radius for ``"classical"``; Karmarkar's ¼).
-        sigma: plausible bound on Σx (default: 10·(1 + ‖A⁺b‖₁) after scaling, at least n).
+        sigma: plausible bound on Σx (default: 1000·(1 + ‖A⁺b‖₁) after scaling, at least n).
         big_m: weight of the artificial column relative to max|c| (default 1e4·n).
         tol: relative gap (and polish) tolerance; max_iter: projective steps per attempt.
         scale: equilibrate rows and columns first; polish: finish on a vertex when possible.
@@ -249,7 +265,7 @@ def karmarkar(c, A, b, alpha: float = 0.99, step: str = "long", sigma: float | N
     cn = c_s / cmax if cmax > 1e-300 else c_s
     if sigma is None:
         x_ls = np.linalg.lstsq(As.toarray(), bs, rcond=None)[0] if m else np.zeros(n)
-        sigma = max(10.0 * (1.0 + np.abs(x_ls).sum()), float(n))
+        sigma = max(1e3 * (1.0 + np.abs(x_ls).sum()), float(n))
     else:
         sigma = float(sigma)
         if not sigma > 0:
@@ -264,7 +280,7 @@ def karmarkar(c, A, b, alpha: float = 0.99, step: str = "long", sigma: float | N
         w, it, gap, reason, ok = _iterate(can, alpha, step, tol, max_iter, sigma / n)
         total_it += it
         xs = can.x_of(w)
-        art = w[-1] * (n + 1)
+        art = 1.0 if reason.startswith("lower bound") else w[-1] * (n + 1)
         bound_binds = w[n] * (n + 1) < 1e-6
         fun_s = float(cn @ xs)
         if not ok:
@@ -290,10 +306,13 @@ def karmarkar(c, A, b, alpha: float = 0.99, step: str = "long", sigma: float | N
         weight *= 100.0
     x = cs * xs
     polished = False
-    if status == OPTIMAL and polish:
-        z = _polish(A, b, c, x, tol)
-        if z is not None:
+    if status in (OPTIMAL, NUMERICAL) and polish:
+        z, certified = _polish(A, b, c, x, tol)
+        if z is not None and (status == OPTIMAL or certified):
             x, polished = z, True
+            status = OPTIMAL if certified or gap >= -10 * tol else status
+    if status == OPTIMAL and not polished and gap < -10 * tol:
+        status, reason = NUMERICAL, "the iterate drifted off Ãw = 0 (bound above objective)"
     return KarmarkarResult(x=x, fun=float(c @ x), status=status, iterations=total_it,
                            gap=float(gap), stop_reason=reason + (", polished to a vertex"
                                                                  if polished else ""),
