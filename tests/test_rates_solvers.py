@@ -18,6 +18,7 @@ from flexarm.plugins.rates.qp import QPRateSolver
 
 SOLVERS = all_solvers()
 IDS = [s[0] for s in SOLVERS]
+LP_IDS = ["simplex", "karmarkar"]   # L1 solvers: vertex answers, checked against HiGHS
 
 
 # every qp backend, own or qpsolvers (the latter finished by the shared active-set polish), ends
@@ -69,7 +70,7 @@ def test_square_with_inactive_bounds(robots, solver):
     np.testing.assert_allclose(ra.x, qdd, rtol=0, atol=EXACT)
 
 
-@pytest.mark.parametrize("sid", [i for i in IDS if i != "simplex"])
+@pytest.mark.parametrize("sid", [i for i in IDS if i not in LP_IDS])
 @pytest.mark.parametrize("case", ["cesar7-pose", "t3r3-position"])
 def test_redundant_unconstrained_is_minimum_norm(robots, case, sid):
     solver = dict(SOLVERS)[sid]
@@ -83,11 +84,12 @@ def test_redundant_unconstrained_is_minimum_norm(robots, case, sid):
     np.testing.assert_allclose(r.x, np.linalg.pinv(pv.J) @ pv.b, rtol=0, atol=AGREE)
 
 
-def test_redundant_simplex_solves_with_few_moving_joints(robots):
+@pytest.mark.parametrize("sid", LP_IDS)
+def test_redundant_lp_solves_with_few_moving_joints(robots, sid):
     robot = robots["cesar7"]
     q, qd, qdd = _generic_state(robot, 3)
     pv, _ = problems_at(robot, q, qd, qdd, 6)
-    r = dict(SOLVERS)["simplex"].solve(pv)
+    r = dict(SOLVERS)[sid].solve(pv)
     assert r.success and r.residual < 1e-9
     assert np.sum(np.abs(r.x) > 1e-12) <= 6   # a vertex: at most rank(J) joints move
 
@@ -129,7 +131,7 @@ def test_redundant_constrained_qp_backends_agree_and_hold_constraints(robots):
         np.testing.assert_allclose(x, xs["active_set"], rtol=0, atol=AGREE, err_msg=b)
 
 
-@pytest.mark.parametrize("sid", ["simplex", "sla"])
+@pytest.mark.parametrize("sid", ["simplex", "karmarkar", "sla"])
 def test_redundant_constrained_other_bounded_solvers(robots, sid):
     p = _redundant_constrained(robots)
     r = dict(SOLVERS)[sid].solve(p)
@@ -160,7 +162,7 @@ def test_overdetermined_least_squares_and_l1():
     for sid, solver in SOLVERS:
         r = solver.solve(p)
         assert np.isfinite(r.residual) and not r.success   # residual cannot be removed
-        if sid == "simplex":
+        if sid in LP_IDS:
             assert np.abs(J @ r.x - b).sum() == pytest.approx(_l1_reference(p), rel=1e-9)
         else:
             np.testing.assert_allclose(r.x, x_ls, atol=1e-8, err_msg=sid)
@@ -244,7 +246,7 @@ def test_deterministic(robots, solver):
 @given(seed=st.integers(0, 10_000), m=st.sampled_from([3, 6]), n=st.integers(2, 8))
 def test_bounded_least_squares_property(seed, m, n):
     """Random J, b and bounds around 0: the own qp reaches SciPy's bounded least-squares optimum
-    (lsq_linear, an independent method); the simplex reaches HiGHS's L1 optimum."""
+    (lsq_linear, an independent method); the simplex and Karmarkar reach HiGHS's L1 optimum."""
     rng = np.random.default_rng(seed)
     J, b = rng.normal(size=(m, n)), rng.normal(size=m) * 2
     lower, upper = -rng.uniform(0.05, 1.0, n), rng.uniform(0.05, 1.0, n)
@@ -254,5 +256,6 @@ def test_bounded_least_squares_property(seed, m, n):
     ref = so.lsq_linear(J, b, bounds=(lower, upper), tol=1e-14, method="bvls")
     assert r.residual <= np.linalg.norm(J @ ref.x - b) + 1e-9
     assert r.residual == pytest.approx(np.linalg.norm(J @ ref.x - b), rel=1e-7, abs=1e-9)
-    s = dict(SOLVERS)["simplex"].solve(p)
-    assert np.abs(J @ s.x - b).sum() == pytest.approx(_l1_reference(p), rel=1e-8, abs=1e-9)
+    for sid in LP_IDS:
+        s = dict(SOLVERS)[sid].solve(p)
+        assert np.abs(J @ s.x - b).sum() == pytest.approx(_l1_reference(p), rel=1e-8, abs=1e-9)

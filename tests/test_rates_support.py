@@ -8,6 +8,7 @@ import qpsolvers
 from flexarm.pipeline.rates.problem import RateOptions, acceleration_problem, task_jacobian, velocity_problem
 from flexarm.pipeline.robot.build import robot_from_config
 from flexarm.pipeline.robot.kinematics import make_data, tool_bias_acceleration, tool_jacobian
+from flexarm.plugins.rates.karmarkar import KarmarkarRateSolver
 from flexarm.plugins.rates.lsm import LSMRateSolver
 from flexarm.plugins.rates.qp import QPRateSolver
 from flexarm.plugins.rates.simplex import SimplexRateSolver
@@ -29,7 +30,8 @@ def arm3():
 def all_solvers() -> list[tuple[str, object]]:
     """(id, solver) of every rate plugin and every qp backend installed."""
     out = [(f"qp-{b}", QPRateSolver(backend=b)) for b in QP_BACKENDS]
-    out += [("simplex", SimplexRateSolver()), ("sla", SLARateSolver()), ("lsm", LSMRateSolver())]
+    out += [("simplex", SimplexRateSolver()), ("karmarkar", KarmarkarRateSolver()),
+            ("sla", SLARateSolver()), ("lsm", LSMRateSolver())]
     return out
 
 

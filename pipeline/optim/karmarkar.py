@@ -70,7 +70,9 @@ class KarmarkarResult:
 
 def equilibrate(A: sp.csr_matrix, passes: int = 4) -> tuple[np.ndarray, np.ndarray]:
     """Row and column scale factors (r (m,), s (n,)) making diag(r)·A·diag(s) entries near 1
-    (geometric-mean passes, powers of 2 so that scaling adds no round-off)."""
+    (geometric-mean passes, powers of 2 so that scaling adds no round-off). Entries below
+    1e-3 of their row's or column's largest count as that (round-off such as cos(π/2) must not
+    decide the scale)."""
     m, n = A.shape
     r, s = np.ones(m), np.ones(n)
     B = abs(A).tocsr()
@@ -78,12 +80,12 @@ def equilibrate(A: sp.csr_matrix, passes: int = 4) -> tuple[np.ndarray, np.ndarr
         S = sp.diags(r) @ B @ sp.diags(s)
         big = S.max(axis=1).toarray().ravel()
         small = np.asarray([row.data.min() if row.nnz else 1.0 for row in S])
-        r /= np.where(big > 0, np.sqrt(big * small), 1.0)
+        r /= np.where(big > 0, np.sqrt(big * np.maximum(small, 1e-3 * big)), 1.0)
         S = sp.diags(r) @ B @ sp.diags(s)
         big = S.max(axis=0).toarray().ravel()
         Sc = S.tocsc()
         small = np.asarray([Sc[:, j].data.min() if Sc[:, j].nnz else 1.0 for j in range(n)])
-        s /= np.where(big > 0, np.sqrt(big * small), 1.0)
+        s /= np.where(big > 0, np.sqrt(big * np.maximum(small, 1e-3 * big)), 1.0)
     return 2.0 ** np.round(np.log2(r)), 2.0 ** np.round(np.log2(s))
 
 
@@ -96,6 +98,7 @@ class _Canonical:
         self.A, self.n, self.m, self.sigma, self.groups = A, n, m, sigma, groups
         self.beta = b * n / sigma
         self.rho = np.asarray(A.sum(axis=1)).ravel() - self.beta
+        self.rho_sigma = 1.0            # the artificial's coefficient in the σ row (negated)
         self.cost = np.concatenate([c, [0.0, 0.0, big_m]])
         self.N = n + 3
 
@@ -103,21 +106,34 @@ class _Canonical:
         """Ãᵀu for u = (block multipliers (m,), σ-row multiplier)."""
         ub, us = u[:self.m], u[self.m]
         return np.concatenate([self.A.T @ ub + us, [us, -self.beta @ ub - self.n * us,
-                                                    -self.rho @ ub - us]])
+                                                    -self.rho @ ub - self.rho_sigma * us]])
 
-    def residual(self, w: np.ndarray) -> float:
-        """max |Ã w| (the canonical constraints' violation)."""
+    def residual(self, w: np.ndarray) -> tuple[np.ndarray, float]:
+        """Ã w: (block rows (m,), σ row) — zero up to round-off on the iterates."""
         n = self.n
         y, ys, yd, ya = w[:n], w[n], w[n + 1], w[n + 2]
-        r1 = self.A @ y - self.beta * yd - self.rho * ya
-        r2 = y.sum() + ys - n * yd - ya
-        return float(max(np.abs(r1).max(initial=0.0), abs(r2)))
+        return (self.A @ y - self.beta * yd - self.rho * ya,
+                float(y.sum() + ys - n * yd - self.rho_sigma * ya))
+
+    def absorb_drift(self, w: np.ndarray) -> None:
+        """Re-fit the artificial column so that Ã w = 0 exactly at the iterate w.
+
+        The least-squares projection is exact only to round-off times the condition of DÃᵀ,
+        which grows as components of w go to zero; the residual Ã w it leaves would accumulate.
+        The artificial column serves only to make the start feasible, so it takes up that
+        residual instead: the problem on y_a = 0 (the LP itself) does not change, and every
+        Todd–Burrell bound stays a lower bound on it.
+        """
+        r1, r2 = self.residual(w)
+        ya = w[self.n + 2]
+        self.rho = self.rho + r1 / ya
+        self.rho_sigma += r2 / ya
 
     def projector(self, w: np.ndarray) -> BorderedLS:
         """The least-squares factorisation of DÃᵀ at w."""
         n = self.n
         M_db = np.vstack([np.zeros(self.m), -w[n + 1] * self.beta, -w[n + 2] * self.rho])
-        m_dc = np.array([w[n], -n * w[n + 1], -w[n + 2]])
+        m_dc = np.array([w[n], -n * w[n + 1], -self.rho_sigma * w[n + 2]])
         return BorderedLS(self.groups, self.m, w[:n], M_db, w[:n], m_dc)
 
     def x_of(self, w: np.ndarray) -> np.ndarray:
@@ -189,6 +205,7 @@ def _iterate(can: _Canonical, alpha: float, step: str, tol: float, max_iter: int
         if not np.all(np.isfinite(w_new)) or np.any(w_new <= 0.0):
             return w, it - 1, gap, "step left the simplex (round-off)", gap <= tol
         w = w_new
+        can.absorb_drift(w)
     return w, max_iter, gap, "iteration limit", False
 
 

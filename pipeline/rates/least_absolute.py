@@ -22,18 +22,10 @@ from .arrays import first_bad_value, residual_and_violation
 
 
 @njit(cache=True)
-def least_absolute_lp(J, b, lower, upper, A_ub, b_ub, x_ref, delta_rel, max_iter):
-    """Solve the LP above. Shapes as in :class:`~pipeline.rates.arrays.ProblemArrays`.
-
-    Returns: (status, x (n,), simplex iterations, stats), status from
-    :mod:`pipeline.optim.simplex`, stats the :func:`~pipeline.rates.arrays.residual_and_violation`
-    of x; status −c < 0 when the values are unusable (see
-    :func:`~pipeline.rates.least_squares.least_squares_qp`).
-    """
+def least_absolute_arrays(J, b, lower, upper, A_ub, b_ub, x_ref, delta_rel):
+    """The LP above as (c, A_ub, b_ub, A_eq, b_eq, lb, ub) over [x, r⁺, r⁻, s⁺, s⁻] (the form
+    :func:`~pipeline.optim.simplex.simplex_solve` takes; any LP method can solve it)."""
     m, n = J.shape
-    bad = first_bad_value(J, b, lower, upper, A_ub, b_ub, x_ref)
-    if bad:
-        return -bad, np.zeros(n), 0, (0.0, 0.0, 0.0, 1.0)
     n_ref = n if (delta_rel > 0.0 and m < n) else 0
     nv = n + 2 * m + 2 * n_ref
     jmax = 0.0
@@ -63,6 +55,24 @@ def least_absolute_lp(J, b, lower, upper, A_ub, b_ub, x_ref, delta_rel, max_iter
     ub = np.full(nv, np.inf)
     lb[:n] = lower
     ub[:n] = upper
-    status, z, fun, it = simplex_solve(c, G, b_ub, A_eq, b_eq, lb, ub, max_iter)
+    return c, G, b_ub.copy(), A_eq, b_eq, lb, ub
+
+
+@njit(cache=True)
+def least_absolute_lp(J, b, lower, upper, A_ub, b_ub, x_ref, delta_rel, max_iter):
+    """Solve the LP above. Shapes as in :class:`~pipeline.rates.arrays.ProblemArrays`.
+
+    Returns: (status, x (n,), simplex iterations, stats), status from
+    :mod:`pipeline.optim.simplex`, stats the :func:`~pipeline.rates.arrays.residual_and_violation`
+    of x; status −c < 0 when the values are unusable (see
+    :func:`~pipeline.rates.least_squares.least_squares_qp`).
+    """
+    m, n = J.shape
+    bad = first_bad_value(J, b, lower, upper, A_ub, b_ub, x_ref)
+    if bad:
+        return -bad, np.zeros(n), 0, (0.0, 0.0, 0.0, 1.0)
+    c, G, h, A_eq, b_eq, lb, ub = least_absolute_arrays(J, b, lower, upper, A_ub, b_ub, x_ref,
+                                                        delta_rel)
+    status, z, fun, it = simplex_solve(c, G, h, A_eq, b_eq, lb, ub, max_iter)
     x = z[:n].copy()
     return status, x, it, residual_and_violation(J, b, lower, upper, A_ub, b_ub, x)
