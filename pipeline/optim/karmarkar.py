@@ -36,6 +36,7 @@ from dataclasses import dataclass
 
 import numpy as np
 import scipy.sparse as sp
+from scipy.sparse.linalg import lsqr
 
 from ..errors import ConfigError
 from .bordered_ls import BorderedLS, block_groups
@@ -68,6 +69,20 @@ class KarmarkarResult:
     sigma: float
 
 
+def _geometric_scale(M, values: np.ndarray) -> np.ndarray:
+    """√(largest · smallest) of each compressed row (CSR) or column (CSC) of ``values``, the
+    smallest taken as at least 1e-3 of the largest; 1 for empty ones."""
+    counts = np.diff(M.indptr)
+    out = np.ones(counts.size)
+    full = counts > 0
+    if values.size:
+        starts = M.indptr[:-1][full]
+        big = np.maximum.reduceat(values, starts)
+        small = np.minimum.reduceat(values, starts)
+        out[full] = np.sqrt(big * np.maximum(small, 1e-3 * big))
+    return out
+
+
 def equilibrate(A: sp.csr_matrix, passes: int = 4) -> tuple[np.ndarray, np.ndarray]:
     """Row and column scale factors (r (m,), s (n,)) making diag(r)·A·diag(s) entries near 1
     (geometric-mean passes, powers of 2 so that scaling adds no round-off). Entries below
@@ -76,16 +91,13 @@ def equilibrate(A: sp.csr_matrix, passes: int = 4) -> tuple[np.ndarray, np.ndarr
     m, n = A.shape
     r, s = np.ones(m), np.ones(n)
     B = abs(A).tocsr()
+    B.eliminate_zeros()
+    Bc = B.tocsc()
     for _ in range(passes):
-        S = sp.diags(r) @ B @ sp.diags(s)
-        big = S.max(axis=1).toarray().ravel()
-        small = np.asarray([row.data.min() if row.nnz else 1.0 for row in S])
-        r /= np.where(big > 0, np.sqrt(big * np.maximum(small, 1e-3 * big)), 1.0)
-        S = sp.diags(r) @ B @ sp.diags(s)
-        big = S.max(axis=0).toarray().ravel()
-        Sc = S.tocsc()
-        small = np.asarray([Sc[:, j].data.min() if Sc[:, j].nnz else 1.0 for j in range(n)])
-        s /= np.where(big > 0, np.sqrt(big * np.maximum(small, 1e-3 * big)), 1.0)
+        r /= _geometric_scale(B, B.data * r[np.repeat(np.arange(m), np.diff(B.indptr))]
+                              * s[B.indices])
+        s /= _geometric_scale(Bc, Bc.data * s[np.repeat(np.arange(n), np.diff(Bc.indptr))]
+                              * r[Bc.indices])
     return 2.0 ** np.round(np.log2(r)), 2.0 ** np.round(np.log2(s))
 
 
@@ -213,40 +225,41 @@ def _polish(A: sp.csr_matrix, b: np.ndarray, c: np.ndarray, x: np.ndarray,
             tol: float) -> tuple[np.ndarray | None, bool]:
     """(vertex, certified) near the interior point x (n,), or (None, False).
 
-    The basis: the largest components of x, taken greedily while linearly independent
-    (Gram–Schmidt); the vertex is kept when it is feasible and no worse than x. ``certified``:
-    its reduced costs c − Aᵀy (y = B⁻ᵀc_B) are ≥ −tol, i.e. it is optimal by LP duality.
+    The basis: the columns of A weighted by x, picked by a pivoted Householder QR (largest
+    components first, linearly independent); the vertex (a sparse LU solve) is kept when it is
+    feasible and no worse than x. ``certified``: its reduced costs c − Aᵀy (Bᵀy = c_B) are
+    ≥ −tol, i.e. it is optimal by LP duality.
     """
+    import scipy.linalg as sla
+    from scipy.sparse.linalg import splu
+
     m, n = A.shape
+    if m == 0:
+        return None, False
     cand = np.argsort(-x)[:min(n, 2 * m + 1)]
-    Ad = A[:, cand].toarray()
-    basis: list[int] = []
-    Q = np.zeros((m, 0))
-    for k, j in enumerate(cand):
-        col = Ad[:, k]
-        resid = col - Q @ (Q.T @ col)
-        resid -= Q @ (Q.T @ resid)
-        nr = np.linalg.norm(resid)
-        if nr > 1e-9 * max(np.linalg.norm(col), 1e-300):
-            Q = np.column_stack([Q, resid / nr])
-            basis.append(int(j))
-            if len(basis) == m:
-                break
-    B = A[:, basis].toarray()
-    xb = np.linalg.lstsq(B, b, rcond=None)[0]
+    W = A[:, cand].toarray() * x[cand]
+    R, piv = sla.qr(W, mode="r", pivoting=True)
+    d = np.abs(np.diag(R))
+    rank = int(np.sum(d > 1e-11 * max(d[0] if d.size else 0.0, 1e-300)))
+    if rank < m:
+        return None, False
+    basis = np.sort(cand[piv[:m]])
+    try:
+        lu = splu(A[:, basis].tocsc())
+    except RuntimeError:            # exactly singular
+        return None, False
     z = np.zeros(n)
-    z[basis] = xb
+    z[basis] = lu.solve(b)
     scale = 1.0 + np.abs(b).max(initial=0.0)
-    if z.min() < -1e-9 * (1.0 + np.abs(x).max()) or np.abs(A @ z - b).max() > 1e-9 * scale:
+    if not np.all(np.isfinite(z)) or z.min() < -1e-9 * (1.0 + np.abs(x).max()) \
+            or np.abs(A @ z - b).max() > 1e-9 * scale:
         return None, False
     z = np.maximum(z, 0.0)
     if c @ z > c @ x + tol * (1.0 + abs(c @ x)):
         return None, False
-    y = np.linalg.lstsq(B.T, c[basis], rcond=None)[0]
+    y = lu.solve(c[basis], trans="T")
     reduced = c - A.T @ y
-    certified = bool(reduced.min(initial=0.0) >= -1e-9 * (1.0 + np.abs(c).max(initial=0.0))
-                     and np.abs(B.T @ y - c[basis]).max(initial=0.0)
-                     <= 1e-9 * (1.0 + np.abs(c).max(initial=0.0)))
+    certified = bool(reduced.min(initial=0.0) >= -1e-9 * (1.0 + np.abs(c).max(initial=0.0)))
     return z, certified
 
 
@@ -281,7 +294,8 @@ def karmarkar(c, A, b, alpha: float = 0.99, step: str = "long", sigma: float | N
     cmax = max(np.abs(c_s).max(initial=0.0), 1e-300)
     cn = c_s / cmax if cmax > 1e-300 else c_s
     if sigma is None:
-        x_ls = np.linalg.lstsq(As.toarray(), bs, rcond=None)[0] if m else np.zeros(n)
+        x_ls = lsqr(As, bs, atol=1e-8, btol=1e-8, iter_lim=10 * (m + 10))[0] if m else \
+            np.zeros(n)
         sigma = max(1e3 * (1.0 + np.abs(x_ls).sum()), float(n))
     else:
         sigma = float(sigma)
