@@ -177,6 +177,9 @@ def make_table(name: str, out_root: Path) -> Path:
         table = _solve_time_table(name, rep, out_root)
     elif kind == "frequencies":
         table = _frequency_table(name, rep, out_root)
+    elif kind == "lp_stacked":
+        from .report_lp import lp_stacked_table
+        table = lp_stacked_table(rep)
     else:
         raise FlexarmError(f"experiment {name}: unknown report.table {kind!r}")
     m = machine()
@@ -211,9 +214,6 @@ def main(argv: list[str] | None = None) -> int:
             except FlexarmError as exc:
                 failures += 1
                 print(f"{name}: FAILED: {exc}", file=sys.stderr)
-    if "tables" in kinds and not args.only:
-        print("table_3_5 (simplex vs Karmarkar): not regenerated — the Karmarkar solver arrives "
-              "with the LP issue (SPEC §7).")
     return 1 if failures else 0
 
 

@@ -11,7 +11,8 @@ def test_every_figure_and_table_of_spec_9_has_an_experiment():
     figs, tables = experiment_names("figures"), experiment_names("tables")
     assert {f"fig_2_{k}" for k in range(10, 29)} <= set(figs)
     assert {"fig_3_4", "fig_3_5", "fig_3_6"} <= set(figs)
-    assert {"table_2_7", "table_2_8", "table_3_2", "table_3_6", "table_3_7", "table_3_8"} <= set(tables)
+    assert {"table_2_7", "table_2_8", "table_3_2", "table_3_5", "table_3_6", "table_3_7",
+            "table_3_8"} <= set(tables)
 
 
 @pytest.mark.parametrize("what, name, suffix", [("figures", "fig_2_25", ".png"),
