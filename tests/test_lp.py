@@ -153,3 +153,26 @@ def test_block_projection_matches_lapack(deficient):
     np.testing.assert_allclose(r, ref, atol=1e-12)
     np.testing.assert_allclose(r, F - M @ u, atol=1e-12)
     assert np.abs(M.T @ r).max() < 1e-12
+
+
+@pytest.mark.parametrize("method", OWN + ["highs"])
+def test_decomposed_blocks_match_the_whole(method):
+    """decompose=True solves independent blocks one by one: same optimum as the whole LP, the
+    worst block's status, and columns in no row at their best bound."""
+    blocks = [_mixed_lp(s)[:5] for s in (0, 2)]
+    c = np.concatenate([b[0] for b in blocks] + [[2.0, -1.0]])
+    A_ub = sp.hstack([sp.block_diag([b[1] for b in blocks]), sp.csr_matrix((10, 2))])
+    A_eq = sp.hstack([sp.block_diag([b[3] for b in blocks]), sp.csr_matrix((6, 2))])
+    b_ub = np.concatenate([b[2] for b in blocks])
+    b_eq = np.concatenate([b[4] for b in blocks])
+    bounds = [(-3.0, 3.0)] * 16 + [(1.0, None), (None, 4.0)]
+    whole = linprog(c, A_ub, b_ub, A_eq, b_eq, bounds, method="highs")
+    parts = linprog(c, A_ub, b_ub, A_eq, b_eq, bounds, method=method, decompose=True)
+    assert parts.success and parts.extra["blocks"] == 2
+    assert parts.fun == pytest.approx(whole.fun, rel=1e-8)
+    np.testing.assert_allclose(parts.x[-2:], [1.0, 4.0])
+    b_bad = b_eq.copy()
+    A_dense = A_eq.toarray()
+    A_dense[5], b_bad[5] = A_dense[4], b_eq[4] + 1.0      # block 2 contradicts itself
+    bad = linprog(c, A_ub, b_ub, A_dense, b_bad, bounds, method=method, decompose=True)
+    assert bad.status == INFEASIBLE

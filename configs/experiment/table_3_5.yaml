@@ -15,6 +15,7 @@ report:
   repeats: 5                # solves per size and method; the table shows the median
   methods:                  # label: [linprog method, options]
     simplex (own): [simplex, {}]
+    simplex (own, point by point): [simplex, {decompose: true}]   # the independent blocks one by one
     Karmarkar (own, long steps α=0.99): [karmarkar, {}]
     Karmarkar (own, α=1/4): [karmarkar, {alpha: 0.25, step: classical, max_iter: 5000}]
     HiGHS simplex: [highs, {solver: simplex}]

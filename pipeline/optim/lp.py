@@ -124,11 +124,63 @@ def _highs(lp: LPArrays, solver: str = "choose", crossover: bool = True) -> tupl
 
 
 _SOLVE = {"simplex": _simplex, "karmarkar": _karmarkar, "highs": _highs}
+_WORST_FIRST = (INFEASIBLE, UNBOUNDED, NUMERICAL, ITERATION_LIMIT)
+
+
+def _free_column(c: float, lo: float, hi: float) -> tuple[float, int]:
+    """(x, status) of min c·x over [lo, hi] (a column in no row)."""
+    x = lo if c > 0 else hi if c < 0 else (lo if np.isfinite(lo) else hi if np.isfinite(hi)
+                                            else 0.0)
+    return (float(x), OPTIMAL) if np.isfinite(x) else (0.0, UNBOUNDED)
+
+
+def _decomposed(lp: LPArrays, method: str, **options) -> tuple:
+    """Solve the independent blocks of ``lp`` one by one (connected components of its rows and
+    columns) and put the answers together; the status is the worst of the blocks'."""
+    from scipy.sparse.csgraph import connected_components
+
+    A = sp.vstack([lp.A_ub, lp.A_eq]).tocsr()
+    p, n = lp.A_ub.shape[0], lp.c.size
+    graph = sp.bmat([[None, A], [A.T, None]], format="csr")
+    _, label = connected_components(graph, directed=False)
+    rows_l, cols_l = label[:A.shape[0]], label[A.shape[0]:]
+    x = np.zeros(n)
+    statuses, its, extra = [], 0, {"blocks": 0}
+    for lab in np.unique(cols_l):
+        cols = np.flatnonzero(cols_l == lab)
+        rows = np.flatnonzero(rows_l == lab)
+        if rows.size == 0:
+            for j in cols:
+                x[j], st = _free_column(lp.c[j], lp.lb[j], lp.ub[j])
+                statuses.append(st)
+            continue
+        ub_r, eq_r = rows[rows < p], rows[rows >= p] - p
+        sub = LPArrays(lp.c[cols], lp.A_ub[ub_r][:, cols], lp.b_ub[ub_r],
+                       lp.A_eq[eq_r][:, cols], lp.b_eq[eq_r], lp.lb[cols], lp.ub[cols])
+        xs, st, it, ex = _SOLVE[method](sub, **options)
+        x[cols] = xs
+        statuses.append(st)
+        its += it
+        extra["blocks"] += 1
+        if "gap" in ex:
+            extra["gap"] = max(extra.get("gap", -np.inf), ex["gap"])
+            extra["stop_reason"] = ex["stop_reason"]
+    if np.any(np.isin(rows_l, cols_l, invert=True)):   # rows without any column
+        empty = np.flatnonzero(np.isin(rows_l, cols_l, invert=True))
+        b = np.concatenate([lp.b_ub, lp.b_eq])
+        bad = [i for i in empty if (b[i] < 0 if i < p else b[i] != 0)]
+        statuses += [INFEASIBLE] * len(bad)
+    status = next((s for s in _WORST_FIRST if s in statuses), OPTIMAL)
+    return x, status, its, extra
 
 
 def linprog(c, A_ub=None, b_ub=None, A_eq=None, b_eq=None, bounds=(0, None),
-            method: str = "simplex", **options) -> LinprogResult:
+            method: str = "simplex", decompose: bool = False, **options) -> LinprogResult:
     """Solve an LP given as ``scipy.optimize.linprog`` takes it (see the module docstring).
+
+    ``decompose=True`` solves the LP's independent blocks (connected components of rows and
+    columns, e.g. the points of a stacked analysis) one by one with ``method``; the iterations
+    are then summed over the blocks and the status is the worst block's.
 
     Raises:
         ConfigError: unknown method or option (names the accepted ones).
@@ -139,7 +191,10 @@ def linprog(c, A_ub=None, b_ub=None, A_eq=None, b_eq=None, bounds=(0, None),
     t0 = time.perf_counter()
     lp = lp_arrays(c, A_ub, b_ub, A_eq, b_eq, bounds)
     try:
-        x, status, its, extra = _SOLVE[method](lp, **options)
+        if decompose:
+            x, status, its, extra = _decomposed(lp, method, **options)
+        else:
+            x, status, its, extra = _SOLVE[method](lp, **options)
     except TypeError as exc:
         if "argument" not in str(exc):
             raise
