@@ -39,6 +39,9 @@ class BlockGroup:
     con: np.ndarray
     A: np.ndarray
 
+    def __post_init__(self) -> None:
+        self.At = np.ascontiguousarray(np.swapaxes(self.A, 1, 2))   # (K, n_k, m_k)
+
 
 class BorderedLS:
     """One factorisation of M for the current diagonal scaling (see the module docstring).
@@ -73,7 +76,7 @@ class BorderedLS:
     def _factor(self, g: BlockGroup):
         """(Q (K, n_k, m_k), R (K, m_k, m_k)) of the blocks of ``g``; ``None`` when a
         block is (numerically) rank deficient or wide."""
-        Mb = self.w[g.var][:, :, None] * np.swapaxes(g.A, 1, 2)      # (K, n_k, m_k)
+        Mb = self.w[g.var][:, :, None] * g.At                        # (K, n_k, m_k)
         K, nk, mk = Mb.shape
         if nk < mk:
             return None
@@ -89,8 +92,7 @@ class BorderedLS:
         n = self.w.size
         M = np.zeros((n + self.M_db.shape[0], self.m + 1))
         for g in self.groups:
-            M[g.var[:, :, None], g.con[:, None, :]] = (self.w[g.var][:, :, None]
-                                                       * np.swapaxes(g.A, 1, 2))
+            M[g.var[:, :, None], g.con[:, None, :]] = self.w[g.var][:, :, None] * g.At
         M[n:, :self.m] = self.M_db
         M[:n, self.m] = self.m_bc
         M[n:, self.m] = self.m_dc
@@ -102,7 +104,7 @@ class BorderedLS:
         t = np.zeros((self.m, p))
         for g, (Q, _) in zip(self.groups, self.factors):
             cols = g.con
-            t[cols] = np.einsum("kvr,kvp->krp", Q, Fb[g.var])
+            t[cols] = np.swapaxes(Q, 1, 2) @ Fb[g.var]
         corr = sla.cho_solve((self.cap, True), Fd - self.G @ t)
         s = t + self.G.T @ corr
         u = np.zeros((self.m, p))
@@ -112,7 +114,7 @@ class BorderedLS:
         res_b = Fb.copy()
         for g in self.groups:
             # M_bb u on the block rows: w_v Σ_c A[c, v] u_c
-            res_b[g.var] -= self.w[g.var][:, :, None] * np.einsum("kcv,kcp->kvp", g.A, u[g.con])
+            res_b[g.var] -= self.w[g.var][:, :, None] * (g.At @ u[g.con])
         return u, np.vstack([res_b, Fd - self.M_db @ u])
 
     def solve(self, F: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
