@@ -14,6 +14,7 @@ from flexarm.pipeline.robot.kinematics import (make_data, tool_bias_acceleration
                                        tool_pose)
 from flexarm.pipeline.tasks.build import task_from_config
 from flexarm.pipeline.tasks.samples import TaskSamples
+from flexarm.plugins.rates.karmarkar import KarmarkarRateSolver
 from flexarm.plugins.rates.lsm import LSMRateSolver
 from flexarm.plugins.rates.qp import QPRateSolver
 from flexarm.plugins.rates.simplex import SimplexRateSolver
@@ -21,8 +22,9 @@ from flexarm.plugins.rates.sla import SLARateSolver
 from tests.conftest import CONFIGS, robot_config
 from tests.test_rates_support import FREE, arm3, newton_position_ik, track
 
-FAST = [QPRateSolver(), SimplexRateSolver(), SLARateSolver(), LSMRateSolver()]
-FAST_IDS = ["qp", "simplex", "sla", "lsm"]
+FAST = [QPRateSolver(), SimplexRateSolver(), KarmarkarRateSolver(), SLARateSolver(),
+        LSMRateSolver()]
+FAST_IDS = ["qp", "simplex", "karmarkar", "sla", "lsm"]
 
 
 def _joint_trajectory(robot, q0, amp, omega, t):

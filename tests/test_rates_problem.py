@@ -99,7 +99,7 @@ def _cfg(name: str, **changes) -> dict:
     return cfg
 
 
-@pytest.mark.parametrize("name", ["qp", "simplex", "sla", "lsm"])
+@pytest.mark.parametrize("name", ["qp", "simplex", "karmarkar", "sla", "lsm"])
 def test_every_rates_config_builds(robots, name):
     solver, options = build_rates(_cfg(name), robots["t3r3"])
     assert hasattr(solver, "solve") and isinstance(options, RateOptions)
