@@ -105,7 +105,7 @@ class BorderedLS:
         for g, (Q, _) in zip(self.groups, self.factors):
             cols = g.con
             t[cols] = np.swapaxes(Q, 1, 2) @ Fb[g.var]
-        corr = sla.cho_solve((self.cap, True), Fd - self.G @ t)
+        corr = sla.cho_solve((self.cap, True), Fd - self.G @ t, check_finite=False)
         s = t + self.G.T @ corr
         u = np.zeros((self.m, p))
         for g, (_, R) in zip(self.groups, self.factors):

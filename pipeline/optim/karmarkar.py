@@ -294,8 +294,12 @@ def karmarkar(c, A, b, alpha: float = 0.99, step: str = "long", sigma: float | N
     cmax = max(np.abs(c_s).max(initial=0.0), 1e-300)
     cn = c_s / cmax if cmax > 1e-300 else c_s
     if sigma is None:
-        x_ls = lsqr(As, bs, atol=1e-8, btol=1e-8, iter_lim=10 * (m + 10))[0] if m else \
-            np.zeros(n)
+        if not m:
+            x_ls = np.zeros(n)
+        elif m * n <= 200_000:
+            x_ls = np.linalg.lstsq(As.toarray(), bs, rcond=None)[0]
+        else:
+            x_ls = lsqr(As, bs, atol=1e-8, btol=1e-8, iter_lim=10 * (m + 10))[0]
         sigma = max(1e3 * (1.0 + np.abs(x_ls).sum()), float(n))
     else:
         sigma = float(sigma)
