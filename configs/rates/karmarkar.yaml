@@ -6,7 +6,7 @@ step: long                  # long | classical (Karmarkar's alpha = 0.25)
 tol: 1.0e-9                 # relative gap at which the iteration stops
 max_iter: 500               # projective steps per attempt
 residual_tol: 1.0e-9
-# Pipeline options of the rates group (popped before instantiation; SI units):
+# Problem options (keyword arguments of every rate plugin, pipeline/rates/plugin_base.py; SI):
 use_rate_limits: true       # |qd| <= robot.max_velocity, |qdd| <= robot.max_acceleration
 use_position_limits: true   # bounds from the joint-position limits over the next step
 dt: null                    # s, step of those bounds; null = the task sample spacing

@@ -9,6 +9,8 @@ on a vertex (the polish) so that exact solutions come out exact.
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 
 from flexarm.pipeline.errors import ConfigError
@@ -17,9 +19,10 @@ from flexarm.pipeline.optim.lp import linprog
 from flexarm.pipeline.protocols import RateProblem, RateResult
 from flexarm.pipeline.rates.arrays import first_bad_value, make_result, problem_arrays, raise_bad_value
 from flexarm.pipeline.rates.least_absolute import least_absolute_arrays
+from flexarm.pipeline.rates.plugin_base import RatePlugin
 
 
-class KarmarkarRateSolver:
+class KarmarkarRateSolver(RatePlugin):
     """The ``karmarkar`` rate solver.
 
     Args:
@@ -30,10 +33,13 @@ class KarmarkarRateSolver:
         tol: relative gap at which the iteration stops.
         max_iter: projective steps per attempt.
         residual_tol: success needs ‖J x − b‖₂ ≤ residual_tol·(1 + ‖b‖).
+        options: the problem options of every rate plugin (:class:`RatePlugin`).
     """
 
     def __init__(self, delta: float = 1e-6, alpha: float = 0.99, step: str = "long",
-                 tol: float = 1e-9, max_iter: int = 500, residual_tol: float = 1e-9) -> None:
+                 tol: float = 1e-9, max_iter: int = 500, residual_tol: float = 1e-9,
+                 **options: Any) -> None:
+        super().__init__(**options)
         self.delta = delta
         self.alpha = alpha
         self.step = step
@@ -41,7 +47,7 @@ class KarmarkarRateSolver:
         self.max_iter = max_iter
         self.residual_tol = residual_tol
 
-    def check(self) -> None:
+    def validate(self) -> None:
         """Raise :class:`ConfigError` for a bad parameter."""
         if not self.delta >= 0.0:
             raise ConfigError(f"rates.delta must be ≥ 0 (e.g. 1e-6), got {self.delta}.")
