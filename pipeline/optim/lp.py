@@ -25,7 +25,6 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-import highspy
 import numpy as np
 import scipy.sparse as sp
 
@@ -83,14 +82,9 @@ def _karmarkar(lp: LPArrays, **options) -> tuple:
     return sf.recover(r.x), r.status, r.iterations, extra
 
 
-_HIGHS_STATUS = {highspy.HighsModelStatus.kOptimal: OPTIMAL,
-                 highspy.HighsModelStatus.kInfeasible: INFEASIBLE,
-                 highspy.HighsModelStatus.kUnbounded: UNBOUNDED,
-                 highspy.HighsModelStatus.kUnboundedOrInfeasible: INFEASIBLE,
-                 highspy.HighsModelStatus.kIterationLimit: ITERATION_LIMIT}
-
-
 def _highs(lp: LPArrays, solver: str = "choose", crossover: bool = True) -> tuple:
+    import highspy   # imported on use: the package is loaded by every simplex caller
+
     if solver not in ("simplex", "ipm", "choose"):
         raise ConfigError(f"linprog highs: solver must be 'simplex', 'ipm' or 'choose', got "
                           f"{solver!r}.")
@@ -114,7 +108,10 @@ def _highs(lp: LPArrays, solver: str = "choose", crossover: bool = True) -> tupl
     model.a_matrix_.value_ = A.data
     h.passModel(model)
     h.run()
-    status = _HIGHS_STATUS.get(h.getModelStatus(), NUMERICAL)
+    st = highspy.HighsModelStatus
+    status = {st.kOptimal: OPTIMAL, st.kInfeasible: INFEASIBLE, st.kUnbounded: UNBOUNDED,
+              st.kUnboundedOrInfeasible: INFEASIBLE,
+              st.kIterationLimit: ITERATION_LIMIT}.get(h.getModelStatus(), NUMERICAL)
     info = h.getInfo()
     x = np.array(h.getSolution().col_value) if status == OPTIMAL else np.zeros(lp.c.size)
     its = int(info.simplex_iteration_count) + int(max(info.ipm_iteration_count, 0))
