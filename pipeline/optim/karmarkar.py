@@ -108,6 +108,7 @@ class _Canonical:
                  big_m: float, groups) -> None:
         m, n = A.shape
         self.A, self.n, self.m, self.sigma, self.groups = A, n, m, sigma, groups
+        self.AT = A.T.tocsr()
         self.beta = b * n / sigma
         self.rho = np.asarray(A.sum(axis=1)).ravel() - self.beta
         self.rho_sigma = 1.0            # the artificial's coefficient in the σ row (negated)
@@ -117,7 +118,7 @@ class _Canonical:
     def times_transpose(self, u: np.ndarray) -> np.ndarray:
         """Ãᵀu for u = (block multipliers (m,), σ-row multiplier)."""
         ub, us = u[:self.m], u[self.m]
-        return np.concatenate([self.A.T @ ub + us, [us, -self.beta @ ub - self.n * us,
+        return np.concatenate([self.AT @ ub + us, [us, -self.beta @ ub - self.n * us,
                                                     -self.rho @ ub - self.rho_sigma * us]])
 
     def residual(self, w: np.ndarray) -> tuple[np.ndarray, float]:
