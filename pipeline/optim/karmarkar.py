@@ -18,15 +18,19 @@ block (:mod:`.bordered_ls`; never the normal equations), minus its mean. The ste
 centre along the negative projection p: α·r·p/‖p‖ with r = 1/√(N(N−1)) (``step="classical"``,
 α = ¼ Karmarkar's, 0.15 the study's example) or a fraction α of the distance to the boundary
 of the simplex (``step="long"``, α ≤ 0.99), and is mapped back by the inverse transformation
-w ← D y'/eᵀD y'.
+w ← D y'/eᵀD y'. Round-off: the new point y' is projected once more (same factorisation), and
+what is left of Ãw is taken up by the artificial column (:meth:`_Canonical.absorb_drift`).
 
 The optimal value need not be known: z is Todd and Burrell's lower bound (1986). The least-
 squares multipliers u(z) are dual estimates; z ← min_j (c̃ − Ãᵀu(z))_j whenever that is larger
-(weak duality of the canonical form). The iteration stops when the gap c̃ᵀw − z is below
-``tol`` relative to the objective and the artificial has vanished, then (``polish``) the largest
-components pick a basis whose vertex is accepted when it is feasible and no worse (an exact
-answer instead of an interior point). Infeasible: the artificial does not vanish even after σ
-and M grow; unbounded: the σ row keeps binding while the objective keeps falling as σ grows.
+(weak duality of the canonical form): the largest z with c̃ − Ãᵀu(z) ≥ z e. The iteration
+stops when the gap c̃ᵀw − z is below ``tol`` relative to the objective and the artificial has
+vanished, then (``polish``) the largest components pick a basis whose vertex is accepted when it
+is feasible and no worse, and certified optimal when its reduced costs are ≥ 0 (an exact answer
+instead of an interior point). A gap below −10·tol (the bound passed the objective: round-off)
+is reported as ``numerical_error`` unless the vertex is certified. Infeasible: the bound rises
+above every point without the artificial, also after σ and M grow ×100 (``restarts``);
+unbounded: the σ row keeps binding while the objective keeps falling as σ grows.
 """
 
 from __future__ import annotations
