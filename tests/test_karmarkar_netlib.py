@@ -1,8 +1,8 @@
 """Karmarkar's method on the NETLIB LPs of tests/data/netlib through ``linprog``: the published
 optimum and HiGHS on the same file. On the nine problems below it must converge to 1e-6 with
 long steps in ≤ 60 iterations; on the others it must never claim a wrong optimum (it reports
-``numerical_error`` on lotfi, where its last iterate is slightly infeasible and the bound passes
-the objective)."""
+``numerical_error`` on boeing2, where its last iterate is slightly infeasible and the bound
+passes the objective)."""
 
 from __future__ import annotations
 

@@ -113,6 +113,7 @@ class _Canonical:
         m, n = A.shape
         self.A, self.n, self.m, self.sigma, self.groups = A, n, m, sigma, groups
         self.AT = A.T.tocsr()
+        self.scale = max(1.0, float(abs(A).max()) if A.nnz else 1.0, float(np.abs(b).max(initial=0)))
         self.beta = b * n / sigma
         self.rho = np.asarray(A.sum(axis=1)).ravel() - self.beta
         self.rho_sigma = 1.0            # the artificial's coefficient in the σ row (negated)
@@ -214,9 +215,12 @@ def _iterate(can: _Canonical, alpha: float, step: str, tol: float, max_iter: int
             theta = alpha / (N * pmax)
         y = 1.0 / N - theta * p
         # one more projection removes the round-off that would move the iterate off Ãw = 0
-        y_proj = ls.solve(y[:, None])[1][:, 0]
-        if np.all(y_proj > 0.0):
-            y = y_proj
+        # (only needed once it is visible: |Ã D y| above 1e-13 of |D y|·max|Ã|)
+        r1, r2 = can.residual(w * y)
+        if max(np.abs(r1).max(initial=0.0), abs(r2)) > 1e-13 * can.scale * (w * y).max():
+            y_proj = ls.solve(y[:, None])[1][:, 0]
+            if np.all(y_proj > 0.0):
+                y = y_proj
         w_new = w * y
         w_new /= w_new.sum()
         if not np.all(np.isfinite(w_new)) or np.any(w_new <= 0.0):
