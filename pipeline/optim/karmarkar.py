@@ -215,9 +215,11 @@ def _iterate(can: _Canonical, alpha: float, step: str, tol: float, max_iter: int
             theta = alpha / (N * pmax)
         y = 1.0 / N - theta * p
         # one more projection removes the round-off that would move the iterate off Ãw = 0
-        # (only needed once it is visible: |Ã D y| above 1e-13 of |D y|·max|Ã|)
+        # (long steps: only once it is visible, |Ã D y| above 1e-13 of |D y|·max|Ã|; the
+        # hundreds of short classical steps would pile up what stays below that)
         r1, r2 = can.residual(w * y)
-        if max(np.abs(r1).max(initial=0.0), abs(r2)) > 1e-13 * can.scale * (w * y).max():
+        if step == "classical" or max(np.abs(r1).max(initial=0.0), abs(r2)) \
+                > 1e-13 * can.scale * (w * y).max():
             y_proj = ls.solve(y[:, None])[1][:, 0]
             if np.all(y_proj > 0.0):
                 y = y_proj
