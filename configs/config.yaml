@@ -33,6 +33,12 @@ transient:
   load_fit_degree: null  # the study's option: fit the loads by a polynomial in time
   initial: rest          # rest (u = u' = 0, the study) | static (start from the static sag)
 
+constrained:             # stages=[…, constrained]: Newmark steps with added linear constraints
+  constraints: []        # e.g. [{target: tip, axis: z, lower: -0.001}] (m); {target: dof, index, lower, upper}; {target: row, a: [...], b, kind: le|eq}
+  method: l1             # l1 (LP on the residual) | bounded_ls (bounded least squares)
+  lp_method: highs       # highs | simplex | karmarkar (method l1)
+  tol: 1.0e-9            # activity tolerance (m, rad)
+
 progress: true           # progress bars on stderr for long stages
 
 limits:                  # size budgets checked before any stage runs (raise them on purpose)

@@ -81,7 +81,7 @@ def memory_estimate_gb(n_samples: int, n_joints: int, n_dofs: int, n_steps: int)
 
 def transient_steps(plan: "Plan") -> int:
     """Newmark steps the transient stage will take (0 when it does not run)."""
-    if "transient" not in plan.stages:
+    if "transient" not in plan.stages and "constrained" not in plan.stages:
         return 0
     opts = plan.options.transient
     span = float(plan.samples.t[-1] - plan.samples.t[0])

@@ -72,6 +72,25 @@ class Limits:
     max_memory_gb: float = field(default=8.0, metadata=greater_than(0.0))
 
 
+@dataclass(frozen=True)
+class ConstrainedOptions:
+    """``constrained``: Newmark steps A₁u = b with added linear constraints (SI units).
+
+    Attributes:
+        constraints: entries ``{target: tip, axis: x|y|z, lower, upper}``, ``{target: dof,
+            index, lower, upper}`` or ``{target: row, a: [n_dof numbers], b, kind: le|eq}``
+            (see :func:`pipeline.fe.constrained.build_constraints`).
+        method: ``l1`` (min ‖A₁u − b‖₁ as an LP) or ``bounded_ls`` (bounded least squares).
+        lp_method: the LP method of ``l1``: highs, simplex or karmarkar.
+        tol: activity tolerance of a constraint (m, rad).
+    """
+
+    constraints: tuple[Any, ...] = ()
+    method: Literal["l1", "bounded_ls"] = "l1"
+    lp_method: Literal["highs", "simplex", "karmarkar"] = "highs"
+    tol: float = field(default=1e-9, metadata=greater_than(0.0))
+
+
 #: root keys that name config groups (their contents are checked by their own builders)
 GROUP_KEYS = ("robot", "task", "ik", "rates", "linsolver", "reduction", "structure")
 
@@ -84,7 +103,7 @@ class RunOptions:
         stages: which stages run (null = every stage the task and robot support).
         allow_unreachable: continue past unreachable task samples (the result is ``partial``).
         progress: progress bars on a terminal.
-        modal, transient, limits: stage options and size budgets.
+        modal, transient, constrained, limits: stage options and size budgets.
         report: what an ``experiment`` config draws or tabulates (read by the report).
     """
 
@@ -95,4 +114,5 @@ class RunOptions:
     modal: ModalOptions = field(default_factory=ModalOptions)
     transient: TransientOptions = field(default_factory=TransientOptions)
     limits: Limits = field(default_factory=Limits)
+    constrained: ConstrainedOptions = field(default_factory=ConstrainedOptions)
     report: Any = None

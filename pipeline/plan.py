@@ -26,11 +26,12 @@ from .robot.model import RobotModel
 from .schema import check_keys, parse
 from .tasks.samples import TaskSamples
 
-NOT_YET_AVAILABLE = {"constrained": "the LP/Karmarkar issue (SPEC §7)"}
 #: stages each stage reads from (pulled in when a later stage is requested alone)
 UPSTREAM = {"kinematics": ("task",), "modal": ("task", "kinematics"),
             "reduction": ("task", "kinematics"), "transient": ("task", "kinematics"),
-            "constrained": ("task", "kinematics", "transient")}
+            "constrained": ("task", "kinematics")}
+#: stages that run only when asked for (``stages=[…, constrained]``)
+ON_REQUEST = ("constrained",)
 FE_STAGES = ("modal", "reduction", "transient", "constrained")
 #: root keys besides the groups and the RunOptions fields (Hydra's and the CLI's own)
 META_KEYS = ("hydra", "experiment")
@@ -109,23 +110,21 @@ def resolve_stages(options: RunOptions, samples: TaskSamples, has_structure: boo
     ``task`` and ``kinematics``); every supported stage when ``stages`` is null."""
     supported = {"task": True, "kinematics": True, "modal": has_structure,
                  "reduction": has_structure, "transient": has_structure and samples.timed,
-                 "constrained": False}
+                 "constrained": has_structure and samples.timed}
     why_not = {"modal": "the robot has no structure config (add structure=NAME; available: "
                         f"{', '.join(available('structure'))})",
                "reduction": "the robot has no structure config",
                "transient": "it needs a structure config and a timed task (plate, stepped_shaft, "
                             "waypoints)"}
+    why_not["constrained"] = why_not["transient"]
     requested = options.stages
     if requested is None:
-        return tuple(s for s in STAGE_ORDER if supported[s] and s not in NOT_YET_AVAILABLE
+        return tuple(s for s in STAGE_ORDER if supported[s] and s not in ON_REQUEST
                      and not (s == "reduction" and reduction_name == "none"))
     if not requested:
         raise ConfigError("stages=[]: no stage to run; list at least one of "
                           f"{list(STAGE_ORDER)} or leave stages null for every supported one.")
     for s in requested:
-        if s in NOT_YET_AVAILABLE:
-            raise ConfigError(f"stages: the {s!r} stage is not available in this version (it "
-                              f"arrives with {NOT_YET_AVAILABLE[s]}); remove it from stages.")
         if not supported[s]:
             raise ConfigError(f"stages: {s!r} cannot run for task={samples.name}: {why_not[s]}.")
     wanted = set(requested)
@@ -193,6 +192,20 @@ def _check_transient_span(options: RunOptions, samples: TaskSamples) -> None:
                           "many steps as fit).")
 
 
+def _check_constraints(options: RunOptions, structure: Structure) -> None:
+    """The ``constrained`` stage needs constraint entries that fit the FE model."""
+    from .fe.assembly import fe_model
+    from .fe.constrained import build_constraints
+
+    entries = options.constrained.constraints
+    if not entries:
+        raise ConfigError("constrained.constraints: the constrained stage needs at least one "
+                          "constraint, e.g. constrained.constraints=[{target: tip, axis: z, "
+                          "lower: -0.001}].")
+    model = fe_model(structure)
+    build_constraints(list(entries), model.n_dof, model.tip_dofs)
+
+
 def make_plan(cfg: Mapping[str, Any]) -> Plan:
     """Check ``cfg`` (a resolved plain dict) and build everything a run needs.
 
@@ -214,8 +227,10 @@ def make_plan(cfg: Mapping[str, Any]) -> Plan:
     structure = _structure(cfg, robot)
     reduction_name = choices.get("reduction") or "none"
     stages = resolve_stages(options, samples, structure is not None, reduction_name)
-    if "transient" in stages:
+    if "transient" in stages or "constrained" in stages:
         _check_transient_span(options, samples)
+    if "constrained" in stages:
+        _check_constraints(options, structure)
     parts: dict[str, Any] = {}
     if "kinematics" in stages:
         from .ik.config import build_ik
@@ -228,7 +243,7 @@ def make_plan(cfg: Mapping[str, Any]) -> Plan:
             parts["rates"], parts["rate_options"] = build_rates(cfg["rates"], robot)
     if not any(s in stages for s in FE_STAGES):
         structure = None
-    if "transient" in stages:
+    if "transient" in stages or "constrained" in stages:
         parts["linsolver"] = instantiate_plugin("linsolver", cfg["linsolver"])
     if "reduction" in stages:
         parts["reductions"] = _reductions(cfg["reduction"], reduction_name)

@@ -323,6 +323,41 @@ def run_transient(plan: Plan, ctx: RunContext, data: ResultData) -> None:
                    gamma=opts.gamma)
 
 
+CONSTRAINED_PATHS = {"/constrained/t": ("t", "s"),
+                     "/constrained/tip_displacement": ("tip_displacement", "m"),
+                     "/constrained/free_tip_displacement": ("free_tip_displacement", "m"),
+                     "/constrained/residual_norm": ("residual_norm", "N (1-norm of A1 u - b)"),
+                     "/constrained/reaction_tip": ("reaction_tip", "N"),
+                     "/constrained/active": ("active", "1"),
+                     "/constrained/status": ("status", "")}
+
+
+def run_constrained(plan: Plan, ctx: RunContext, data: ResultData) -> None:
+    """Newmark along the task with the added constraints (``/constrained``), the unconstrained
+    response beside it."""
+    from .fe.constrained import constrained_transient
+
+    opts, copts = plan.options.transient, plan.options.constrained
+    t = transient_times(plan)
+    q, qd, qdd = _joint_motion_at(plan, ctx, t)
+    _warm_up_linsolver(plan.linsolver)
+    res = constrained_transient(plan.robot, plan.structure, t, q, qd, qdd, plan.linsolver,
+                                list(copts.constraints), method=copts.method,
+                                lp_method=copts.lp_method, tol=copts.tol, beta=opts.beta,
+                                gamma=opts.gamma, damping=opts.damping,
+                                update_matrices=opts.update_matrices, gravity=opts.gravity,
+                                inertia=opts.inertia, load_fit_degree=opts.load_fit_degree,
+                                initial=opts.initial)
+    _add_fields(data, res, CONSTRAINED_PATHS)
+    data.set_attrs("/constrained/active", labels=list(res.labels))
+    data.set_attrs("/constrained", method=copts.method, lp_method=copts.lp_method)
+    bad = [k for k, s in enumerate(res.status) if s not in ("initial", "free", "optimal")]
+    if bad:
+        ctx.failures["constrained"] = len(bad)
+        ctx.notes["constrained"] = (f"{len(bad)} constrained steps did not solve to optimality "
+                                    f"(first: step {bad[0]}, {res.status[bad[0]]})")
+
+
 STAGES: dict[str, Stage] = {
     "task": Stage("task", run_task, (*TASK_PATHS, "/task/velocity", "/task/acceleration"),
                   ("/task/rotation", "/task/labels")),
@@ -332,4 +367,6 @@ STAGES: dict[str, Stage] = {
                                                     "/reduction/*/frequencies_hz"),
                        FE_PATHS, blocked=_ik_failed),
     "transient": Stage("transient", run_transient, TRANSIENT_PATHS, blocked=_rates_failed),
+    "constrained": Stage("constrained", run_constrained, tuple(CONSTRAINED_PATHS),
+                         blocked=_rates_failed),
 }
