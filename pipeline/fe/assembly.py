@@ -6,6 +6,11 @@ so K and M have identical ``indices``/``indptr``); :meth:`FEModel.assemble` then
 values at each configuration q: node positions by forward kinematics, direction cosines, rotated
 element matrices and one ``np.bincount`` per matrix. Local element matrices are cached while the
 element lengths do not change (rigid links).
+
+Structures with couplings (joint springs, prismatic joints, rigid links; :mod:`.coupling`) are
+assembled on all 6·n_nodes DOF and reduced exactly, K = Tᵀ K_full T + diag(k_ξ),
+M = Tᵀ M_full T, with the coupling map T(q) of each configuration; the reduced vector is then
+[free DOF of the independent nodes; joint coordinates ξ].
 """
 
 from __future__ import annotations
@@ -18,6 +23,7 @@ import scipy.sparse as sp
 
 from ..robot import kinematics as kin
 from .element import local_mass, local_stiffness
+from .coupling import CouplingTransform
 from .robot_structure import Geometry, place
 from .structure import Structure
 from .transform import direction_cosines, to_global
@@ -29,11 +35,13 @@ class FEMatrices:
 
     Attributes:
         K, M: (n, n) CSR stiffness (N/m …) and mass (kg …), identical sparsity pattern.
-        free_dofs: (n,) indices of the free DOF in the full vector of 6·n_nodes.
+        free_dofs: indices of the free DOF in the full vector of 6·n_nodes (with couplings: of
+            the independent nodes' free DOF, the first columns of ``transform``).
         nodes: (n_nodes, 3) world node positions (m); elements: (n_el, 2) node indices.
         node_masses: (n_nodes,) lumped nodal masses (half element masses + added masses, kg).
         tip_dofs: (3,) indices of the tip node's u, v, w in the free vector (−1 if fixed).
         geometry: the world :class:`Geometry` used.
+        transform: with couplings, T (6·n_nodes, n) CSR with d_full = T·x; else ``None``.
     """
 
     K: sp.csr_matrix
@@ -44,10 +52,22 @@ class FEMatrices:
     node_masses: np.ndarray
     tip_dofs: np.ndarray
     geometry: Geometry
+    transform: sp.csr_matrix | None = None
 
     @property
     def n_dof(self) -> int:
         return int(self.K.shape[0])
+
+    def node_rows(self, node: int) -> np.ndarray:
+        """(6, n) dense map from the reduced vector x to node ``node``'s [u; θ] (world)."""
+        if self.transform is not None:
+            return self.transform[6 * node:6 * node + 6].toarray()
+        rows = np.zeros((6, self.n_dof))
+        where = np.searchsorted(self.free_dofs, 6 * node + np.arange(6))
+        for k in range(6):
+            if where[k] < self.free_dofs.size and self.free_dofs[where[k]] == 6 * node + k:
+                rows[k, where[k]] = 1.0
+        return rows
 
 
 def skew(r: np.ndarray) -> np.ndarray:
@@ -81,7 +101,11 @@ class FEModel:
     def __init__(self, structure: Structure):
         s = self.structure = structure
         n_full = 6 * s.n_nodes
-        self.free_dofs = np.nonzero(~s.fixed.ravel())[0]
+        self.coupling = CouplingTransform(s.n_nodes, s.fixed, s.couplings) if s.couplings \
+            else None
+        # with couplings the pattern spans all DOF; T(q) removes slaves and supports
+        self.free_dofs = np.nonzero(~s.fixed.ravel())[0] if self.coupling is None else \
+            np.arange(n_full)
         full_to_free = np.full(n_full, -1)
         full_to_free[self.free_dofs] = np.arange(self.free_dofs.size)
         n = self.free_dofs.size
@@ -102,13 +126,30 @@ class FEModel:
         self._n_mass_entries = 36 * s.mass_nodes.size
         tip = 6 * s.tip_node + np.arange(3)
         self.tip_dofs = full_to_free[tip]
+        if self.coupling is not None:
+            self.free_dofs = self.coupling.free_dofs
+            self.tip_dofs = self.coupling.node_cols[s.tip_node, :3].copy()
         self._cached_lengths: np.ndarray | None = None
         self._kin = kin.make_data(s.robot) if s.robot is not None else None
 
     @property
     def n_dof(self) -> int:
-        """Number of free DOF."""
-        return int(self.free_dofs.size)
+        """Number of free DOF (with couplings: independent free DOF + joint coordinates)."""
+        return int(self.free_dofs.size if self.coupling is None else self.coupling.n_cols)
+
+    def transform(self, geometry: Geometry) -> sp.csr_matrix | None:
+        """The coupling map T at ``geometry`` (``None`` without couplings)."""
+        if self.coupling is None:
+            return None
+        return self.coupling.matrix(geometry.nodes, geometry.frames)
+
+    def reduce_vector(self, f_full: np.ndarray, geometry: Geometry,
+                      T: sp.csr_matrix | None = None) -> np.ndarray:
+        """A full nodal load vector (6·n_nodes,) on the reduced coordinates (n_dof,)."""
+        if self.coupling is None:
+            return f_full[self.free_dofs]
+        T = self.transform(geometry) if T is None else T
+        return T.T @ f_full
 
     def _local(self, lengths: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         if self._cached_lengths is None or not np.allclose(lengths, self._cached_lengths,
@@ -134,7 +175,7 @@ class FEModel:
 
     def _csr(self, values: np.ndarray) -> sp.csr_matrix:
         data = np.bincount(self._slot, weights=values[self._keep], minlength=self._indices.size)
-        n = self.n_dof
+        n = self._indptr.size - 1
         return sp.csr_matrix((data, self._indices, self._indptr), shape=(n, n))
 
     def assemble(self, q: np.ndarray | None = None) -> FEMatrices:
@@ -149,9 +190,15 @@ class FEModel:
         mblocks = lumped_mass_blocks(s.masses, g.mass_offsets, g.mass_inertia)
         mvals = np.concatenate([to_global(ml, R).ravel(), mblocks.ravel(),
                                 np.zeros(6 * s.n_nodes)])
-        return FEMatrices(K=self._csr(kvals), M=self._csr(mvals), free_dofs=self.free_dofs,
-                          nodes=g.nodes, elements=s.elements, node_masses=self.node_masses(g),
-                          tip_dofs=self.tip_dofs, geometry=g)
+        K, M, T = self._csr(kvals), self._csr(mvals), None
+        if self.coupling is not None:
+            T = self.transform(g)
+            Tt = T.T.tocsr()
+            K = (Tt @ K @ T + sp.diags(self.coupling.xi_stiffness)).tocsr()
+            M = (Tt @ M @ T).tocsr()
+        return FEMatrices(K=K, M=M, free_dofs=self.free_dofs, nodes=g.nodes,
+                          elements=s.elements, node_masses=self.node_masses(g),
+                          tip_dofs=self.tip_dofs, geometry=g, transform=T)
 
 
 _MODELS: "weakref.WeakKeyDictionary[Structure, FEModel]" = weakref.WeakKeyDictionary()

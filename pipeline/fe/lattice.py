@@ -50,7 +50,11 @@ import numpy as np
 
 from ..errors import ConfigError
 from ..validate import as_positive
+from .schema import check_keys
 from .structure import Structure, frame_structure_from_config
+
+LATTICE_KEYS = ("name", "kind", "n_bays", "bay_length", "width", "cells", "root", "refine",
+                "materials", "sections", "members", "tip_mass")
 
 FAMILIES = ("longeron", "diagonal", "batten", "section_diagonal")
 REQUIRED_FAMILIES = FAMILIES[:3]
@@ -81,6 +85,7 @@ def _families(cfg: Mapping) -> dict[str, dict[str, Any]]:
         if not isinstance(spec, Mapping) or "section" not in spec or "material" not in spec:
             raise ConfigError(f"structure.members.{fam}: expected {{section, material[, "
                               f"n_elements]}}, got {spec!r}.")
+        check_keys(spec, ("section", "material", "n_elements"), f"structure.members.{fam}")
         out[str(fam)] = {"section": spec["section"], "material": spec["material"],
                          "n_elements": spec.get("n_elements", 1)}
     return out
@@ -151,6 +156,7 @@ def lattice_frame_config(cfg: Mapping) -> dict[str, Any]:
 
 def lattice_structure_from_config(cfg: Mapping) -> Structure:
     """Build the :class:`Structure` of a ``kind: lattice`` config (see the module docstring)."""
+    check_keys(cfg, LATTICE_KEYS, "structure")
     return frame_structure_from_config(lattice_frame_config(cfg))
 
 

@@ -47,6 +47,19 @@ def point_accelerations(robot, data: kin.KinematicsData, frames: np.ndarray, q: 
     return a_o + np.cross(alpha, r) + np.cross(w, np.cross(w, r)), w, alpha
 
 
+def mass_points(s, geo: Geometry) -> tuple[np.ndarray, np.ndarray]:
+    """Link (k,) and coordinates (k, 3) in that link's frame of every lumped mass centre."""
+    node_links = s.node_links[s.mass_nodes]
+    links = node_links if s.mass_links is None else s.mass_links
+    points = s.node_points[s.mass_nodes] + s.mass_offsets
+    other = links != node_links
+    if np.any(other):        # offset given in another link's frame than the node's
+        F = geo.frames[links[other]]
+        world = geo.nodes[s.mass_nodes[other]] + geo.mass_offsets[other]
+        points[other] = np.einsum("kji,kj->ki", F[:, :3, :3], world - F[:, :3, 3])
+    return links, points
+
+
 def nodal_loads(model: FEModel, q: np.ndarray | None = None, qd: np.ndarray | None = None,
                 qdd: np.ndarray | None = None, *, geometry: Geometry | None = None,
                 gravity: bool = True, inertia: bool = True, g: float = G) -> np.ndarray:
@@ -75,10 +88,9 @@ def nodal_loads(model: FEModel, q: np.ndarray | None = None, qd: np.ndarray | No
         acc_nodes, _, _ = point_accelerations(s.robot, data, geo.frames, q, qd, qdd,
                                               s.node_links, s.node_points)
         if s.mass_nodes.size:
-            links = s.node_links[s.mass_nodes]
+            links, points = mass_points(s, geo)
             acc_mass, w_mass, alpha_mass = point_accelerations(
-                s.robot, data, geo.frames, q, qd, qdd, links,
-                s.node_points[s.mass_nodes] + s.mass_offsets)
+                s.robot, data, geo.frames, q, qd, qdd, links, points)
     f = np.zeros((n_nodes, 6))
     f[:, :3] = element_mass[:, None] * (gvec - acc_nodes)
     if s.mass_nodes.size:
@@ -88,4 +100,4 @@ def nodal_loads(model: FEModel, q: np.ndarray | None = None, qd: np.ndarray | No
             "kij,kj->ki", geo.mass_inertia, alpha_mass) - np.cross(w_mass, Iw)
         np.add.at(f, (s.mass_nodes, slice(0, 3)), force)
         np.add.at(f, (s.mass_nodes, slice(3, 6)), moment)
-    return f.ravel()[model.free_dofs]
+    return model.reduce_vector(f.ravel(), geo)

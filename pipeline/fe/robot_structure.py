@@ -22,9 +22,12 @@ from ..errors import ConfigError, ModelError
 from ..robot import kinematics as kin
 from ..robot.model import RobotModel
 from ..validate import as_float_array
-from .structure import (Structure, _mapping, check_connected, check_lengths, element_properties,
-                        mesh_members, parse_masses, parse_materials, parse_members,
-                        parse_sections, parse_supports, reference_point, tip_index)
+from .coupling import CouplingSpec, resolve_couplings
+from .schema import check_keys
+from .structure import (_REFUSED_HINT, FRAME_KEYS, Structure, _mapping, check_connected,
+                        check_lengths, check_references, element_properties, mesh_members,
+                        parse_masses, parse_materials, parse_members, parse_sections,
+                        parse_supports, reference_point, tip_index)
 
 _RIGID_TOL = 1e-9
 
@@ -59,8 +62,7 @@ def _in_link(frames: np.ndarray, from_link: int, point: np.ndarray, to_link: int
     return frames[to_link, :3, :3].T @ (world - frames[to_link, :3, 3])
 
 
-def robot_structure_from_config(cfg: Mapping, robot: RobotModel) -> Structure:
-    """Build a ``kind: robot`` structure for ``robot``; raises ConfigError/ModelError."""
+def _parse_nodes(cfg: Mapping, robot: RobotModel) -> tuple[list[str], list[int], list[np.ndarray]]:
     nodes_cfg = _mapping(cfg.get("nodes"), "structure.nodes")
     named, links, points = [], [], []
     for name, spec in nodes_cfg.items():
@@ -68,6 +70,7 @@ def robot_structure_from_config(cfg: Mapping, robot: RobotModel) -> Structure:
         if not isinstance(spec, Mapping) or "link" not in spec or "point" not in spec:
             raise ConfigError(f"{key}: a robot structure node is {{link: i, point: [x, y, z]}} "
                               f"(point in link i's frame, m), got {spec!r}.")
+        check_keys(spec, ("link", "point"), key)
         link = spec["link"]
         if not isinstance(link, (int, np.integer)) or not 0 <= link <= robot.n:
             raise ConfigError(f"{key}.link: must be an integer 0…{robot.n} (0 = base) for robot "
@@ -75,8 +78,22 @@ def robot_structure_from_config(cfg: Mapping, robot: RobotModel) -> Structure:
         named.append(str(name))
         links.append(int(link))
         points.append(as_float_array(spec["point"], f"{key}.point", (3,)))
-    materials, sections = parse_materials(cfg.get("materials")), parse_sections(cfg.get("sections"))
-    members = parse_members(cfg, named, sections, materials)
+    return named, links, points
+
+
+def robot_structure_from_config(cfg: Mapping, robot: RobotModel,
+                                couplings: tuple[CouplingSpec, ...] = ()) -> Structure:
+    """Build a ``kind: robot`` structure for ``robot``; raises ConfigError/ModelError.
+
+    ``couplings`` (from :mod:`pipeline.fe.generated`) couple named nodes; with couplings the
+    member list may be empty (rigid links: every node follows a master node).
+    """
+    check_keys(cfg, FRAME_KEYS, "structure", _REFUSED_HINT)
+    named, links, points = _parse_nodes(cfg, robot)
+    materials = parse_materials(cfg.get("materials")) if cfg.get("materials") else {}
+    sections = parse_sections(cfg.get("sections")) if cfg.get("sections") else {}
+    members = parse_members(cfg, named, sections, materials) if cfg.get("members") or \
+        not couplings else []
     index = {n: i for i, n in enumerate(named)}
     probes = [kin.link_frames(robot, kin.make_data(robot), q) for q in _probe_configurations(robot)]
     ends = []
@@ -109,30 +126,38 @@ def robot_structure_from_config(cfg: Mapping, robot: RobotModel) -> Structure:
             pa, pb = ends[mi]
             node_links.append(members[mi].link)
             node_points.append(pa + f * (pb - pa))
-    element_member = element_properties(members)["element_member"]
-    p1, p2 = [], []
-    for m, (pa, pb) in zip(members, ends):
-        frac = np.arange(m.n_elements + 1)[:, None] / m.n_elements
-        chain = pa + frac * (pb - pa)
-        p1.append(chain[:-1])
-        p2.append(chain[1:])
-    check_lengths(np.concatenate(p1), np.concatenate(p2), element_member, members)
-    check_connected(names, elements)
     props = element_properties(members)
+    if members:
+        p1, p2 = [], []
+        for m, (pa, pb) in zip(members, ends):
+            frac = np.arange(m.n_elements + 1)[:, None] / m.n_elements
+            chain = pa + frac * (pb - pa)
+            p1.append(chain[:-1])
+            p2.append(chain[1:])
+        check_lengths(np.concatenate(p1), np.concatenate(p2), props["element_member"], members)
+    all_index = {n: i for i, n in enumerate(names)}
+    resolved = resolve_couplings(couplings, all_index)
+    check_connected(names, elements, [i for c in resolved for i in (c.slave, c.master)])
     P = reference_point(cfg)
     reps = [m.n_elements for m in members]
     refs = np.repeat(np.array([P if m.ref_point is None else m.ref_point for m in members]),
-                     reps, axis=0)
+                     reps, axis=0).reshape(-1, 3)
     ref_links = np.repeat([-1 if m.ref_point is None else m.link for m in members], reps)
-    all_index = {n: i for i, n in enumerate(names)}
-    mass_nodes, masses, offsets, inertia = parse_masses(cfg.get("masses"), all_index)
+    check_references(cfg, named, names)
+    mass_nodes, masses, offsets, inertia, mass_links = parse_masses(cfg.get("masses"), all_index)
+    node_links = np.array(node_links, dtype=int)
+    mass_links = np.where(mass_links < 0, node_links[mass_nodes], mass_links)
+    if np.any(mass_links > robot.n):
+        raise ConfigError(f"structure.masses[].link: must be 0…{robot.n}, got {mass_links.max()}.")
+    tip = tip_index(cfg, names, members) if members or cfg.get("tip") is not None else len(names) - 1
     return Structure(name=str(cfg.get("name", robot.name)), node_names=tuple(names),
                      elements=elements, member_names=tuple(m.name for m in members),
                      ref_points=refs, ref_links=np.asarray(ref_links, int), mass_nodes=mass_nodes,
                      masses=masses, mass_offsets=offsets, mass_inertia=inertia,
                      fixed=parse_supports(cfg.get("supports"), all_index),
-                     tip_node=tip_index(cfg, names, members), node_links=np.array(node_links),
-                     node_points=np.array(node_points), robot=robot, **props)
+                     tip_node=tip, node_links=node_links,
+                     node_points=np.array(node_points, float).reshape(-1, 3), robot=robot,
+                     mass_links=mass_links, couplings=resolved, **props)
 
 
 def _to_world(frames: np.ndarray, links: np.ndarray, points: np.ndarray) -> np.ndarray:
@@ -150,8 +175,7 @@ def place(structure: Structure, q: np.ndarray | None = None,
     """
     s = structure
     if s.robot is None:
-        inertia = np.einsum("ki,ij->kij", s.mass_inertia, np.eye(3))
-        return Geometry(s.nodes, s.ref_points, s.mass_offsets, inertia)
+        return Geometry(s.nodes, s.ref_points, s.mass_offsets, s.mass_inertia)
     if q is None:
         raise ConfigError(f"structure {s.name!r} follows robot {s.robot.name!r}: a configuration "
                           "q is needed to place its nodes.")
@@ -164,7 +188,8 @@ def place(structure: Structure, q: np.ndarray | None = None,
     in_link = s.ref_links >= 0
     if np.any(in_link):
         refs[in_link] = _to_world(frames, s.ref_links[in_link], s.ref_points[in_link])
-    R = frames[s.node_links[s.mass_nodes], :3, :3]
+    links = s.node_links[s.mass_nodes] if s.mass_links is None else s.mass_links
+    R = frames[links, :3, :3]
     offsets = np.einsum("kij,kj->ki", R, s.mass_offsets)
-    inertia = np.einsum("kij,kj,klj->kil", R, s.mass_inertia, R)
+    inertia = np.einsum("kij,kjl,kml->kim", R, s.mass_inertia, R)
     return Geometry(nodes, refs, offsets, inertia, frames)

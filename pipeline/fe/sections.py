@@ -22,6 +22,7 @@ import numpy as np
 
 from ..errors import ConfigError
 from ..validate import as_positive
+from .schema import check_keys
 
 
 @dataclass(frozen=True)
@@ -113,10 +114,12 @@ def section_from_config(cfg: Mapping[str, Any], key: str) -> Section:
         raise ConfigError(f"{key}: a section must be a mapping, got {cfg!r}.")
     values: dict[str, float] = {}
     shape = cfg.get("shape")
+    explicit = ("A", "Iy", "Iz", "J", "Ip")
     if shape is not None:
         if shape not in SHAPES:
             raise ConfigError(f"{key}.shape: unknown shape {shape!r}; use one of {sorted(SHAPES)}.")
         fn, dims = SHAPES[shape]
+        check_keys(cfg, ("shape", *dims, *explicit), key)
         missing = [d for d in dims if d not in cfg]
         if missing:
             raise ConfigError(f"{key}: shape {shape} needs dimensions {list(dims)} (m); "
@@ -124,7 +127,9 @@ def section_from_config(cfg: Mapping[str, Any], key: str) -> Section:
         sec = fn(*(as_positive(cfg[d], f"{key}.{d}") if d != "inner"
                    else float(cfg[d]) for d in dims))
         values = {"A": sec.A, "Iy": sec.Iy, "Iz": sec.Iz, "J": sec.J}
-    for name in ("A", "Iy", "Iz", "J", "Ip"):
+    else:
+        check_keys(cfg, ("shape", *explicit), key)
+    for name in explicit:
         if name in cfg:
             values[name] = as_positive(cfg[name], f"{key}.{name}")
     missing = [n for n in ("A", "Iy", "Iz", "J") if n not in values]

@@ -4,7 +4,8 @@ Each function takes plain data and returns a plain dataclass; the runner writes 
 
 - :func:`fe_reference` → :class:`~pipeline.fe.assembly.FEMatrices` for ``/fe/K``, ``/fe/M``
   (CSR), ``/fe/nodes``, ``/fe/elements``;
-- :func:`modal_stage` → :class:`ModalResult` for ``/modal/frequencies_hz``, ``/modal/tip``;
+- :func:`modal_stage` → :class:`ModalResult` for ``/modal/frequencies_hz``, ``/modal/tip``,
+  ``/modal/compliance``, ``/modal/modes``, ``/modal/frf`` (see :class:`ModalResult`);
 - :func:`transient_stage` → :class:`TransientResult` for ``/transient/t``,
   ``/transient/tip_displacement``.
 """
@@ -24,18 +25,39 @@ from .assembly import FEMatrices, fe_model
 from .loads import nodal_loads
 from .modal import natural_frequencies
 from .newmark import newmark, rayleigh_coefficients
+from .response import FRFOptions, receptance, static_compliance, tool_modes
 from .structure import Structure
 
 
 @dataclass
 class ModalResult:
-    """Frequencies over configurations: frequencies_hz (n_configs, n_modes), tip (n_configs, 3)
-    world tip-node positions (m), n_dof free DOF, solve_time_s total."""
+    """Frequencies and tool-point response over configurations (world axes, SI).
+
+    Attributes:
+        frequencies_hz: (n_configs, n_modes) Hz, ascending (NaN where the model has fewer DOF).
+        tip: (n_configs, 3) world tool/tip-node positions (m).
+        n_dof: free DOF; solve_time_s: total seconds.
+        compliance: (n_configs, 6, 6) tool compliance, [δp; δθ] = C·[F; M] for a world wrench
+            at the tool node: m/N (rows/cols 0-2), rad/(N·m) (3-5), rad/N = m/(N·m) (mixed);
+            ``None`` for free vibration or when not asked for.
+        modes: (n_configs, n_modes, 6) mass-normalised mode shapes at the tool node
+            [u, v, w, θx, θy, θz]: m/√kg (0-2), rad/√kg (3-5).
+        frf: (n_configs, n_frequencies, 6, 6) complex tool receptance (units of ``compliance``)
+            at ``frf_hz`` (n_frequencies,) Hz; ``None`` when not asked for.
+        node_modes: (n_configs, n_modes, n_nodes, 6) shapes at every node (when asked for).
+        damping_ratio: the modal damping ratio of ``frf``.
+    """
 
     frequencies_hz: np.ndarray
     tip: np.ndarray
     n_dof: int
     solve_time_s: float
+    compliance: np.ndarray | None = None
+    modes: np.ndarray | None = None
+    frf: np.ndarray | None = None
+    frf_hz: np.ndarray | None = None
+    node_modes: np.ndarray | None = None
+    damping_ratio: float | None = None
 
 
 @dataclass
@@ -82,28 +104,68 @@ def fe_reference(robot: Any, structure: Structure, q: np.ndarray | None = None) 
 
 
 def modal_stage(robot: Any, structure: Structure, q_list: np.ndarray | None, n_modes: int = 6,
-                progress: Callable[[int], Any] | None = None, method: str = "auto") -> ModalResult:
-    """First ``n_modes`` natural frequencies (Hz) at every configuration of ``q_list``.
+                progress: Callable[[int], Any] | None = None, method: str = "auto", *,
+                compliance: bool = True, frf: FRFOptions | None = None,
+                node_modes: bool = False, free: bool = False) -> ModalResult:
+    """Natural frequencies (Hz), tool mode shapes, tool compliance and FRF at every
+    configuration of ``q_list``.
 
     Args:
         robot: the robot (unused beyond the structure's own; kept for a uniform stage API).
         structure: from :func:`~pipeline.fe.structure.structure_from_config`.
         q_list: (n_configs, n_joints) joint values (rad/m); ``None`` for a frame.
+        n_modes: modes per configuration (fewer when the model has fewer DOF; NaN-padded).
         progress: optional callable called with 1 after each configuration (e.g. tqdm.update).
         method: eigen-solver, see :func:`~pipeline.fe.modal.natural_frequencies`.
+        compliance: compute the 6×6 tool compliance (needs a supported structure).
+        frf: receptance settings (``None``: no FRF); needs ``compliance`` for the residual.
+        node_modes: also return the shapes at every node (n_configs, n_modes, n_nodes, 6).
+        free: free vibration (no compliance/FRF; rigid-body modes at 0 Hz expected).
     """
     model = fe_model(structure)
     configs = _configs(structure, q_list)
-    freqs = np.zeros((len(configs), n_modes))
+    k = min(n_modes, model.n_dof)
+    freqs = np.full((len(configs), n_modes), np.nan)
     tip = np.zeros((len(configs), 3))
+    want_c = compliance and not free
+    comp = np.zeros((len(configs), 6, 6)) if want_c else None
+    modes = np.full((len(configs), n_modes, 6), np.nan)
+    shapes_all = np.full((len(configs), n_modes, structure.n_nodes, 6), np.nan) \
+        if node_modes else None
     t0 = time.perf_counter()
-    for k, q in enumerate(configs):
+    for c, q in enumerate(configs):
         mats = model.assemble(q)
-        freqs[k] = natural_frequencies(mats.K, mats.M, n_modes, method)[0]
-        tip[k] = mats.nodes[structure.tip_node]
+        f, phi = natural_frequencies(mats.K, mats.M, k, method)
+        freqs[c, :k] = f
+        rows = mats.node_rows(structure.tip_node)
+        modes[c, :k] = tool_modes(rows, phi)
+        if want_c:
+            comp[c] = static_compliance(mats, rows)
+        if node_modes:
+            shapes_all[c, :k] = _node_shapes(mats, phi)
+        tip[c] = mats.nodes[structure.tip_node]
         if progress is not None:
             progress(1)
-    return ModalResult(freqs, tip, model.n_dof, time.perf_counter() - t0)
+    H = f_axis = None
+    if frf is not None and not free:
+        f_axis = frf.axis(float(np.nanmax(freqs)))
+        H = np.array([receptance(freqs[c, :k], modes[c, :k], f_axis, frf.damping_ratio,
+                                 comp[c] if (frf.residual and want_c) else None)
+                      for c in range(len(configs))])
+    return ModalResult(freqs, tip, model.n_dof, time.perf_counter() - t0, compliance=comp,
+                       modes=modes, frf=H, frf_hz=f_axis, node_modes=shapes_all,
+                       damping_ratio=None if frf is None else frf.damping_ratio)
+
+
+def _node_shapes(mats: FEMatrices, phi: np.ndarray) -> np.ndarray:
+    """(n_modes, n_nodes, 6) shapes at every node (supported DOF zero)."""
+    n_nodes = mats.nodes.shape[0]
+    if mats.transform is not None:
+        full = mats.transform @ phi
+    else:
+        full = np.zeros((6 * n_nodes, phi.shape[1]))
+        full[mats.free_dofs] = phi
+    return full.T.reshape(phi.shape[1], n_nodes, 6)
 
 
 def _rayleigh(damping: Any, mats: FEMatrices) -> tuple[float, float]:
@@ -170,6 +232,11 @@ def transient_stage(robot: Any, structure: Structure, t: np.ndarray, q: np.ndarr
     if initial not in ("rest", "static"):
         raise ConfigError(f"transient initial: use 'rest' or 'static', got {initial!r}.")
     model = fe_model(structure)
+    if model.coupling is not None:
+        raise ConfigError(f"transient: structure {structure.name!r} has joint springs, prismatic "
+                          "joints or rigid links (couplings); the Newmark stage supports "
+                          "flexible links with rigid revolute joints only so far. Use "
+                          "stages=[task,kinematics,modal] or rigid joints.")
     N = t.size
     if structure.robot is not None:
         q, qd, qdd = (np.asarray(v, float) for v in (q, qd, qdd))

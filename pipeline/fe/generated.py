@@ -1,0 +1,458 @@
+"""Generated link structures of any robot (``kind: generated``): DH or URDF → beam skeleton.
+
+The skeleton follows the kinematic model. Every link i (0 = base … n) is a polyline of points
+fixed in link i's frame:
+
+- DH, standard: from joint i's axis point o_{i-1} along z_{i-1} by d_i (corner ``c<i>``), then
+  along x_i by a_i to o_i, the point of joint i+1;
+- DH, modified (Craig): from joint i's axis point Q_i along z_i by d_i to o_i (corner ``c<i>``),
+  then along x_i by a_i (row i+1) to Q_{i+1};
+- URDF (Pinocchio): from joint i's origin straight to joint i+1's origin (the joint-origin
+  translation); the base link from the world origin to joint 1;
+- link n ends at the tool point (``robot.tool``).
+
+Zero-length segments are dropped and coincident points of a link merged (one node, the first
+name; ``base`` and ``tool`` win). Named points: ``base``, ``j<i>`` (joint i, on link i−1),
+``j<i>_out`` (joint i's point on link i when the joint is not one rigid node: compliant joints,
+prismatic joints), ``c<i>`` (DH corners) and ``tool``; a merged name stays valid as an alias.
+Each straight segment is one member ``link<i>_<k>`` meshed by ``n_elements`` or
+``element_length``; interior nodes are ``<member>.<k>``.
+
+Joints: a rigid revolute joint is one shared node on its axis. A compliant joint
+(``joint_stiffness[i]``, N·m/rad for R, N/m for P) couples ``j<i>_out`` to ``j<i>`` by one joint
+coordinate with that spring (:mod:`pipeline.fe.coupling`); ``joint_stiffness_other[i]`` adds
+springs in the other directions of the joint frame (z = joint axis). A prismatic joint's travel
+is a rigid, massless connection from the guide point on link i−1 to the slide point on link i
+(its compliance is the joint's axial spring). ``rigid_links: true`` drops the beams: every node
+of a link follows the link's first node rigidly, so only the joint springs deform and the mass
+model is that of the rigid robot (Pinocchio's, with the inertials below).
+
+Masses: the robot's own inertials (URDF; ``inertials: auto``) or ``link_masses`` (DH robots;
+mass, centre ``com`` and ``inertia`` about it, in the link's frame) become rigid lumped masses on
+an offset from the link's nearest node with the full 3×3 tensor; ``motor_masses`` (kg per joint)
+sit at the joint points on link i−1; ``payload`` {mass, offset, inertia} in the tool frame.
+Extra ``nodes``, ``members`` and ``masses`` in the ``kind: robot`` format may name the
+generated nodes (e.g. the T3R3's rear extension).
+
+Config (``configs/structure/generated.yaml``; every key optional)::
+
+    kind: generated
+    materials: {steel: {E: 2.0e11, rho: 7800, nu: 0.3}}
+    sections: {tube: {shape: hollow_circle, outer: 0.1, inner: 0.09}}
+    links:                             # link<i> or default: {section, material,
+      default: {section: tube, material: steel, element_length: 0.1}   # n_elements | element_length}
+    joint_stiffness: [k1, …, kn]       # null entries / null list = rigid joints; ``stated``:
+                                       # the preset's stated_joint_stiffness
+    joint_stiffness_other: null        # per joint null or [tx, ty, tz, rx, ry, rz]
+    rigid_links: false
+    inertials: auto                    # auto | none
+    link_masses: {link2: {mass: 10, com: [-0.5, 0, 0], inertia: [0.1, 1, 1]}}
+    motor_masses: null                 # [m1, …, mn] kg
+    payload: {mass: 5, offset: [0, 0, 0.05], inertia: [0.01, 0.01, 0.01]}
+    reference_point: null              # null: per member, fixed in its link (see below)
+    supports: {base: all}
+    presets: {<robot name>: {…the same keys…}}
+
+``presets`` hold per-robot values (the built-in models); the effective config is
+``presets.default`` ← ``presets.<robot name>`` ← the top-level keys that are not null. A
+member's section axes come from a reference point fixed in its link (its start plus the link
+axis least aligned with it) unless ``reference_point`` (world) is given, so a rigid rotation of
+the base rotates the whole model.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from ..errors import ConfigError
+from ..robot import kinematics as kin
+from ..robot.model import RobotModel
+from ..validate import as_float_array, as_positive
+from .coupling import CouplingSpec
+from .robot_structure import robot_structure_from_config
+from .schema import check_keys
+from .structure import Structure, inertia_tensor
+
+GENERATED_KEYS = ("name", "kind", "materials", "sections", "links", "joint_stiffness",
+                  "stated_joint_stiffness",
+                  "joint_stiffness_other", "rigid_links", "inertials", "link_masses",
+                  "motor_masses", "payload", "reference_point", "supports", "refine", "nodes",
+                  "members", "masses", "tip", "presets")
+LINK_KEYS = ("section", "material", "n_elements", "element_length")
+_MERGE_TOL = 1e-9
+_PRIORITY = ("base", "tool")
+_DEFAULT_LINK = {"section": "default", "material": "steel", "element_length": 0.25}
+_DEFAULTS = {"materials": {"steel": {"E": 2.0e11, "rho": 7800.0, "nu": 0.3}},
+             "sections": {"default": {"shape": "hollow_circle", "outer": 0.1, "inner": 0.08}},
+             "links": {"default": _DEFAULT_LINK}, "rigid_links": False, "inertials": "auto",
+             "supports": {"base": "all"}, "refine": 1}
+
+
+def effective_config(cfg: Mapping, robot_name: str) -> dict[str, Any]:
+    """Merge built-in defaults ← ``presets.default`` ← ``presets.<robot>`` ← non-null keys."""
+    check_keys(cfg, GENERATED_KEYS, "structure")
+    presets = cfg.get("presets") or {}
+    if not isinstance(presets, Mapping):
+        raise ConfigError("structure.presets: expected a mapping robot name: {keys}.")
+    out: dict[str, Any] = {k: (dict(v) if isinstance(v, Mapping) else v) for k, v in _DEFAULTS.items()}
+    own = presets.get(robot_name) or presets.get(robot_name.removesuffix("_robot")) or {}
+    layers = [presets.get("default") or {}, own,
+              {k: v for k, v in cfg.items() if k != "presets" and v is not None}]
+    for n, layer in enumerate(layers):
+        where = ("structure.presets.default", f"structure.presets.{robot_name}", "structure")[n]
+        check_keys(layer, GENERATED_KEYS, where)
+        for k, v in layer.items():
+            if k in ("materials", "sections", "links", "link_masses") and isinstance(v, Mapping):
+                merged = dict(out.get(k) or {})
+                for name, spec in v.items():
+                    if k == "links" and isinstance(spec, Mapping) and name in merged:
+                        spec = {**merged[name], **spec}
+                    merged[str(name)] = spec
+                out[k] = merged
+            else:
+                out[k] = v
+    return out
+
+
+@dataclass
+class _Point:
+    name: str
+    link: int
+    point: np.ndarray
+
+
+@dataclass
+class Skeleton:
+    """Polylines per link (lists of named points in the link's frame) and joint data.
+
+    Attributes:
+        links: n+1 lists of (name, (3,) point) in link i's frame, in order along the link.
+        axes: (n, 3) joint axes in the frame of the joint's distal link i.
+        proximal: n names of the joint points on link i−1 (``j<i>``).
+        prismatic: (n,) bool.
+    """
+
+    links: list[list[tuple[str, np.ndarray]]]
+    axes: np.ndarray
+    proximal: list[str]
+    prismatic: np.ndarray
+    aliases: dict[str, str] = field(default_factory=dict)
+
+
+def _dh_polylines(robot: RobotModel) -> list[list[tuple[str, np.ndarray]]]:
+    dh, n = robot.dh, robot.n
+    out: list[list[tuple[str, np.ndarray]]] = [[("base", np.zeros(3))]]
+    if dh.convention == "standard":
+        out[0].append(("j1", np.zeros(3)))
+        for i in range(n):
+            a, d, al = dh.a[i], dh.d[i], dh.alpha[i]
+            rx = np.array([[1, 0, 0], [0, np.cos(al), -np.sin(al)], [0, np.sin(al), np.cos(al)]])
+            corner = np.array([-a, 0.0, 0.0])
+            pts = [] if dh.joint_types[i] == "P" else [(f"j{i + 1}_out", rx.T @ np.array([-a, 0.0, -d]))]
+            pts += [(f"c{i + 1}" if pts else f"j{i + 1}_out", corner), (f"j{i + 2}", np.zeros(3))]
+            out.append(pts)
+    else:
+        out[0].append(("j1", np.array([dh.a[0], 0.0, 0.0])))
+        for i in range(n):
+            a_next = dh.a[i + 1] if i + 1 < n else 0.0
+            pts = [] if dh.joint_types[i] == "P" else [(f"j{i + 1}_out", np.array([0.0, 0.0, -dh.d[i]]))]
+            pts += [(f"c{i + 1}" if pts else f"j{i + 1}_out", np.zeros(3)),
+                    (f"j{i + 2}", np.array([a_next, 0.0, 0.0]))]
+            out.append(pts)
+    out[-1][-1] = ("tool", robot.tool[:3, 3].copy())
+    if np.linalg.norm(robot.tool[:3, 3]) > 0:      # link n: … o_n, then the tool point
+        out[-1].insert(len(out[-1]) - 1, (f"j{n + 1}", np.zeros(3)))
+    return out
+
+
+def _urdf_polylines(robot: RobotModel) -> list[list[tuple[str, np.ndarray]]]:
+    model, n = robot.pin_model, robot.n
+    out = [[("base", np.zeros(3)), ("j1", np.array(model.jointPlacements[1].translation))]]
+    for i in range(1, n + 1):
+        end = (f"j{i + 1}", np.array(model.jointPlacements[i + 1].translation)) if i < n else \
+            ("tool", robot.tool[:3, 3].copy())
+        out.append([(f"j{i}_out", np.zeros(3)), end])
+    return out
+
+
+def joint_axes(robot: RobotModel) -> np.ndarray:
+    """(n, 3) unit axis of every joint in the frame of its distal link (constant)."""
+    q = np.zeros(robot.n)
+    q = np.clip(q, robot.lower, robot.upper)
+    data = kin.make_data(robot)
+    frames = kin.link_frames(robot, data, q)
+    J = kin.point_jacobian(robot, data, q, robot.n, np.zeros(3))
+    axes = np.where(robot.revolute[:, None], J[3:].T, J[:3].T)
+    return np.einsum("kji,kj->ki", frames[1:, :3, :3], axes)
+
+
+def skeleton(robot: RobotModel) -> Skeleton:
+    """The link polylines of ``robot`` (DH table if it has one, else its Pinocchio model)."""
+    lines = _dh_polylines(robot) if robot.dh is not None else _urdf_polylines(robot)
+    return Skeleton(lines, joint_axes(robot), [f"j{i + 1}" for i in range(robot.n)],
+                    ~robot.revolute)
+
+
+def _per_joint(raw: Any, n: int, key: str, width: int | None = None) -> list[Any]:
+    """A per-joint list (entries null = rigid) of positive numbers or 6-vectors."""
+    if raw is None:
+        return [None] * n
+    if not isinstance(raw, Sequence) or isinstance(raw, str) or len(raw) != n:
+        raise ConfigError(f"structure.{key}: expected {n} entries (one per joint, null = rigid), "
+                          f"got {raw!r}.")
+    out = []
+    for i, v in enumerate(raw):
+        key_i = f"structure.{key}[{i}]"
+        if v is None:
+            out.append(None)
+        elif width is None:
+            out.append(as_positive(v, key_i))
+        else:
+            if not isinstance(v, Sequence) or isinstance(v, str) or len(v) != width:
+                raise ConfigError(f"{key_i}: expected {width} stiffnesses (null = rigid), got {v!r}.")
+            arr = np.array([np.nan if x is None else as_positive(x, key_i) for x in v])
+            out.append(arr)
+    return out
+
+
+def _joint_frame(axis: np.ndarray) -> np.ndarray:
+    """(3, 3) columns x, y, z with z = axis (unit), x ⟂ z deterministic."""
+    z = axis / np.linalg.norm(axis)
+    x = np.cross(np.eye(3)[int(np.argmin(np.abs(z)))], z)
+    x /= np.linalg.norm(x)
+    return np.column_stack([x, np.cross(z, x), z])
+
+
+def _joint_directions(axis: np.ndarray, prismatic: bool, k_axis: float | None,
+                      other: np.ndarray | None) -> tuple[np.ndarray, np.ndarray]:
+    """Directions (m, 6) and stiffnesses (m,) of a joint's compliant coordinates."""
+    F = _joint_frame(axis)
+    dirs, ks = [], []
+    for j in range(6):
+        rot, col = j >= 3, j % 3
+        is_axis = col == 2 and rot != prismatic
+        k = k_axis if is_axis else (None if other is None or not np.isfinite(other[j]) else other[j])
+        if k is None:
+            continue
+        d = np.zeros(6)
+        d[3 * rot:3 * rot + 3] = F[:, col]
+        dirs.append(d)
+        ks.append(float(k))
+    return np.array(dirs).reshape(-1, 6), np.array(ks)
+
+
+def _merge(points: list[tuple[str, np.ndarray]], scale: float, locked: set[str]
+           ) -> tuple[list[tuple[str, np.ndarray]], dict[str, str]]:
+    """Coincident points of one link → one point (priority names win over names not in
+    ``locked``, the nodes of earlier links); returns the aliases."""
+    kept: list[tuple[str, np.ndarray]] = []
+    aliases: dict[str, str] = {}
+    for name, p in points:
+        hit = next((k for k, (_, q) in enumerate(kept)
+                    if np.linalg.norm(p - q) <= _MERGE_TOL * scale), None)
+        if hit is None:
+            kept.append((name, p))
+        elif name in _PRIORITY and kept[hit][0] not in _PRIORITY and kept[hit][0] not in locked:
+            aliases[kept[hit][0]] = name
+            kept[hit] = (name, kept[hit][1])
+        else:
+            aliases[name] = kept[hit][0]
+    return kept, aliases
+
+
+def _resolve(name: str, aliases: Mapping[str, str]) -> str:
+    seen = set()
+    while name in aliases and name not in seen:
+        seen.add(name)
+        name = aliases[name]
+    return name
+
+
+def _link_spec(eff: Mapping, i: int) -> dict[str, Any]:
+    links = eff.get("links") or {}
+    check_keys(links, ["default", *(f"link{k}" for k in range(200))], "structure.links")
+    spec = {**_DEFAULT_LINK, **(links.get("default") or {}), **(links.get(f"link{i}") or {})}
+    check_keys(spec, LINK_KEYS, f"structure.links.link{i}")
+    return spec
+
+
+def _n_elements(spec: Mapping, length: float, key: str) -> int:
+    if spec.get("n_elements") is not None:
+        n = spec["n_elements"]
+        if not isinstance(n, int) or isinstance(n, bool) or n < 1:
+            raise ConfigError(f"{key}.n_elements: must be an integer >= 1, got {n!r}.")
+        return n
+    h = as_positive(spec.get("element_length"), f"{key}.element_length")
+    return max(1, int(np.ceil(length / h - 1e-9)))
+
+
+def _inertials(robot: RobotModel, eff: Mapping) -> list[tuple[int, float, np.ndarray, np.ndarray]]:
+    """(link, mass kg, centre (3,) and inertia about it (3, 3), in the link's frame)."""
+    out = []
+    mode = eff.get("inertials", "auto")
+    if mode not in ("auto", "none"):
+        raise ConfigError(f"structure.inertials: use auto or none, got {mode!r}.")
+    if mode == "auto":
+        model = robot.pin_model
+        for i in range(1, robot.n + 1):
+            Y = model.inertias[i]
+            if Y.mass <= 0:
+                continue
+            P = model.frames[robot.link_frame_ids[i]].placement   # link frame in joint frame
+            R, t = P.rotation, P.translation
+            out.append((i, float(Y.mass), R.T @ (Y.lever - t), R.T @ Y.inertia @ R))
+    for name, spec in (eff.get("link_masses") or {}).items():
+        key = f"structure.link_masses.{name}"
+        if not str(name).startswith("link") or not str(name)[4:].isdigit() or \
+                not 1 <= int(str(name)[4:]) <= robot.n:
+            raise ConfigError(f"{key}: name a moving link link1…link{robot.n}.")
+        check_keys(spec, ("mass", "com", "inertia"), key)
+        out.append((int(str(name)[4:]), float(as_float_array(spec.get("mass"), f"{key}.mass", ())),
+                    as_float_array(spec.get("com", [0, 0, 0]), f"{key}.com", (3,)),
+                    inertia_tensor(spec.get("inertia", [0, 0, 0]), f"{key}.inertia")))
+    return out
+
+
+def generated_structure_from_config(cfg: Mapping, robot: RobotModel) -> Structure:
+    """Build the generated structure of ``robot`` (see the module docstring).
+
+    Raises:
+        ConfigError: unknown keys, bad values (naming the key); ModelError: an inconsistent
+        model (e.g. no flexible element and no joint spring).
+    """
+    eff = effective_config(cfg, robot.name)
+    n = robot.n
+    sk = skeleton(robot)
+    k_raw = eff.get("joint_stiffness")
+    if k_raw == "stated":
+        k_raw = eff.get("stated_joint_stiffness")
+        if k_raw is None:
+            raise ConfigError(f"structure.joint_stiffness=stated: robot {robot.name!r} has no "
+                              "stated_joint_stiffness in its preset; give [k1, …, kn].")
+    k_axis = _per_joint(k_raw, n, "joint_stiffness")
+    k_other = _per_joint(eff.get("joint_stiffness_other"), n, "joint_stiffness_other", 6)
+    rigid_links = eff.get("rigid_links", False)
+    if not isinstance(rigid_links, bool):
+        raise ConfigError(f"structure.rigid_links: expected true or false, got {rigid_links!r}.")
+    scale = max(1.0, max(np.linalg.norm(p) for line in sk.links for _, p in line))
+    # joints that stay one shared node: rigid revolute joints
+    shared = [not sk.prismatic[i] and k_axis[i] is None and k_other[i] is None for i in range(n)]
+    aliases: dict[str, str] = {}
+    lines: list[list[tuple[str, np.ndarray]]] = []
+    for i, line in enumerate(sk.links):
+        pts = list(line)
+        if i >= 1 and shared[i - 1]:
+            proximal = _resolve(sk.proximal[i - 1], aliases)
+            aliases[pts[0][0]] = proximal
+            pts[0] = (proximal, pts[0][1])
+        kept, al = _merge(pts, scale, {name for line_ in lines for name, _ in line_})
+        aliases.update(al)
+        lines.append(kept)
+    nodes: dict[str, dict[str, Any]] = {}
+    for i, line in enumerate(lines):
+        for name, p in line:
+            if name not in nodes:
+                nodes[name] = {"link": i, "point": p.tolist()}
+    members, couplings = [], []
+    P_world = eff.get("reference_point")
+    if not rigid_links:
+        for i, line in enumerate(lines):
+            spec = _link_spec(eff, i)
+            for k in range(len(line) - 1):
+                (a, pa), (b, pb) = line[k], line[k + 1]
+                L = float(np.linalg.norm(pb - pa))
+                d = (pb - pa) / L
+                m = {"name": f"link{i}_{k + 1}", "from": a, "to": b, "link": i,
+                     "section": spec["section"], "material": spec["material"],
+                     "n_elements": _n_elements(spec, L, f"structure.links.link{i}")}
+                if P_world is None:
+                    m["ref_point"] = (pa + np.eye(3)[int(np.argmin(np.abs(d)))]).tolist()
+                members.append(m)
+    else:
+        for i, line in enumerate(lines):
+            master = line[0][0]
+            for name, _ in line[1:]:
+                if name != master and _resolve(name, aliases) == name and \
+                        nodes[name]["link"] == i:
+                    couplings.append(CouplingSpec(name, master, i, np.zeros((0, 6)), np.zeros(0),
+                                                  f"link{i}"))
+    for i in range(n):
+        if shared[i]:
+            continue
+        dirs, ks = _joint_directions(sk.axes[i], bool(sk.prismatic[i]), k_axis[i], k_other[i])
+        slave, master = lines[i + 1][0][0], _resolve(sk.proximal[i], aliases)
+        couplings.append(CouplingSpec(slave, master, i + 1, dirs, ks, f"joint{i + 1}"))
+    masses = _lumped_masses(robot, eff, lines, aliases, sk)
+    extra_nodes = eff.get("nodes") or {}
+    if not isinstance(extra_nodes, Mapping):
+        raise ConfigError("structure.nodes: expected name: {link, point}.")
+    clash = sorted(set(map(str, extra_nodes)) & (set(nodes) | set(aliases)))
+    if clash:
+        raise ConfigError(f"structure.nodes: {clash} are generated node names; choose others.")
+    nodes.update({str(k): v for k, v in extra_nodes.items()})
+
+    def ref(name: Any) -> Any:
+        return _resolve(str(name), aliases)
+
+    extra_members = []
+    for k, m in enumerate(eff.get("members") or []):
+        if not isinstance(m, Mapping):
+            raise ConfigError(f"structure.members[{k}]: expected a mapping, got {m!r}.")
+        extra_members.append({**m, **{e: ref(m[e]) for e in ("from", "to") if e in m}})
+    for k, m in enumerate(eff.get("masses") or []):
+        if not isinstance(m, Mapping):
+            raise ConfigError(f"structure.masses[{k}]: expected a mapping, got {m!r}.")
+        masses.append({**m, "node": ref(m.get("node"))})
+    supports = eff.get("supports") or {}
+    if not isinstance(supports, Mapping):
+        raise ConfigError("structure.supports: expected node: all | pinned | [dofs].")
+    out = {"name": str(eff.get("name") or f"generated_{robot.name}"), "kind": "robot",
+           "materials": eff.get("materials"), "sections": eff.get("sections"), "nodes": nodes,
+           "members": members + extra_members, "masses": masses,
+           "supports": {ref(k): v for k, v in supports.items()},
+           "tip": ref(eff.get("tip") or "tool"), "refine": eff.get("refine", 1)}
+    if P_world is not None:
+        out["reference_point"] = P_world
+    if not out["members"] and not any(c.stiffness.size for c in couplings):
+        raise ConfigError("structure: rigid_links=true with rigid joints leaves nothing "
+                          "flexible; give structure.joint_stiffness=[k1, …, kn] (N·m/rad, N/m).")
+    return robot_structure_from_config(out, robot, tuple(couplings))
+
+
+def _nearest(lines: Sequence[Sequence[tuple[str, np.ndarray]]], link: int,
+             point: np.ndarray) -> tuple[str, np.ndarray]:
+    """The node of link ``link`` nearest to ``point`` (link frame) and the offset to it."""
+    name, p = min(lines[link], key=lambda np_: float(np.linalg.norm(point - np_[1])))
+    return name, point - p
+
+
+def _lumped_masses(robot: RobotModel, eff: Mapping, lines, aliases, sk: Skeleton) -> list[dict]:
+    """Masses of the inertials, motors and payload as ``kind: robot`` mass entries."""
+    out = []
+    for link, mass, com, inertia in _inertials(robot, eff):
+        node, offset = _nearest(lines, link, com)
+        out.append({"node": node, "mass": mass, "offset": offset.tolist(),
+                    "inertia": inertia.tolist(), "link": link})
+    motors = eff.get("motor_masses")
+    if motors is not None:
+        if not isinstance(motors, Sequence) or len(motors) != robot.n:
+            raise ConfigError(f"structure.motor_masses: expected {robot.n} masses (kg, null = "
+                              f"none), got {motors!r}.")
+        for i, m in enumerate(motors):
+            if m is not None and float(m) != 0.0:
+                node = _resolve(sk.proximal[i], aliases)
+                out.append({"node": node, "mass": as_positive(m, f"structure.motor_masses[{i}]")})
+    payload = eff.get("payload")
+    if payload is not None:
+        check_keys(payload, ("mass", "offset", "inertia"), "structure.payload")
+        R, t = robot.tool[:3, :3], robot.tool[:3, 3]
+        offset = as_float_array(payload.get("offset", [0, 0, 0]), "structure.payload.offset", (3,))
+        I = inertia_tensor(payload.get("inertia", [0, 0, 0]), "structure.payload.inertia")
+        node, off = _nearest(lines, robot.n, t + R @ offset)
+        out.append({"node": node, "mass": as_positive(payload.get("mass"), "structure.payload.mass"),
+                    "offset": off.tolist(), "inertia": (R @ I @ R.T).tolist(), "link": robot.n})
+    return out
