@@ -104,7 +104,6 @@ presets:
       default: {shape: hollow_circle, outer: 0.12, inner: 0.1}
     links:
       default: {section: default, material: steel, element_length: 0.15}
-    payload: {mass: 5.0, offset: [0, 0, 0.05], inertia: [0.01, 0.01, 0.01]}
     stated_joint_stiffness: [1.0e5, 1.0e5, 8.0e4, 6.0e4, 2.0e4, 2.0e4, 1.0e4]
 
   # UR5 (example-robot-data URDF): its own inertials; aluminium tubes (project choice: ~90 mm

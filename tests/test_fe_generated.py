@@ -1,0 +1,219 @@
+"""Generated link structures of any robot: independent checks (Pinocchio CRBA, the virtual-joint
+closed form, the hand-written T3R3 model, cantilever closed forms, random DH chains)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pinocchio as pin
+import pytest
+import scipy.linalg as la
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from flexarm.pipeline.fe.assembly import assemble
+from flexarm.pipeline.fe.check import check_structure, rigid_body_modes
+from flexarm.pipeline.fe.generated import skeleton
+from flexarm.pipeline.fe.robot_structure import place
+from flexarm.pipeline.fe.stages import modal_stage
+from flexarm.pipeline.fe.structure import structure_from_config
+from flexarm.pipeline.robot import kinematics as kin
+from flexarm.pipeline.robot.build import robot_from_config
+
+from .conftest import random_q
+from .fe_support import structure_config
+
+LINK_MASSES = {f"link{i}": {"mass": 2.0 + i, "com": [0.03 * i, -0.02, 0.05],
+                            "inertia": [[0.1, 0.01, 0.0], [0.01, 0.2, 0.02], [0.0, 0.02, 0.15]]}
+               for i in range(1, 8)}
+
+
+def _generated(robot, **keys):
+    return structure_from_config({**structure_config("generated"), **keys}, robot)
+
+
+def _urdf(name):
+    return robot_from_config({"kind": "urdf", "source": f"example_robot_data:{name}"})
+
+
+def _crba_model(robot, link_masses):
+    """A copy of the robot's Pinocchio model with ``link_masses`` (link frames) as inertias."""
+    model = pin.Model(robot.pin_model)
+    for name, spec in link_masses.items():
+        i = int(name[4:])
+        if i > robot.n:
+            continue
+        P = model.frames[robot.link_frame_ids[i]].placement      # link frame in joint frame
+        R, t = P.rotation, P.translation
+        I = np.array(spec["inertia"], float)
+        model.inertias[i] = pin.Inertia(spec["mass"], R @ np.array(spec["com"]) + t, R @ I @ R.T)
+    return model
+
+
+def _joint_space(robot, model, q, k):
+    """Virtual-joint closed forms: C = J K⁻¹ Jᵀ and f from det(K − ω² M(q)) = 0 (CRBA)."""
+    J = kin.tool_jacobian(robot, kin.make_data(robot), q)
+    M = pin.crba(model, model.createData(), q)
+    M = np.triu(M) + np.triu(M, 1).T
+    w2 = la.eigh(np.diag(k), M, eigvals_only=True)
+    return J @ np.diag(1.0 / k) @ J.T, np.sqrt(w2) / (2 * np.pi)
+
+
+@pytest.mark.parametrize("name", ["ur5", "panda", "puma560", "stanford", "cesar7"])
+def test_rigid_links_with_joint_springs_match_the_joint_space_model(name, robots):
+    robot = _urdf(name) if name in ("ur5", "panda") else robots[name]
+    rng = np.random.default_rng(7)
+    k = rng.uniform(5e3, 5e4, robot.n) * np.where(robot.revolute, 1.0, 100.0)
+    masses = {f"link{i}": LINK_MASSES[f"link{i}"] for i in range(1, robot.n + 1)}
+    extra = {} if name in ("ur5", "panda") else {"inertials": "none", "link_masses": masses}
+    s = _generated(robot, joint_stiffness=k.tolist(), rigid_links=True, **extra)
+    model = robot.pin_model if not extra else _crba_model(robot, masses)
+    Q = np.array([random_q(robot, rng) for _ in range(4)])
+    res = modal_stage(robot, s, Q, n_modes=robot.n)
+    assert res.n_dof == robot.n
+    for c, q in enumerate(Q):
+        C, f = _joint_space(robot, model, q, k)
+        np.testing.assert_allclose(res.compliance[c], C, rtol=0, atol=1e-10 * np.abs(C).max())
+        np.testing.assert_allclose(res.frequencies_hz[c], f, rtol=1e-9)
+
+
+def test_very_stiff_links_approach_the_virtual_joint_model():
+    robot = _urdf("ur5")
+    k = np.array([5e4, 5e4, 3e4, 1e4, 1e4, 1e4])
+    stiff = {"steel": {"E": 2e15, "rho": 1e-3, "nu": 0.3}}   # 10⁴ × steel
+    s = _generated(robot, joint_stiffness=k.tolist(), materials=stiff,
+                   links={"default": {"section": "default", "material": "steel",
+                                      "n_elements": 2}})
+    q = random_q(robot, np.random.default_rng(3))
+    C, _ = _joint_space(robot, robot.pin_model, q, k)
+    res = modal_stage(robot, s, q[None], n_modes=6)
+    np.testing.assert_allclose(res.compliance[0], C, atol=1e-5 * np.abs(C).max())
+
+
+def test_generated_t3r3_reproduces_the_hand_written_model(robots):
+    robot = robots["t3r3"]
+    gen = _generated(robot)
+    hand = structure_from_config(structure_config("t3r3"), robot)
+    assert (gen.n_nodes, gen.n_elements) == (hand.n_nodes, hand.n_elements)
+    rng = np.random.default_rng(11)
+    for _ in range(5):
+        q = random_q(robot, rng)
+        a, b = assemble(gen, q), assemble(hand, q)
+        np.testing.assert_allclose(a.nodes, b.nodes, atol=1e-12)
+        scale_k, scale_m = abs(b.K).max(), abs(b.M).max()
+        assert abs(a.K - b.K).max() <= 1e-12 * scale_k
+        assert abs(a.M - b.M).max() <= 1e-12 * scale_m
+
+
+def _straight_arm(convention):
+    """Three links along x at q = 0 (L = 1.5 m), in either DH convention."""
+    rows = [[0, 0.5, 0, 0], [0, 0.7, 0, 0], [0, 0.3, 0, 0]] if convention == "standard" else \
+        [[0, 0.0, 0, 0], [0, 0.5, 0, 0], [0, 0.7, 0, 0]]
+    cfg = {"kind": "dh", "name": "straight", "convention": convention, "dh": rows}
+    if convention == "modified":
+        cfg["tool"] = [[1, 0, 0, 0.3], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]
+    return robot_from_config(cfg)
+
+
+@pytest.mark.parametrize("convention", ["standard", "modified"])
+def test_stretched_arm_is_a_cantilever(convention):
+    robot = _straight_arm(convention)
+    E, nu, rho, d = 2.0e11, 0.3, 7800.0, 0.05
+    G = E / (2 * (1 + nu))
+    A, I = np.pi * d**2 / 4, np.pi * d**4 / 64
+    s = _generated(robot, materials={"steel": {"E": E, "rho": rho, "nu": nu}},
+                   sections={"default": {"shape": "solid_circle", "d": d}},
+                   links={"default": {"section": "default", "material": "steel",
+                                      "element_length": 0.05}})
+    assert check_structure(s, np.zeros(3)) == 0
+    res = modal_stage(robot, s, np.zeros((1, 3)), n_modes=2)
+    L = 1.5
+    np.testing.assert_allclose(res.tip[0], [L, 0, 0], atol=1e-12)
+    C = res.compliance[0]
+    np.testing.assert_allclose(np.diag(C), [L / (E * A), L**3 / (3 * E * I), L**3 / (3 * E * I),
+                                            L / (G * 2 * I), L / (E * I), L / (E * I)], rtol=1e-9)
+    assert C[1, 5] == pytest.approx(L**2 / (2 * E * I), rel=1e-9)
+    f1 = 1.875104068711961**2 / (2 * np.pi * L**2) * np.sqrt(E * I / (rho * A))
+    np.testing.assert_allclose(res.frequencies_hz[0], [f1, f1], rtol=2e-4)
+
+
+def test_skeleton_points_follow_forward_kinematics(robots):
+    """Every generated node is a material point of its link: at random q its world position is
+    the FK of that point (the DH oracle's frames), and joint points lie on the joint axes."""
+    from flexarm.pipeline.robot import dh as dh_oracle
+
+    rng = np.random.default_rng(5)
+    for name in ("puma560", "stanford", "cesar7"):
+        robot = robots[name]
+        s = _generated(robot, joint_stiffness=[1e4] * robot.n)
+        q = random_q(robot, rng)
+        frames = dh_oracle.link_frames(robot.dh, q, robot.base)
+        world = np.einsum("kij,kj->ki", frames[s.node_links, :3, :3], s.node_points) + \
+            frames[s.node_links, :3, 3]
+        np.testing.assert_allclose(place(s, q).nodes, world, atol=1e-12)
+        tool = s.node_names.index("tool")
+        np.testing.assert_allclose(place(s, q).nodes[tool],
+                                   kin.tool_pose(robot, kin.make_data(robot), q)[:3, 3], atol=1e-12)
+        z, o = dh_oracle.joint_axes(robot.dh, frames)
+        nodes = place(s, q).nodes
+        joints = {c.name: c for c in s.couplings}
+        for i in range(robot.n):
+            c = joints[f"joint{i + 1}"]
+            slave, master = nodes[c.slave], nodes[c.master]
+            for p in (slave, master) if robot.joint_types[i] == "R" else (master,):
+                assert np.linalg.norm(np.cross(p - o[i], z[i])) < 1e-12   # on the joint axis
+            if robot.joint_types[i] == "P":    # the travel is along the axis
+                assert np.linalg.norm(np.cross(slave - master, z[i])) < 1e-12
+
+
+def _random_chain(draw_rows, convention, types):
+    rows = [[float(al), float(a), float(d), float(th)] for al, a, d, th in draw_rows]
+    return robot_from_config({"kind": "dh", "name": "random", "convention": convention,
+                              "dh": rows, "joint_types": list(types)})
+
+
+_LENGTH = st.one_of(st.just(0.0), st.floats(0.05, 0.8), st.floats(-0.5, -0.05))
+_ROWS = st.lists(st.tuples(st.sampled_from([0.0, 90.0, -90.0, 35.0]), _LENGTH.map(abs), _LENGTH,
+                           st.floats(-90, 90)), min_size=2, max_size=5)
+
+
+@settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(rows=_ROWS, convention=st.sampled_from(["standard", "modified"]), data=st.data())
+def test_random_dh_chains_are_consistent(rows, convention, data):
+    n = len(rows)
+    types = data.draw(st.lists(st.sampled_from("RRP"), min_size=n, max_size=n))
+    springs = data.draw(st.lists(st.one_of(st.none(), st.floats(1e3, 1e6)), min_size=n, max_size=n))
+    robot = _random_chain(rows, convention, types)
+    lengths = [p for line in skeleton(robot).links for _, p in line]
+    q = np.array([data.draw(st.floats(-3, 3)) if t == "R" else data.draw(st.floats(0.1, 0.5))
+                  for t in types])
+    cfg = {"joint_stiffness": springs, "payload": {"mass": 2.0, "inertia": [0.1, 0.1, 0.1]},
+           "links": {"default": {"section": "default", "material": "steel", "element_length": 0.3}}}
+    try:
+        s = _generated(robot, **cfg)
+    except Exception as exc:            # a chain without any beam and without springs
+        assert "nothing flexible" in str(exc) or "zero length" in str(exc) or not lengths
+        return
+    mats = assemble(s, q)
+    K, M = mats.K.toarray(), mats.M.toarray()
+    np.testing.assert_allclose(K, K.T, atol=1e-9 * np.abs(K).max())
+    np.testing.assert_allclose(M, M.T, atol=1e-12 * np.abs(M).max())
+    # supports removed: exactly the 6 rigid-body modes (geometric count and eigenvalues)
+    free = structure_from_config({**structure_config("generated"), **cfg, "supports": {"tool": []}},
+                                 robot)
+    Kf = assemble(free, q).K.toarray()
+    diag = np.diag(Kf)
+    d = 1.0 / np.sqrt(np.where(diag > 0, diag, 1.0))     # a beamless base node: K rows of 0
+    lam = np.linalg.eigvalsh(Kf * d[:, None] * d[None, :])
+    assert lam.min() > -1e-9 * lam.max()                           # positive semi-definite
+    assert int(np.sum(lam < 1e-9 * lam.max())) == 6 == rigid_body_modes(free, place(free, q).nodes)
+    # frequencies invariant to a rigid rotation (and shift) of the base
+    R = pin.rpy.rpyToMatrix(*data.draw(st.tuples(*[st.floats(-3, 3)] * 3)))
+    base = np.eye(4)
+    base[:3, :3], base[:3, 3] = R, [0.3, -0.2, 1.0]
+    moved = robot_from_config({"kind": "dh", "name": "random", "convention": convention,
+                               "dh": [[float(v) for v in r] for r in rows],
+                               "joint_types": list(types), "base": base.tolist()})
+    f = modal_stage(robot, s, q[None], n_modes=3, compliance=False).frequencies_hz
+    f2 = modal_stage(moved, _generated(moved, **cfg), q[None], n_modes=3,
+                     compliance=False).frequencies_hz
+    np.testing.assert_allclose(f2, f, rtol=1e-7)
