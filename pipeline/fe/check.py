@@ -4,10 +4,10 @@ no mechanism.
 :func:`check_structure` places the structure at one configuration and raises
 :class:`~pipeline.errors.ConfigError` (a user's model error, exit 2) with the reason and the fix:
 
+- **coincident nodes**: two nodes at the same point that neither share an element nor a
+  chain of couplings (an unmerged joint: give them one name);
 - **connected**: the graph of elements and couplings has one component (a disconnected part
   would float);
-- **coincident nodes**: two nodes at the same point that neither share an element nor a
-  coupling (an unmerged joint: give them one name);
 - **rigid-body modes**: counted exactly from geometry — every connected beam assembly with
   positive section properties has exactly the 6 rigid-body motions [t + ω × x; ω], and the
   supports remove rank(B) of them, B being those motions at the fixed DOF (6·n_fixed × 6). More
@@ -74,13 +74,6 @@ def check_structure(structure: Structure, q: np.ndarray | None = None, free: boo
         hi = np.where(np.isfinite(s.robot.upper), s.robot.upper, np.pi)
         q = np.clip(np.zeros(s.robot.n), lo, hi)
     nodes = place(s, q).nodes
-    n_parts, label = connected_components(_graph(s), directed=False)
-    if n_parts > 1:
-        sizes = np.bincount(label)
-        stray = [s.node_names[i] for i in np.nonzero(label != np.argmax(sizes))[0]][:8]
-        raise ConfigError(f"structure {s.name!r} falls apart into {n_parts} disconnected parts; "
-                          f"nodes {stray} are not connected to the rest. Connect them with a member "
-                          "(or give a shared node one name).")
     scale = max(1.0, float(np.abs(nodes).max()))
     linked = {tuple(sorted(map(int, e))) for e in s.elements}
     pairs = np.array([(c.slave, c.master) for c in s.couplings], dtype=int).reshape(-1, 2)
@@ -93,6 +86,13 @@ def check_structure(structure: Structure, q: np.ndarray | None = None, free: boo
                               f"{s.node_names[b]!r} coincide at {nodes[a].round(9).tolist()} but "
                               "are not joined; merge them (use one node name for both members) "
                               "or move one.")
+    n_parts, label = connected_components(_graph(s), directed=False)
+    if n_parts > 1:
+        sizes = np.bincount(label)
+        stray = [s.node_names[i] for i in np.nonzero(label != np.argmax(sizes))[0]][:8]
+        raise ConfigError(f"structure {s.name!r} falls apart into {n_parts} disconnected parts; "
+                          f"nodes {stray} are not connected to the rest. Connect them with a member "
+                          "(or give a shared node one name).")
     modes = rigid_body_modes(s, nodes)
     if free:
         if modes != 6:

@@ -30,7 +30,8 @@ def check_keys(cfg: Any, allowed: Iterable[str], key: str, hint: str = "") -> No
     for name in cfg:
         if str(name) in accepted:
             continue
-        close = difflib.get_close_matches(str(name), accepted, n=1, cutoff=0.6)
-        guess = f" Did you mean {close[0]!r}?" if close else ""
+        lower = {a.lower(): a for a in accepted}
+        close = difflib.get_close_matches(str(name).lower(), list(lower), n=1, cutoff=0.6)
+        guess = f" Did you mean {lower[close[0]]!r}?" if close else ""
         raise ConfigError(f"{key}.{name}: unknown key.{guess} Accepted keys of {key}: "
                           f"{', '.join(accepted)}.{(' ' + hint) if hint else ''}")
