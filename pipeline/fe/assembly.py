@@ -34,7 +34,8 @@ class FEMatrices:
     """Global matrices of one configuration (free DOF only).
 
     Attributes:
-        K, M: (n, n) CSR stiffness (N/m …) and mass (kg …), identical sparsity pattern.
+        K, M: (n, n) CSR stiffness (N/m …) and mass (kg …), identical sparsity pattern (dense
+            arrays from ``assemble(q, dense=True)``).
         free_dofs: indices of the free DOF in the full vector of 6·n_nodes (with couplings: of
             the independent nodes' free DOF, the first columns of ``transform``).
         nodes: (n_nodes, 3) world node positions (m); elements: (n_el, 2) node indices.
@@ -61,7 +62,8 @@ class FEMatrices:
     def node_rows(self, node: int) -> np.ndarray:
         """(6, n) dense map from the reduced vector x to node ``node``'s [u; θ] (world)."""
         if self.transform is not None:
-            return self.transform[6 * node:6 * node + 6].toarray()
+            rows = self.transform[6 * node:6 * node + 6]
+            return rows.toarray() if sp.issparse(rows) else np.array(rows)
         rows = np.zeros((6, self.n_dof))
         where = np.searchsorted(self.free_dofs, 6 * node + np.arange(6))
         for k in range(6):
@@ -118,6 +120,7 @@ class FEModel:
         fr, fc = full_to_free[rows], full_to_free[cols]
         self._keep = np.nonzero((fr >= 0) & (fc >= 0))[0]
         keys = fr[self._keep].astype(np.int64) * n + fc[self._keep]
+        self._flat = keys                      # dense (row-major) index of every kept entry
         unique, self._slot = np.unique(keys, return_inverse=True)
         self._indices = (unique % n).astype(np.int32)
         self._indptr = np.concatenate([[0], np.cumsum(np.bincount(unique // n, minlength=n))]
@@ -178,8 +181,16 @@ class FEModel:
         n = self._indptr.size - 1
         return sp.csr_matrix((data, self._indices, self._indptr), shape=(n, n))
 
-    def assemble(self, q: np.ndarray | None = None) -> FEMatrices:
-        """Global K, M (CSR, free DOF) at configuration ``q`` (n_joints,) or of the frame."""
+    def _dense(self, values: np.ndarray) -> np.ndarray:
+        n = self._indptr.size - 1
+        return np.bincount(self._flat, weights=values[self._keep], minlength=n * n).reshape(n, n)
+
+    def assemble(self, q: np.ndarray | None = None, dense: bool = False) -> FEMatrices:
+        """Global K, M (CSR, free DOF) at configuration ``q`` (n_joints,) or of the frame.
+
+        ``dense=True`` returns dense arrays (same sums in the same order, so the same values):
+        the fast path of small models in the modal stage.
+        """
         s = self.structure
         g = self.geometry(q)
         p1, p2 = g.nodes[s.elements[:, 0]], g.nodes[s.elements[:, 1]]
@@ -190,6 +201,15 @@ class FEModel:
         mblocks = lumped_mass_blocks(s.masses, g.mass_offsets, g.mass_inertia)
         mvals = np.concatenate([to_global(ml, R).ravel(), mblocks.ravel(),
                                 np.zeros(6 * s.n_nodes)])
+        if dense:
+            K, M, T = self._dense(kvals), self._dense(mvals), None
+            if self.coupling is not None:
+                T = self.coupling.dense(g.nodes, g.frames)
+                K = T.T @ K @ T + np.diag(self.coupling.xi_stiffness)
+                M = T.T @ M @ T
+            return FEMatrices(K=K, M=M, free_dofs=self.free_dofs, nodes=g.nodes,
+                              elements=s.elements, node_masses=self.node_masses(g),
+                              tip_dofs=self.tip_dofs, geometry=g, transform=T)
         K, M, T = self._csr(kvals), self._csr(mvals), None
         if self.coupling is not None:
             T = self.transform(g)

@@ -165,6 +165,14 @@ class CouplingTransform:
             rows[c.slave] = block
         return rows
 
+    def dense(self, nodes: np.ndarray, frames: np.ndarray | None) -> np.ndarray:
+        """T (6·n_nodes, n_cols) as a dense array (small models)."""
+        T = np.zeros((6 * self.node_cols.shape[0], self.n_cols))
+        T[self._ind_rows, self._ind_cols] = 1.0
+        for node, block in self.slave_blocks(nodes, frames).items():
+            T[6 * node:6 * node + 6] = block
+        return T
+
     def matrix(self, nodes: np.ndarray, frames: np.ndarray | None) -> sp.csr_matrix:
         """T (6·n_nodes, n_cols) CSR at world node positions ``nodes`` and link ``frames``."""
         blocks = self.slave_blocks(nodes, frames)

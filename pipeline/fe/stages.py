@@ -23,7 +23,7 @@ from ..errors import ConfigError
 from ..protocols import LinearSolver
 from .assembly import FEMatrices, fe_model
 from .loads import nodal_loads
-from .modal import natural_frequencies
+from .modal import DENSE_LIMIT, natural_frequencies
 from .newmark import newmark, rayleigh_coefficients
 from .response import FRFOptions, receptance, static_compliance, tool_modes
 from .structure import Structure
@@ -127,14 +127,15 @@ def modal_stage(robot: Any, structure: Structure, q_list: np.ndarray | None, n_m
     k = min(n_modes, model.n_dof)
     freqs = np.full((len(configs), n_modes), np.nan)
     tip = np.zeros((len(configs), 3))
-    want_c = compliance and not free
+    want_c = compliance and not free and bool(structure.fixed.any())
     comp = np.zeros((len(configs), 6, 6)) if want_c else None
     modes = np.full((len(configs), n_modes, 6), np.nan)
     shapes_all = np.full((len(configs), n_modes, structure.n_nodes, 6), np.nan) \
         if node_modes else None
     t0 = time.perf_counter()
+    dense = method != "sparse" and model.n_dof <= DENSE_LIMIT and not node_modes
     for c, q in enumerate(configs):
-        mats = model.assemble(q)
+        mats = model.assemble(q, dense=dense)
         f, phi = natural_frequencies(mats.K, mats.M, k, method)
         freqs[c, :k] = f
         rows = mats.node_rows(structure.tip_node)
