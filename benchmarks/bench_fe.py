@@ -1,4 +1,6 @@
-"""FE benchmarks: T3R3 assembly + modal, a 1,000-configuration workspace map, a 10⁴–10⁵-DOF arm
+"""FE benchmarks: T3R3 assembly + modal, a 1,000-configuration workspace map, a 10,000-configuration
+frequency-and-stiffness map of a generated UR5 (2 processes, vs a plain assemble-and-eigh loop,
+time vs mesh size; ``--only generated`` runs just that part), a 10⁴–10⁵-DOF arm
 (sparse shift-invert modal and Newmark steps without dense matrices), a 10⁴–10⁵-DOF lattice
 boom (sparse only, f1 checked against the equivalent Euler–Bernoulli cantilever) and the T3R3
 forced response per linear solver (the study's Table 3.2).
@@ -28,6 +30,7 @@ import scipy.sparse as sp  # noqa: E402
 import scipy.sparse.linalg as spla  # noqa: E402
 import yaml  # noqa: E402
 
+from benchmarks._fe_generated_map import bench_generated_map  # noqa: E402
 from benchmarks._fe_naive import naive_dense_assembly  # noqa: E402
 from benchmarks._util import fmt_time, median_time, print_table, write_results  # noqa: E402
 from flexarm.pipeline.fe.assembly import FEModel  # noqa: E402
@@ -223,12 +226,28 @@ def bench_transient_solvers(robot, s, solvers: dict) -> dict:
 def main(argv: list[str] | None = None) -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="short smoke run")
+    parser.add_argument("--only", choices=("all", "generated"), default="all",
+                        help="run every part or only the generated-URDF map")
     args = parser.parse_args(argv)
+    results = {"openblas_threads": os.environ.get("OPENBLAS_NUM_THREADS")}
+    g = results["generated_map"] = bench_generated_map(args.quick)
+    print_table(f"Generated UR5 ({g['n_dof']} DOF): frequency + tool-compliance map",
+                ["configs", "workers", "wall", "per config", "baseline per config", "speedup",
+                 "max |Δf|/f", "goal"],
+                [[g["n_configs"], g["workers"], fmt_time(g["wall_s"]), fmt_time(g["per_config_s"]),
+                  fmt_time(g["baseline_per_config_s"]), f"{g['speedup_vs_baseline']:.1f}x",
+                  f"{g['max_rel_diff_f_vs_baseline']:.1e}", "10,000 in <= 60 s on 2 cores"]])
+    print_table("Generated UR5: time per configuration vs mesh", ["element length", "DOF",
+                                                                   "per config", "f1 median Hz"],
+                [[f"{m['element_length_m']} m", m["n_dof"], fmt_time(m["per_config_s"]),
+                  f"{m['f1_median_hz']:.3f}"] for m in g["mesh_growth"]])
+    if args.only == "generated":
+        print("\nwrote", write_results("fe_generated", results))
+        return
     robot = robot_from_config(_load("robot", "t3r3"))
     s = structure_from_config(_load("structure", "t3r3"), robot)
     solvers = {"superlu": SuperLU(), **_plugins()}
-    results = {"openblas_threads": os.environ.get("OPENBLAS_NUM_THREADS"),
-               "t3r3": bench_t3r3(robot, s)}
+    results["t3r3"] = bench_t3r3(robot, s)
     r = results["t3r3"]
     print_table("T3R3 (66 DOF): assembly + first 6 frequencies", ["what", "median", "note"], [
         ["assembly (CSR)", fmt_time(r["assembly_s"]), ""],
