@@ -134,16 +134,6 @@ def test_full_inertia_tensor_of_a_lumped_mass_is_rotated_with_its_link(robots):
     assert np.all(f > 0)
 
 
-def test_transient_refuses_coupled_structures(robots):
-    from flexarm.pipeline.fe.stages import transient_stage
-
-    robot = robots["t3r3"]
-    s = structure_from_config({**structure_config("generated"), "joint_stiffness": "stated"}, robot)
-    q = np.zeros((3, 6))
-    with pytest.raises(ConfigError, match="couplings"):
-        transient_stage(robot, s, np.array([0.0, 0.1, 0.2]), q, q, q, None)
-
-
 def test_bad_couplings_are_model_errors():
     from flexarm.pipeline.fe.coupling import CouplingSpec, resolve_couplings
 

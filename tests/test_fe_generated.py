@@ -217,3 +217,29 @@ def test_random_dh_chains_are_consistent(rows, convention, data):
     f2 = modal_stage(moved, _generated(moved, **cfg), q[None], n_modes=3,
                      compliance=False).frequencies_hz
     np.testing.assert_allclose(f2, f, rtol=1e-7)
+
+
+@pytest.mark.parametrize("name", ["ur5", "stanford"])
+def test_transient_at_rest_holds_the_joint_space_gravity_sag(name, robots):
+    """Rigid links, joint springs, a constant pose, gravity, start from the static sag: every
+    Newmark step keeps the tool at δp = J_v K⁻¹(−g(q)), g from Pinocchio's generalized gravity."""
+    from tests.fe_support import SciPySolver
+
+    from flexarm.pipeline.fe.stages import transient_stage
+
+    robot = _urdf(name) if name == "ur5" else robots[name]
+    k = np.where(robot.revolute, 2e4, 2e6)
+    masses = {f"link{i}": LINK_MASSES[f"link{i}"] for i in range(1, robot.n + 1)}
+    extra = {} if name == "ur5" else {"inertials": "none", "link_masses": masses}
+    s = _generated(robot, joint_stiffness=k.tolist(), rigid_links=True, **extra)
+    model = robot.pin_model if not extra else _crba_model(robot, masses)
+    q = random_q(robot, np.random.default_rng(4))
+    Q = np.repeat(q[None], 4, axis=0)
+    res = transient_stage(robot, s, np.arange(4) * 0.01, Q, 0 * Q, 0 * Q, SciPySolver(),
+                          initial="static")
+    model.gravity.linear = np.array([0.0, 0.0, -9.81])
+    g = pin.computeGeneralizedGravity(model, model.createData(), q)
+    J = kin.tool_jacobian(robot, kin.make_data(robot), q)
+    expected = J[:3] @ (-g / k)
+    for row in res.tip_displacement:
+        np.testing.assert_allclose(row, expected, atol=1e-9 * np.abs(expected).max())

@@ -233,11 +233,6 @@ def transient_stage(robot: Any, structure: Structure, t: np.ndarray, q: np.ndarr
     if initial not in ("rest", "static"):
         raise ConfigError(f"transient initial: use 'rest' or 'static', got {initial!r}.")
     model = fe_model(structure)
-    if model.coupling is not None:
-        raise ConfigError(f"transient: structure {structure.name!r} has joint springs, prismatic "
-                          "joints or rigid links (couplings); the Newmark stage supports "
-                          "flexible links with rigid revolute joints only so far. Use "
-                          "stages=[task,kinematics,modal] or rigid joints.")
     N = t.size
     if structure.robot is not None:
         q, qd, qdd = (np.asarray(v, float) for v in (q, qd, qdd))
@@ -267,11 +262,18 @@ def transient_stage(robot: Any, structure: Structure, t: np.ndarray, q: np.ndarr
     else:
         system = (first.M, first.K)
     u0 = linsolver.factorize(first.K).solve(F[0]) if initial == "static" else None
-    free_tip = model.tip_dofs >= 0
-    res = newmark(system, F, N, dt, linsolver, beta, gamma, rayleigh, u0=u0,
-                  record=model.tip_dofs[free_tip])
     tip = np.zeros((N, 3))
-    tip[:, free_tip] = res.u
+    if model.coupling is not None and model.coupling.is_slave[structure.tip_node]:
+        # the tip follows other nodes (rigid link, joint): u_tip = T_tip(q_k)·x_k at every step
+        res = newmark(system, F, N, dt, linsolver, beta, gamma, rayleigh, u0=u0)
+        for k in range(N):
+            T = model.transform(model.geometry(configs[k]))
+            tip[k] = T[6 * structure.tip_node:6 * structure.tip_node + 3] @ res.u[k]
+    else:
+        free_tip = model.tip_dofs >= 0
+        res = newmark(system, F, N, dt, linsolver, beta, gamma, rayleigh, u0=u0,
+                      record=model.tip_dofs[free_tip])
+        tip[:, free_tip] = res.u
     return TransientResult(t, tip, res.energy_error, res.energy, res.work, res.dissipated,
                            rayleigh, res.n_factorizations, res.n_solves, model.n_dof,
                            time.perf_counter() - t0)
