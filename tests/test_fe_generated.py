@@ -243,3 +243,29 @@ def test_transient_at_rest_holds_the_joint_space_gravity_sag(name, robots):
     expected = J[:3] @ (-g / k)
     for row in res.tip_displacement:
         np.testing.assert_allclose(row, expected, atol=1e-9 * np.abs(expected).max())
+
+
+@pytest.mark.parametrize("robot_name", ["t3r3", "puma560", "stanford", "cesar7", "stanford7",
+                                        "urdf"])
+def test_structure_generated_composes_for_every_robot(robot_name):
+    """The primary config with ``structure=generated`` (and the contract overrides) composes for
+    every built-in robot and for robot=urdf, and the structure passes check_structure."""
+    from hydra import compose, initialize_config_dir
+    from omegaconf import OmegaConf
+
+    from .conftest import CONFIGS
+
+    with initialize_config_dir(config_dir=str(CONFIGS), version_base="1.3"):
+        cfg = OmegaConf.to_container(compose("config", overrides=[
+            f"robot={robot_name}", "structure=generated"]), resolve=True)
+        robot = robot_from_config(cfg["robot"])
+        n = robot.n
+        springs = OmegaConf.to_container(compose("config", overrides=[
+            f"robot={robot_name}", "structure=generated", "structure.rigid_links=true",
+            f"structure.joint_stiffness=[{','.join(['1e4'] * n)}]"]), resolve=True)
+    for c in (cfg, springs):
+        s = structure_from_config(c["structure"], robot)
+        assert check_structure(s) == 0
+        res = modal_stage(robot, s, random_q(robot, np.random.default_rng(0))[None], n_modes=3)
+        assert np.all(res.frequencies_hz > 0) and np.all(np.linalg.eigvalsh(res.compliance[0]) > 0)
+    assert res.n_dof == n                     # rigid links: exactly the joint coordinates

@@ -97,9 +97,33 @@ presets:
       default: {shape: hollow_circle, outer: 0.1, inner: 0.085}
     stated_joint_stiffness: [5.0e4, 5.0e4, 2.0e6, 1.0e4, 1.0e4, 5.0e3]
 
+  # Seven-DOF Stanford arm (prismatic base + the Stanford arm): the Stanford values shifted by
+  # one link, a 20 kg carriage on the base slide. Project choices.
+  stanford7:
+    inertials: none
+    link_masses:
+      link1: {mass: 20.0, com: [0, 0, 0], inertia: [0.5, 0.5, 0.5]}
+      link2: {mass: 9.0, com: [0, 0.02, -0.1], inertia: [0.28, 0.26, 0.07]}
+      link3: {mass: 5.0, com: [0, 0, 0], inertia: [0.11, 0.02, 0.10]}
+      link4: {mass: 4.3, com: [0, 0, -0.3], inertia: [0.25, 0.25, 0.006]}
+      link5: {mass: 1.1, com: [0, 0, 0], inertia: [0.002, 0.001, 0.001]}
+      link6: {mass: 0.6, com: [0, 0, 0], inertia: [0.003, 0.003, 0.0004]}
+      link7: {mass: 0.5, com: [0, 0, 0.05], inertia: [0.013, 0.013, 0.0003]}
+    sections:
+      default: {shape: hollow_circle, outer: 0.1, inner: 0.085}
+    stated_joint_stiffness: [2.0e6, 5.0e4, 5.0e4, 2.0e6, 1.0e4, 1.0e4, 5.0e3]
+
   # CESAR 7-DOF arm: steel tubes, project choices.
   cesar7:
     inertials: none
+    link_masses:             # project choices: centres at the link frames, diagonal inertias
+      link1: {mass: 0.0, com: [0, 0, 0], inertia: [0, 0, 0.5]}
+      link2: {mass: 12.0, com: [0, 0, 0], inertia: [0.3, 0.3, 0.1]}
+      link3: {mass: 10.0, com: [0, 0, 0], inertia: [0.4, 0.4, 0.05]}
+      link4: {mass: 8.0, com: [0, 0, 0], inertia: [0.05, 0.3, 0.3]}
+      link5: {mass: 2.0, com: [0, 0, 0], inertia: [0.01, 0.01, 0.01]}
+      link6: {mass: 1.5, com: [0, 0, 0], inertia: [0.01, 0.01, 0.01]}
+      link7: {mass: 1.0, com: [0, 0, 0], inertia: [0.005, 0.005, 0.005]}
     sections:
       default: {shape: hollow_circle, outer: 0.12, inner: 0.1}
     links:

@@ -25,7 +25,8 @@ springs in the other directions of the joint frame (z = joint axis). A prismatic
 is a rigid, massless connection from the guide point on link i−1 to the slide point on link i
 (its compliance is the joint's axial spring). ``rigid_links: true`` drops the beams: every node
 of a link follows the link's first node rigidly, so only the joint springs deform and the mass
-model is that of the rigid robot (Pinocchio's, with the inertials below).
+model is that of the rigid robot (Pinocchio's, with the inertials below); extra ``members`` are
+dropped then and extra ``nodes`` follow their link.
 
 Masses: the robot's own inertials (URDF; ``inertials: auto``) or ``link_masses`` (DH robots;
 mass, centre ``com`` and ``inertia`` about it, in the link's frame) become rigid lumped masses on
@@ -387,6 +388,10 @@ def generated_structure_from_config(cfg: Mapping, robot: RobotModel) -> Structur
         slave, master = lines[i + 1][0][0], _resolve(sk.proximal[i], aliases)
         couplings.append(CouplingSpec(slave, master, i + 1, dirs, ks, f"joint{i + 1}"))
     masses = _lumped_masses(robot, eff, lines, aliases, sk)
+    if rigid_links and not masses and not eff.get("masses"):
+        raise ConfigError(f"structure.rigid_links=true: robot {robot.name!r} has no masses "
+                          "(massless rigid links); give its inertials (URDF), "
+                          "structure.link_masses, motor_masses or a payload.")
     extra_nodes = eff.get("nodes") or {}
     if not isinstance(extra_nodes, Mapping):
         raise ConfigError("structure.nodes: expected name: {link, point}.")
@@ -394,12 +399,19 @@ def generated_structure_from_config(cfg: Mapping, robot: RobotModel) -> Structur
     if clash:
         raise ConfigError(f"structure.nodes: {clash} are generated node names; choose others.")
     nodes.update({str(k): v for k, v in extra_nodes.items()})
+    if rigid_links:                     # extra nodes follow their link's first node rigidly
+        for name, spec in extra_nodes.items():
+            link = spec.get("link") if isinstance(spec, Mapping) else None
+            if not isinstance(link, int) or not 0 <= link <= n:
+                raise ConfigError(f"structure.nodes.{name}.link: an integer 0…{n}, got {link!r}.")
+            couplings.append(CouplingSpec(str(name), lines[link][0][0], link, np.zeros((0, 6)),
+                                          np.zeros(0), f"link{link}"))
 
     def ref(name: Any) -> Any:
         return _resolve(str(name), aliases)
 
     extra_members = []
-    for k, m in enumerate(eff.get("members") or []):
+    for k, m in enumerate([] if rigid_links else eff.get("members") or []):
         if not isinstance(m, Mapping):
             raise ConfigError(f"structure.members[{k}]: expected a mapping, got {m!r}.")
         extra_members.append({**m, **{e: ref(m[e]) for e in ("from", "to") if e in m}})
