@@ -64,3 +64,17 @@ def test_frf_options_are_checked():
     for bad in ({"damping_ratio": 1.5}, {"f_min": 10.0, "f_max": 5.0}, {"n_frequencies": 1}):
         with pytest.raises(ConfigError, match="modal.frf"):
             FRFOptions(**bad)
+
+
+def test_modal_options_are_parsed_once_and_strictly():
+    from flexarm.pipeline.fe.options import ModalOptions, modal_options
+
+    assert modal_options(None) == ModalOptions()
+    opts = modal_options({"n_modes": 4, "frf": {"f_max": 300, "damping_ratio": 0.05}})
+    assert opts.frf == FRFOptions(f_max=300.0, damping_ratio=0.05) and opts.n_modes == 4
+    for bad, msg in (({"n_mode": 3}, "Did you mean 'n_modes'"), ({"n_modes": 0}, "n_modes"),
+                     ({"method": "qr"}, "modal.method"), ({"frf": {"zeta": 0.1}}, "modal.frf"),
+                     ({"frf": {"damping_ratio": 2.0}}, "damping_ratio"),
+                     ({"free": "yes"}, "modal.free")):
+        with pytest.raises(ConfigError, match=msg):
+            modal_options(bad)
