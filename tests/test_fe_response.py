@@ -78,3 +78,26 @@ def test_modal_options_are_parsed_once_and_strictly():
                      ({"free": "yes"}, "modal.free")):
         with pytest.raises(ConfigError, match=msg):
             modal_options(bad)
+
+
+def test_stiffness_summary_matches_direct_static_solves(arm):
+    """k along a direction = force / displacement of a static solve with that force alone; the
+    weakest direction's stiffness is the minimum over random directions."""
+    from flexarm.pipeline.fe.maps import directional_stiffness, stiffness_summary
+
+    robot, s, q = arm
+    res = modal_stage(robot, s, q[None], n_modes=2)
+    mats = assemble(s, q)
+    R = mats.node_rows(s.tip_node)
+    K = mats.K.toarray()
+    summary = stiffness_summary(res.compliance)
+    for axis, key in enumerate(("k_x", "k_y", "k_z")):
+        w = np.zeros(6)
+        w[axis] = 1.0                                   # 1 N along the axis
+        u = R @ np.linalg.solve(K, R.T @ w)
+        assert summary[key][0] == pytest.approx(1.0 / u[axis], rel=1e-9)
+    dirs = np.random.default_rng(0).standard_normal((200, 3))
+    ks = np.array([directional_stiffness(res.compliance[0], d) for d in dirs])
+    assert summary["k_min"][0] <= ks.min() * (1 + 1e-12)
+    assert directional_stiffness(res.compliance[0], summary["weakest_direction"][0]) == \
+        pytest.approx(summary["k_min"][0], rel=1e-9)

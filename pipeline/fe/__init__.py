@@ -20,6 +20,7 @@ Modules (one job each):
 - :mod:`~pipeline.fe.static` — static deflection with a clear error for missing supports;
 - :mod:`~pipeline.fe.response` — tool compliance, tool mode shapes, receptance FRF;
   :mod:`~pipeline.fe.options` — the modal stage's typed options (:func:`modal_options`);
+  :mod:`~pipeline.fe.maps` — stiffness figures of compliance maps (directional, weakest);
 - :mod:`~pipeline.fe.stages` — what the runner calls (:func:`modal_stage`,
   :func:`transient_stage`, :func:`fe_reference`);
 - :mod:`~pipeline.fe.verify` — the verification suite (``python -m flexarm.pipeline.fe.verify``);
