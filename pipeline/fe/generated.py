@@ -273,9 +273,10 @@ def _resolve(name: str, aliases: Mapping[str, str]) -> str:
     return name
 
 
-def _link_spec(eff: Mapping, i: int) -> dict[str, Any]:
+def _link_spec(eff: Mapping, i: int, n: int) -> dict[str, Any]:
+    """Section, material and mesh of link i (``links.link<i>`` over ``links.default``)."""
     links = eff.get("links") or {}
-    check_keys(links, ["default", *(f"link{k}" for k in range(200))], "structure.links")
+    check_keys(links, ["default", *(f"link{k}" for k in range(n + 1))], "structure.links")
     spec = {**_DEFAULT_LINK, **(links.get("default") or {}), **(links.get(f"link{i}") or {})}
     check_keys(spec, LINK_KEYS, f"structure.links.link{i}")
     return spec
@@ -362,7 +363,7 @@ def generated_structure_from_config(cfg: Mapping, robot: RobotModel) -> Structur
     P_world = eff.get("reference_point")
     if not rigid_links:
         for i, line in enumerate(lines):
-            spec = _link_spec(eff, i)
+            spec = _link_spec(eff, i, n)
             for k in range(len(line) - 1):
                 (a, pa), (b, pb) = line[k], line[k + 1]
                 L = float(np.linalg.norm(pb - pa))
