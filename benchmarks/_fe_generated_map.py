@@ -14,6 +14,7 @@ joint springs (``configs/structure/generated.yaml``). Measured in one run:
 
 from __future__ import annotations
 
+import os
 import time
 from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
@@ -72,6 +73,7 @@ def _baseline(robot, s, Q: np.ndarray) -> tuple[np.ndarray, float]:
 def bench_generated_map(quick: bool, workers: int = 2) -> dict:
     """The map, its baseline and the mesh-size growth (see the module docstring)."""
     n_configs = 1000 if quick else 10_000
+    load_before = os.getloadavg()[0]
     robot, s = _structure()
     Q = _configs(robot, n_configs)
     t0 = time.perf_counter()
@@ -99,7 +101,7 @@ def bench_generated_map(quick: bool, workers: int = 2) -> dict:
                        "f1_median_hz": float(np.median(res.frequencies_hz[:, 0]))})
     return {"robot": "ur5 (example-robot-data), generated, stated joint springs",
             "n_dof": int(s.n_nodes and _chunk_dof(s)), "n_configs": n_configs,
-            "workers": workers, "wall_s": wall, "compute_s_slowest_worker": compute,
+            "workers": workers, "wall_s": wall, "load_average_1min_before": load_before, "compute_s_slowest_worker": compute,
             "goal_s_for_10000": 60.0, "per_config_s": t_ours,
             "baseline_per_config_s": t_base, "speedup_vs_baseline": t_base / t_ours,
             "max_rel_diff_f_vs_baseline": float(np.abs(freqs[:n_base] / f_base - 1).max()),

@@ -232,9 +232,10 @@ def main(argv: list[str] | None = None) -> None:
     results = {"openblas_threads": os.environ.get("OPENBLAS_NUM_THREADS")}
     g = results["generated_map"] = bench_generated_map(args.quick)
     print_table(f"Generated UR5 ({g['n_dof']} DOF): frequency + tool-compliance map",
-                ["configs", "workers", "wall", "per config", "baseline per config", "speedup",
-                 "max |Δf|/f", "goal"],
-                [[g["n_configs"], g["workers"], fmt_time(g["wall_s"]), fmt_time(g["per_config_s"]),
+                ["configs", "workers", "load", "wall", "per config", "baseline per config",
+                 "speedup", "max |Δf|/f", "goal"],
+                [[g["n_configs"], g["workers"], f"{g['load_average_1min_before']:.1f}",
+                  fmt_time(g["wall_s"]), fmt_time(g["per_config_s"]),
                   fmt_time(g["baseline_per_config_s"]), f"{g['speedup_vs_baseline']:.1f}x",
                   f"{g['max_rel_diff_f_vs_baseline']:.1e}", "10,000 in <= 60 s on 2 cores"]])
     print_table("Generated UR5: time per configuration vs mesh", ["element length", "DOF",

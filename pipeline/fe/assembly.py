@@ -97,6 +97,9 @@ def lumped_mass_blocks(masses: np.ndarray, offsets: np.ndarray, inertia: np.ndar
     return blocks
 
 
+_DENSE_COUPLED = 150   # full DOF up to which coupled models are reduced with dense T (faster)
+
+
 class FEModel:
     """Assembler of one :class:`Structure` (the symbolic part is built once here)."""
 
@@ -201,7 +204,7 @@ class FEModel:
         mblocks = lumped_mass_blocks(s.masses, g.mass_offsets, g.mass_inertia)
         mvals = np.concatenate([to_global(ml, R).ravel(), mblocks.ravel(),
                                 np.zeros(6 * s.n_nodes)])
-        if dense:
+        if dense and (self.coupling is None or 6 * s.n_nodes <= _DENSE_COUPLED):
             K, M, T = self._dense(kvals), self._dense(mvals), None
             if self.coupling is not None:
                 T = self.coupling.dense(g.nodes, g.frames)
@@ -216,6 +219,8 @@ class FEModel:
             Tt = T.T.tocsr()
             K = (Tt @ K @ T + sp.diags(self.coupling.xi_stiffness)).tocsr()
             M = (Tt @ M @ T).tocsr()
+        if dense:                         # larger coupled models: sparse products, dense result
+            K, M = K.toarray(), M.toarray()
         return FEMatrices(K=K, M=M, free_dofs=self.free_dofs, nodes=g.nodes,
                           elements=s.elements, node_masses=self.node_masses(g),
                           tip_dofs=self.tip_dofs, geometry=g, transform=T)
