@@ -17,15 +17,15 @@ from .fe_support import beam_config, structure_config
 
 
 @pytest.mark.parametrize("edit, message", [
-    (lambda c: c.update(suports=c.pop("supports")), "Did you mean 'supports'"),
-    (lambda c: c.update(releases={"tip": ["rz"]}), "releases"),
-    (lambda c: c.update(rotary_inertia=[1, 1, 1]), "rotary_inertia"),
-    (lambda c: c["members"][0].update(n_element=3), "Did you mean 'n_elements'"),
+    (lambda c: c.update(suports=c.pop("supports")), "did you mean 'supports'"),
+    (lambda c: c.update(releases={"tip": ["rz"]}), "releases: not supported"),
+    (lambda c: c.update(rotary_inertia=[1, 1, 1]), "rotary_inertia: not supported"),
+    (lambda c: c["members"][0].update(n_element=3), "did you mean 'n_elements'"),
     (lambda c: c["members"][0].update(releases=["rz"]), "not supported"),
     (lambda c: c["masses"].append({"node": "tip", "mass": 1.0, "inertai": [1, 1, 1]}),
-     "Did you mean 'inertia'"),
-    (lambda c: c["materials"]["m"].update(Nu=0.3), "Did you mean 'nu'"),
-    (lambda c: c["sections"]["s"].update(hh=0.1), "Accepted keys"),
+     "did you mean 'inertia'"),
+    (lambda c: c["materials"]["m"].update(nuu=0.3), "did you mean 'nu'"),
+    (lambda c: c["sections"]["s"].update(hh=0.1), "accepted keys"),
 ])
 def test_unknown_keys_are_refused_with_a_suggestion(edit, message):
     cfg = beam_config()
@@ -43,10 +43,10 @@ def test_every_shipped_structure_file_is_accepted(robots):
 
 def test_generated_structure_keys_are_strict(robots):
     cfg = {**structure_config("generated"), "joint_stifness": [1.0] * 6}
-    with pytest.raises(ConfigError, match="Did you mean 'joint_stiffness'"):
+    with pytest.raises(ConfigError, match="did you mean 'joint_stiffness'"):
         structure_from_config(cfg, robots["t3r3"])
     cfg = {**structure_config("generated"), "links": {"link2": {"sectoin": "default"}}}
-    with pytest.raises(ConfigError, match="Did you mean 'section'"):
+    with pytest.raises(ConfigError, match="did you mean 'section'"):
         structure_from_config(cfg, robots["t3r3"])
     with pytest.raises(ConfigError, match="6 entries"):
         structure_from_config({**structure_config("generated"), "joint_stiffness": [1e4] * 5},
@@ -141,3 +141,17 @@ def test_bad_couplings_are_model_errors():
     with pytest.raises(ModelError, match="cycle"):
         resolve_couplings([CouplingSpec("a", "b", 0, z, np.zeros(0), "x"),
                            CouplingSpec("b", "a", 0, z, np.zeros(0), "y")], {"a": 0, "b": 1})
+
+
+def test_damping_specs_are_checked_before_solving():
+    from flexarm.pipeline.fe.stages import check_damping
+
+    assert check_damping(None) == ("none", (), ())
+    assert check_damping({"mass": 0.1}) == ("coefficients", (0.1, 0.0), ())
+    assert check_damping([[1, 0.02], [3, 0.05]]) == ("modes", (1, 3), (0.02, 0.05))
+    assert check_damping({"modes": [2, 1], "ratios": [0, 0.1]}) == ("modes", (2, 1), (0.0, 0.1))
+    for bad in ([[1, 0.02]], 0.05, {"modes": [1, 1], "ratios": [0.1, 0.1]},
+                {"modes": [0, 2], "ratios": [0.1, 0.1]}, {"mass": -1}, {"mas": 0.1},
+                {"modes": [1, 2], "ratios": [0.1, -0.1]}, [[1.5, 0.1], [2, 0.1]]):
+        with pytest.raises(ConfigError, match="transient.damping"):
+            check_damping(bad)

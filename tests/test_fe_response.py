@@ -66,18 +66,17 @@ def test_frf_options_are_checked():
             FRFOptions(**bad)
 
 
-def test_modal_options_are_parsed_once_and_strictly():
-    from flexarm.pipeline.fe.options import ModalOptions, modal_options
+def test_frf_options_parse_strictly_with_the_project_schema():
+    from flexarm.pipeline.schema import parse
 
-    assert modal_options(None) == ModalOptions()
-    opts = modal_options({"n_modes": 4, "frf": {"f_max": 300, "damping_ratio": 0.05}})
-    assert opts.frf == FRFOptions(f_max=300.0, damping_ratio=0.05) and opts.n_modes == 4
-    for bad, msg in (({"n_mode": 3}, "Did you mean 'n_modes'"), ({"n_modes": 0}, "n_modes"),
-                     ({"method": "qr"}, "modal.method"), ({"frf": {"zeta": 0.1}}, "modal.frf"),
-                     ({"frf": {"damping_ratio": 2.0}}, "damping_ratio"),
-                     ({"free": "yes"}, "modal.free")):
+    assert parse(FRFOptions, None, "modal.frf") == FRFOptions()
+    opts = parse(FRFOptions, {"f_max": 300, "damping_ratio": 0.05}, "modal.frf")
+    assert opts == FRFOptions(f_max=300.0, damping_ratio=0.05)
+    for bad, msg in (({"zeta": 0.1}, "modal.frf.zeta: unknown key"),
+                     ({"damping_ratio": 2.0}, "damping_ratio"),
+                     ({"n_frequencies": 1}, "n_frequencies"), ({"residual": "yes"}, "residual")):
         with pytest.raises(ConfigError, match=msg):
-            modal_options(bad)
+            parse(FRFOptions, bad, "modal.frf")
 
 
 def test_stiffness_summary_matches_direct_static_solves(arm):

@@ -18,8 +18,8 @@ Modules (one job each):
 - :mod:`~pipeline.fe.modal` — :func:`natural_frequencies` (dense or sparse shift-invert);
 - :mod:`~pipeline.fe.newmark` — Newmark β/γ with Rayleigh damping and energy balance;
 - :mod:`~pipeline.fe.static` — static deflection with a clear error for missing supports;
-- :mod:`~pipeline.fe.response` — tool compliance, tool mode shapes, receptance FRF;
-  :mod:`~pipeline.fe.options` — the modal stage's typed options (:func:`modal_options`);
+- :mod:`~pipeline.fe.response` — tool compliance, tool mode shapes, receptance FRF
+  (:class:`FRFOptions`, a schema dataclass for ``modal.frf``);
   :mod:`~pipeline.fe.maps` — stiffness figures of compliance maps (directional, weakest);
 - :mod:`~pipeline.fe.stages` — what the runner calls (:func:`modal_stage`,
   :func:`transient_stage`, :func:`fe_reference`);
@@ -30,12 +30,10 @@ Modules (one job each):
 from .assembly import FEMatrices, FEModel, assemble, fe_model
 from .check import check_structure
 from .modal import natural_frequencies
-from .options import ModalOptions, modal_options
 from .response import FRFOptions
 from .stages import ModalResult, TransientResult, fe_reference, modal_stage, transient_stage
 from .structure import Structure, structure_from_config
 
-__all__ = ["FEMatrices", "FEModel", "FRFOptions", "ModalOptions", "ModalResult", "Structure",
-           "TransientResult", "assemble", "check_structure", "fe_model", "fe_reference",
-           "modal_options", "modal_stage", "natural_frequencies", "structure_from_config",
-           "transient_stage"]
+__all__ = ["FEMatrices", "FEModel", "FRFOptions", "ModalResult", "Structure", "TransientResult",
+           "assemble", "check_structure", "fe_model", "fe_reference", "modal_stage",
+           "natural_frequencies", "structure_from_config", "transient_stage"]

@@ -13,7 +13,7 @@ All quantities are in world axes at the tool (tip) node, DOF order [u, v, w, θx
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 import scipy.linalg as la
@@ -21,6 +21,7 @@ import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
 from ..errors import ConfigError, ModelError
+from ..schema import at_least, greater_than
 from .assembly import FEMatrices
 from .modal import DENSE_LIMIT
 
@@ -28,6 +29,10 @@ from .modal import DENSE_LIMIT
 @dataclass(frozen=True)
 class FRFOptions:
     """Receptance settings: frequency axis (Hz), modal damping ratio, residual flexibility.
+
+    A schema dataclass (:func:`pipeline.schema.parse`): nest it as ``frf: FRFOptions | None``
+    in the modal options to read ``modal.frf: {f_min, f_max, n_frequencies, damping_ratio,
+    residual}``.
 
     Attributes:
         f_min, f_max: frequency range (Hz); ``f_max`` ``None`` = 1.5 × the highest computed
@@ -37,10 +42,10 @@ class FRFOptions:
         residual: add the residual flexibility of the truncated modes (H(0) = C).
     """
 
-    f_min: float = 0.0
-    f_max: float | None = None
-    n_frequencies: int = 200
-    damping_ratio: float = 0.02
+    f_min: float = field(default=0.0, metadata=at_least(0.0))
+    f_max: float | None = field(default=None, metadata=greater_than(0.0))
+    n_frequencies: int = field(default=200, metadata=at_least(2))
+    damping_ratio: float = field(default=0.02, metadata=at_least(0.0))
     residual: bool = True
 
     def __post_init__(self) -> None:

@@ -24,7 +24,7 @@ from ..robot.model import RobotModel
 from ..validate import as_float_array
 from .coupling import CouplingSpec, resolve_couplings
 from .schema import check_keys
-from .structure import (_REFUSED_HINT, FRAME_KEYS, Structure, _mapping, check_connected,
+from .structure import (FRAME_KEYS, Structure, _mapping, check_connected,
                         check_lengths, check_references, element_properties, mesh_members,
                         parse_masses, parse_materials, parse_members, parse_sections,
                         parse_supports, reference_point, tip_index)
@@ -88,7 +88,7 @@ def robot_structure_from_config(cfg: Mapping, robot: RobotModel,
     ``couplings`` (from :mod:`pipeline.fe.generated`) couple named nodes; with couplings the
     member list may be empty (rigid links: every node follows a master node).
     """
-    check_keys(cfg, FRAME_KEYS, "structure", _REFUSED_HINT)
+    check_keys(cfg, FRAME_KEYS, "structure")
     named, links, points = _parse_nodes(cfg, robot)
     materials = parse_materials(cfg.get("materials")) if cfg.get("materials") else {}
     sections = parse_sections(cfg.get("sections")) if cfg.get("sections") else {}

@@ -1,37 +1,37 @@
-"""Strict keys of structure files: an unknown key is refused with a suggestion.
+"""Strict keys of structure files, on the project's schema checker.
 
 Structure YAML files are small, hand-written and easy to mistype (``suports:``), and a dropped
 key silently changes the physics (no supports = a free structure with 0 Hz "frequencies").
-:func:`check_keys` refuses every key a schema does not list, names the closest accepted key
-("did you mean") and lists them all.
+:func:`check_keys` refuses every key a schema does not list with the closest accepted key
+(:func:`pipeline.schema.check_keys`); keys that other FE programs know but flexarm does not
+implement (``releases``, ``rotary_inertia``) are refused with the reason.
 """
 
 from __future__ import annotations
 
-import difflib
 from collections.abc import Iterable, Mapping
 from typing import Any
 
 from ..errors import ConfigError
+from ..schema import check_keys as _check_keys
+
+#: keys refused with an explanation instead of a suggestion
+NOT_SUPPORTED = {"releases": "member end releases are not supported (model a hinge as a joint "
+                             "of a generated structure or split the frame)",
+                 "rotary_inertia": "give rotary inertia as masses[].inertia (3 principal values "
+                                   "or a 3×3 tensor, kg·m²)"}
 
 
-def check_keys(cfg: Any, allowed: Iterable[str], key: str, hint: str = "") -> None:
+def check_keys(cfg: Any, allowed: Iterable[str], key: str) -> None:
     """Raise :class:`ConfigError` if mapping ``cfg`` has a key outside ``allowed``.
 
     Args:
         cfg: the mapping to check (anything else is left to the caller's own checks).
-        allowed: the accepted keys.
-        key: dotted config path of ``cfg`` used in the message (e.g. ``structure``).
-        hint: an optional sentence appended to the message (e.g. why a key was removed).
+        allowed: the accepted keys; key: dotted config path of ``cfg`` for the message.
     """
     if not isinstance(cfg, Mapping):
         return
-    accepted = sorted(allowed)
-    for name in cfg:
-        if str(name) in accepted:
-            continue
-        lower = {a.lower(): a for a in accepted}
-        close = difflib.get_close_matches(str(name).lower(), list(lower), n=1, cutoff=0.6)
-        guess = f" Did you mean {lower[close[0]]!r}?" if close else ""
-        raise ConfigError(f"{key}.{name}: unknown key.{guess} Accepted keys of {key}: "
-                          f"{', '.join(accepted)}.{(' ' + hint) if hint else ''}")
+    for name, why in NOT_SUPPORTED.items():
+        if name in cfg and name not in allowed:
+            raise ConfigError(f"{key}.{name}: not supported; {why}.")
+    _check_keys(cfg, allowed, key)

@@ -169,26 +169,60 @@ def _node_shapes(mats: FEMatrices, phi: np.ndarray) -> np.ndarray:
     return full.T.reshape(phi.shape[1], n_nodes, 6)
 
 
-def _rayleigh(damping: Any, mats: FEMatrices) -> tuple[float, float]:
-    """(a, b) from ``damping``: None, {mass: a, stiffness: b}, {modes: [i, j], ratios: [ζi, ζj]}
-    or [[i, ζi], [j, ζj]] (modes 1-based, ratios as fractions of critical)."""
+def check_damping(damping: Any) -> tuple[str, tuple, tuple]:
+    """Validate a Rayleigh damping spec without solving anything (the plan calls it).
+
+    Accepted: ``None``; ``{mass: a, stiffness: b}`` (a ≥ 0 1/s, b ≥ 0 s); ``{modes: [i, j],
+    ratios: [ζi, ζj]}`` or ``[[i, ζi], [j, ζj]]`` (modes 1-based and distinct, ratios ≥ 0).
+    Returns ``("none", (), ())``, ``("coefficients", (a, b), ())`` or
+    ``("modes", (i, j), (ζi, ζj))``.
+
+    Raises:
+        ConfigError: any other form, naming the accepted ones.
+    """
+    forms = ("null, {modes: [i, j], ratios: [zi, zj]}, [[i, zi], [j, zj]] or "
+             "{mass: a, stiffness: b}")
     if damping is None:
-        return 0.0, 0.0
-    if isinstance(damping, Mapping) and ("mass" in damping or "stiffness" in damping):
-        return float(damping.get("mass", 0.0)), float(damping.get("stiffness", 0.0))
-    if isinstance(damping, Mapping) and "modes" in damping and "ratios" in damping:
-        modes, ratios = list(damping["modes"]), list(damping["ratios"])
-    elif isinstance(damping, Sequence) and len(damping) == 2 and all(
-            isinstance(p, Sequence) and len(p) == 2 for p in damping):
+        return "none", (), ()
+    if isinstance(damping, Mapping) and set(damping) <= {"mass", "stiffness"} and damping:
+        try:
+            a, b = float(damping.get("mass", 0.0)), float(damping.get("stiffness", 0.0))
+        except (TypeError, ValueError):
+            raise ConfigError(f"transient.damping: mass and stiffness must be numbers, got "
+                              f"{damping!r}.") from None
+        if a < 0 or b < 0 or not np.isfinite([a, b]).all():
+            raise ConfigError(f"transient.damping: mass and stiffness coefficients must be >= 0, "
+                              f"got {damping!r}.")
+        return "coefficients", (a, b), ()
+    if isinstance(damping, Mapping) and set(damping) == {"modes", "ratios"}:
+        modes, ratios = damping["modes"], damping["ratios"]
+    elif isinstance(damping, Sequence) and not isinstance(damping, str) and all(
+            isinstance(p, Sequence) and not isinstance(p, str) and len(p) == 2 for p in damping):
         modes, ratios = [p[0] for p in damping], [p[1] for p in damping]
     else:
-        raise ConfigError(f"damping: expected null, {{modes: [i, j], ratios: [zi, zj]}}, "
-                          f"[[i, zi], [j, zj]] or {{mass: a, stiffness: b}}; got {damping!r}.")
-    if len(modes) != 2 or any(int(m) < 1 for m in modes) or any(float(r) < 0 for r in ratios):
-        raise ConfigError(f"damping: need two modes (1-based) with ratios >= 0, got {damping!r}.")
-    f, _ = natural_frequencies(mats.K, mats.M, max(int(m) for m in modes))
-    omega = [2 * np.pi * f[int(m) - 1] for m in modes]
-    return rayleigh_coefficients(omega, ratios)
+        raise ConfigError(f"transient.damping: expected {forms}; got {damping!r}.")
+    try:
+        ok = (len(modes) == 2 == len(ratios) and all(int(m) == m and m >= 1 for m in modes)
+              and int(modes[0]) != int(modes[1]) and all(float(r) >= 0 for r in ratios))
+    except (TypeError, ValueError):
+        ok = False
+    if not ok:
+        raise ConfigError(f"transient.damping: need two distinct modes (1-based) with ratios >= 0, "
+                          f"e.g. {{modes: [1, 2], ratios: [0.02, 0.02]}}; got {damping!r}.")
+    return "modes", (int(modes[0]), int(modes[1])), (float(ratios[0]), float(ratios[1]))
+
+
+def _rayleigh(damping: Any, mats: FEMatrices) -> tuple[float, float]:
+    """(a, b) of C = aM + bK from ``damping`` (see :func:`check_damping`), the modal form
+    evaluated with the frequencies of ``mats``."""
+    form, values, ratios = check_damping(damping)
+    if form == "none":
+        return 0.0, 0.0
+    if form == "coefficients":
+        return values
+    f, _ = natural_frequencies(mats.K, mats.M, max(values))
+    omega = [2 * np.pi * f[m - 1] for m in values]
+    return rayleigh_coefficients(omega, list(ratios))
 
 
 def _fit_loads(t: np.ndarray, F: np.ndarray, degree: int, n_samples: int) -> np.ndarray:

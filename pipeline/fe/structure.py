@@ -71,8 +71,6 @@ FRAME_KEYS = ("name", "kind", "reference_point", "refine", "materials", "section
 MEMBER_KEYS = ("name", "from", "to", "section", "material", "n_elements", "ref_point", "link")
 MASS_KEYS = ("node", "mass", "offset", "inertia", "link")
 MATERIAL_KEYS = ("E", "rho", "nu", "G")
-_REFUSED_HINT = ("Member end releases (releases:) and a separate rotary_inertia: are not "
-                 "supported: give rotary inertia as masses[].inertia.")
 
 
 @dataclass(frozen=True, eq=False)
@@ -216,7 +214,7 @@ def parse_members(cfg: Mapping, node_names: Sequence[str], sections: Mapping[str
         key = f"structure.members[{k}]"
         if not isinstance(m, Mapping):
             raise ConfigError(f"{key}: expected a mapping, got {m!r}.")
-        check_keys(m, MEMBER_KEYS, key, _REFUSED_HINT)
+        check_keys(m, MEMBER_KEYS, key)
         name = str(m.get("name", f"member{k}"))
         key = f"{key} ({name})"
         for end in ("from", "to"):
@@ -301,7 +299,7 @@ def parse_masses(cfg: Any, node_index: Mapping[str, int]) -> tuple[np.ndarray, .
         key = f"structure.masses[{k}]"
         if not isinstance(m, Mapping) or "node" not in m or "mass" not in m:
             raise ConfigError(f"{key}: expected {{node, mass[, offset, inertia]}}, got {m!r}.")
-        check_keys(m, MASS_KEYS, key, _REFUSED_HINT)
+        check_keys(m, MASS_KEYS, key)
         if str(m["node"]) not in node_index:
             raise ModelError(f"{key}: unknown node {m['node']!r}; defined nodes are "
                              f"{sorted(node_index)}.")
@@ -437,7 +435,7 @@ def reference_point(cfg: Mapping) -> np.ndarray:
 
 def frame_structure_from_config(cfg: Mapping) -> Structure:
     """Build a ``kind: frame`` structure (nodes in world coordinates)."""
-    check_keys(cfg, FRAME_KEYS, "structure", _REFUSED_HINT)
+    check_keys(cfg, FRAME_KEYS, "structure")
     nodes_cfg = _mapping(cfg.get("nodes"), "structure.nodes")
     named = [str(n) for n in nodes_cfg]
     pos = [as_float_array(p, f"structure.nodes.{n}", (3,)) for n, p in nodes_cfg.items()]
