@@ -20,6 +20,10 @@ allow_unreachable: false # true: continue past unreachable task samples (the res
 modal:
   n_modes: 6
   max_configs: 100       # configurations analysed, evenly spread over the task (null = every sample)
+  compliance: true       # 6x6 tool compliance per configuration (/modal/compliance)
+  node_modes: false      # mode shapes at every node too (/modal/node_modes)
+  free: false            # free vibration on purpose (no supports; rigid-body modes at 0 Hz)
+  frf: null              # tool receptance, e.g. {f_min: 0, f_max: null, n_frequencies: 200, damping_ratio: 0.02, residual: true}
 
 transient:
   dt: 0.01495            # s, Newmark time step (the study's)

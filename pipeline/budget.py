@@ -102,6 +102,13 @@ def check_budget(plan: "Plan") -> None:
         raise _refuse("Newmark steps (task span / transient.dt)", steps,
                       limits.max_transient_steps, "max_transient_steps")
     gb = memory_estimate_gb(n, plan.robot.n, dofs, steps)
+    if "modal" in plan.stages:
+        modal = plan.options.modal
+        configs = min(n, modal.max_configs or n)
+        per_config = 8 * modal.n_modes * 6 + 8 * 36
+        per_config += 16 * 36 * modal.frf.n_frequencies if modal.frf is not None else 0
+        per_config += 8 * 6 * modal.n_modes * (dofs // 6) if modal.node_modes else 0
+        gb += configs * per_config / 1e9
     if gb > limits.max_memory_gb:
         raise ConfigError(f"estimated memory {gb:.1f} GB ({n:,} samples, {dofs:,} DOF, {steps:,} "
                           f"steps) exceeds limits.max_memory_gb={limits.max_memory_gb}; raise it on "

@@ -10,6 +10,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any, Literal
 
+from .fe.response import FRFOptions
 from .schema import at_least, greater_than
 
 STAGE_ORDER = ("task", "kinematics", "modal", "reduction", "transient", "constrained")
@@ -23,10 +24,18 @@ class ModalOptions:
         n_modes: frequencies per configuration.
         max_configs: configurations analysed, evenly spread over the task's samples
             (null = every sample).
+        compliance: the 6×6 tool compliance per configuration (``/modal/compliance``).
+        node_modes: mode shapes at every node too (``/modal/node_modes``; large).
+        free: free vibration asked for on purpose (no supports; rigid-body modes at 0 Hz).
+        frf: tool receptance settings (``/modal/frf``), null = none.
     """
 
     n_modes: int = field(default=6, metadata=at_least(1))
     max_configs: int | None = field(default=100, metadata=at_least(1))
+    compliance: bool = True
+    node_modes: bool = False
+    free: bool = False
+    frf: FRFOptions | None = None
 
 
 @dataclass(frozen=True)

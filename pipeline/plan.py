@@ -15,6 +15,7 @@ from typing import Any
 
 from .budget import check_budget, precheck
 from .errors import ConfigError, ModelError
+from .fe.stages import check_damping
 from .fe.structure import Structure
 from .ik.tracking import TrackingOptions
 from .options import GROUP_KEYS, STAGE_ORDER, RunOptions
@@ -192,6 +193,22 @@ def _check_transient_span(options: RunOptions, samples: TaskSamples) -> None:
                           "many steps as fit).")
 
 
+def _check_structure(structure: Structure, options: RunOptions,
+                     tracking: TrackingOptions | None, robot: RobotModel) -> None:
+    """Supported, connected, no coincident unmerged nodes, no mechanism — at the first
+    sample's start configuration (the IK seed)."""
+    import numpy as np
+
+    from .fe.check import check_structure
+
+    q = None
+    if structure.robot is not None:
+        q = tracking.seed if tracking is not None and tracking.seed is not None else \
+            np.where(np.isfinite(robot.lower) & np.isfinite(robot.upper),
+                     0.5 * (robot.lower + robot.upper), 0.0)
+    check_structure(structure, q=q, free=options.modal.free)
+
+
 def _check_constraints(options: RunOptions, structure: Structure) -> None:
     """The ``constrained`` stage needs constraint entries that fit the FE model."""
     from .fe.assembly import fe_model
@@ -229,6 +246,7 @@ def make_plan(cfg: Mapping[str, Any]) -> Plan:
     stages = resolve_stages(options, samples, structure is not None, reduction_name)
     if "transient" in stages or "constrained" in stages:
         _check_transient_span(options, samples)
+        check_damping(options.transient.damping)
     if "constrained" in stages:
         _check_constraints(options, structure)
     parts: dict[str, Any] = {}
@@ -247,6 +265,8 @@ def make_plan(cfg: Mapping[str, Any]) -> Plan:
         parts["linsolver"] = instantiate_plugin("linsolver", cfg["linsolver"])
     if "reduction" in stages:
         parts["reductions"] = _reductions(cfg["reduction"], reduction_name)
+    if structure is not None:
+        _check_structure(structure, options, parts.get("tracking"), robot)
     plan = Plan(robot=robot, samples=samples, stages=stages, options=options, choices=choices,
                 structure=structure, **parts)
     check_budget(plan)

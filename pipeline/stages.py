@@ -210,7 +210,8 @@ def _store_reference_fe(plan: Plan, ctx: RunContext, data: ResultData) -> None:
     ctx.fe_reference = fe
 
 
-MODAL_PATHS = ("/modal/frequencies_hz", "/modal/tip", "/modal/q")
+MODAL_PATHS = ("/modal/frequencies_hz", "/modal/tip", "/modal/q", "/modal/modes")
+MODAL_OPTIONAL = ("/modal/compliance", "/modal/node_modes", "/modal/frf", "/modal/frf_hz")
 
 
 def run_modal(plan: Plan, ctx: RunContext, data: ResultData) -> None:
@@ -226,10 +227,14 @@ def run_modal(plan: Plan, ctx: RunContext, data: ResultData) -> None:
             done[0] += increment
             cb(done[0], len(configs)) if cb else None
 
-        res = modal_stage(plan.robot, plan.structure, configs,
-                          n_modes=plan.options.modal.n_modes, progress=step)
+        opts = plan.options.modal
+        res = modal_stage(plan.robot, plan.structure, configs, n_modes=opts.n_modes,
+                          progress=step, compliance=opts.compliance, frf=opts.frf,
+                          node_modes=opts.node_modes, free=opts.free)
     ctx.modal = res
-    bad = np.flatnonzero(~np.all(np.isfinite(res.frequencies_hz) & (res.frequencies_hz > 0), axis=1))
+    f = res.frequencies_hz[:, :min(opts.n_modes, res.n_dof)]  # NaN-padded beyond the DOF
+    ok = np.isfinite(f) & ((f > 0) | opts.free)
+    bad = np.flatnonzero(~np.all(ok, axis=1))
     if bad.size:
         ctx.failures["modal"] = int(bad.size)
         ctx.notes["modal"] = (f"{bad.size} of {len(configs)} configurations have non-finite or "
@@ -238,6 +243,16 @@ def run_modal(plan: Plan, ctx: RunContext, data: ResultData) -> None:
     data.add("/modal/frequencies_hz", res.frequencies_hz, "Hz")
     data.add("/modal/tip", res.tip, "m")
     data.add("/modal/q", configs, "rad|m")
+    for path, value, units in (
+            ("/modal/compliance", res.compliance, "m/N (0-2), rad/(N*m) (3-5), mixed m/(N*m)"),
+            ("/modal/modes", res.modes, "m/sqrt(kg) (0-2), rad/sqrt(kg) (3-5)"),
+            ("/modal/node_modes", res.node_modes, "m/sqrt(kg) (0-2), rad/sqrt(kg) (3-5)"),
+            ("/modal/frf", res.frf, "m/N (0-2), rad/(N*m) (3-5), mixed m/(N*m)"),
+            ("/modal/frf_hz", res.frf_hz, "Hz")):
+        if value is not None:
+            data.add(path, value, units)
+    if res.frf is not None:
+        data.set_attrs("/modal/frf", damping_ratio=res.damping_ratio)
 
 
 def run_reduction(plan: Plan, ctx: RunContext, data: ResultData) -> None:
@@ -362,7 +377,8 @@ STAGES: dict[str, Stage] = {
     "task": Stage("task", run_task, (*TASK_PATHS, "/task/velocity", "/task/acceleration"),
                   ("/task/rotation", "/task/labels")),
     "kinematics": Stage("kinematics", run_kinematics, (*IK_PATHS, POSE_PATH), tuple(RATE_PATHS)),
-    "modal": Stage("modal", run_modal, (*FE_PATHS, *MODAL_PATHS), blocked=_ik_failed),
+    "modal": Stage("modal", run_modal, (*FE_PATHS, *MODAL_PATHS), MODAL_OPTIONAL,
+                   blocked=_ik_failed),
     "reduction": Stage("reduction", run_reduction, ("/reduction/*/n_retained",
                                                     "/reduction/*/frequencies_hz"),
                        FE_PATHS, blocked=_ik_failed),

@@ -83,6 +83,10 @@ CASES = [
     (["structure.materials.steel.E=-1"], REFUSED),
     (["structure.nodes.tip.link=9"], REFUSED),
     (["structure.tip=nowhere"], REFUSED),
+    (["+structure.suports={shoulder: all}"], REFUSED),
+    (["structure.supports=null"], REFUSED),
+    (["+structure.releases={elbow: [rz]}"], REFUSED),
+    (["structure=generated", "structure.joint_stiffness=[1,2]"], REFUSED),
     # stage options and budgets
     (["stages=[]"], REFUSED),
     (["stages=[task,bogus]"], REFUSED),
@@ -101,8 +105,7 @@ CASES = [
 ]
 
 #: cases whose refusal arrives with the structure checks of the fe branch
-PENDING_STRUCTURE = {"structure.materials.steel.E=-1", "transient.damping=[[1,0.02]]",
-                     # LSM takes no extra constraints: the declared ability (ik branch)
+PENDING_STRUCTURE = {  # LSM takes no extra constraints: the declared ability (ik branch)
                      "ik=lsm"}
 
 
