@@ -1,8 +1,12 @@
 """Compiled kinematics of a serial chain read from a Pinocchio model (URDF robots in the IK loop).
 
 The chain is what Pinocchio loaded from the URDF: joint i sits at the fixed placement
-``model.jointPlacements[i]`` in joint i−1 and turns about / slides along a fixed axis of its own
-frame (Pinocchio RX/RY/RZ/PX/PY/PZ joints); link frame i is placed on joint i as in the model.
+``model.jointPlacements[i]`` in joint i−1 and turns about / slides along a fixed unit axis of its
+own frame — any 1-DOF revolute or prismatic joint: RX/RY/RZ/PX/PY/PZ, RevoluteUnaligned and
+PrismaticUnaligned (axes such as (0, −1, 0) or (0.6, 0, 0.8)); continuous joints are loaded as
+revolute ones without limits by :mod:`pipeline.robot.urdf`, fixed joints are folded into the
+placements by Pinocchio. The axis is read from the joint's motion subspace S = [v; ω] (constant
+for these joints). Link frame i is placed on joint i as in the model.
 :func:`chain_arrays` extracts these arrays once; :func:`chain_frames` and
 :func:`chain_point_jacobian` are the compiled forward kinematics and point Jacobians, checked
 against Pinocchio in the tests.
@@ -10,34 +14,61 @@ against Pinocchio in the tests.
 
 from __future__ import annotations
 
+from typing import NamedTuple
+
 import numpy as np
 from numba import njit
 
 from ..robot.dh_numba import joint_column, rigid_mul, transform_point
 from ..robot.model import RobotModel
 
-_AXES = {"RX": (0, "R"), "RY": (1, "R"), "RZ": (2, "R"), "PX": (0, "P"), "PY": (1, "P"),
-         "PZ": (2, "P")}
+
+class ChainArrays(NamedTuple):
+    """A serial chain for the compiled kernels: joint placements (n, 4, 4) in the previous
+    joint, unit axes (n, 3) in the joint frames, prismatic (n,) bool, link frame placements
+    (n+1, 4, 4) on their joints (link 0: in the world)."""
+
+    placements: np.ndarray
+    axes: np.ndarray
+    prismatic: np.ndarray
+    fplace: np.ndarray
 
 
-def chain_arrays(robot: RobotModel) -> tuple | None:
-    """(placements (n, 4, 4), axes (n, 3), prismatic (n,), frame_placements (n+1, 4, 4)) of
-    ``robot``'s Pinocchio model, or None when the model is not a plain serial chain of
-    axis-aligned 1-DOF joints (then the Pinocchio path is used)."""
+def joint_axis(model, data, index: int) -> tuple[np.ndarray, bool] | None:
+    """(unit axis (3,), prismatic) of the 1-DOF joint ``index`` of a Pinocchio model from its
+    motion subspace (``data`` after forwardKinematics), or None for any other joint."""
+    joint = model.joints[index]
+    if joint.nv != 1 or "Mimic" in joint.shortname():
+        return None
+    S = np.asarray(data.joints[index].S, float).reshape(6)
+    v, w = S[:3], S[3:]
+    if np.linalg.norm(w) > 1e-12 and np.linalg.norm(v) < 1e-12:
+        return w / np.linalg.norm(w), False
+    if np.linalg.norm(v) > 1e-12 and np.linalg.norm(w) < 1e-12:
+        return v / np.linalg.norm(v), True
+    return None  # helical and other screw joints
+
+
+def chain_arrays(robot: RobotModel) -> ChainArrays | None:
+    """The :class:`ChainArrays` of ``robot``'s Pinocchio model, or None when the model is not a
+    serial chain of 1-DOF revolute/prismatic joints (then the Pinocchio path is used)."""
+    import pinocchio as pin
+
     model = robot.pin_model
     n = robot.n
-    if model.njoints != n + 1 or any(model.parents[i] != i - 1 for i in range(1, n + 1)):
+    if model.njoints != n + 1 or model.nq != n or \
+            any(model.parents[i] != i - 1 for i in range(1, n + 1)):
         return None
+    data = model.createData()
+    pin.forwardKinematics(model, data, pin.neutral(model))
     placements = np.empty((n, 4, 4))
     axes = np.zeros((n, 3))
     prismatic = np.zeros(n, np.bool_)
     for i in range(n):
-        short = model.joints[i + 1].shortname().removeprefix("JointModel")
-        if short not in _AXES:
+        found = joint_axis(model, data, i + 1)
+        if found is None:
             return None
-        k, kind = _AXES[short]
-        axes[i, k] = 1.0
-        prismatic[i] = kind == "P"
+        axes[i], prismatic[i] = found
         placements[i] = model.jointPlacements[i + 1].homogeneous
     fplace = np.empty((n + 1, 4, 4))
     for i, fid in enumerate(robot.link_frame_ids):
@@ -45,7 +76,7 @@ def chain_arrays(robot: RobotModel) -> tuple | None:
         if frame.parentJoint != i:
             return None
         fplace[i] = frame.placement.homogeneous
-    return placements, axes, prismatic, fplace
+    return ChainArrays(placements, axes, prismatic, fplace)
 
 
 @njit(cache=True)

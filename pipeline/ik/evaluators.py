@@ -1,12 +1,13 @@
 """Kinematics evaluators of the IK problem: task residual, constraints and their Jacobians.
 
 An evaluator is ``evaluate(params, q) -> (F (m,), J_F (m, n), c (p,), J_c (p, n), equality (p,))``
-(see :mod:`pipeline.ik.sla_core`). Two kinds:
+(see :mod:`pipeline.ik.sla_core`). Three kinds, each with its :class:`Kernels` (evaluator, SLA
+loop, LM first phase, restart loop, tracking loop):
 
 - :func:`dh_evaluate` (compiled): DH robots through :mod:`pipeline.robot.dh_numba`, with the
-  packed plane/sphere/linear constraints; its ``params`` tuple comes from :func:`dh_params`.
+  packed plane/sphere/linear constraints; ``params`` is an :class:`EvalParams` with DH arrays.
 - :func:`chain_evaluate` (compiled): URDF robots, through the serial chain Pinocchio loaded
-  (:mod:`pipeline.ik.chain`); ``params`` from :func:`chain_params`.
+  (:mod:`pipeline.ik.chain`); ``params`` an :class:`EvalParams` with chain arrays.
 - :func:`python_evaluate`: any robot through Pinocchio (robots with Python constraint hooks, or
   chains :mod:`pipeline.ik.chain` cannot express); ``params`` is a :class:`PythonParams`.
 
@@ -17,45 +18,67 @@ frame (``tool`` = identity) instead.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 import pinocchio as pin
 from numba import njit
 
-from ..robot.dh_numba import dh_arrays, dh_frames, frames_point_jacobian, rigid_mul
+from ..robot.dh_numba import dh_frames, frames_point_jacobian, rigid_mul
 from ..robot.model import RobotModel
 from .chain import chain_frames, chain_point_jacobian
 from .constraints import LINEAR, ConstraintSet, evaluate_python, geometric_value
+from .global_search import bind, global_loop, lm_phase
 from .sla_core import bind_loop
 from .so3 import task_residual
 
 _LWA = pin.ReferenceFrame.LOCAL_WORLD_ALIGNED
 
 
-def _pack(kinematics: tuple, tool: np.ndarray, p_target: np.ndarray, R_target: np.ndarray,
-          rows: int, cs: ConstraintSet) -> tuple:
-    """The ``params`` tuple of an evaluator: its kinematics arrays, then tool, target, rows and
-    the packed constraints (all arrays contiguous, SI units; the equality flags as float 0/1:
-    bool arrays do not box back reliably)."""
-    return (*kinematics, np.ascontiguousarray(tool, dtype=float),
-            np.ascontiguousarray(p_target, dtype=float), np.ascontiguousarray(R_target, dtype=float),
-            rows, cs.kind, cs.link, np.ascontiguousarray(cs.point), np.ascontiguousarray(cs.vec),
-            cs.scalar, np.ascontiguousarray(cs.linear), cs.equality.astype(np.float64))
+class PackedConstraints(NamedTuple):
+    """The constraint rows of a :class:`~pipeline.ik.constraints.ConstraintSet` for the compiled
+    kernels (contiguous, SI units; the equality flags as float 0/1: bool arrays do not box back
+    reliably)."""
+
+    kind: np.ndarray
+    link: np.ndarray
+    point: np.ndarray
+    vec: np.ndarray
+    scalar: np.ndarray
+    linear: np.ndarray
+    equality: np.ndarray
 
 
-def dh_params(robot: RobotModel, tool: np.ndarray, p_target: np.ndarray, R_target: np.ndarray,
-              rows: int, cs: ConstraintSet) -> tuple:
-    """The ``params`` tuple of :func:`dh_evaluate`: (modified, table, prismatic, base, tool,
-    p_t, R_t, rows, kind, link, point, vec, scalar, linear, equality)."""
-    return _pack(dh_arrays(robot), tool, p_target, R_target, rows, cs)
+class EvalParams(NamedTuple):
+    """The ``params`` of the compiled evaluators: kinematics arrays (:class:`DHArrays` for
+    :func:`dh_evaluate`, :class:`~pipeline.ik.chain.ChainArrays` for :func:`chain_evaluate`),
+    tool (4, 4) in the last link frame, target position (3,) m and rotation (3, 3), task rows
+    (1 position, 2 orientation, 3 both) and the packed constraints."""
+
+    kin: tuple
+    tool: np.ndarray
+    p_target: np.ndarray
+    R_target: np.ndarray
+    rows: int
+    cons: PackedConstraints
 
 
-def chain_params(arrays: tuple, tool: np.ndarray, p_target: np.ndarray, R_target: np.ndarray,
-                 rows: int, cs: ConstraintSet) -> tuple:
-    """The ``params`` tuple of :func:`chain_evaluate` from :func:`pipeline.ik.chain.chain_arrays`:
-    (placements, axes, prismatic, fplace, tool, p_t, R_t, rows, kind, …, equality)."""
-    return _pack(arrays, tool, p_target, R_target, rows, cs)
+def pack_constraints(cs: ConstraintSet) -> PackedConstraints:
+    """The :class:`PackedConstraints` of ``cs``."""
+    return PackedConstraints(cs.kind, cs.link, np.ascontiguousarray(cs.point),
+                             np.ascontiguousarray(cs.vec), cs.scalar,
+                             np.ascontiguousarray(cs.linear), cs.equality.astype(np.float64))
+
+
+def eval_params(kinematics: tuple, tool: np.ndarray, p_target: np.ndarray,
+                R_target: np.ndarray, rows: int, cs: ConstraintSet) -> EvalParams:
+    """The :class:`EvalParams` of a compiled evaluator (``kinematics``: :class:`DHArrays` or
+    :class:`~pipeline.ik.chain.ChainArrays`)."""
+    return EvalParams(kinematics, np.ascontiguousarray(tool, dtype=float),
+                      np.ascontiguousarray(p_target, dtype=float),
+                      np.ascontiguousarray(R_target, dtype=float), int(rows), pack_constraints(cs))
 
 
 @njit(cache=True)
@@ -81,9 +104,10 @@ def _rows(link_pose, tool, jac, q, p_t, R_t, rows, kind, vec, scalar, linear, po
 
 @njit(cache=True)
 def dh_evaluate(params, q):
-    """Compiled evaluator of a DH robot (``params`` from :func:`dh_params`)."""
-    (modified, table, prismatic, base, tool, p_t, R_t, rows,
-     kind, link, point, vec, scalar, linear, equality) = params
+    """Compiled evaluator of a DH robot (``params``: :class:`EvalParams` with DH arrays)."""
+    modified, table, prismatic, base = params.kin
+    tool, p_t, R_t, rows = params.tool, params.p_target, params.R_target, params.rows
+    kind, link, point, vec, scalar, linear, equality = params.cons
     n = table.shape[0]
     frames = dh_frames(modified, table, prismatic, base, q)
     _, jac = frames_point_jacobian(frames, modified, prismatic, n, tool[:3, 3].copy(), 6)
@@ -100,10 +124,11 @@ def dh_evaluate(params, q):
 
 @njit(cache=True)
 def chain_evaluate(params, q):
-    """Compiled evaluator of a serial chain from a Pinocchio model (``params`` from
-    :func:`chain_params`)."""
-    (placements, axes, prismatic, fplace, tool, p_t, R_t, rows,
-     kind, link, point, vec, scalar, linear, equality) = params
+    """Compiled evaluator of a serial chain from a Pinocchio model (``params``:
+    :class:`EvalParams` with chain arrays)."""
+    placements, axes, prismatic, fplace = params.kin
+    tool, p_t, R_t, rows = params.tool, params.p_target, params.R_target, params.rows
+    kind, link, point, vec, scalar, linear, equality = params.cons
     n = q.shape[0]
     joints, links = chain_frames(placements, axes, prismatic, fplace, q)
     _, jac = chain_point_jacobian(joints, axes, prismatic, links, n, tool[:3, 3].copy(), 6)
@@ -126,17 +151,35 @@ sla_solve_chain = njit(cache=True)(bind_loop(chain_evaluate, "sla_solve_chain"))
 sla_solve_dh = njit(cache=True)(bind_loop(dh_evaluate, "sla_solve_dh"))
 
 
-@njit(cache=True)
-def sla_track_dh(static, positions, rotations, rows, cons, q_start, q_prev, lower, upper, active,
-                 weights, opts):
-    """SLA along a sequence of targets in one compiled call (tracking of a DH robot).
+def _bind_global(evaluator, sla_solve, suffix: str, compile_: bool):
+    """(lm_phase, global_loop) of :mod:`pipeline.ik.global_search` bound to ``evaluator``."""
+    wrap = njit(cache=True) if compile_ else (lambda f: f)
+    lm = wrap(bind(lm_phase, f"lm_phase_{suffix}", evaluate=evaluator))
+    glob = wrap(bind(global_loop, f"global_solve_{suffix}", evaluate=evaluator,
+                     sla_solve=sla_solve, lm_phase=lm))
+    return lm, glob
+
+
+#: LM first phase and the restart loop (cold-start SLA), compiled per evaluator
+lm_phase_dh, global_solve_dh = _bind_global(dh_evaluate, sla_solve_dh, "dh", True)
+lm_phase_chain, global_solve_chain = _bind_global(chain_evaluate, sla_solve_chain, "chain", True)
+
+
+def sla_track(params, positions, rotations, q_start, q_prev, lower, upper, active, weights,
+              opts, gopts, starts):
+    """SLA along a sequence of targets in one compiled call (tracking).
+
+    ``search`` (the restart loop of :mod:`pipeline.ik.global_search`) is a global of the
+    function: use a copy bound to one evaluator (:func:`sla_track_dh`, :func:`sla_track_chain`).
 
     Args:
-        static: (modified, table, prismatic, base, tool) of :func:`dh_params`.
-        positions: (N, 3), rotations: (N, 3, 3) targets. rows: task rows (1 or 3).
-        cons: the constraint arrays (kind, link, point, vec, scalar, linear, equality).
+        params: :class:`EvalParams` of the first target (its kinematics, tool, rows and
+            constraints are used for every target).
+        positions: (N, 3), rotations: (N, 3, 3) targets.
         q_start, q_prev: (n,) start and movement reference of the first target; each later
             target starts from (and refers to) the last converged solution.
+        opts, gopts: options of the SLA and restart loops; starts: starts per target (1 = the
+            local solve only, with ``gopts[FAR]`` = inf).
 
     Returns:
         (Q (N, n), status (N,), iterations (N,), θ (N,), violation (N,)).
@@ -151,11 +194,10 @@ def sla_track_dh(static, positions, rotations, rows, cons, q_start, q_prev, lowe
     qs = q_start.copy()
     qp = q_prev.copy()
     for k in range(N):
-        params = (static[0], static[1], static[2], static[3], static[4],
-                  np.ascontiguousarray(positions[k]), np.ascontiguousarray(rotations[k]), rows,
-                  cons[0], cons[1], cons[2], cons[3], cons[4], cons[5], cons[6])
-        q, st, it, th, vi, _ = sla_solve_dh(params, qs, qp, lower, upper, active, weights, rows,
-                                            opts)
+        pk = EvalParams(params.kin, params.tool, np.ascontiguousarray(positions[k]),
+                        np.ascontiguousarray(rotations[k]), params.rows, params.cons)
+        q, st, it, th, vi, _ = search(pk, qs, qp, lower, upper, active, weights, params.rows,
+                                      opts, gopts, 0, starts)
         Q[k] = q
         status[k] = st
         iters[k] = it
@@ -165,6 +207,30 @@ def sla_track_dh(static, positions, rotations, rows, cons, q_start, q_prev, lowe
             qs = q.copy()
             qp = q.copy()
     return Q, status, iters, theta, viol
+
+
+search = None  # the restart loop of sla_track; bound per copy
+
+#: compiled tracking on the DH and serial-chain evaluators
+sla_track_dh = njit(cache=True)(bind(sla_track, "sla_track_dh", search=global_solve_dh))
+sla_track_chain = njit(cache=True)(bind(sla_track, "sla_track_chain", search=global_solve_chain))
+
+
+class Kernels(NamedTuple):
+    """The functions of one kind of evaluator: ``evaluate(params, q)``, the SLA loop, the LM
+    first phase, the restart loop of :mod:`pipeline.ik.global_search` and the tracking loop
+    (None where there is no compiled one)."""
+
+    evaluate: Callable
+    sla: Callable
+    lm: Callable
+    search: Callable
+    track: Callable | None
+
+
+DH_KERNELS = Kernels(dh_evaluate, sla_solve_dh, lm_phase_dh, global_solve_dh, sla_track_dh)
+CHAIN_KERNELS = Kernels(chain_evaluate, sla_solve_chain, lm_phase_chain, global_solve_chain,
+                        sla_track_chain)
 
 
 @dataclass
@@ -222,3 +288,7 @@ def python_evaluate(params: PythonParams, q: np.ndarray):
 
 #: the SLA loop in plain Python on :func:`python_evaluate` (Pinocchio, constraint hooks)
 sla_solve_python = bind_loop(python_evaluate, "sla_solve_python")
+lm_phase_python, global_solve_python = _bind_global(python_evaluate, sla_solve_python, "python",
+                                                    False)
+PYTHON_KERNELS = Kernels(python_evaluate, sla_solve_python, lm_phase_python, global_solve_python,
+                         None)

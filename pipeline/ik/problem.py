@@ -18,9 +18,9 @@ from ..protocols import IKResult, PoseTarget
 from ..robot.dh_numba import dh_arrays, dh_frames, frames_point_jacobian
 from ..robot.model import RobotModel
 from .constraints import ConstraintSet, empty_constraints
-from .chain import chain_arrays
-from .evaluators import (PythonParams, chain_evaluate, chain_params, dh_evaluate, dh_params,
-                         python_evaluate, sla_solve_chain, sla_solve_dh, sla_solve_python)
+from .data import IKData, ik_data
+from .evaluators import (CHAIN_KERNELS, DH_KERNELS, PYTHON_KERNELS, Kernels, PythonParams,
+                         eval_params)
 
 
 @dataclass
@@ -32,6 +32,7 @@ class IKProblem:
         rows: 1 position only, 3 position and orientation.
         constraints: extra constraints. q_start: (n,) start inside the limits; q_prev: (n,)
         minimum-movement reference. notes: remarks for the result message (e.g. clipped seed).
+        data: the robot's :class:`~pipeline.ik.data.IKData`.
     """
 
     robot: RobotModel
@@ -42,59 +43,44 @@ class IKProblem:
     q_start: np.ndarray
     q_prev: np.ndarray
     notes: list[str] = field(default_factory=list)
+    data: IKData | None = None
 
-    def evaluator(self, tool: np.ndarray | None = None, rows: int | None = None,
-                  p_target: np.ndarray | None = None, R_target: np.ndarray | None = None):
-        """(evaluate, params, sla_solve) for this problem: the evaluator, its data and the SLA
-        loop bound to it (compiled for DH robots and plain serial URDF chains without Python
-        hooks, Pinocchio otherwise). Arguments override the task point (``tool``, default the
-        robot's), rows and target."""
+    def __post_init__(self) -> None:
+        if self.data is None or self.data.robot is not self.robot:
+            self.data = ik_data(self.robot)
+
+    def kernels(self, tool: np.ndarray | None = None, rows: int | None = None,
+                p_target: np.ndarray | None = None, R_target: np.ndarray | None = None
+                ) -> tuple[Kernels, object]:
+        """(kernels, params) of this problem: compiled for DH robots and serial URDF chains
+        without Python hooks, Pinocchio otherwise. Arguments override the task point (``tool``,
+        default the robot's), rows and target."""
         robot = self.robot
         tool = robot.tool if tool is None else tool
         rows = self.rows if rows is None else rows
         p_t = self.p_target if p_target is None else p_target
         R_t = self.R_target if R_target is None else R_target
         cs = self.constraints
+        data = self.data
         if not cs.hooks:
-            if robot.dh is not None:
-                return dh_evaluate, dh_params(robot, tool, p_t, R_t, rows, cs), sla_solve_dh
-            arrays = _chain(robot)
-            if arrays is not None:
-                return (chain_evaluate, chain_params(arrays, tool, p_t, R_t, rows, cs),
-                        sla_solve_chain)
-        data = _pin_data(robot)
-        return (python_evaluate, PythonParams(robot, data, tool, p_t, R_t, rows, cs),
-                sla_solve_python)
+            if data.dh is not None:
+                return DH_KERNELS, eval_params(data.dh, tool, p_t, R_t, rows, cs)
+            if data.chain is not None:
+                return CHAIN_KERNELS, eval_params(data.chain, tool, p_t, R_t, rows, cs)
+        return PYTHON_KERNELS, PythonParams(robot, data.pin_data, tool, p_t, R_t, rows, cs)
 
-
-_CHAINS: dict[int, tuple] = {}
-
-
-def _chain(robot: RobotModel):
-    """The compiled-chain arrays of a URDF robot (cached), or None."""
-    hit = _CHAINS.get(id(robot))
-    if hit is None or hit[0] is not robot:
-        hit = (robot, chain_arrays(robot))
-        _CHAINS[id(robot)] = hit
-    return hit[1]
-
-
-_DATA: dict[int, tuple[RobotModel, object]] = {}
-
-
-def _pin_data(robot: RobotModel):
-    """A Pinocchio data object per robot, reused between solves (single-threaded use)."""
-    hit = _DATA.get(id(robot))
-    if hit is None or hit[0] is not robot:
-        hit = (robot, robot.pin_model.createData())
-        _DATA[id(robot)] = hit
-    return hit[1]
+    def evaluator(self, tool: np.ndarray | None = None, rows: int | None = None,
+                  p_target: np.ndarray | None = None, R_target: np.ndarray | None = None):
+        """(evaluate, params, sla_solve) of :meth:`kernels` (same arguments)."""
+        kern, params = self.kernels(tool, rows, p_target, R_target)
+        return kern.evaluate, params, kern.sla
 
 
 def make_problem(robot: RobotModel, target: PoseTarget, q_start: np.ndarray,
                  q_previous: np.ndarray | None, constraints: ConstraintSet | None,
-                 orientation: bool = True) -> IKProblem:
-    """Prepare a solve; ``orientation=False`` ignores a target rotation (position only)."""
+                 orientation: bool = True, data: IKData | None = None) -> IKProblem:
+    """Prepare a solve; ``orientation=False`` ignores a target rotation (position only);
+    ``data``: the robot's IK data (built here when None)."""
     q0 = np.asarray(q_start, dtype=float).reshape(robot.n)
     notes = []
     q_clip = np.minimum(np.maximum(q0, robot.lower), robot.upper)
@@ -108,32 +94,27 @@ def make_problem(robot: RobotModel, target: PoseTarget, q_start: np.ndarray,
     return IKProblem(robot=robot, p_target=np.asarray(target.position, dtype=float).reshape(3),
                      R_target=np.ascontiguousarray(R_t), rows=3 if with_rot else 1,
                      constraints=constraints or empty_constraints(robot.n), q_start=q_clip,
-                     q_prev=prev, notes=notes)
+                     q_prev=prev, notes=notes, data=data)
 
 
-_POSITION_JOINTS: dict[int, tuple[RobotModel, int]] = {}
-
-
-def position_joints(robot: RobotModel) -> int:
+def find_position_joints(data: IKData) -> int:
     """Number k of leading joints that place the last link frame's origin (the wrist centre of
     a spherical wrist): the origin does not move with joints k+1…n. Found numerically from the
-    Jacobian at a few configurations inside the limits (n when no such k < n exists)."""
-    hit = _POSITION_JOINTS.get(id(robot))
-    if hit is not None and hit[0] is robot:
-        return hit[1]
+    Jacobian at a few configurations inside the limits (n when no such k < n exists); use
+    :meth:`IKData.position_joints` (computed once per robot)."""
+    robot = data.robot
     rng = np.random.default_rng(0)
     lo, hi = np.maximum(robot.lower, -np.pi), np.minimum(robot.upper, np.pi)
     moves = np.zeros(robot.n, bool)
     tool = np.eye(4)
     for _ in range(5):
         q = rng.uniform(lo, hi)
-        prob = IKProblem(robot, np.zeros(3), np.eye(3), 1, empty_constraints(robot.n), q, q)
+        prob = IKProblem(robot, np.zeros(3), np.eye(3), 1, empty_constraints(robot.n), q, q,
+                         data=data)
         evaluate, params, _ = prob.evaluator(tool=tool)
         _, J, *_ = evaluate(params, q)
         moves |= np.linalg.norm(J, axis=0) > 1e-9
-    k = int(np.max(np.flatnonzero(moves))) + 1 if moves.any() else robot.n
-    _POSITION_JOINTS[id(robot)] = (robot, k)
-    return k
+    return int(np.max(np.flatnonzero(moves))) + 1 if moves.any() else robot.n
 
 
 def wrist_targets(problem: IKProblem) -> tuple[np.ndarray, np.ndarray]:

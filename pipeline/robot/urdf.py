@@ -7,7 +7,12 @@ is downloaded at run time.
 
 The chain is the set of joints that move ``robot.tool_frame`` (default: the model's last frame);
 every other joint (grippers, fingers) is locked at its neutral value with
-``pinocchio.buildReducedModel``. Only 1-DOF revolute and prismatic joints are accepted.
+``pinocchio.buildReducedModel``. Chain joints: revolute and prismatic joints about any axis
+(Pinocchio's RX…PZ, RevoluteUnaligned, PrismaticUnaligned) and continuous joints, which
+Pinocchio loads as unbounded (cos, sin) joints (RUBX/RUBY/RUBZ, RevoluteUnboundedUnaligned) and
+which are rebuilt here as revolute joints without position limits (one coordinate per joint);
+fixed joints are folded into the placements by Pinocchio; mimic joints and multi-DOF joints in
+the chain are refused with a ModelError.
 """
 
 from __future__ import annotations
@@ -61,15 +66,66 @@ def resolve_urdf(source: str) -> Path:
 
 _TYPE_OF = {"RX": "R", "RY": "R", "RZ": "R", "RevoluteUnaligned": "R",
             "PX": "P", "PY": "P", "PZ": "P", "PrismaticUnaligned": "P"}
+_UNBOUNDED = ("RUBX", "RUBY", "RUBZ", "RevoluteUnboundedUnaligned")
 
 
 def _joint_type(joint_model: Any, name: str) -> str:
     short = joint_model.shortname().removeprefix("JointModel")
     if short not in _TYPE_OF:
-        raise ModelError(f"URDF joint {name!r} is of type {short}; flexarm supports 1-DOF revolute "
-                         "and prismatic joints only (use a revolute joint with limits instead of "
-                         "a continuous one).")
+        raise ModelError(f"URDF joint {name!r} is of type {short}; flexarm supports 1-DOF "
+                         "revolute, prismatic and continuous joints in the chain.")
     return _TYPE_OF[short]
+
+
+def _mimic_joints(path: Path) -> set[str]:
+    """Names of the joints of the URDF file with a <mimic> element."""
+    import xml.etree.ElementTree as ET
+
+    try:
+        root = ET.parse(path).getroot()
+    except ET.ParseError:
+        return set()
+    return {j.get("name") for j in root.iter("joint") if j.find("mimic") is not None}
+
+
+def _revolute_model(axis: np.ndarray) -> Any:
+    """A bounded revolute joint model about ``axis`` (unit, joint frame)."""
+    for k, cls in enumerate((pin.JointModelRX, pin.JointModelRY, pin.JointModelRZ)):
+        if np.allclose(axis, np.eye(3)[k], atol=1e-12):
+            return cls()
+    return pin.JointModelRevoluteUnaligned(np.asarray(axis, float))
+
+
+def bounded_model(model: Any) -> Any:
+    """``model`` with its unbounded (continuous) revolute joints replaced by revolute joints
+    about the same axis without position limits (±inf), so that every joint has one
+    coordinate; placements, inertias, limits and frames are kept. The model itself when it has
+    no such joint."""
+    shorts = [model.joints[j].shortname().removeprefix("JointModel")
+              for j in range(1, model.njoints)]
+    if not any(s in _UNBOUNDED for s in shorts):
+        return model
+    data = model.createData()
+    pin.forwardKinematics(model, data, pin.neutral(model))
+    new = pin.Model()
+    new.name = model.name
+    new.gravity = model.gravity
+    for j in range(1, model.njoints):
+        jm = model.joints[j]
+        lo = model.lowerPositionLimit[jm.idx_q:jm.idx_q + jm.nq]
+        hi = model.upperPositionLimit[jm.idx_q:jm.idx_q + jm.nq]
+        if shorts[j - 1] in _UNBOUNDED:
+            axis = np.asarray(data.joints[j].S, float).reshape(6)[3:]
+            jm = _revolute_model(axis / np.linalg.norm(axis))
+            lo, hi = np.array([-np.inf]), np.array([np.inf])
+        v = slice(model.joints[j].idx_v, model.joints[j].idx_v + model.joints[j].nv)
+        jid = new.addJoint(model.parents[j], jm, model.jointPlacements[j], model.names[j],
+                           model.effortLimit[v], model.velocityLimit[v], lo, hi)
+        new.appendBodyToJoint(jid, model.inertias[j], pin.SE3.Identity())
+    for f in list(model.frames)[1:]:
+        new.addFrame(pin.Frame(f.name, f.parentJoint, f.parentFrame, f.placement, f.type,
+                               f.inertia), False)
+    return new
 
 
 def urdf_robot_from_config(cfg: Mapping[str, Any]) -> RobotModel:
@@ -89,6 +145,12 @@ def urdf_robot_from_config(cfg: Mapping[str, Any]) -> RobotModel:
     chain = set(full.supports[tool_frame.parentJoint]) - {0}
     locked = [j for j in range(1, full.njoints) if j not in chain]
     model = pin.buildReducedModel(full, locked, pin.neutral(full)) if locked else full
+    mimic = sorted(_mimic_joints(path) & set(model.names[1:]))
+    if mimic:
+        raise ModelError(f"URDF {path.name}: mimic joint(s) {', '.join(mimic)} move "
+                         f"robot.tool_frame {tool_name!r}; flexarm needs independent chain "
+                         "joints (choose a tool_frame before them, or remove the <mimic>).")
+    model = bounded_model(model)
     names = tuple(model.names[1:])
     types = "".join(_joint_type(model.joints[j], names[j - 1]) for j in range(1, model.njoints))
     if model.nq != len(types):

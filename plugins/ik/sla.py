@@ -16,14 +16,15 @@ centre, then the wrist joints for the orientation); otherwise all joints are sol
 from __future__ import annotations
 
 from collections.abc import Sequence
+import time
 from dataclasses import dataclass
 
 import numpy as np
 
 from flexarm.pipeline.ik.plugin_base import IKPlugin
-from flexarm.pipeline.ik.problem import (IKProblem, finish, inside_limits, make_result, position_joints,
-                                 wrist_targets)
-from flexarm.pipeline.ik.evaluators import sla_track_dh
+from flexarm.pipeline.ik.problem import IKProblem, finish, inside_limits, make_result, wrist_targets
+from flexarm.pipeline.ik.data import IKData
+from flexarm.pipeline.ik.global_search import FAR, global_options
 from flexarm.pipeline.ik.sla_core import CONVERGED, MAX_ITER, STALLED, sla_options
 from flexarm.pipeline.protocols import IKResult, PoseTarget
 from flexarm.pipeline.robot.model import RobotModel
@@ -84,59 +85,118 @@ class SLA(IKPlugin):
         return hit
 
     def _run(self, problem: IKProblem, q: np.ndarray, active: np.ndarray, **override):
-        _, params, loop = problem.evaluator(**override)
+        kern, params = problem.kernels(**override)
         robot = problem.robot
         rows = override.get("rows", problem.rows)
-        return loop(params, q, problem.q_prev, robot.lower, robot.upper, active,
-                    self._joint_arrays(robot.n)[1], rows, self._options())
+        return kern.sla(params, q, problem.q_prev, robot.lower, robot.upper, active,
+                        self._joint_arrays(robot.n)[1], rows, self._options())
+
+    def _global_options(self) -> np.ndarray:
+        """The restart loop's options vector (no LM first phase from the caller's start without
+        restarts: then the loop is the plain local SLA solve)."""
+        key = ("global", int(self.restarts) > 0, int(self.restart_seed))
+        opts = self._cache.get(key)
+        if opts is None:
+            opts = global_options(seed=int(self.restart_seed))
+            if int(self.restarts) <= 0:
+                opts[FAR] = np.inf
+            self._cache[key] = opts
+        return opts
+
+    def _search(self, problem: IKProblem):
+        """The cold-start strategy (``restarts`` > 0): the compiled restart loop of
+        :mod:`pipeline.ik.global_search` (LM first phase from far starts, then SLA), in chunks
+        of starts while ``time_budget_s`` lasts. Returns the loop's outputs and the number of
+        starts tried."""
+        kern, params = problem.kernels()
+        robot = problem.robot
+        joints, w = self._joint_arrays(robot.n)
+        gopts = self._global_options()
+        total = int(self.restarts) + 1
+        budget = self.time_budget_s
+        chunk = total if budget is None else min(total, 9)
+        t_end = np.inf if budget is None else time.perf_counter() + float(budget)
+        first, its, best = 0, 0, None
+        while first < total:
+            out = kern.search(params, problem.q_start, problem.q_prev, robot.lower, robot.upper,
+                              joints, w, problem.rows, self._options(), gopts, first,
+                              min(chunk, total - first))
+            its += out[2]
+            first += min(chunk, total - first)
+            if best is None or out[1] == CONVERGED or out[3] + out[4] < best[3] + best[4]:
+                best = out
+            if out[1] == CONVERGED or time.perf_counter() > t_end:
+                break
+            chunk = 8
+        return best, its, first
+
+    def _decoupled(self, problem: IKProblem) -> IKResult:
+        """The spherical-wrist two-step solution from ``problem.q_start``."""
+        n = problem.robot.n
+        k = int(self.position_joints or problem.data.position_joints())
+        arm, wrist = np.arange(k), np.arange(k, n)
+        if problem.rows == 3 and k < n:
+            p_wc, R_n = wrist_targets(problem)
+            q, status, it, *_ = self._run(problem, problem.q_start, arm, tool=np.eye(4),
+                                          rows=1, p_target=p_wc)
+            it_total = it
+            if status == CONVERGED:
+                q, status, it, *_ = self._run(problem, q, wrist, tool=np.eye(4), rows=2,
+                                              R_target=R_n)
+                it_total += it
+        else:
+            q, status, it_total, *_ = self._run(problem, problem.q_start, arm)
+        return finish(problem, q, it_total, status == CONVERGED, _STATUS_TEXT[int(status)],
+                      float(self.tol))
 
     def solve(self, robot: RobotModel, target: PoseTarget, q_start: np.ndarray,
-              q_previous: np.ndarray | None = None) -> IKResult:
-        problem = self.problem(robot, target, q_start, q_previous)
+              q_previous: np.ndarray | None = None, data: IKData | None = None) -> IKResult:
+        problem = self.problem(robot, target, q_start, q_previous, data)
         n = robot.n
         if self.decoupled:
-            k = int(self.position_joints or position_joints(robot))
-            arm, wrist = np.arange(k), np.arange(k, n)
-            if problem.rows == 3 and k < n:
-                p_wc, R_n = wrist_targets(problem)
-                q, status, it, *_ = self._run(problem, problem.q_start, arm, tool=np.eye(4),
-                                              rows=1, p_target=p_wc)
-                it_total = it
-                if status == CONVERGED:
-                    q, status, it, *_ = self._run(problem, q, wrist, tool=np.eye(4), rows=2,
-                                                  R_target=R_n)
-                    it_total += it
-            else:
-                q, status, it_total, *_ = self._run(problem, problem.q_start, arm)
+            return self.with_restarts(
+                lambda start: self._decoupled(self.problem(robot, target, start, problem.q_prev,
+                                                           problem.data)),
+                robot, self._decoupled(problem))
+        if int(self.restarts) > 0:
+            (q, status, _, theta, viol, start), it_total, tried = self._search(problem)
+            notes = list(problem.notes)
+            if status != CONVERGED:
+                notes.append(f"best of {tried} start(s) inside the limits "
+                             f"(the start and {tried - 1} restart(s))")
+            elif start > 0:
+                notes.append(f"solved from restart {start}")
         else:
             # all joints on the real task: the loop's own final residual is the check
             q, status, it_total, theta, viol, _ = self._run(problem, problem.q_start,
                                                             self._joint_arrays(n)[0])
-            inside = inside_limits(q, robot.lower, robot.upper, 1e-12)
-            return make_result(q, theta, viol, inside, it_total, status == CONVERGED,
-                               _STATUS_TEXT[int(status)], float(self.tol), problem.notes)
-        return finish(problem, q, it_total, status == CONVERGED, _STATUS_TEXT[int(status)],
-                      float(self.tol))
+            notes = problem.notes
+        inside = inside_limits(q, robot.lower, robot.upper, 1e-12)
+        return make_result(q, theta, viol, inside, it_total, status == CONVERGED,
+                           _STATUS_TEXT[int(status)], float(self.tol), notes)
 
     def solve_sequence(self, robot: RobotModel, samples: TaskSamples, first: int,
-                       q_start: np.ndarray) -> list[IKResult] | None:
+                       q_start: np.ndarray, data: IKData | None = None) -> list[IKResult] | None:
         """Samples ``first``… of a task in one compiled call (each from the last converged
-        solution, the first from ``q_start``), or None when this solver/robot needs the
-        per-sample path (URDF robots, Python hooks, the decoupled solution)."""
+        solution, the first from ``q_start``; with ``restarts`` > 0 a failing sample is
+        restarted as in :meth:`solve`, without the time budget), or None when this solver/robot
+        needs the per-sample path (Python hooks, the decoupled solution, chains the compiled
+        kinematics cannot express)."""
         cs = self.constraint_set(robot)
-        if robot.dh is None or self.decoupled or (cs is not None and cs.hooks):
+        if self.decoupled or (cs is not None and cs.hooks):
             return None
-        problem = self.problem(robot, samples.target(first), q_start)
-        _, params, _ = problem.evaluator()
+        problem = self.problem(robot, samples.target(first), q_start, None, data)
+        kern, params = problem.kernels()
+        if kern.track is None:
+            return None
         N = len(samples) - first
-        rows = params[7]
-        rot = samples.rotation[first:] if samples.rotation is not None and rows == 3 else \
-            np.broadcast_to(np.eye(3), (N, 3, 3))
+        rot = samples.rotation[first:] if samples.rotation is not None and params.rows == 3 \
+            else np.broadcast_to(np.eye(3), (N, 3, 3))
         joints, w = self._joint_arrays(robot.n)
-        Q, status, iters, theta, viol = sla_track_dh(
-            params[:5], np.ascontiguousarray(samples.position[first:]), np.ascontiguousarray(rot),
-            rows, params[8:], problem.q_start, problem.q_start, robot.lower, robot.upper,
-            joints, w, self._options())
+        Q, status, iters, theta, viol = kern.track(
+            params, np.ascontiguousarray(samples.position[first:]), np.ascontiguousarray(rot),
+            problem.q_start, problem.q_start, robot.lower, robot.upper, joints, w,
+            self._options(), self._global_options(), int(self.restarts) + 1)
         tol = float(self.tol)
         inside = np.all((Q >= robot.lower - 1e-12) & (Q <= robot.upper + 1e-12), axis=1)
         # plain Python scalars: no NumPy scalar conversions per sample

@@ -1,0 +1,256 @@
+"""Cold-start (global) position IK: a damped least-squares first phase and well-spread restarts.
+
+Far from the target the SLA iteration of :mod:`pipeline.ik.sla_core` is a poor first phase: its
+elastic LP minimises the ℓ₁ norm of the linearised residual inside a box of move limits, and
+its filter asks every step for a 10⁻⁴ *relative* decrease of the merit. From a random start
+(full pose, rotation errors of 90–180°) the iterate lands on a point where the ℓ₁ model of the
+box offers less than that decrease — a non-smooth stationary point of ‖F‖₁ or a shallow
+valley — the move limit is quartered until it falls below its minimum and the solve ends
+"stalled". A Levenberg–Marquardt step (damped Gauss–Newton on ½‖F‖², damping λ = w·½‖F‖²)
+descends the smooth least-squares merit instead and reaches the basin of a solution from far
+more starts; near it the damping vanishes and SLA takes over for the exact, limit- and
+constraint-respecting finish (minimum movement, extra constraints).
+
+:func:`global_loop` (written once, bound per evaluator with :func:`bind`) tries the starts in
+order and stops at the first converged one:
+
+- start 0 is the caller's start (when tracking: the previous solution); if its residual is
+  below ``far`` it goes straight to SLA (the local solve of :func:`sla_loop`, unchanged);
+- every other start is the next point of a scrambled Halton sequence inside the limits
+  (deterministic given ``seed``; an unlimited side spans 2π from the other, or [−π, π]);
+- from a far start, LM steps clipped into the joint limits run until the residual is below
+  ``switch`` (then SLA), for at most ``lm_iters`` steps, or until the damping blows up.
+
+The best iterate (lowest residual + violation) is returned when no start converges.
+"""
+
+from __future__ import annotations
+
+import types
+
+import numpy as np
+from numba import njit
+
+from .sla_core import CONVERGED, MAX_ITERS, MAX_PERTURB, STALLED, task_norm, violation
+
+# indices of the global-search options vector
+(FAR, SWITCH, LM_ITERS, SHIFT_SEED, FINISH_PERTURB, FINISH_ITERS, MOVE_FROM_START, DAMPING,
+ PROGRESS_ITERS) = range(9)
+
+_PRIMES = np.array([2, 3, 5, 7, 11, 13, 17, 19, 23, 29, 31, 37, 41, 43, 47, 53, 59, 61, 67, 71,
+                    73, 79, 83, 89, 97, 101, 103, 107, 109, 113], dtype=np.int64)
+
+
+def global_options(far: float = 1e-2, switch: float = 1e-3, lm_iters: int = 40,
+                   seed: int = 0, finish_perturb: int = 1, finish_iters: int = 200,
+                   move_from_start: bool = True, damping: float = 0.1,
+                   progress_iters: int = 8) -> np.ndarray:
+    """The options vector of :func:`global_loop`.
+
+    Args:
+        far: residual (m / rad) of the caller's start above which it gets the LM first phase.
+        switch: residual below which LM hands over to SLA.
+        lm_iters: LM steps per start.
+        seed: scrambling of the Halton sequence (a non-negative integer).
+        finish_perturb, finish_iters: the SLA loop's restarts (perturbations) and iterations
+            after an LM phase (a start that does not converge soon is left for the next one).
+        move_from_start: minimum movement after an LM phase refers to the caller's reference
+            (true) or to the LM solution (false: any solution of the branch found).
+        damping: initial weight w of the LM damping λ = w·½‖F‖².
+        progress_iters: an LM phase that has not reduced the residual tenfold after this many
+            steps is abandoned (a local minimum or a long valley: the next start is cheaper).
+    """
+    return np.array([far, switch, lm_iters, seed, finish_perturb, finish_iters,
+                     float(move_from_start), damping, progress_iters], dtype=float)
+
+
+@njit(cache=True)
+def halton_start(index, lower, upper, seed, out):
+    """Point ``index`` ≥ 1 of the Halton sequence (bases 2, 3, 5, …), shifted modulo 1 by a
+    seed-dependent vector (Cranley–Patterson rotation; none for seed 0), mapped into the
+    middle 96 % of [lower, upper] (an unlimited side: 2π from the other, or ±π) and written to ``out`` (n,)."""
+    n = lower.shape[0]
+    state = np.uint64(seed) * np.uint64(6364136223846793005) + np.uint64(1442695040888963407)
+    for j in range(n):
+        base = _PRIMES[j % _PRIMES.shape[0]]
+        f = 1.0
+        r = 0.0
+        i = index
+        while i > 0:
+            f /= base
+            r += f * (i % base)
+            i //= base
+        state = state * np.uint64(6364136223846793005) + np.uint64(1442695040888963407)
+        shift = float(state >> np.uint64(11)) / 9007199254740992.0 if seed != 0 else 0.0
+        u = r + shift
+        u -= np.floor(u)
+        lo, hi = lower[j], upper[j]
+        if not np.isfinite(lo):
+            lo = hi - 2.0 * np.pi if np.isfinite(hi) else -np.pi
+        if not np.isfinite(hi):
+            hi = lo + 2.0 * np.pi
+        out[j] = lo + (hi - lo) * (0.02 + 0.96 * u)
+
+
+@njit(cache=True)
+def damped_step(JF, F, lam, active, n):
+    """Δq (n,) = −J_aᵀ (J_a J_aᵀ + λI)⁻¹ F over the active joints (the LM step in its m × m
+    form, m ≤ 6, Cholesky by hand)."""
+    m = F.shape[0]
+    k = active.shape[0]
+    A = np.empty((m, m))
+    for i in range(m):
+        for j in range(i + 1):
+            acc = 0.0
+            for a in range(k):
+                acc += JF[i, active[a]] * JF[j, active[a]]
+            A[i, j] = acc
+        A[i, i] += lam
+    L = np.zeros((m, m))
+    for i in range(m):
+        for j in range(i + 1):
+            acc = A[i, j]
+            for r in range(j):
+                acc -= L[i, r] * L[j, r]
+            if i == j:
+                L[i, i] = np.sqrt(max(acc, 1e-300))
+            else:
+                L[i, j] = acc / L[j, j]
+    y = F.copy()
+    for i in range(m):
+        for r in range(i):
+            y[i] -= L[i, r] * y[r]
+        y[i] /= L[i, i]
+    for i in range(m - 1, -1, -1):
+        for r in range(i + 1, m):
+            y[i] -= L[r, i] * y[r]
+        y[i] /= L[i, i]
+    d = np.zeros(n)
+    for a in range(k):
+        j = active[a]
+        acc = 0.0
+        for i in range(m):
+            acc += JF[i, j] * y[i]
+        d[j] = -acc
+    return d
+
+
+def lm_phase(params, q_start, lower, upper, active, rows, lm_iters, switch, w0, progress_iters):
+    """LM from ``q_start`` until θ < ``switch`` (steps clipped into the limits), damping
+    λ = w·½‖F‖² with w from ``w0`` (÷10 after an accepted step, ×10 after a rejected one); stops
+    after ``lm_iters`` steps, when w blows up or when θ has not fallen tenfold after
+    ``progress_iters`` steps.
+
+    ``evaluate`` is a global of the function: use a copy made by :func:`bind`.
+
+    Returns:
+        (q (n,), θ, steps taken).
+    """
+    n = q_start.shape[0]
+    q = q_start.copy()
+    F, JF, C, JC, ceq = evaluate(params, q)
+    E = 0.5 * np.sum(F * F)
+    theta = task_norm(F, rows)
+    theta0 = theta
+    w = w0
+    it = 0
+    while theta >= switch and it < lm_iters:
+        if it == progress_iters and theta > 0.1 * theta0:
+            break
+        it += 1
+        d = damped_step(JF, F, w * E + 1e-9, active, n)
+        q_new = q + d
+        for j in range(n):
+            q_new[j] = min(upper[j], max(lower[j], q_new[j]))
+        F2, JF2, C2, JC2, ceq2 = evaluate(params, q_new)
+        E2 = 0.5 * np.sum(F2 * F2)
+        if E2 < E:
+            q, F, JF, E = q_new, F2, JF2, E2
+            theta = task_norm(F, rows)
+            w = max(w * 0.1, 1e-6)
+        else:
+            w *= 10.0
+            if w > 1e6:
+                break
+    return q, theta, it
+
+
+def global_loop(params, q_start, q_prev, lower, upper, active, weights, rows, opts, gopts,
+                first, count):
+    """Starts ``first`` … ``first + count − 1`` (0 = ``q_start``, then Halton points) until one
+    converges: LM first phase from far starts, then the SLA loop (``opts``: its options).
+
+    ``evaluate`` and ``sla_solve`` are globals of the function: use a copy made by :func:`bind`.
+
+    Returns:
+        (q (n,), status, iterations (LM + SLA, all starts), θ, violation, index of the start of
+        ``q`` (−1 when none ran)).
+    """
+    n = q_start.shape[0]
+    far = gopts[FAR]
+    switch = gopts[SWITCH]
+    lm_iters = int(gopts[LM_ITERS])
+    seed = int(gopts[SHIFT_SEED])
+    best_q = q_start.copy()
+    best_status = STALLED
+    best_merit = np.inf
+    best_theta = np.inf
+    best_viol = np.inf
+    best_start = -1
+    total = 0
+    start = np.empty(n)
+    finish = opts.copy()
+    finish[MAX_PERTURB] = gopts[FINISH_PERTURB]
+    finish[MAX_ITERS] = gopts[FINISH_ITERS]
+    for r in range(first, first + count):
+        if r == 0:
+            start[:] = q_start
+        else:
+            halton_start(r, lower, upper, seed, start)
+        F, _, C, _, ceq = evaluate(params, start)
+        q0 = start
+        if r > 0 or task_norm(F, rows) + violation(C, ceq) >= far:
+            q0, theta, its = lm_phase(params, start, lower, upper, active, rows, lm_iters,
+                                      switch, gopts[DAMPING], int(gopts[PROGRESS_ITERS]))
+            total += its
+            if theta >= switch:
+                if theta < best_merit:
+                    F, _, C, _, ceq = evaluate(params, q0)
+                    best_q, best_status, best_theta = q0, STALLED, theta
+                    best_viol = violation(C, ceq)
+                    best_merit = theta + best_viol
+                    best_start = r
+                continue
+        if q0 is start:
+            q, status, it, theta, viol, _ = sla_solve(params, q0, q_prev, lower, upper, active,
+                                                      weights, rows, opts)
+        else:
+            ref = q_prev if gopts[MOVE_FROM_START] != 0.0 else q0
+            q, status, it, theta, viol, _ = sla_solve(params, q0, ref, lower, upper, active,
+                                                      weights, rows, finish)
+        total += it
+        if status == CONVERGED:
+            return q, status, total, theta, viol, r
+        if theta + viol < best_merit:
+            best_q, best_status, best_theta, best_viol = q, status, theta, viol
+            best_merit = theta + viol
+            best_start = r
+    return best_q, best_status, total, best_theta, best_viol, best_start
+
+
+evaluate = None  # the kinematics evaluator; bound per copy by bind
+sla_solve = None  # the SLA loop bound to the same evaluator
+
+
+def bind(template, name: str, **globals_):
+    """A copy of ``template`` (a function of this module or of :mod:`pipeline.ik.sla_core`)
+    whose module globals ``globals_`` (e.g. ``evaluate``, ``sla_solve``) are replaced.
+
+    Plain Python as returned; wrap it in ``njit(cache=True)`` for compiled evaluators (the bound
+    functions are then ordinary globals of the compiled code, cached on disk with it)."""
+    glob = dict(template.__globals__)
+    glob.update(globals_)
+    fn = types.FunctionType(template.__code__, glob, name, template.__defaults__)
+    fn.__qualname__ = name
+    fn.__doc__ = template.__doc__
+    return fn
