@@ -5,6 +5,9 @@ previous: null
 stop_on_failure: false
 multistart: 0
 constraints: []
+restarts: 0             # extra starts per solve when it fails (slow method: none by default)
+time_budget_s: null
+restart_seed: 0
 tol: 1.0e-10
 max_evals: 200000
 alpha: 1.3              # reflection factor

@@ -1,11 +1,16 @@
 # Successive Linear Approximation position IK (SPEC §4.1), the reference method.
 _target_: flexarm.plugins.ik.sla.SLA
-# tracking / problem options (read by pipeline.ik.config.build_ik, not the constructor)
+# every key is a constructor argument: hydra.utils.instantiate(cfg.ik) builds the plugin.
+# tracking / problem options (read from the plugin by pipeline.ik.config.build_ik)
 seed: null              # first sample's start, deg (R) / m (P); null = the robot config's seed
 previous: null          # minimum-movement reference of the first sample; null = the seed
 stop_on_failure: false  # true: skip the samples after the first unreachable one
 multistart: 8           # extra starts inside the limits when the first sample fails from the seed
 constraints: []         # e.g. [{type: plane, link: 3, point: [0,0,0], normal: [0,0,1], offset: 0.1}]
+# cold start (docs/ik.md): restarts from well-spread starts when a solve fails from its start
+restarts: 100           # extra starts per solve (scrambled Halton points inside the limits); 0 = local only
+time_budget_s: null     # wall-time limit of one solve's restarts, s; null = none (deterministic)
+restart_seed: 0         # scrambling of the restart sequence
 # method options
 tol: 1.0e-10            # residual tolerance, m and rad
 step_tol: 1.0e-9        # minimum-movement convergence (largest joint step), rad / m

@@ -4,9 +4,13 @@ The first sample starts from the seed; when that fails (or lands far from the re
 small deterministic multi-start search inside the joint limits is tried and the successful
 solution closest to the reference configuration is kept. A failed sample is reported (message, residual, ``success=False``) and
 the next sample starts from the last successful solution; with ``stop_on_failure`` the remaining
-samples are marked skipped. A solver may offer ``solve_sequence(robot, samples, first, q_start)``
-(the sla plugin does, for DH robots) to solve samples 1… in one compiled call with the same
-rules; their ``solve_time_s`` is then the batch time shared in proportion to the iterations.
+samples are marked skipped. An :class:`~pipeline.ik.plugin_base.IKPlugin` gets the robot's
+:class:`~pipeline.ik.data.IKData` (built once per track) and may solve samples 1… in one call
+(:meth:`~pipeline.ik.plugin_base.IKPlugin.solve_sequence`: the sla plugin does, compiled, for DH
+robots and URDF chains) with the same rules; their ``solve_time_s`` is then the batch time shared
+in proportion to the iterations. Any other :class:`~pipeline.protocols.PositionIK` is called
+sample by sample. With ``ik.restarts`` a failing sample is restarted from the previous solution
+first, then from well-spread starts (see :mod:`pipeline.ik.global_search`).
 """
 
 from __future__ import annotations
@@ -20,6 +24,8 @@ import numpy as np
 from ..protocols import IKResult, PositionIK
 from ..robot.model import RobotModel
 from ..tasks.samples import TaskSamples
+from .data import IKData, ik_data
+from .plugin_base import IKPlugin
 
 
 @dataclass
@@ -75,18 +81,26 @@ def multistart_points(robot: RobotModel, count: int) -> np.ndarray:
 NEAR_SEED = np.radians(30.0)  # a first solution within this of the reference is kept as is
 
 
-def _first_sample(robot: RobotModel, solver: PositionIK, samples: TaskSamples,
+def _solver_call(solver: PositionIK, robot: RobotModel, data: IKData | None):
+    """``solve(target, start, previous)`` of ``solver`` (with the IK data for IK plugins)."""
+    if isinstance(solver, IKPlugin):
+        return lambda target, start, previous: solver.solve(robot, target, start, previous,
+                                                            data=data)
+    return lambda target, start, previous: solver.solve(robot, target, start, previous)
+
+
+def _first_sample(robot: RobotModel, solve, samples: TaskSamples,
                   seed: np.ndarray, previous: np.ndarray, multistart: int) -> IKResult:
     """Solve sample 0 from the seed; if that fails or lands far from the reference (a seed far
     from the task can lead to any branch), also from the multi-start points, keeping the
     successful solution closest to the reference."""
-    res = solver.solve(robot, samples.target(0), seed, previous)
+    res = solve(samples.target(0), seed, previous)
     near = res.success and float(np.max(np.abs(res.q - previous), initial=0.0)) <= NEAR_SEED
     if near or multistart <= 0:
         return res
     best = res if res.success else None
     for start in multistart_points(robot, multistart):
-        trial = solver.solve(robot, samples.target(0), start, previous)
+        trial = solve(samples.target(0), start, previous)
         if trial.success and (best is None or np.linalg.norm(trial.q - previous)
                               < np.linalg.norm(best.q - previous)):
             best = trial
@@ -102,7 +116,8 @@ def _first_sample(robot: RobotModel, solver: PositionIK, samples: TaskSamples,
 
 def track(robot: RobotModel, solver: PositionIK, samples: TaskSamples, seed: np.ndarray | None,
           previous: np.ndarray | None = None, stop_on_failure: bool = False,
-          progress: Callable[[int, int], None] | None = None, multistart: int = 8) -> IKTrack:
+          progress: Callable[[int, int], None] | None = None, multistart: int = 8,
+          data: IKData | None = None) -> IKTrack:
     """Solve the position IK of every sample of ``samples``.
 
     Args:
@@ -111,6 +126,7 @@ def track(robot: RobotModel, solver: PositionIK, samples: TaskSamples, seed: np.
         stop_on_failure: mark the samples after the first failure as skipped.
         progress: called as ``progress(done, total)`` after each sample.
         multistart: extra starts for the first sample when the seed fails.
+        data: the robot's IK data (IK plugins; built here when None).
     """
     N, n = len(samples), robot.n
     seed = default_seed(robot) if seed is None else np.asarray(seed, float)
@@ -123,26 +139,29 @@ def track(robot: RobotModel, solver: PositionIK, samples: TaskSamples, seed: np.
     messages = [""] * N
     last_good = None
     batch: list[IKResult] | None = None
+    native = isinstance(solver, IKPlugin)
+    if native and (data is None or data.robot is not robot):
+        data = ik_data(robot)
+    solve = _solver_call(solver, robot, data)
     for k in range(N):
         t0 = time.perf_counter()
         if k == 0:
-            res = _first_sample(robot, solver, samples, seed, ref, multistart)
+            res = _first_sample(robot, solve, samples, seed, ref, multistart)
         elif batch is not None:
             res = batch[k - 1]
         else:
             start = q[k - 1] if last_good is None else last_good
-            sequence = getattr(solver, "solve_sequence", None)
-            if k == 1 and sequence is not None and N > 1:
+            if k == 1 and native and N > 1:
                 # the whole rest of the task in one compiled call; per-sample times are the
                 # batch time shared in proportion to the iterations
-                batch = sequence(robot, samples, 1, start)
+                batch = solver.solve_sequence(robot, samples, 1, start, data)
                 if batch is not None:
                     elapsed = time.perf_counter() - t0
                     its = np.array([max(r.iterations, 1) for r in batch], float)
                     times[1:] = elapsed * its / its.sum()
                     res = batch[0]
             if batch is None:
-                res = solver.solve(robot, samples.target(k), start, start)
+                res = solve(samples.target(k), start, start)
         if batch is None or k == 0:
             times[k] = time.perf_counter() - t0
         q[k], residual[k], iterations[k] = res.q, res.residual, res.iterations

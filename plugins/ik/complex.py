@@ -15,7 +15,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from flexarm.pipeline.ik.plugin_base import IKPlugin
-from flexarm.pipeline.ik.problem import finish
+from flexarm.pipeline.ik.data import IKData
+from flexarm.pipeline.ik.problem import IKProblem, finish
 from flexarm.pipeline.ik.sla_core import task_norm, violation
 from flexarm.pipeline.protocols import IKResult, PoseTarget
 from flexarm.pipeline.robot.model import RobotModel
@@ -41,8 +42,16 @@ class Complex(IKPlugin):
     seed_random: int = 0
 
     def solve(self, robot: RobotModel, target: PoseTarget, q_start: np.ndarray,
-              q_previous: np.ndarray | None = None) -> IKResult:
-        problem = self.problem(robot, target, q_start, q_previous)
+              q_previous: np.ndarray | None = None, data: IKData | None = None) -> IKResult:
+        problem = self.problem(robot, target, q_start, q_previous, data)
+        return self.with_restarts(
+            lambda start: self._solve(self.problem(robot, target, start, problem.q_prev,
+                                                   problem.data)),
+            robot, self._solve(problem))
+
+    def _solve(self, problem: IKProblem) -> IKResult:
+        """The complex method from ``problem.q_start``."""
+        robot = problem.robot
         evaluate, params, _ = problem.evaluator()
         lo, hi, w = robot.lower, robot.upper, float(self.movement_weight)
         tol = float(self.tol) * 0.5

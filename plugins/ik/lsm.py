@@ -4,7 +4,9 @@ Each step solves min ‖[J; √λ·I] Δq + [F; 0]‖ by Householder QR (:mod:`p
 the stacked matrix always has full column rank, so under- and over-determined task Jacobians are
 handled alike). Joint limits and extra constraints only by rejection: a step that leaves the
 limits or violates a constraint is rejected and the damping λ raised, as is a step that does not
-reduce ‖F‖. No minimum-movement term (the small λ keeps steps short instead).
+reduce ‖F‖. No minimum-movement term (the small λ keeps steps short instead). With
+``restarts`` > 0 a failed solve is repeated from the well-spread starts of the base class
+(:meth:`~pipeline.ik.plugin_base.IKPlugin.with_restarts`, a Python loop).
 """
 
 from __future__ import annotations
@@ -14,7 +16,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from flexarm.pipeline.ik.plugin_base import IKPlugin
-from flexarm.pipeline.ik.problem import finish
+from flexarm.pipeline.ik.data import IKData
+from flexarm.pipeline.ik.problem import IKProblem, finish
 from flexarm.pipeline.ik.sla_core import task_norm, violation
 from flexarm.pipeline.linalg.householder import HouseholderQR
 from flexarm.pipeline.protocols import IKResult, PoseTarget
@@ -36,8 +39,16 @@ class LSM(IKPlugin):
     damping: float = 1e-6
 
     def solve(self, robot: RobotModel, target: PoseTarget, q_start: np.ndarray,
-              q_previous: np.ndarray | None = None) -> IKResult:
-        problem = self.problem(robot, target, q_start, q_previous)
+              q_previous: np.ndarray | None = None, data: IKData | None = None) -> IKResult:
+        problem = self.problem(robot, target, q_start, q_previous, data)
+        return self.with_restarts(
+            lambda start: self._solve(self.problem(robot, target, start, problem.q_prev,
+                                                   problem.data)),
+            robot, self._solve(problem))
+
+    def _solve(self, problem: IKProblem) -> IKResult:
+        """Levenberg–Marquardt from ``problem.q_start``."""
+        robot = problem.robot
         evaluate, params, _ = problem.evaluator()
         tol = float(self.tol) * 0.5
         q = problem.q_start.copy()
