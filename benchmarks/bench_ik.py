@@ -9,7 +9,11 @@ Run: ``.venv/bin/python -m benchmarks.bench_ik [--quick]``. Side by side in one 
    damped-least-squares loop, and the Robotics Toolbox ``ikine_LM`` (Python) and ``ik_LM``
    (C++) on the same arm (PUMA: an rtb DHRobot from our DH table; Panda: an rtb ETS robot from
    the serial chain Pinocchio loaded, FK checked equal). Success = our own check:
-   ‖Δp‖ < 1e-10 m and ‖log(R Rₜᵀ)‖ < 1e-10 rad by Pinocchio FK, and the joint limits hold.
+   ‖Δp‖ < 1e-10 m and ‖log(R Rₜᵀ)‖ < 1e-10 rad by Pinocchio FK, and the joint limits hold;
+3. cold-start full-pose IK (issue 11) on ur5, ur10, panda and a KUKA iiwa 14 (rtb-data URDF):
+   random reachable targets from random starts inside the limits, ``ik=sla`` as configured
+   (restarts) against rtb ``ik_LM`` with its restarts (success, median, p95, ratio), and warm
+   tracking of a smooth path from the previous solution (see benchmarks/_ik_global.py).
 
 Figures go to runs/bench/ik.json (medians, ratios against rtb ik_LM (C++) and sla, machine facts).
 """
@@ -25,6 +29,7 @@ import pinocchio as pin
 import yaml
 
 from benchmarks._cli import bench_settings
+from benchmarks._ik_global import cold_start, urdf_arms, warm_tracking
 from benchmarks._util import fmt_time, machine, print_table, write_results
 from flexarm.pipeline.ik.chain import chain_arrays
 from flexarm.pipeline.ik.so3 import so3_log
@@ -72,10 +77,12 @@ def rtb_chain(robot):
     ets = rtb.ETS()
     for i in range(robot.n):
         k = int(np.argmax(np.abs(axes[i])))
+        if abs(abs(axes[i, k]) - 1.0) > 1e-12:
+            raise ValueError(f"{robot.name}: joint {i + 1} axis {axes[i]} is not along x/y/z")
         joint = (rtb.ET.tx, rtb.ET.ty, rtb.ET.tz)[k] if prismatic[i] else \
             (rtb.ET.Rx, rtb.ET.Ry, rtb.ET.Rz)[k]
         ets *= rtb.ET.SE3(SE3(placements[i], check=False))
-        ets *= joint(qlim=[robot.lower[i], robot.upper[i]])
+        ets *= joint(qlim=[robot.lower[i], robot.upper[i]], flip=bool(axes[i, k] < 0))
     ets *= rtb.ET.SE3(SE3(fplace[robot.n] @ robot.tool, check=False))
     return rtb.Robot(ets, name=f"{robot.name}_flexarm")
 
@@ -232,6 +239,33 @@ def main() -> None:
     print_table("IK random reachable full-pose targets, seeded near the answer (tol 1e-10)",
                 ["robot", "method", "targets", "median/solve", "iters", "success",
                  "× rtb ik_LM"], rows)
+    results["cold_start"], results["warm_tracking"] = {}, {}
+    for name, robot in urdf_arms().items():
+        bot = rtb_chain(robot)
+        q_chk = np.clip(np.full(robot.n, 0.3), robot.lower, robot.upper)
+        assert np.allclose(bot.fkine(q_chk).A, kinematics.tool_pose(
+            robot, kinematics.make_data(robot), q_chk), atol=1e-12)
+        results["cold_start"][name] = cold_start(robot, bot, 50 if quick else 500, rng, TOL)
+        results["warm_tracking"][name] = warm_tracking(robot, bot, 50 if quick else 200, rng,
+                                                       TOL, 3 if quick else 7)
+    rows = []
+    for name, res in results["cold_start"].items():
+        base = res["rtb_ik_LM_cpp"]["median_s"]
+        for m, v in res.items():
+            v["ratio_to_rtb_ik_LM"] = v["median_s"] / base
+            rows.append([name, m, v["n"], f"{100 * v['success']:.2f}%", fmt_time(v["median_s"]),
+                         fmt_time(v["p95_s"]), f"{v['ratio_to_rtb_ik_LM']:.2f}"])
+    print_table("Cold-start full-pose IK: random reachable targets, random starts (tol 1e-10)",
+                ["robot", "method", "targets", "success", "median", "p95", "× rtb ik_LM"], rows)
+    rows = []
+    for name, res in results["warm_tracking"].items():
+        base = res["rtb_ik_LM_cpp"]["median_s_per_point"]
+        for m, v in res.items():
+            v["ratio_to_rtb_ik_LM"] = v["median_s_per_point"] / base
+            rows.append([name, m, v["n"], f"{100 * v['success']:.2f}%",
+                         fmt_time(v["median_s_per_point"]), f"{v['ratio_to_rtb_ik_LM']:.2f}"])
+    print_table("Warm tracking of a smooth path from the previous solution (per point)",
+                ["robot", "method", "points", "success", "median/point", "× rtb ik_LM"], rows)
     results["machine"] = machine()
     print("\nwritten", write_results("ik", results))
 

@@ -38,12 +38,14 @@ class IKData:
         dh: DH arrays (DH robots), else None.
         chain: serial-chain arrays (URDF robots the compiled chain can express), else None.
         pin_data: a Pinocchio data object of ``robot.pin_model`` (the Python path; one thread).
+        period: (n,) 2π for revolute, 0 for prismatic joints (wrapping of restart solutions).
     """
 
     robot: RobotModel
     dh: DHArrays | None
     chain: ChainArrays | None
     pin_data: object = field(repr=False)
+    period: np.ndarray = field(repr=False)
     _position_joints: int | None = field(default=None, init=False, repr=False)
 
     @property
@@ -70,4 +72,6 @@ def ik_data(robot: RobotModel) -> IKData:
         dh = DHArrays(bool(modified), table, prismatic, base)
     else:
         chain = chain_arrays(robot)
-    return IKData(robot=robot, dh=dh, chain=chain, pin_data=robot.pin_model.createData())
+    period = np.where(robot.revolute, 2.0 * np.pi, 0.0)
+    return IKData(robot=robot, dh=dh, chain=chain, pin_data=robot.pin_model.createData(),
+                  period=period)

@@ -165,8 +165,8 @@ lm_phase_dh, global_solve_dh = _bind_global(dh_evaluate, sla_solve_dh, "dh", Tru
 lm_phase_chain, global_solve_chain = _bind_global(chain_evaluate, sla_solve_chain, "chain", True)
 
 
-def sla_track(params, positions, rotations, q_start, q_prev, lower, upper, active, weights,
-              opts, gopts, starts):
+def sla_track(params, positions, rotations, q_start, q_prev, lower, upper, period, active,
+              weights, opts, gopts, starts):
     """SLA along a sequence of targets in one compiled call (tracking).
 
     ``search`` (the restart loop of :mod:`pipeline.ik.global_search`) is a global of the
@@ -178,6 +178,7 @@ def sla_track(params, positions, rotations, q_start, q_prev, lower, upper, activ
         positions: (N, 3), rotations: (N, 3, 3) targets.
         q_start, q_prev: (n,) start and movement reference of the first target; each later
             target starts from (and refers to) the last converged solution.
+        period: (n,) 2π for revolute, 0 for prismatic joints.
         opts, gopts: options of the SLA and restart loops; starts: starts per target (1 = the
             local solve only, with ``gopts[FAR]`` = inf).
 
@@ -196,8 +197,8 @@ def sla_track(params, positions, rotations, q_start, q_prev, lower, upper, activ
     for k in range(N):
         pk = EvalParams(params.kin, params.tool, np.ascontiguousarray(positions[k]),
                         np.ascontiguousarray(rotations[k]), params.rows, params.cons)
-        q, st, it, th, vi, _ = search(pk, qs, qp, lower, upper, active, weights, params.rows,
-                                      opts, gopts, 0, starts)
+        q, st, it, th, vi, _ = search(pk, qs, qp, lower, upper, period, active, weights,
+                                      params.rows, opts, gopts, 0, starts)
         Q[k] = q
         status[k] = st
         iters[k] = it

@@ -35,7 +35,7 @@ from .sla_core import CONVERGED, MAX_ITERS, MAX_PERTURB, STALLED, task_norm, vio
 
 # indices of the global-search options vector
 (FAR, SWITCH, LM_ITERS, SHIFT_SEED, FINISH_PERTURB, FINISH_ITERS, MOVE_FROM_START, DAMPING,
- PROGRESS_ITERS) = range(9)
+ PROGRESS_ITERS, DAMPING_MIN, CLIPPED_FINISH) = range(11)
 
 _PRIMES = np.array([2, 3, 5, 7, 11, 13, 17, 19, 23, 29, 31, 37, 41, 43, 47, 53, 59, 61, 67, 71,
                     73, 79, 83, 89, 97, 101, 103, 107, 109, 113], dtype=np.int64)
@@ -43,8 +43,9 @@ _PRIMES = np.array([2, 3, 5, 7, 11, 13, 17, 19, 23, 29, 31, 37, 41, 43, 47, 53, 
 
 def global_options(far: float = 1e-2, switch: float = 1e-3, lm_iters: int = 40,
                    seed: int = 0, finish_perturb: int = 1, finish_iters: int = 200,
-                   move_from_start: bool = True, damping: float = 0.1,
-                   progress_iters: int = 8) -> np.ndarray:
+                   move_from_start: bool = False, damping: float = 1.0,
+                   progress_iters: int = 10, damping_min: float = 1e-3,
+                   clipped_finish: bool = False) -> np.ndarray:
     """The options vector of :func:`global_loop`.
 
     Args:
@@ -56,12 +57,15 @@ def global_options(far: float = 1e-2, switch: float = 1e-3, lm_iters: int = 40,
             after an LM phase (a start that does not converge soon is left for the next one).
         move_from_start: minimum movement after an LM phase refers to the caller's reference
             (true) or to the LM solution (false: any solution of the branch found).
-        damping: initial weight w of the LM damping λ = w·½‖F‖².
-        progress_iters: an LM phase that has not reduced the residual tenfold after this many
-            steps is abandoned (a local minimum or a long valley: the next start is cheaper).
+        damping, damping_min: initial and smallest weight w of the LM damping λ = w·½‖F‖².
+        progress_iters: an LM phase that has not halved the residual after this many steps is
+            abandoned (a local minimum or a long valley: the next start is cheaper).
+        clipped_finish: when the LM solution lies outside the limits even after wrapping,
+            still let SLA finish from its clipped copy (else go to the next start).
     """
     return np.array([far, switch, lm_iters, seed, finish_perturb, finish_iters,
-                     float(move_from_start), damping, progress_iters], dtype=float)
+                     float(move_from_start), damping, progress_iters, damping_min,
+                     float(clipped_finish)], dtype=float)
 
 
 @njit(cache=True)
@@ -135,11 +139,33 @@ def damped_step(JF, F, lam, active, n):
     return d
 
 
-def lm_phase(params, q_start, lower, upper, active, rows, lm_iters, switch, w0, progress_iters):
-    """LM from ``q_start`` until θ < ``switch`` (steps clipped into the limits), damping
-    λ = w·½‖F‖² with w from ``w0`` (÷10 after an accepted step, ×10 after a rejected one); stops
-    after ``lm_iters`` steps, when w blows up or when θ has not fallen tenfold after
-    ``progress_iters`` steps.
+@njit(cache=True)
+def wrap_into_limits(q, lower, upper, period):
+    """``q`` with each joint of period > 0 (revolute: 2π) shifted by whole periods into
+    [lower, upper] where such a shift exists (the same pose), then clipped into the limits.
+    Returns (q (n,), whether no joint had to be clipped)."""
+    out = q.copy()
+    inside = True
+    for j in range(q.shape[0]):
+        v = q[j]
+        if period[j] > 0.0 and (v < lower[j] or v > upper[j]):
+            if v < lower[j]:
+                v += period[j] * np.ceil((lower[j] - v) / period[j])
+            else:
+                v -= period[j] * np.ceil((v - upper[j]) / period[j])
+        if v < lower[j] or v > upper[j]:
+            inside = False
+            v = min(upper[j], max(lower[j], v))
+        out[j] = v
+    return out, inside
+
+
+def lm_phase(params, q_start, active, rows, lm_iters, switch, w0, progress_iters, w_min):
+    """LM from ``q_start`` until θ < ``switch``, without the joint limits (clipping the steps
+    into the limits blocks the descent path of about half the starts; the caller wraps the
+    result into them): damping λ = w·½‖F‖² with w from ``w0`` (÷10 after an accepted step,
+    down to ``w_min``; ×10 after a rejected one); stops after ``lm_iters`` steps, when w blows
+    up or when θ has not halved after ``progress_iters`` steps.
 
     ``evaluate`` is a global of the function: use a copy made by :func:`bind`.
 
@@ -155,19 +181,16 @@ def lm_phase(params, q_start, lower, upper, active, rows, lm_iters, switch, w0, 
     w = w0
     it = 0
     while theta >= switch and it < lm_iters:
-        if it == progress_iters and theta > 0.1 * theta0:
+        if it == progress_iters and theta > 0.5 * theta0:
             break
         it += 1
-        d = damped_step(JF, F, w * E + 1e-9, active, n)
-        q_new = q + d
-        for j in range(n):
-            q_new[j] = min(upper[j], max(lower[j], q_new[j]))
+        q_new = q + damped_step(JF, F, w * E + 1e-12, active, n)
         F2, JF2, C2, JC2, ceq2 = evaluate(params, q_new)
         E2 = 0.5 * np.sum(F2 * F2)
         if E2 < E:
             q, F, JF, E = q_new, F2, JF2, E2
             theta = task_norm(F, rows)
-            w = max(w * 0.1, 1e-6)
+            w = max(w * 0.1, w_min)
         else:
             w *= 10.0
             if w > 1e6:
@@ -175,10 +198,12 @@ def lm_phase(params, q_start, lower, upper, active, rows, lm_iters, switch, w0, 
     return q, theta, it
 
 
-def global_loop(params, q_start, q_prev, lower, upper, active, weights, rows, opts, gopts,
-                first, count):
+def global_loop(params, q_start, q_prev, lower, upper, period, active, weights, rows, opts,
+                gopts, first, count):
     """Starts ``first`` … ``first + count − 1`` (0 = ``q_start``, then Halton points) until one
-    converges: LM first phase from far starts, then the SLA loop (``opts``: its options).
+    converges: LM first phase from far starts (its result wrapped into the limits: ``period``
+    (n,) is 2π for revolute joints, 0 for prismatic ones), then the SLA loop (``opts``: its
+    options).
 
     ``evaluate`` and ``sla_solve`` are globals of the function: use a copy made by :func:`bind`.
 
@@ -210,10 +235,12 @@ def global_loop(params, q_start, q_prev, lower, upper, active, weights, rows, op
         F, _, C, _, ceq = evaluate(params, start)
         q0 = start
         if r > 0 or task_norm(F, rows) + violation(C, ceq) >= far:
-            q0, theta, its = lm_phase(params, start, lower, upper, active, rows, lm_iters,
-                                      switch, gopts[DAMPING], int(gopts[PROGRESS_ITERS]))
+            q0, theta, its = lm_phase(params, start, active, rows, lm_iters, switch,
+                                      gopts[DAMPING], int(gopts[PROGRESS_ITERS]),
+                                      gopts[DAMPING_MIN])
             total += its
-            if theta >= switch:
+            q0, inside = wrap_into_limits(q0, lower, upper, period)
+            if theta >= switch or (not inside and gopts[CLIPPED_FINISH] == 0.0):
                 if theta < best_merit:
                     F, _, C, _, ceq = evaluate(params, q0)
                     best_q, best_status, best_theta = q0, STALLED, theta

@@ -119,8 +119,8 @@ class SLA(IKPlugin):
         first, its, best = 0, 0, None
         while first < total:
             out = kern.search(params, problem.q_start, problem.q_prev, robot.lower, robot.upper,
-                              joints, w, problem.rows, self._options(), gopts, first,
-                              min(chunk, total - first))
+                              problem.data.period, joints, w, problem.rows, self._options(),
+                              gopts, first, min(chunk, total - first))
             its += out[2]
             first += min(chunk, total - first)
             if best is None or out[1] == CONVERGED or out[3] + out[4] < best[3] + best[4]:
@@ -195,8 +195,8 @@ class SLA(IKPlugin):
         joints, w = self._joint_arrays(robot.n)
         Q, status, iters, theta, viol = kern.track(
             params, np.ascontiguousarray(samples.position[first:]), np.ascontiguousarray(rot),
-            problem.q_start, problem.q_start, robot.lower, robot.upper, joints, w,
-            self._options(), self._global_options(), int(self.restarts) + 1)
+            problem.q_start, problem.q_start, robot.lower, robot.upper, problem.data.period,
+            joints, w, self._options(), self._global_options(), int(self.restarts) + 1)
         tol = float(self.tol)
         inside = np.all((Q >= robot.lower - 1e-12) & (Q <= robot.upper + 1e-12), axis=1)
         # plain Python scalars: no NumPy scalar conversions per sample
