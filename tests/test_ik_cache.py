@@ -26,7 +26,7 @@ from .conftest import robot_config
 
 MODULES = ("flexarm.pipeline.optim.simplex", "flexarm.pipeline.robot.dh_numba", "flexarm.pipeline.ik.so3",
            "flexarm.pipeline.ik.sla_core", "flexarm.pipeline.ik.chain", "flexarm.pipeline.ik.constraints",
-           "flexarm.pipeline.ik.evaluators")
+           "flexarm.pipeline.ik.evaluators", "flexarm.pipeline.ik.global_search")
 
 
 def _exercise(robots) -> None:
@@ -38,6 +38,14 @@ def _exercise(robots) -> None:
         T = kinematics.tool_pose(robot, data, q)
         res = SLA().solve(robot, PoseTarget(T[:3, 3], T[:3, :3]), q + 0.02)
         assert res.success, res.message
+        # the cold-start path (LM first phase, restarts) from a far start
+        far = np.clip(q + 1.5, robot.lower, robot.upper)
+        res = SLA(restarts=20).solve(robot, PoseTarget(T[:3, 3], T[:3, :3]), far)
+        assert res.success, res.message
+        line = TaskSamples("pt", np.arange(2.0), np.array([T[:3, 3]] * 2), np.zeros((2, 3)),
+                           np.zeros((2, 3)), np.array([T[:3, :3]] * 2), False)
+        out = SLA().solve_sequence(robot, line, 0, q + 0.02)
+        assert out is not None and all(r.success for r in out)
     robot = robots["t3r3"]
     data = kinematics.make_data(robot)
     q = robot.from_display_units(np.array(robot_config("t3r3")["seed"], float))
@@ -67,4 +75,5 @@ def test_compiled_ik_functions_are_cached_on_disk(robots):
                     f"{name}.{attr}{sig} is not in the on-disk cache"
                 checked.add(attr)
     # the compiled entry points (their callees are linked into them and cached with them)
-    assert {"sla_solve_dh", "sla_solve_chain", "sla_track_dh", "simplex_solve"} <= checked
+    assert {"sla_solve_dh", "sla_solve_chain", "sla_track_dh", "sla_track_chain",
+            "global_solve_dh", "global_solve_chain", "simplex_solve"} <= checked

@@ -1,0 +1,233 @@
+"""Cold-start (global) position IK (issue 11) and the IK config contract (issue 8).
+
+- the quick version of the cold-start benchmark: random reachable full-pose targets from random
+  starts inside the limits on ur5, ur10, panda (and the iiwa when rtb-data is installed), solved
+  by ``ik=sla`` as configured; success checked by Pinocchio FK (no timing);
+- unreachable targets: a clear status with the best residual found;
+- the restart sequence: inside the limits, well spread, deterministic given its seed; the 2π
+  wrap keeps the pose;
+- ``hydra.utils.instantiate(cfg.ik)`` on every configs/ik/*.yaml, and build_ik reading the
+  tracking options from the plugin.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from flexarm.pipeline.errors import ConfigError
+from flexarm.pipeline.ik.config import build_ik
+from flexarm.pipeline.ik.data import ik_data
+from flexarm.pipeline.ik.global_search import halton_start, wrap_into_limits
+from flexarm.pipeline.ik.plugin_base import IKPlugin
+from flexarm.pipeline.ik.so3 import so3_log
+from flexarm.pipeline.ik.tracking import track
+from flexarm.pipeline.protocols import PoseTarget
+from flexarm.pipeline.robot import kinematics
+from flexarm.pipeline.robot.build import robot_from_config
+from flexarm.pipeline.tasks.samples import TaskSamples
+from flexarm.plugins.ik.lsm import LSM
+from flexarm.plugins.ik.sla import SLA
+
+from .conftest import random_q
+from .test_ik_urdf_joints import iiwa_source
+
+CONFIGS = Path(__file__).resolve().parents[1] / "configs" / "ik"
+
+
+def _configured(name: str):
+    from hydra.utils import instantiate
+
+    return instantiate(yaml.safe_load((CONFIGS / f"{name}.yaml").read_text()), _convert_="all")
+
+
+def _arm(name: str):
+    if name == "iiwa":
+        src = iiwa_source()
+        if src is None:
+            pytest.skip("rtb-data (bench extra) not installed")
+        return robot_from_config({"kind": "urdf", "source": src})
+    return robot_from_config({"kind": "urdf", "source": f"example_robot_data:{name}"})
+
+
+def _pose_error(robot, data, q, T) -> tuple[float, float]:
+    T2 = kinematics.tool_pose(robot, data, q)
+    return (float(np.linalg.norm(T2[:3, 3] - T[:3, 3])),
+            float(np.linalg.norm(so3_log(np.ascontiguousarray(T2[:3, :3] @ T[:3, :3].T)))))
+
+
+@pytest.mark.parametrize("name", ["ur5", "ur10", "panda", "iiwa"])
+def test_cold_start_full_pose_succeeds(name):
+    """Quick version of bench_ik's cold-start table: 40 targets, every one solved."""
+    robot = _arm(name)
+    solver = _configured("sla")
+    assert solver.restarts > 0
+    data, pdata = ik_data(robot), kinematics.make_data(robot)
+    rng = np.random.default_rng(2026)
+    failures = []
+    for _ in range(40):
+        T = kinematics.tool_pose(robot, pdata, random_q(robot, rng))
+        res = solver.solve(robot, PoseTarget(T[:3, 3], T[:3, :3]), random_q(robot, rng),
+                           data=data)
+        ep, er = _pose_error(robot, pdata, res.q, T)
+        if not (res.success and ep < 1e-10 and er < 1e-10 and robot.within_limits(res.q)):
+            failures.append(res.message)
+    assert not failures, failures
+
+
+def test_local_solve_alone_often_fails_from_cold_starts():
+    """The restarts are what makes the difference (the test above could not fail otherwise)."""
+    robot = _arm("ur5")
+    pdata = kinematics.make_data(robot)
+    rng = np.random.default_rng(2026)
+    ok = 0
+    for _ in range(20):
+        T = kinematics.tool_pose(robot, pdata, random_q(robot, rng))
+        ok += SLA().solve(robot, PoseTarget(T[:3, 3], T[:3, :3]), random_q(robot, rng)).success
+    assert ok < 20
+
+
+def test_unreachable_target_reports_the_best_residual():
+    robot = _arm("ur5")
+    solver = SLA(restarts=10)
+    res = solver.solve(robot, PoseTarget(np.array([3.0, 0.0, 0.5]), np.eye(3)), np.zeros(6))
+    assert not res.success
+    assert "unreachable: residual" in res.message
+    assert "best of 11 start(s)" in res.message
+    # the best residual found is at least the distance beyond the reach (≈ 1 m for the UR5)
+    assert 1.5 < res.residual < 3.0 and robot.within_limits(res.q)
+    base = SLA().solve(robot, PoseTarget(np.array([3.0, 0.0, 0.5]), np.eye(3)), np.zeros(6))
+    assert res.residual <= base.residual + 1e-12
+
+
+def test_time_budget_limits_the_restarts():
+    robot = _arm("ur5")
+    res = SLA(restarts=100000, time_budget_s=0.05).solve(
+        robot, PoseTarget(np.array([3.0, 0.0, 0.5]), np.eye(3)), np.zeros(6))
+    assert not res.success
+    tried = int(res.message.split("best of ")[1].split(" ")[0])
+    assert 1 < tried < 100001
+
+
+def test_lsm_restarts():
+    robot = _arm("ur5")
+    pdata = kinematics.make_data(robot)
+    rng = np.random.default_rng(7)
+    T = kinematics.tool_pose(robot, pdata, random_q(robot, rng))
+    target = PoseTarget(T[:3, 3], T[:3, :3])
+    starts = [random_q(robot, rng) for _ in range(6)]
+    plain = [LSM().solve(robot, target, s) for s in starts]
+    restarted = [LSM(restarts=20).solve(robot, target, s) for s in starts]
+    for p, r in zip(plain, restarted):
+        assert r.success or not p.success
+        if p.success:  # the start succeeded: the restarts do not change the answer
+            np.testing.assert_array_equal(p.q, r.q)
+    assert all(r.success for r in restarted)
+
+
+def test_restart_results_are_deterministic():
+    robot = _arm("panda")
+    pdata = kinematics.make_data(robot)
+    rng = np.random.default_rng(3)
+    T = kinematics.tool_pose(robot, pdata, random_q(robot, rng))
+    s = random_q(robot, rng)
+    a = SLA(restarts=50).solve(robot, PoseTarget(T[:3, 3], T[:3, :3]), s)
+    b = SLA(restarts=50).solve(robot, PoseTarget(T[:3, 3], T[:3, :3]), s)
+    np.testing.assert_array_equal(a.q, b.q)
+    assert a.message == b.message
+
+
+@settings(max_examples=30, deadline=None)
+@given(seed=st.integers(0, 2**31), n=st.integers(1, 9))
+def test_halton_starts_are_inside_and_spread(seed, n):
+    rng = np.random.default_rng(seed)
+    lower = rng.uniform(-3, 0, n)
+    upper = lower + rng.uniform(0.1, 6, n)
+    lower[0], upper[-1] = -np.inf, np.inf  # unlimited sides
+    pts = np.array([np.empty(n) for _ in range(64)])
+    for i in range(64):
+        halton_start(i + 1, lower, upper, seed, pts[i])
+    # the documented box: an unlimited side spans 2π from the other one, or [−π, π]
+    lo = np.where(np.isfinite(lower), lower, np.where(np.isfinite(upper), upper - 2 * np.pi,
+                                                      -np.pi))
+    hi = np.where(np.isfinite(upper), upper, lo + 2 * np.pi)
+    assert np.all(pts >= lo - 1e-12) and np.all(pts <= hi + 1e-12)
+    # spread: every joint's range is covered in each of its four quarters
+    u = (pts - lo) / (hi - lo)
+    for j in range(n):
+        assert len(np.unique(np.floor(u[:, j] * 4))) == 4
+    again = np.empty(n)
+    halton_start(5, lower, upper, seed, again)
+    np.testing.assert_array_equal(again, pts[4])
+
+
+@settings(max_examples=50, deadline=None)
+@given(q=st.lists(st.floats(-30, 30), min_size=6, max_size=6))
+def test_wrap_into_limits_keeps_the_pose(q):
+    robot = _arm("ur5")
+    data = kinematics.make_data(robot)
+    q = np.array(q)
+    w, inside = wrap_into_limits(q, robot.lower, robot.upper, ik_data(robot).period)
+    assert inside and robot.within_limits(w)  # UR5 ranges are ≥ 2π: always possible
+    np.testing.assert_allclose(kinematics.tool_pose(robot, data, w),
+                               kinematics.tool_pose(robot, data, q), atol=1e-9)
+
+
+def test_compiled_urdf_tracking_matches_per_sample_solves():
+    """solve_sequence on a URDF chain (one compiled call) against solve() sample by sample."""
+    robot = _arm("ur5")
+    data, pdata = ik_data(robot), kinematics.make_data(robot)
+    q0 = np.array([0.3, -1.0, 1.2, -0.5, 0.8, 0.2])
+    qs = q0 + np.linspace(0, 0.3, 12)[:, None] * np.array([1, 0.5, -0.3, 0.2, 0.1, -0.4])
+    poses = np.array([kinematics.tool_pose(robot, pdata, q) for q in qs])
+    samples = TaskSamples("walk", np.arange(12.0), poses[:, :3, 3].copy(), np.zeros((12, 3)),
+                          np.zeros((12, 3)), poses[:, :3, :3].copy(), False)
+    solver = _configured("sla")
+    batch = solver.solve_sequence(robot, samples, 0, q0, data)
+    assert batch is not None
+    start = q0
+    for k, res in enumerate(batch):
+        one = solver.solve(robot, samples.target(k), start, start, data=data)
+        np.testing.assert_allclose(res.q, one.q, atol=1e-12)
+        assert res.success and one.success
+        start = one.q
+    tr = track(robot, solver, samples, q0, data=data)
+    assert tr.success.all()
+
+
+# ------------------------------------------------------------------ config contract
+@pytest.mark.parametrize("name", ["sla", "lsm", "complex"])
+def test_instantiate_builds_every_ik_config(name):
+    node = yaml.safe_load((CONFIGS / f"{name}.yaml").read_text())
+    plugin = _configured(name)
+    assert isinstance(plugin, IKPlugin)
+    for key, value in node.items():
+        if key != "_target_":
+            assert getattr(plugin, key) == value, key
+
+
+def test_build_ik_reads_the_options_from_the_plugin(robots):
+    robot = robots["t3r3"]
+    cfg = yaml.safe_load((CONFIGS / "sla.yaml").read_text())
+    cfg.update(seed=[0, 30, -60, 0, 0, 0], multistart=2, restarts=7, time_budget_s=0.5)
+    solver, opts = build_ik(cfg, robot)
+    assert solver.restarts == 7 and solver.time_budget_s == 0.5 and opts.multistart == 2
+    np.testing.assert_allclose(opts.seed, np.radians([0, 30, -60, 0, 0, 0]))
+    for key, bad in (("restarts", -1), ("restarts", 1.5), ("time_budget_s", 0),
+                     ("restart_seed", "x")):
+        with pytest.raises(ConfigError, match=f"ik.{key}"):
+            build_ik({**cfg, key: bad}, robot)
+
+
+def test_no_ability_probing_in_the_ik_area():
+    root = Path(__file__).resolve().parents[1]
+    for folder in ("pipeline/ik", "plugins/ik"):
+        for path in (root / folder).glob("*.py"):
+            text = path.read_text()
+            assert "hasattr(" not in text, path
+            assert "getattr(" not in text or path.name == "constraints.py", path  # hook import
