@@ -231,3 +231,26 @@ def test_no_ability_probing_in_the_ik_area():
             text = path.read_text()
             assert "hasattr(" not in text, path
             assert "getattr(" not in text or path.name == "constraints.py", path  # hook import
+
+
+@pytest.mark.parametrize("name", ["t3r3", "puma560", "cesar7"])
+def test_tracking_results_are_those_of_the_local_method(robots, name):
+    """Tracking tries the local solve first at every sample: with restarts configured, a task
+    the local method solves gives bit-identical joint values (the experiments' results)."""
+    from .conftest import robot_config
+
+    rcfg = robot_config(name)
+    tcfg = yaml.safe_load((CONFIGS.parent / "task" / "plate.yaml").read_text())
+    tcfg = {k: v for k, v in tcfg.items() if not (isinstance(v, str) and v.startswith("${"))}
+    from flexarm.pipeline.tasks.build import task_from_config
+
+    samples = task_from_config(tcfg, rcfg.get("workpieces"))
+    robot = robots[name]
+    seed = robot.from_display_units(np.array(rcfg["seed"], float))
+    local = track(robot, SLA(), samples, seed)
+    configured = track(robot, _configured("sla"), samples, seed)
+    assert local.success.all()
+    np.testing.assert_array_equal(configured.q, local.q)
+    np.testing.assert_array_equal(configured.success, local.success)
+    # sample 0 may explain differently how the seed fared (its restarts); the rest is equal
+    assert configured.messages[1:] == local.messages[1:]

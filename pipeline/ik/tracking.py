@@ -9,8 +9,10 @@ samples are marked skipped. An :class:`~pipeline.ik.plugin_base.IKPlugin` gets t
 (:meth:`~pipeline.ik.plugin_base.IKPlugin.solve_sequence`: the sla plugin does, compiled, for DH
 robots and URDF chains) with the same rules; their ``solve_time_s`` is then the batch time shared
 in proportion to the iterations. Any other :class:`~pipeline.protocols.PositionIK` is called
-sample by sample. With ``ik.restarts`` a failing sample is restarted from the previous solution
-first, then from well-spread starts (see :mod:`pipeline.ik.global_search`).
+sample by sample. Every sample first gets the plugin's local solve from its start (the seed, or
+the last solution), so tracking results are those of the local method whenever it succeeds;
+with ``ik.restarts`` a failing sample is then restarted from well-spread starts inside the
+limits (see :mod:`pipeline.ik.global_search`).
 """
 
 from __future__ import annotations
@@ -85,7 +87,7 @@ def _solver_call(solver: PositionIK, robot: RobotModel, data: IKData | None):
     """``solve(target, start, previous)`` of ``solver`` (with the IK data for IK plugins)."""
     if isinstance(solver, IKPlugin):
         return lambda target, start, previous: solver.solve(robot, target, start, previous,
-                                                            data=data)
+                                                            data=data, local_first=True)
     return lambda target, start, previous: solver.solve(robot, target, start, previous)
 
 

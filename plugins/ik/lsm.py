@@ -39,7 +39,10 @@ class LSM(IKPlugin):
     damping: float = 1e-6
 
     def solve(self, robot: RobotModel, target: PoseTarget, q_start: np.ndarray,
-              q_previous: np.ndarray | None = None, data: IKData | None = None) -> IKResult:
+              q_previous: np.ndarray | None = None, data: IKData | None = None,
+              local_first: bool = True) -> IKResult:
+        """Solve from ``q_start``, then (``restarts`` > 0) from the restart starts on failure
+        (always local first: ``local_first`` is accepted for the common signature)."""
         problem = self.problem(robot, target, q_start, q_previous, data)
         return self.with_restarts(
             lambda start: self._solve(self.problem(robot, target, start, problem.q_prev,
