@@ -21,7 +21,7 @@ import functools
 import importlib
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, NamedTuple
 
 import numpy as np
 from numba import njit
@@ -33,6 +33,19 @@ from ..validate import as_float_array
 
 PLANE, SPHERE, LINEAR = 0, 1, 2
 KINDS = ("plane", "sphere", "linear", "hook")
+
+
+class PackedConstraints(NamedTuple):
+    """The constraint rows of a :class:`ConstraintSet` for the compiled kernels (contiguous, SI
+    units; the equality flags as float 0/1: bool arrays do not box back reliably)."""
+
+    kind: np.ndarray
+    link: np.ndarray
+    point: np.ndarray
+    vec: np.ndarray
+    scalar: np.ndarray
+    linear: np.ndarray
+    equality: np.ndarray
 
 
 @dataclass(frozen=True)
@@ -47,6 +60,7 @@ class ConstraintSet:
         equality: (p,) bool, h = 0 instead of g ≤ 0.
         hooks: Python constraint functions ``f(robot, q) -> (values, jacobian)`` with their
         equality flags.
+        packed: the rows as :class:`PackedConstraints` (built once, on construction).
     """
 
     kind: np.ndarray
@@ -57,6 +71,16 @@ class ConstraintSet:
     linear: np.ndarray
     equality: np.ndarray
     hooks: tuple[tuple[Callable, bool], ...] = field(default=())
+    packed: PackedConstraints = field(init=False, repr=False, compare=False)
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "packed", PackedConstraints(
+            np.ascontiguousarray(self.kind), np.ascontiguousarray(self.link),
+            np.ascontiguousarray(self.point, dtype=float),
+            np.ascontiguousarray(self.vec, dtype=float),
+            np.ascontiguousarray(self.scalar, dtype=float),
+            np.ascontiguousarray(self.linear, dtype=float),
+            np.asarray(self.equality).astype(np.float64)))
 
     @property
     def size(self) -> int:

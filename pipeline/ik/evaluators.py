@@ -29,26 +29,13 @@ from numba import njit
 from ..robot.dh_numba import dh_frames, frames_point_jacobian, rigid_mul
 from ..robot.model import RobotModel
 from .chain import chain_frames, chain_point_jacobian
-from .constraints import LINEAR, ConstraintSet, evaluate_python, geometric_value
+from .constraints import (LINEAR, ConstraintSet, PackedConstraints, evaluate_python,
+                          geometric_value)
 from .global_search import bind, global_loop, lm_phase
 from .sla_core import bind_loop
 from .so3 import task_residual
 
 _LWA = pin.ReferenceFrame.LOCAL_WORLD_ALIGNED
-
-
-class PackedConstraints(NamedTuple):
-    """The constraint rows of a :class:`~pipeline.ik.constraints.ConstraintSet` for the compiled
-    kernels (contiguous, SI units; the equality flags as float 0/1: bool arrays do not box back
-    reliably)."""
-
-    kind: np.ndarray
-    link: np.ndarray
-    point: np.ndarray
-    vec: np.ndarray
-    scalar: np.ndarray
-    linear: np.ndarray
-    equality: np.ndarray
 
 
 class EvalParams(NamedTuple):
@@ -64,12 +51,11 @@ class EvalParams(NamedTuple):
     rows: int
     cons: PackedConstraints
 
-
-def pack_constraints(cs: ConstraintSet) -> PackedConstraints:
-    """The :class:`PackedConstraints` of ``cs``."""
-    return PackedConstraints(cs.kind, cs.link, np.ascontiguousarray(cs.point),
-                             np.ascontiguousarray(cs.vec), cs.scalar,
-                             np.ascontiguousarray(cs.linear), cs.equality.astype(np.float64))
+    def flat(self) -> tuple:
+        """The 15 fields as one flat tuple (kinematics, tool, targets, rows, constraints): what
+        the ``*_entry`` kernels take from Python — numba dispatches a flat tuple of arrays about
+        3× faster than nested named tuples; the entry rebuilds the named tuples inside."""
+        return (*self.kin, self.tool, self.p_target, self.R_target, self.rows, *self.cons)
 
 
 def eval_params(kinematics: tuple, tool: np.ndarray, p_target: np.ndarray,
@@ -78,7 +64,7 @@ def eval_params(kinematics: tuple, tool: np.ndarray, p_target: np.ndarray,
     :class:`~pipeline.ik.chain.ChainArrays`)."""
     return EvalParams(kinematics, np.ascontiguousarray(tool, dtype=float),
                       np.ascontiguousarray(p_target, dtype=float),
-                      np.ascontiguousarray(R_target, dtype=float), int(rows), pack_constraints(cs))
+                      np.ascontiguousarray(R_target, dtype=float), int(rows), cs.packed)
 
 
 @njit(cache=True)
@@ -217,21 +203,51 @@ sla_track_dh = njit(cache=True)(bind(sla_track, "sla_track_dh", search=global_so
 sla_track_chain = njit(cache=True)(bind(sla_track, "sla_track_chain", search=global_solve_chain))
 
 
+def entry(flat, *args):
+    """``kernel(EvalParams(...), *args)`` from :meth:`EvalParams.flat` (the Python entry of a
+    compiled kernel). ``kernel`` and ``KIN`` (DHArrays or ChainArrays) are globals of the
+    function: use a copy made by :func:`bind`."""
+    params = EvalParams(KIN(flat[0], flat[1], flat[2], flat[3]), flat[4], flat[5], flat[6],
+                        flat[7], PackedConstraints(flat[8], flat[9], flat[10], flat[11],
+                                                   flat[12], flat[13], flat[14]))
+    return kernel(params, *args)
+
+
+kernel = None  # the kernel of entry; bound per copy
+KIN = None  # the kinematics named tuple of entry; bound per copy
+
+
+def _entries(kin_type, suffix: str, **kernels):
+    """Compiled :func:`entry` copies for ``kernels`` (name → dispatcher)."""
+    return {name: njit(cache=True)(bind(entry, f"{name}_entry_{suffix}", kernel=fn, KIN=kin_type))
+            for name, fn in kernels.items()}
+
+
 class Kernels(NamedTuple):
     """The functions of one kind of evaluator: ``evaluate(params, q)``, the SLA loop, the LM
     first phase, the restart loop of :mod:`pipeline.ik.global_search` and the tracking loop
-    (None where there is no compiled one)."""
+    (None where there is no compiled one). ``sla_entry``/``search_entry``/``track_entry`` are
+    what Python calls: the same loops taking ``pack(params)`` instead of ``params``."""
 
     evaluate: Callable
     sla: Callable
     lm: Callable
     search: Callable
     track: Callable | None
+    pack: Callable
+    sla_entry: Callable
+    search_entry: Callable
+    track_entry: Callable | None
 
 
-DH_KERNELS = Kernels(dh_evaluate, sla_solve_dh, lm_phase_dh, global_solve_dh, sla_track_dh)
-CHAIN_KERNELS = Kernels(chain_evaluate, sla_solve_chain, lm_phase_chain, global_solve_chain,
-                        sla_track_chain)
+def _compiled_kernels(evaluate, sla, lm, search, track, kin_type, suffix: str) -> Kernels:
+    e = _entries(kin_type, suffix, sla=sla, search=search, track=track)
+    return Kernels(evaluate, sla, lm, search, track, EvalParams.flat, e["sla"], e["search"],
+                   e["track"])
+
+
+def _identity(params):
+    return params
 
 
 @dataclass
@@ -292,4 +308,17 @@ sla_solve_python = bind_loop(python_evaluate, "sla_solve_python")
 lm_phase_python, global_solve_python = _bind_global(python_evaluate, sla_solve_python, "python",
                                                     False)
 PYTHON_KERNELS = Kernels(python_evaluate, sla_solve_python, lm_phase_python, global_solve_python,
-                         None)
+                         None, _identity, sla_solve_python, global_solve_python, None)
+
+
+def _kernels_of_compiled():
+    from .chain import ChainArrays
+    from .data import DHArrays
+
+    return (_compiled_kernels(dh_evaluate, sla_solve_dh, lm_phase_dh, global_solve_dh,
+                              sla_track_dh, DHArrays, "dh"),
+            _compiled_kernels(chain_evaluate, sla_solve_chain, lm_phase_chain,
+                              global_solve_chain, sla_track_chain, ChainArrays, "chain"))
+
+
+DH_KERNELS, CHAIN_KERNELS = _kernels_of_compiled()

@@ -88,7 +88,8 @@ def make_problem(robot: RobotModel, target: PoseTarget, q_start: np.ndarray,
         bad = np.flatnonzero(q_clip != q0)
         notes.append(f"start outside the joint limits at joint(s) {', '.join(str(j + 1) for j in bad)}"
                      " (clipped)")
-    prev = q_clip if q_previous is None else np.asarray(q_previous, dtype=float).reshape(robot.n)
+    prev = q_clip if q_previous is None else \
+        np.ascontiguousarray(q_previous, dtype=float).reshape(robot.n)
     with_rot = orientation and target.rotation is not None
     R_t = np.eye(3) if target.rotation is None else np.asarray(target.rotation, dtype=float)
     return IKProblem(robot=robot, p_target=np.asarray(target.position, dtype=float).reshape(3),

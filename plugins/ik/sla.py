@@ -88,7 +88,7 @@ class SLA(IKPlugin):
         kern, params = problem.kernels(**override)
         robot = problem.robot
         rows = override.get("rows", problem.rows)
-        return kern.sla(params, q, problem.q_prev, robot.lower, robot.upper, active,
+        return kern.sla_entry(kern.pack(params), q, problem.q_prev, robot.lower, robot.upper, active,
                         self._joint_arrays(robot.n)[1], rows, self._options())
 
     def _global_options(self, local_first: bool) -> np.ndarray:
@@ -110,6 +110,7 @@ class SLA(IKPlugin):
         of starts while ``time_budget_s`` lasts. Returns the loop's outputs and the number of
         starts tried."""
         kern, params = problem.kernels()
+        flat = kern.pack(params)
         robot = problem.robot
         joints, w = self._joint_arrays(robot.n)
         gopts = self._global_options(local_first)
@@ -119,7 +120,7 @@ class SLA(IKPlugin):
         t_end = np.inf if budget is None else time.perf_counter() + float(budget)
         first, its, best = 0, 0, None
         while first < total:
-            out = kern.search(params, problem.q_start, problem.q_prev, robot.lower, robot.upper,
+            out = kern.search_entry(flat, problem.q_start, problem.q_prev, robot.lower, robot.upper,
                               problem.data.period, joints, w, problem.rows, self._options(),
                               gopts, first, min(chunk, total - first))
             its += out[2]
@@ -201,8 +202,8 @@ class SLA(IKPlugin):
         rot = samples.rotation[first:] if samples.rotation is not None and params.rows == 3 \
             else np.broadcast_to(np.eye(3), (N, 3, 3))
         joints, w = self._joint_arrays(robot.n)
-        Q, status, iters, theta, viol = kern.track(
-            params, np.ascontiguousarray(samples.position[first:]), np.ascontiguousarray(rot),
+        Q, status, iters, theta, viol = kern.track_entry(
+            kern.pack(params), np.ascontiguousarray(samples.position[first:]), np.ascontiguousarray(rot),
             problem.q_start, problem.q_start, robot.lower, robot.upper, problem.data.period,
             joints, w, self._options(), self._global_options(True),
             int(self.restarts) + 1)
