@@ -247,7 +247,7 @@ def main() -> None:
             robot, kinematics.make_data(robot), q_chk), atol=1e-12)
         results["cold_start"][name] = cold_start(robot, bot, 50 if quick else 500, rng, TOL)
         results["warm_tracking"][name] = warm_tracking(robot, bot, 50 if quick else 200, rng,
-                                                       TOL, 3 if quick else 7)
+                                                       TOL, 5 if quick else 7)
     rows = []
     for name, res in results["cold_start"].items():
         base = res["rtb_ik_LM_cpp"]["median_s"]

@@ -31,8 +31,8 @@ from ..robot.model import RobotModel
 from .chain import chain_frames, chain_point_jacobian
 from .constraints import (LINEAR, ConstraintSet, PackedConstraints, evaluate_python,
                           geometric_value)
-from .global_search import bind, global_loop, lm_phase
-from .sla_core import bind_loop
+from .global_search import global_loop, lm_phase
+from .sla_core import bind, bind_loop
 from .so3 import task_residual
 
 _LWA = pin.ReferenceFrame.LOCAL_WORLD_ALIGNED

@@ -11,8 +11,8 @@ descends the smooth least-squares merit instead and reaches the basin of a solut
 more starts; near it the damping vanishes and SLA takes over for the exact, limit- and
 constraint-respecting finish (minimum movement, extra constraints).
 
-:func:`global_loop` (written once, bound per evaluator with :func:`bind`) tries the starts in
-order and stops at the first converged one:
+:func:`global_loop` (written once, bound per evaluator with :func:`pipeline.ik.sla_core.bind`)
+tries the starts in order and stops at the first converged one:
 
 - start 0 is the caller's start (when tracking: the previous solution); if its residual is
   below ``far`` it goes straight to SLA (the local solve of :func:`sla_loop`, unchanged);
@@ -25,8 +25,6 @@ The best iterate (lowest residual + violation) is returned when no start converg
 """
 
 from __future__ import annotations
-
-import types
 
 import numpy as np
 from numba import njit
@@ -167,7 +165,7 @@ def lm_phase(params, q_start, active, rows, lm_iters, switch, w0, progress_iters
     down to ``w_min``; ×10 after a rejected one); stops after ``lm_iters`` steps, when w blows
     up or when θ has not halved after ``progress_iters`` steps.
 
-    ``evaluate`` is a global of the function: use a copy made by :func:`bind`.
+    ``evaluate`` is a global of the function: use a copy made by :func:`~pipeline.ik.sla_core.bind`.
 
     Returns:
         (q (n,), θ, steps taken).
@@ -205,7 +203,7 @@ def global_loop(params, q_start, q_prev, lower, upper, period, active, weights, 
     (n,) is 2π for revolute joints, 0 for prismatic ones), then the SLA loop (``opts``: its
     options).
 
-    ``evaluate`` and ``sla_solve`` are globals of the function: use a copy made by :func:`bind`.
+    ``evaluate`` and ``sla_solve`` are globals of the function: use a copy made by :func:`~pipeline.ik.sla_core.bind`.
 
     Returns:
         (q (n,), status, iterations (LM + SLA, all starts), θ, violation, index of the start of
@@ -267,17 +265,3 @@ def global_loop(params, q_start, q_prev, lower, upper, period, active, weights, 
 
 evaluate = None  # the kinematics evaluator; bound per copy by bind
 sla_solve = None  # the SLA loop bound to the same evaluator
-
-
-def bind(template, name: str, **globals_):
-    """A copy of ``template`` (a function of this module or of :mod:`pipeline.ik.sla_core`)
-    whose module globals ``globals_`` (e.g. ``evaluate``, ``sla_solve``) are replaced.
-
-    Plain Python as returned; wrap it in ``njit(cache=True)`` for compiled evaluators (the bound
-    functions are then ordinary globals of the compiled code, cached on disk with it)."""
-    glob = dict(template.__globals__)
-    glob.update(globals_)
-    fn = types.FunctionType(template.__code__, glob, name, template.__defaults__)
-    fn.__qualname__ = name
-    fn.__doc__ = template.__doc__
-    return fn

@@ -611,15 +611,20 @@ def sla_loop(params, q_start, q_prev, lower, upper, active, weights, rows, opts)
 evaluate = None  # the kinematics evaluator of sla_loop; bound per copy by bind_loop
 
 
-def bind_loop(evaluator, name: str):
-    """A copy of :func:`sla_loop` whose global ``evaluate`` is ``evaluator``.
+def bind(template, name: str, **globals_):
+    """A copy of the function ``template`` whose module globals ``globals_`` (e.g.
+    ``evaluate``, ``sla_solve``) are replaced.
 
-    Plain Python for a Python evaluator; wrap it in ``njit(cache=True)`` for a compiled one (the
-    evaluator is then an ordinary global of the compiled function, so numba caches it on disk).
-    """
-    glob = dict(sla_loop.__globals__)
-    glob["evaluate"] = evaluator
-    fn = types.FunctionType(sla_loop.__code__, glob, name, sla_loop.__defaults__)
+    Plain Python as returned; wrap it in ``njit(cache=True)`` for compiled evaluators (the bound
+    functions are then ordinary globals of the compiled code, so numba caches it on disk)."""
+    glob = dict(template.__globals__)
+    glob.update(globals_)
+    fn = types.FunctionType(template.__code__, glob, name, template.__defaults__)
     fn.__qualname__ = name
-    fn.__doc__ = sla_loop.__doc__
+    fn.__doc__ = template.__doc__
     return fn
+
+
+def bind_loop(evaluator, name: str):
+    """A copy of :func:`sla_loop` whose global ``evaluate`` is ``evaluator`` (see :func:`bind`)."""
+    return bind(sla_loop, name, evaluate=evaluator)
