@@ -1,15 +1,20 @@
 """Cold-start (global) position IK: a damped least-squares first phase and well-spread restarts.
 
-Far from the target the SLA iteration of :mod:`pipeline.ik.sla_core` is a poor first phase: its
-elastic LP minimises the ℓ₁ norm of the linearised residual inside a box of move limits, and
-its filter asks every step for a 10⁻⁴ *relative* decrease of the merit. From a random start
-(full pose, rotation errors of 90–180°) the iterate lands on a point where the ℓ₁ model of the
-box offers less than that decrease — a non-smooth stationary point of ‖F‖₁ or a shallow
-valley — the move limit is quartered until it falls below its minimum and the solve ends
-"stalled". A Levenberg–Marquardt step (damped Gauss–Newton on ½‖F‖², damping λ = w·½‖F‖²)
-descends the smooth least-squares merit instead and reaches the basin of a solution from far
-more starts; near it the damping vanishes and SLA takes over for the exact, limit- and
-constraint-respecting finish (minimum movement, extra constraints).
+Why SLA stalls from cold starts (diagnosed on ur5, ur10, panda, iiwa): mostly the joint limits.
+From a random start inside the limits many descents run into a limit — also on the UR arms,
+whose ±2π limits are crossed by the short way to a solution's branch. SLA keeps every iterate
+inside the limits, so its step (the ℓ₁ elastic LP inside the move limits) is pinned there, no
+step in the box gives the 10⁻⁴ relative merit decrease its filter asks for, the move limit is
+quartered below its minimum and the solve ends "stalled (move limit below its minimum)".
+Measured on 60 cold full-pose targets: local SLA solves 47 % on the UR5 (57 % Panda) with the
+limits and 77 % (87 %) with them removed; an LM iteration with its steps clipped into the limits
+reaches a solution's basin from 45 % of the UR5 starts, without the limits from 90 %. A revolute
+solution outside its limits is the same pose shifted by whole turns.
+So the first phase from far starts is LM (damped Gauss–Newton on ½‖F‖², damping
+λ = w·½‖F‖²) *without* the limits, its result shifted by multiples of 2π into them
+(:func:`wrap_into_limits`); SLA takes over near the solution for the exact, limit- and
+constraint-respecting finish. A result that no shift brings inside (tight limits, e.g. the
+Panda) goes to the next start.
 
 :func:`global_loop` (written once, bound per evaluator with :func:`pipeline.ik.sla_core.bind`)
 tries the starts in order and stops at the first converged one:
@@ -18,8 +23,9 @@ tries the starts in order and stops at the first converged one:
   below ``far`` it goes straight to SLA (the local solve of :func:`sla_loop`, unchanged);
 - every other start is the next point of a scrambled Halton sequence inside the limits
   (deterministic given ``seed``; an unlimited side spans 2π from the other, or [−π, π]);
-- from a far start, LM steps clipped into the joint limits run until the residual is below
-  ``switch`` (then SLA), for at most ``lm_iters`` steps, or until the damping blows up.
+- from a far start, LM steps (without the limits) run until the residual is below ``switch``
+  (then the 2π wrap and SLA), for at most ``lm_iters`` steps, until the damping blows up or
+  while they make progress (``progress_iters``).
 
 The best iterate (lowest residual + violation) is returned when no start converges.
 """
@@ -203,7 +209,8 @@ def global_loop(params, q_start, q_prev, lower, upper, period, active, weights, 
     (n,) is 2π for revolute joints, 0 for prismatic ones), then the SLA loop (``opts``: its
     options).
 
-    ``evaluate`` and ``sla_solve`` are globals of the function: use a copy made by :func:`~pipeline.ik.sla_core.bind`.
+    ``evaluate``, ``lm_phase`` and ``sla_solve`` are globals of the function: use a copy made by
+    :func:`~pipeline.ik.sla_core.bind`.
 
     Returns:
         (q (n,), status, iterations (LM + SLA, all starts), θ, violation, index of the start of
