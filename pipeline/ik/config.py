@@ -17,7 +17,7 @@ from typing import Any
 import numpy as np
 
 from ..errors import ConfigError
-from ..protocols import PositionIK
+from ..protocols import PositionIK, PositionIKDefaults
 from ..registry import instantiate_plugin
 from ..robot.model import RobotModel
 from ..validate import as_float_array
@@ -47,16 +47,20 @@ def _plain(cfg: Any) -> dict:
 
 
 def _is_ik_plugin(target: Any) -> bool:
-    """Whether ``_target_`` names a subclass of IKPlugin (False when it does not import: the
-    registry then reports the missing plugin)."""
-    if not isinstance(target, str):
-        return False
-    try:
-        from hydra.utils import get_class
+    """Whether ``_target_`` names a registered subclass of IKPlugin (nothing unregistered is
+    imported: the registry then refuses it)."""
+    from ..registry import registered_targets
 
-        return issubclass(get_class(target), IKPlugin)
-    except Exception:  # not importable / not a class: instantiate_plugin explains
+    if not isinstance(target, str) or target not in registered_targets("ik"):
         return False
+    module, _, attr = target.rpartition(".")
+    try:
+        import importlib
+
+        cls = vars(importlib.import_module(module)).get(attr)
+    except ImportError:  # instantiate_plugin explains
+        return False
+    return isinstance(cls, type) and issubclass(cls, IKPlugin)
 
 
 def _check_plugin_options(solver: IKPlugin) -> None:
@@ -113,13 +117,11 @@ def build_ik(cfg: Mapping[str, Any], robot: RobotModel,
     if not isinstance(stop, bool):
         raise ConfigError(f"ik.stop_on_failure: expected true or false, got {stop!r}.")
     constraints = parse_constraints(opts["constraints"], robot)
-    if isinstance(solver, IKPlugin):
-        if (constraints.size or constraints.hooks) and not solver.takes_constraints:
-            raise ConfigError(f"ik.constraints: plugin {node.get('_target_')!r} does not take "
-                              "extra constraints; remove ik.constraints or use ik=sla.")
-        solver.constraints = constraints
-    elif constraints.size or constraints.hooks:
+    takes = isinstance(solver, PositionIKDefaults) and solver.takes_constraints
+    if (constraints.size or constraints.hooks) and not takes:
         raise ConfigError(f"ik.constraints: plugin {node.get('_target_')!r} does not take "
                           "extra constraints; remove ik.constraints or use ik=sla.")
+    if takes:
+        solver.use_constraints(constraints)
     return solver, TrackingOptions(seed=seed, previous=previous, stop_on_failure=stop,
                                    multistart=int(multistart))

@@ -10,9 +10,10 @@ builds a plugin from any ``configs/ik/*.yaml`` node. Its fields are
 - the tracking options read by :func:`pipeline.ik.config.build_ik` (``seed``, ``previous``,
   ``stop_on_failure``, ``multistart``), stored as given (config units).
 
-Optional abilities are methods with defaults here, so callers never probe for them:
-:meth:`IKPlugin.solve_sequence` (a whole task in one call; None = not offered) and
-:attr:`IKPlugin.takes_constraints`. Per-robot compiled state is an explicit
+Optional abilities are those of :class:`~pipeline.protocols.PositionIKDefaults` (methods with
+defaults, so callers never probe for them): :meth:`IKPlugin.solve_sequence` (a whole task in one
+call; None = not offered), :attr:`IKPlugin.takes_constraints` and
+:meth:`IKPlugin.use_constraints`. Per-robot compiled state is an explicit
 :class:`~pipeline.ik.data.IKData` (``data=``); a plugin called without it builds one and keeps
 the last one (one robot at a time).
 """
@@ -22,11 +23,11 @@ from __future__ import annotations
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, ClassVar
 
 import numpy as np
 
-from ..protocols import IKResult, PoseTarget
+from ..protocols import IKResult, PoseTarget, PositionIKDefaults
 from ..robot.model import RobotModel
 from ..tasks.samples import TaskSamples
 from .constraints import ConstraintSet, parse_constraints
@@ -36,7 +37,7 @@ from .problem import IKProblem, make_problem
 
 
 @dataclass(kw_only=True, eq=False)
-class IKPlugin:
+class IKPlugin(PositionIKDefaults):
     """Base of the IK plugins.
 
     Args:
@@ -69,8 +70,13 @@ class IKPlugin:
     _parsed: tuple | None = field(default=None, init=False, repr=False)
     _cache: dict = field(default_factory=dict, init=False, repr=False)  # option vectors
 
-    #: whether the plugin honours extra constraints (``ik.constraints``)
-    takes_constraints = True
+    #: the plugin honours extra constraints (``ik.constraints``)
+    takes_constraints: ClassVar[bool] = True
+
+    def use_constraints(self, constraints: Any) -> None:
+        """Adopt the extra constraints (a ConstraintSet from build_ik, or a raw config list)."""
+        self.constraints = constraints
+        self._parsed = None
 
     def robot_data(self, robot: RobotModel, data: IKData | None = None) -> IKData:
         """``data`` when given (and built for ``robot``), else the IK data of ``robot`` (built
@@ -97,10 +103,10 @@ class IKPlugin:
         return make_problem(robot, target, q_start, q_previous, self.constraint_set(robot),
                             bool(self.orientation), self.robot_data(robot, data))
 
-    def solve_sequence(self, robot: RobotModel, samples: TaskSamples, first: int,
-                       q_start: np.ndarray, data: IKData | None = None) -> list[IKResult] | None:
-        """Samples ``first``… of a task in one call (each from the last converged solution, the
-        first from ``q_start``), or None when the plugin solves sample by sample (default)."""
+    def solve_sequence(self, robot: RobotModel, samples: TaskSamples, start: int,
+                       q_seed: np.ndarray, data: IKData | None = None) -> list[IKResult] | None:
+        """Samples ``start``… of a task in one call (each from the last converged solution, the
+        first from ``q_seed``), or None when the plugin solves sample by sample (default)."""
         return None
 
     def restart_starts(self, robot: RobotModel, first: int, count: int) -> np.ndarray:

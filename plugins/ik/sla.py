@@ -184,17 +184,18 @@ class SLA(IKPlugin):
         return make_result(q, theta, viol, inside, it_total, status == CONVERGED,
                            _STATUS_TEXT[int(status)], float(self.tol), notes)
 
-    def solve_sequence(self, robot: RobotModel, samples: TaskSamples, first: int,
-                       q_start: np.ndarray, data: IKData | None = None) -> list[IKResult] | None:
-        """Samples ``first``… of a task in one compiled call (each from the last converged
-        solution, the first from ``q_start``; with ``restarts`` > 0 a failing sample is
+    def solve_sequence(self, robot: RobotModel, samples: TaskSamples, start: int,
+                       q_seed: np.ndarray, data: IKData | None = None) -> list[IKResult] | None:
+        """Samples ``start``… of a task in one compiled call (each from the last converged
+        solution, the first from ``q_seed``; with ``restarts`` > 0 a failing sample is
         restarted as in :meth:`solve` with ``local_first``, without the time budget), or None when this solver/robot
         needs the per-sample path (Python hooks, the decoupled solution, chains the compiled
         kinematics cannot express)."""
         cs = self.constraint_set(robot)
         if self.decoupled or (cs is not None and cs.hooks):
             return None
-        problem = self.problem(robot, samples.target(first), q_start, None, data)
+        first = start
+        problem = self.problem(robot, samples.target(first), q_seed, None, data)
         kern, params = problem.kernels()
         if kern.track is None:
             return None
