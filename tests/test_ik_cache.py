@@ -75,5 +75,7 @@ def test_compiled_ik_functions_are_cached_on_disk(robots):
                     f"{name}.{attr}{sig} is not in the on-disk cache"
                 checked.add(attr)
     # the compiled entry points (their callees are linked into them and cached with them)
-    assert {"sla_solve_dh", "sla_solve_chain", "sla_track_dh", "sla_track_chain",
-            "global_solve_dh", "global_solve_chain", "simplex_solve"} <= checked
+    # (the loops they call, e.g. sla_solve_dh, are linked into them; from a warm cache their own
+    # dispatchers have no overloads in this process)
+    assert {"sla_entry_dh", "sla_entry_chain", "search_entry_dh", "search_entry_chain",
+            "track_entry_dh", "track_entry_chain", "simplex_solve"} <= checked

@@ -322,3 +322,6 @@ def _kernels_of_compiled():
 
 
 DH_KERNELS, CHAIN_KERNELS = _kernels_of_compiled()
+#: the compiled Python entries (module globals: numba's cache and the cache test see them)
+sla_entry_dh, search_entry_dh, track_entry_dh = DH_KERNELS[-3:]
+sla_entry_chain, search_entry_chain, track_entry_chain = CHAIN_KERNELS[-3:]
