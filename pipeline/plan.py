@@ -17,6 +17,7 @@ from .budget import check_budget, precheck
 from .errors import ConfigError, ModelError
 from .fe.stages import check_damping
 from .fe.structure import Structure
+from .ik.data import IKData, ik_data
 from .ik.tracking import TrackingOptions
 from .options import GROUP_KEYS, STAGE_ORDER, RunOptions
 from .protocols import LinearSolver, PositionIK, RateSolver, Reduction
@@ -56,7 +57,8 @@ class Plan:
         stages: stage names in pipeline order.
         options: the run's own options (stage options, budgets).
         choices: the group choices (``robot: t3r3``, …) for provenance.
-        ik, tracking: position-IK plugin and tracking options (``kinematics``), else None.
+        ik, tracking, ik_data: position-IK plugin, tracking options and the robot's compiled IK
+            state (``kinematics``), else None.
         rates, rate_options: rate solver and problem options (timed tasks), else None.
         structure: the FE structure (any FE stage), else None.
         linsolver: linear solver (``transient``), else None.
@@ -70,6 +72,7 @@ class Plan:
     choices: dict[str, str] = field(default_factory=dict)
     ik: PositionIK | None = None
     tracking: TrackingOptions | None = None
+    ik_data: IKData | None = None
     rates: RateSolver | None = None
     rate_options: RateOptions | None = None
     structure: Structure | None = None
@@ -255,6 +258,7 @@ def make_plan(cfg: Mapping[str, Any]) -> Plan:
 
         parts["ik"], parts["tracking"] = build_ik(cfg["ik"], robot,
                                                   robot_seed=cfg["robot"].get("seed"))
+        parts["ik_data"] = ik_data(robot)
         if samples.timed:
             from .rates.config import build_rates
 

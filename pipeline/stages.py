@@ -123,10 +123,11 @@ def run_kinematics(plan: Plan, ctx: RunContext, data: ResultData) -> None:
     # An untimed track over the first samples, so that loading/compiling the JIT kernels is
     # not counted in the solve times.
     track(robot, plan.ik, samples.head(8), seed=opts.seed, previous=opts.previous,
-          multistart=opts.multistart)
+          multistart=opts.multistart, data=plan.ik_data)
     with progress_bar("kinematics: position IK", ctx.progress) as cb:
         ik = track(robot, plan.ik, samples, seed=opts.seed, previous=opts.previous,
-                   stop_on_failure=opts.stop_on_failure, progress=cb, multistart=opts.multistart)
+                   stop_on_failure=opts.stop_on_failure, progress=cb, multistart=opts.multistart,
+                   data=plan.ik_data)
     ctx.ik = ik
     _add_fields(data, ik, IK_PATHS)
     failed = np.flatnonzero(~np.asarray(ik.success))

@@ -54,8 +54,8 @@ CASES = [
     (["+ik.tolerance=1e-9"], REFUSED),
     (["ik.constraints=[{type: wall}]"], REFUSED),
     (["ik.constraints=[{type: plane, link: 9, point: [0,0,0], normal: [0,0,1]}]"], REFUSED),
-    (["ik=lsm", "ik.constraints=[{type: plane, link: 3, point: [0,0,0], normal: [0,0,1]}]"],
-     REFUSED),
+    (["ik.constraints=[{type: hook, function: 'os:system'}]"], REFUSED),
+    (["ik.constraints=[{type: hook, function: 'tests.ik_hooks:elbow_above'}]"], REFUSED),
     (["ik._target_=builtins.open"], REFUSED),
     # rates
     (["rates.backend=gurobi"], REFUSED),
@@ -104,11 +104,6 @@ CASES = [
     (["allow_unreachable=maybe"], REFUSED),
 ]
 
-#: cases whose refusal arrives with the structure checks of the fe branch
-PENDING_STRUCTURE = {  # LSM takes no extra constraints: the declared ability (ik branch)
-                     "ik=lsm"}
-
-
 def _outcome(overrides: list[str], tmp_path) -> tuple[str, str]:
     try:
         cfg = compose_config(["robot=t3r3", "task=plate", "progress=false", *overrides])
@@ -123,9 +118,7 @@ def _outcome(overrides: list[str], tmp_path) -> tuple[str, str]:
 
 
 def _param(overrides, expected):
-    marks = [pytest.mark.xfail(reason="structure/damping checks (fe branch)", strict=False)] \
-        if PENDING_STRUCTURE & set(overrides) else []
-    return pytest.param(overrides, expected, marks=marks, id=" ".join(overrides))
+    return pytest.param(overrides, expected, id=" ".join(overrides))
 
 
 @pytest.mark.parametrize("overrides, expected", [_param(*c) for c in CASES])

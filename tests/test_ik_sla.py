@@ -195,9 +195,10 @@ def test_sphere_constraint(robots):
     assert np.linalg.norm(res.q - CESAR_PREVIOUS) <= np.linalg.norm(ref - CESAR_PREVIOUS) + 1e-6
 
 
-def test_hook_constraint(robots):
+def test_hook_constraint(robots, monkeypatch):
     from . import ik_hooks
 
+    monkeypatch.setenv("FLEXARM_TRUSTED_HOOKS", "tests.ik_hooks")
     robot = robots["t3r3"]
     data = kinematics.make_data(robot)
     q_prev = np.array([0, 30, -60, 0, 0, 0]) * DEG  # elbow at z = 0.51 m: violates the hook
@@ -210,7 +211,21 @@ def test_hook_constraint(robots):
     assert z >= ik_hooks.ELBOW_MIN_Z - 1e-10
 
 
-def test_contradictory_linear_constraints_rejected(robots):
+def test_untrusted_hook_module_is_refused_before_import(robots, monkeypatch):
+    import sys
+
+    monkeypatch.delenv("FLEXARM_TRUSTED_HOOKS", raising=False)
+    monkeypatch.delitem(sys.modules, "tests.ik_hooks", raising=False)
+    with pytest.raises(ConfigError, match="not trusted"):
+        parse_constraints([{"type": "hook", "function": "tests.ik_hooks:elbow_above"}],
+                          robots["t3r3"])
+    assert "tests.ik_hooks" not in sys.modules
+    with pytest.raises(ConfigError, match="not trusted"):
+        parse_constraints([{"type": "hook", "function": "os:system"}], robots["t3r3"])
+
+
+def test_contradictory_linear_constraints_rejected(robots, monkeypatch):
+    monkeypatch.setenv("FLEXARM_TRUSTED_HOOKS", "no_such_module")
     with pytest.raises(ConfigError, match="contradict"):
         parse_constraints([{"type": "linear", "A": [[1, 0, 0, 0, 0, 0], [-1, 0, 0, 0, 0, 0]],
                             "b": [10, -20]}], robots["t3r3"])

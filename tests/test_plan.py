@@ -109,12 +109,7 @@ def _plugin_configs():
             yield kind, path
 
 
-IK_PENDING = pytest.mark.xfail(reason="IK tracking options become constructor arguments (ik branch)",
-                               strict=False)
-
-
-@pytest.mark.parametrize("kind, path", [pytest.param(k, p, marks=IK_PENDING) if k == "ik" else
-                                        (k, p) for k, p in _plugin_configs()],
+@pytest.mark.parametrize("kind, path", list(_plugin_configs()),
                          ids=lambda v: v.stem if isinstance(v, Path) else v)
 def test_hydra_instantiate_builds_every_plugin_config(kind, path):
     """A plugin config node holds only constructor arguments (the Hydra idiom works)."""
@@ -187,7 +182,6 @@ def test_stage_that_breaks_its_declaration_is_caught():
     strict.check_writes({"/x/a"})
 
 
-@IK_PENDING
 def test_no_plugin_ability_is_probed():
     """Callers rely on the declared abilities (pipeline/protocols.py), never on getattr."""
     root = Path(__file__).resolve().parents[1]

@@ -32,7 +32,7 @@ from scipy.optimize import lsq_linear
 
 from ..errors import ConfigError, SolverError
 from ..optim import linprog
-from ..protocols import Factorization, LinearSolver
+from ..protocols import Factorization, LinearSolver, refactorize
 
 METHODS = ("l1", "bounded_ls")
 TARGETS = ("tip", "dof", "row")
@@ -214,8 +214,7 @@ class _ConstrainedFactorization:
         return step.u
 
     def refactorize(self, A) -> _ConstrainedFactorization:
-        fact = self.fact.refactorize(A) if hasattr(self.fact, "refactorize") \
-            else self.owner.base.factorize(A)
+        fact = refactorize(self.owner.base, self.fact, A)
         return _ConstrainedFactorization(self.owner, A, fact)
 
 

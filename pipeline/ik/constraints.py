@@ -8,7 +8,9 @@ Config entries (``ik.constraints`` list; lengths m, joint values in config units
   the sphere: ‖p − center‖ ≥ r.
 - ``{type: linear, A: [[…]], b: […], equality: false}`` — A·q ≤ b (or = b) on the joint values
   in config units.
-- ``{type: hook, function: "package.module:function", equality: false}`` — a Python function
+- ``{type: hook, function: NAME or "package.module:function", equality: false}`` — a Python
+  function registered as an entry point of ``flexarm.constraint_hooks`` (NAME) or from a module
+  listed in ``$FLEXARM_TRUSTED_HOOKS`` (see :func:`load_hook`);
   ``f(robot, q) -> (values (k,), jacobian (k, n))`` in SI; values ≤ 0 (or = 0) when satisfied.
 
 :func:`parse_constraints` turns the list into a :class:`ConstraintSet`: packed arrays that the
@@ -19,6 +21,7 @@ from __future__ import annotations
 
 import functools
 import importlib
+import os
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any, NamedTuple
@@ -94,11 +97,42 @@ def empty_constraints(n: int) -> ConstraintSet:
                          np.zeros((0, 3)), np.zeros(0), np.zeros((0, n)), np.zeros(0, np.bool_))
 
 
+HOOK_ENTRY_POINTS = "flexarm.constraint_hooks"
+TRUSTED_HOOKS_ENV = "FLEXARM_TRUSTED_HOOKS"
+
+
+def _hook_entry_points() -> dict[str, str]:
+    import importlib.metadata
+
+    return {ep.name: ep.value for ep in importlib.metadata.entry_points(group=HOOK_ENTRY_POINTS)}
+
+
+def _trusted(module: str) -> bool:
+    """``module`` is listed (or inside a package listed) in ``$FLEXARM_TRUSTED_HOOKS``."""
+    listed = [m.strip() for m in os.environ.get(TRUSTED_HOOKS_ENV, "").split(",") if m.strip()]
+    return any(module == m or module.startswith(m + ".") for m in listed)
+
+
 def load_hook(spec: str, key: str) -> Callable:
-    """Import ``"package.module:function"``; raises ConfigError naming ``key`` if it fails."""
+    """The hook function ``spec`` names: an entry point of the group
+    ``flexarm.constraint_hooks`` (by its name), or ``"package.module:function"`` whose module the
+    user listed in ``$FLEXARM_TRUSTED_HOOKS`` (comma-separated modules or packages). Anything
+    else is refused before it is imported, so a config cannot make flexarm import a module.
+
+    Raises:
+        ConfigError: naming ``key``, for a malformed, untrusted or missing hook.
+    """
+    spec = _hook_entry_points().get(spec, spec)
     if ":" not in spec:
-        raise ConfigError(f"{key}: {spec!r} is not of the form 'package.module:function'.")
+        raise ConfigError(f"{key}: {spec!r} is neither a registered hook (entry points of "
+                          f"{HOOK_ENTRY_POINTS}: {sorted(_hook_entry_points())}) nor of the form "
+                          "'package.module:function'.")
     mod_name, fn_name = spec.split(":", 1)
+    if spec not in _hook_entry_points().values() and not _trusted(mod_name):
+        raise ConfigError(f"{key}: hook module {mod_name!r} is not trusted; register the function "
+                          f"as an entry point of {HOOK_ENTRY_POINTS!r} or list its module in the "
+                          f"environment variable {TRUSTED_HOOKS_ENV} (e.g. "
+                          f"{TRUSTED_HOOKS_ENV}={mod_name}).")
     try:
         fn = getattr(importlib.import_module(mod_name), fn_name)
     except (ImportError, AttributeError) as exc:
