@@ -60,16 +60,19 @@ def test_mcap_channels_are_readable(tmp_path):
     t = np.array([0.0, 0.1, 0.2])
     q = np.random.default_rng(0).normal(size=(3, 2))
     poses = np.tile(np.eye(4), (3, 1, 1))
+    epoch = 1_700_000_000_000_000_000
     write_mcap(tmp_path, t, ["a", "b"], q=q, qd=q, qdd=q, poses=poses,
-               t_tip=np.array([0.0, 0.05]), tip=np.zeros((2, 3)))
+               t_tip=np.array([0.0, 0.05]), tip=np.zeros((2, 3)), start_ns=epoch)
     with open(tmp_path / "result.mcap", "rb") as f:
         reader = make_reader(f)
         summary = reader.get_summary()
         topics = {c.topic: c for c in summary.channels.values()}
-        assert set(topics) == {"/joint_states", "/end_effector", "/tip_deflection"}
-        assert all(summary.schemas[c.schema_id].encoding == "jsonschema" for c in topics.values())
-        msgs = [(ch.topic, m.log_time, json.loads(m.data)) for _, ch, m in reader.iter_messages()]
+        assert set(topics) == {"/joint_states", "/end_effector", "/tip_deflection", "/tool_pose"}
+        assert all(summary.schemas[topics[c].schema_id].encoding == "jsonschema"
+                   for c in ("/joint_states", "/end_effector", "/tip_deflection"))
+        msgs = [(ch.topic, m.log_time, json.loads(m.data)) for _, ch, m in reader.iter_messages()
+                if ch.message_encoding == "json"]
     js = [m for m in msgs if m[0] == "/joint_states"]
-    assert [m[1] for m in js] == [0, 100_000_000, 200_000_000]
+    assert [m[1] - epoch for m in js] == [0, 100_000_000, 200_000_000]
     np.testing.assert_allclose(js[1][2]["position"], q[1])
     assert sum(m[0] == "/tip_deflection" for m in msgs) == 2

@@ -9,10 +9,13 @@ report:
   ref: "Table 2.7"
   title: "Position IK: median time per solution"
   table: solve_time
-  metric: ik_solve_median_s
+  metric: ik_solve_median_s   # each run: median time of its 101 position solutions
+  repeats: 3
   rows: {group: ik, values: [complex, sla, lsm]}
   columns: {group: robot, values: [t3r3, puma560, stanford]}
   reference_s:     # the study's seconds, rows × columns
     complex: [3.0, 3.8, 2.8]
     sla: [0.022, 0.0275, 0.022]
     lsm: [0.035, 0.035, 0.035]
+  peers: []
+  note: "Peer IK solvers (Robotics Toolbox ikine_LM / ik_LM, a Pinocchio damped-least-squares loop) are not pipeline plugins; they are measured beside sla and lsm on the same arms in `make bench` (benchmarks/bench_ik.py, runs/bench/ik.json)."

@@ -9,9 +9,14 @@ report:
   ref: "Table 2.8"
   title: "Velocity + acceleration analysis of the T3R3 on the plate: median time per sample"
   table: solve_time
-  metric: rates_solve_median_s
-  rows: {group: rates, values: [simplex, qp, sla, lsm]}
+  metric: rates_solve_median_s   # each run: median time of its 41 velocity + acceleration solutions
+  repeats: 3
+  rows: {group: rates, values: [complex, simplex, qp, sla, lsm]}
   columns: {group: robot, values: [t3r3]}
+  peers:
+    - {label: "qp (qpsolvers DAQP)", overrides: [rates=qp, rates.backend=daqp]}
+    - {label: "qp (qpsolvers HiGHS)", overrides: [rates=qp, rates.backend=highs]}
   reference_s:
+    complex: [2.8]
     simplex: [0.015]
     qp: [0.018]

@@ -11,7 +11,10 @@ report:
   ref: "Table 3.2"
   title: "T3R3 transient response over the plate's first side: stage time by linear solver"
   table: solve_time
-  metric: transient_s
+  metric: transient_s        # each run: seconds of its transient stage (23 Newmark steps)
+  repeats: 3
+  peers:
+    - {label: "SuperLU / LAPACK (scipy_lapack)", overrides: [linsolver=scipy_lapack]}
   rows: {group: linsolver, values: [skyline_ldlt, ldlt, qr, cholesky]}
   columns: {group: robot, values: [t3r3]}
   reference_s:

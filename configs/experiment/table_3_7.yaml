@@ -15,3 +15,5 @@ report:
   title: "T3R3 natural frequencies (Hz) at tip (2.0,0.125,0.5): full vs reduced models"
   table: frequencies
   methods: [guyan, cms]
+  reference: null
+  reference_note: "The study's Table 3.7 is illegible in the scan (SPEC §9): only the project's values are shown."

@@ -15,3 +15,13 @@ report:
   title: "T3R3 natural frequencies (Hz) at tip (1.0,0.25,0.5): full vs reduced models"
   table: frequencies
   methods: [guyan, cms]
+  reference:            # the study's values (SPEC §9; null = illegible in the scan)
+    full: [24.564, 25.45, 66.67, 70.64, 231.96, 257.98]
+    guyan:
+      8: [24.59, 25.47, 66.78, 70.85, 360.42, 506.15]
+      10: [24.57, 25.47, 66.75, 70.74, 238.94, 505.39]
+      15: [24.57, 25.47, 66.73, 70.71, 232.44, null]
+    cms:
+      8: [24.57, 25.46, 66.68, 70.64, null, 347.52]
+      10: [24.56, 25.45, 66.68, 70.64, 232.22, 258.08]
+      15: [24.56, 25.45, 66.99, 72.67, 239.29, 258.2]

@@ -1,8 +1,12 @@
 """The HDF5 result file (``result.h5``) of one run.
 
 Layout and attribute names are a contract (ARCHITECTURE.md, "Result store"). Values are SI; every
-dataset carries a ``units`` attribute. The file is written to a temporary name in the run
-directory and renamed when complete, so a file named ``result.h5`` is never half-written.
+dataset carries a ``units`` attribute that pint and UDUNITS parse (:mod:`.units`), and named
+dimensions with coordinates (:mod:`.dims`), so ``xarray.open_dataset(path, group=…,
+engine="h5netcdf")`` and pandas read it directly. Root attributes add the provenance
+(:mod:`.provenance`): ``git_dirty``, ``overrides``, ``fingerprint``, and ``machine`` (also on
+``/timing``, beside the seconds). The file is written to a temporary name in the run directory and
+renamed when complete, so a file named ``result.h5`` is never half-written.
 """
 
 from __future__ import annotations
@@ -18,6 +22,11 @@ from typing import Any
 import h5py
 import numpy as np
 import scipy.sparse as sp
+
+from ..machine import machine
+from .dims import attach_dimensions
+from .provenance import fingerprint, run_overrides, source_state
+from .units import unit_attrs
 
 RESULT_NAME = "result.h5"
 
@@ -58,33 +67,62 @@ def _attr_value(value: Any) -> Any:
     return value
 
 
+def _set_units(node: h5py.HLObject, units: str, joint_types: list[str] | None) -> None:
+    for k, v in unit_attrs(units, node.shape if isinstance(node, h5py.Dataset) else (),
+                           joint_types).items():
+        node.attrs[k] = np.array(v, dtype=h5py.string_dtype()) if isinstance(v, list) else v
+
+
+def _joint_types(data: ResultData) -> list[str] | None:
+    entry = data.datasets.get("/robot/joint_types")
+    return None if entry is None else [str(t) for t in entry[0].tolist()]
+
+
+def provenance_attrs(run_dir: Path, root: Mapping[str, Any]) -> dict[str, Any]:
+    """Root attributes that say where a result came from (see :mod:`.provenance`)."""
+    state = source_state()
+    out: dict[str, Any] = {"git_dirty": state["git_dirty"], "machine": machine(),
+                           "overrides": run_overrides(run_dir)}
+    if not root.get("git_commit"):
+        out["git_commit"] = state["git_commit"]
+    if "config_yaml" in root:
+        out["fingerprint"] = fingerprint(str(root["config_yaml"]), str(root.get("flexarm_version", "")))
+    return out
+
+
 def write_result(run_dir: Path, data: ResultData, status: str, error: str = "",
                  root_attrs: Mapping[str, Any] | None = None) -> Path:
     """Write ``run_dir/result.h5`` atomically (temporary file, then rename); returns its path."""
     run_dir = Path(run_dir)
     final = run_dir / RESULT_NAME
     tmp = run_dir / f".{RESULT_NAME}.{os.getpid()}.tmp"
+    types = _joint_types(data)
+    root = {**provenance_attrs(run_dir, root_attrs or {}), **(root_attrs or {})}
+    timing = data.attrs.get("/timing")
+    if timing is not None:
+        m = root["machine"]
+        timing.update({"machine_cpu": m["cpu"], "machine_cores": m["cores"]})
     try:
         with h5py.File(tmp, "w") as f:
             for path, (arr, units) in data.datasets.items():
                 if arr.dtype.kind in "UO":
                     arr = arr.astype(h5py.string_dtype())
-                ds = f.create_dataset(path, data=arr)
-                ds.attrs["units"] = units
+                _set_units(f.create_dataset(path, data=arr), units, types)
             for path, (mat, units) in data.sparse.items():
                 g = f.require_group(path)
-                g.create_dataset("data", data=mat.data).attrs["units"] = units
+                _set_units(g.create_dataset("data", data=mat.data), units, types)
                 g.create_dataset("indices", data=mat.indices).attrs["units"] = "1"
                 g.create_dataset("indptr", data=mat.indptr).attrs["units"] = "1"
                 g.attrs["shape"] = mat.shape
                 g.attrs["format"] = "csr"
-                g.attrs["units"] = units
+                _set_units(g, units, types)
             for path, values in data.attrs.items():
                 node = f if path == "/" else f.require_group(path) if path not in f else f[path]
                 for k, v in values.items():
                     node.attrs[k] = _attr_value(v)
-            for k, v in (root_attrs or {}).items():
+            for k, v in root.items():
                 f.attrs[k] = _attr_value(v)
+            attach_dimensions(f)
             f.attrs["status"] = status
             f.attrs["error"] = error
             f.attrs["created_utc"] = datetime.now(timezone.utc).isoformat(timespec="seconds")

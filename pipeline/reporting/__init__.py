@@ -1,0 +1,1 @@
+"""The report generator behind ``make figures`` / ``make tables`` (see :mod:`pipeline.report`)."""

@@ -1,0 +1,188 @@
+"""Tables of the report, from stored results, with the study's values beside ours.
+
+``report.table`` of a ``table_*`` experiment selects the kind:
+
+- ``solve_time`` (Tables 2.7, 2.8, 3.2): for each (row, column) choice, ``repeats`` runs; each
+  run gives ``metric`` (a ``/timing`` attribute, s); a cell is the median over the runs, with the
+  spread (max − min) in its own column, the study's VAX-8800 time and the ratio. ``peers`` are
+  extra rows (established solvers run through the same pipeline, e.g. a qpsolvers backend).
+- ``frequencies`` (Tables 3.6–3.8): f1…f6 of the full model and of each reduction for 8…15
+  coordinates, the error against the full model, the study's values (``reference``) and a note
+  where the project's component mode synthesis beats the study's.
+
+Every table is a list of rows of single numbers or labels (one cell = one number), written as
+Markdown and CSV by :mod:`pipeline.report`.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import h5py
+import numpy as np
+
+from ..errors import FlexarmError
+from .runs import Job, make_job
+
+
+@dataclass
+class Table:
+    """A rendered table: ``blocks`` of (heading, header row, rows), notes, and the CSV rows."""
+
+    blocks: list[tuple[str, list[str], list[list[str]]]] = field(default_factory=list)
+    notes: list[str] = field(default_factory=list)
+    csv_header: list[str] = field(default_factory=list)
+    csv_rows: list[list[Any]] = field(default_factory=list)
+
+
+def _num(v: float | None, fmt: str = ".4g") -> str:
+    return "—" if v is None or not np.isfinite(v) else format(v, fmt)
+
+
+# ---------------------------------------------------------------------------- solve times
+def _timing_cases(name: str, rep: dict[str, Any]) -> list[tuple[str, str, list[str]]]:
+    """(row label, column label, overrides) of every measured case, peers last."""
+    rows, cols = rep["rows"], rep["columns"]
+    cases = [(r, c, [f"{rows['group']}={r}", f"{cols['group']}={c}"])
+             for r in rows["values"] for c in cols["values"]]
+    for peer in rep.get("peers") or []:
+        for c in cols["values"]:
+            cases.append((peer["label"], c, [*peer["overrides"], f"{cols['group']}={c}"]))
+    return cases
+
+
+def timing_jobs(name: str, rep: dict[str, Any]) -> list[Job]:
+    """Every run of a solve-time table: each case ``repeats`` times (``+report_repeat=i``)."""
+    n = int(rep.get("repeats", 3))
+    return [make_job([f"experiment={name}", *ov, f"+report_repeat={i}"])
+            for _, _, ov in _timing_cases(name, rep) for i in range(n)]
+
+
+def _metric(path: Path, metric: str) -> float:
+    with h5py.File(path, "r") as f:
+        if f.attrs.get("status") != "complete":
+            raise FlexarmError(f"{path}: run failed: {f.attrs.get('error', '')}")
+        return float(f["/timing"].attrs.get(metric, np.nan))
+
+
+def timing_table(name: str, rep: dict[str, Any], out: Path) -> Table:
+    """The solve-time table of experiment ``name`` (see the module docstring)."""
+    n = int(rep.get("repeats", 3))
+    jobs = iter(timing_jobs(name, rep))
+    ref = rep.get("reference_s") or {}
+    col_values = list(rep["columns"]["values"])
+    header = [rep["rows"]["group"], rep["columns"]["group"], "ours median (ms)",
+              "ours spread max-min (ms)", "study VAX-8800 (ms)", "study / ours (1)"]
+    rows: list[list[str]] = []
+    csv_rows: list[list[Any]] = []
+    for r, c, _ in _timing_cases(name, rep):
+        values = np.array([_metric(next(jobs).result(out), rep["metric"]) for _ in range(n)])
+        med, spread = float(np.median(values)), float(values.max() - values.min())
+        study_row = ref.get(r)
+        study = None if study_row is None else study_row[col_values.index(c)]
+        ratio = None if study is None or not med > 0 else study / med
+        rows.append([r, c, _num(med * 1e3), _num(spread * 1e3), _num(None if study is None else study * 1e3),
+                     _num(ratio, ".3g")])
+        csv_rows.append([r, c, med * 1e3, spread * 1e3, None if study is None else study * 1e3, ratio])
+    peers = ", ".join(p["label"] for p in rep.get("peers") or [])
+    notes = [f"ours: median over {n} runs of each run's `{rep['metric']}` (s → ms); spread: max − min "
+             "over those runs. Study: VAX-8800 seconds of the reference study (SPEC §4.2, §5, §6.8)."]
+    if peers:
+        notes.append(f"Peers measured in the same invocation, same task and machine: {peers}.")
+    if rep.get("note"):
+        notes.append(str(rep["note"]))
+    return Table([("", header, rows)], notes, header, csv_rows)
+
+
+# ---------------------------------------------------------------------------- frequencies
+def frequency_jobs(name: str, rep: dict[str, Any]) -> list[Job]:
+    """One run per reduction method (each holds the full model's frequencies too)."""
+    return [make_job([f"experiment={name}", f"reduction={m}"]) for m in rep["methods"]]
+
+
+def _ours(name: str, rep: dict[str, Any], out: Path) -> tuple[np.ndarray, dict[str, dict[int, np.ndarray]]]:
+    full, reduced = None, {}
+    for method, job in zip(rep["methods"], frequency_jobs(name, rep)):
+        with h5py.File(job.result(out), "r") as f:
+            full = f["/modal/frequencies_hz"][()][0]
+            sizes = f[f"/reduction/{method}/n_retained"][()]
+            freqs = f[f"/reduction/{method}/frequencies_hz"][()]
+        reduced[method] = {int(k): v for k, v in zip(sizes, freqs)}
+    return full, reduced
+
+
+def _err(values: np.ndarray, full: np.ndarray) -> np.ndarray:
+    return 100.0 * (np.asarray(values, float) - full) / full
+
+
+def _study(ref: dict[str, Any] | None) -> tuple[np.ndarray | None, dict[str, dict[int, np.ndarray]]]:
+    if not ref:
+        return None, {}
+    conv = lambda row: np.array([np.nan if v is None else float(v) for v in row])  # noqa: E731
+    return conv(ref["full"]), {m: {int(k): conv(v) for k, v in ref.get(m, {}).items()}
+                               for m in ("guyan", "cms")}
+
+
+def _beats(ours: dict[int, np.ndarray], study: dict[int, np.ndarray], full: np.ndarray,
+           study_full: np.ndarray) -> list[str]:
+    out = []
+    for n, s in study.items():
+        if n not in ours:
+            continue
+        e_ours, e_study = np.abs(_err(ours[n], full)), np.abs(_err(s, study_full))
+        for k in np.flatnonzero(e_ours < e_study):
+            if e_study[k] - e_ours[k] > 0.05:  # a visible difference (percentage points)
+                out.append(f"f{k + 1} with {n}: {e_ours[k]:.2f} % (ours) vs {e_study[k]:.2f} % (study)")
+    return out
+
+
+def frequency_table(name: str, rep: dict[str, Any], out: Path) -> Table:
+    """The frequency table of experiment ``name`` (see the module docstring)."""
+    full, reduced = _ours(name, rep, out)
+    modes = [f"f{k + 1} (Hz)" for k in range(len(full))]
+    ours_rows = [["full"] + [_num(v, ".4f") for v in full]]
+    err_rows = []
+    csv_rows: list[list[Any]] = []
+    study_full, study = _study(rep.get("reference"))
+    for k, v in enumerate(full):
+        csv_rows.append(["full", None, k + 1, v, 0.0, None if study_full is None else study_full[k], 0.0])
+    for method in rep["methods"]:
+        for n, fr in sorted(reduced[method].items()):
+            e = _err(fr, full)
+            ours_rows.append([f"{method} {n}"] + [_num(v, ".4f") for v in fr])
+            err_rows.append([f"{method} {n}"] + [_num(v, "+.3f") for v in e])
+            s = study.get(method, {}).get(n)
+            for k in range(len(full)):
+                se = None if s is None else float(_err(s, study_full)[k])
+                csv_rows.append([method, n, k + 1, float(fr[k]), float(e[k]),
+                                 None if s is None else s[k], se])
+    blocks = [("Ours: natural frequencies", ["model"] + modes, ours_rows),
+              ("Ours: error against our full model (%)", ["model"] + [m.replace("Hz", "%") for m in modes],
+               err_rows)]
+    notes = []
+    if study_full is not None:
+        s_rows = [["full"] + [_num(v, ".3f") for v in study_full]]
+        s_err = []
+        for method in rep["methods"]:
+            for n, s in sorted(study.get(method, {}).items()):
+                s_rows.append([f"{method} {n}"] + [_num(v, ".3f") for v in s])
+                s_err.append([f"{method} {n}"] + [_num(v, "+.3f") for v in _err(s, study_full)])
+        blocks += [("Study (reference Table, as transcribed in SPEC §9; — = illegible)",
+                    ["model"] + modes, s_rows),
+                   ("Study: error against the study's full model (%)",
+                    ["model"] + [m.replace("Hz", "%") for m in modes], s_err)]
+        better = _beats(reduced.get("cms", {}), study.get("cms", {}), full, study_full)
+        if better:
+            notes.append("Our component mode synthesis is closer to the full model than the "
+                         "study's (its interface and mode choice differ) for: " + "; ".join(better) + ".")
+        d = _err(full, study_full)
+        notes.append("Our full model against the study's: " +
+                     ", ".join(f"f{k + 1} {v:+.3f} %" for k, v in enumerate(d)) + ".")
+    else:
+        notes.append(str(rep.get("reference_note", "The study's values of this table are not "
+                                                  "legible in the scan (SPEC §9).")))
+    header = ["model", "n_retained (1)", "mode (1)", "ours (Hz)", "ours error vs full (%)",
+              "study (Hz)", "study error vs study full (%)"]
+    return Table(blocks, notes, header, csv_rows)

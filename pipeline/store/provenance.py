@@ -1,0 +1,59 @@
+"""Where a result came from: the source state (git commit, dirty flag), the run's overrides, the
+machine, and a fingerprint that changes when the config or the code does.
+
+The fingerprint is what ``make tables``/``make figures`` compare to decide whether a stored result
+is stale: SHA-1 of the resolved config (YAML), the flexarm version, the git commit and, for a
+dirty checkout, the diff against that commit.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import subprocess
+from functools import lru_cache
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+_SOURCE = Path(__file__).resolve().parents[2]
+
+
+def _git(*args: str) -> str | None:
+    try:
+        res = subprocess.run(["git", *args], cwd=_SOURCE, capture_output=True, text=True, timeout=10)
+    except (OSError, subprocess.SubprocessError):
+        return None
+    return res.stdout if res.returncode == 0 else None
+
+
+@lru_cache(maxsize=1)
+def source_state() -> dict[str, Any]:
+    """``git_commit`` ("" outside a checkout), ``git_dirty`` (bool) and ``source_diff_sha1`` (SHA-1 of
+    ``git diff HEAD`` of the tracked files plus the names of untracked files under pipeline/,
+    plugins/, configs/; "" when clean). Cached per process."""
+    commit = (_git("rev-parse", "HEAD") or "").strip()
+    if not commit:
+        return {"git_commit": "", "git_dirty": False, "source_diff_sha1": ""}
+    diff = _git("diff", "HEAD", "--", "pipeline", "plugins", "configs", "flexarm") or ""
+    untracked = _git("ls-files", "--others", "--exclude-standard", "--", "pipeline", "plugins",
+                     "configs", "flexarm") or ""
+    dirty = bool(diff or untracked)
+    digest = hashlib.sha1((diff + untracked).encode()).hexdigest() if dirty else ""
+    return {"git_commit": commit, "git_dirty": dirty, "source_diff_sha1": digest}
+
+
+def run_overrides(run_dir: Path) -> list[str]:
+    """The command-line overrides of a Hydra run (``.hydra/overrides.yaml``), [] if none."""
+    path = Path(run_dir) / ".hydra" / "overrides.yaml"
+    try:
+        return [str(o) for o in (yaml.safe_load(path.read_text()) or [])]
+    except (OSError, yaml.YAMLError):
+        return []
+
+
+def fingerprint(config_yaml: str, version: str) -> str:
+    """SHA-1 of the config and the code state (see the module docstring)."""
+    s = source_state()
+    text = "\n".join([config_yaml, version, s["git_commit"], s["source_diff_sha1"]])
+    return hashlib.sha1(text.encode()).hexdigest()

@@ -1,0 +1,68 @@
+"""Unit attributes that pint and UDUNITS parse.
+
+Every dataset of ``result.h5`` has a ``units`` attribute. It is either one unit string
+(``"rad"``, ``"m/s^2"``, ``"Hz"``, ``"1"`` for dimensionless numbers, ``""`` for text) or, when
+the columns of the dataset differ (a Stanford arm's q mixes rad and m), an array with one unit per
+column along the last axis, named by the ``units_axis`` attribute. Free text that used to follow a
+unit ("Hz (NaN where …)") moves to a ``description`` attribute.
+
+Stages may still hand the store the older combined strings ("rad|m (per joint type)",
+"m/s (rows 0-2), rad/s (rows 3-5)"); :func:`unit_attrs` translates them, so callers need not change.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Sequence
+from typing import Any
+
+# "<revolute unit>|<prismatic unit>": one column per joint, chosen by the joint type
+_JOINT_TYPED = re.compile(r"^\s*(?P<r>[^|()]+?)\s*\|\s*(?P<p>[^|()]+?)\s*(\(per joint type\))?\s*$")
+_ROWS = re.compile(r"^\s*(?P<lin>\S+) \(rows 0-2\), (?P<ang>\S+) \(rows 3-5\)\s*$")
+_NOTE = re.compile(r"^\s*(?P<unit>[^()]*?)\s*\((?P<note>.*)\)\s*$")
+#: the axis names of per-column unit lists the store knows (by the legacy string's meaning)
+_LIST_AXES = {"alpha, a, d, theta": "dh_param", "per DOF pair": "dof_pair"}
+
+
+def joint_units(unit_r: str, unit_p: str, joint_types: Sequence[str]) -> list[str]:
+    """Per-joint units: ``unit_r`` for revolute joints, ``unit_p`` for prismatic ones."""
+    return [unit_p if t == "P" else unit_r for t in joint_types]
+
+
+def _collapse(units: list[str], axis: str) -> dict[str, Any]:
+    if len(set(units)) == 1:
+        return {"units": units[0]}
+    return {"units": units, "units_axis": axis}
+
+
+def unit_attrs(units: str, shape: tuple[int, ...], joint_types: Sequence[str] | None) -> dict[str, Any]:
+    """The attributes (``units`` and, where needed, ``units_axis``/``description``) of a dataset.
+
+    Args:
+        units: the unit string the stage gave (new or legacy form).
+        shape: the dataset's shape (the last axis is the column axis of per-column units).
+        joint_types: the robot's joint types ("R"/"P"), for joint-typed units; None if unknown.
+    """
+    m = _JOINT_TYPED.match(units)
+    if m:
+        n = shape[-1] if shape else 0
+        types = list(joint_types) if joint_types is not None and len(joint_types) == n else ["R"] * n
+        return _collapse(joint_units(m["r"], m["p"], types), "joint")
+    m = _ROWS.match(units)
+    if m:
+        return _collapse([m["lin"]] * 3 + [m["ang"]] * 3, "twist")
+    out: dict[str, Any] = {}
+    m = _NOTE.match(units)
+    if m:
+        units, note = m["unit"], m["note"]
+        if "," in units and note in _LIST_AXES:
+            return {"units": [u.strip() for u in units.split(",")], "units_axis": _LIST_AXES[note]}
+        out["description"] = note
+    return {"units": units.strip(), **out}
+
+
+def unit_strings(value: Any) -> list[str]:
+    """The unit strings of a ``units`` attribute value (one string or an array of them)."""
+    if isinstance(value, (bytes, str)):
+        return [value.decode() if isinstance(value, bytes) else value]
+    return [v.decode() if isinstance(v, bytes) else str(v) for v in value]
