@@ -24,7 +24,7 @@ from typing import Any
 import h5py
 
 from .. import __version__
-from ..errors import FlexarmError
+from ..errors import ConfigError, FlexarmError
 from ..registry import CONFIG_DIR
 from ..store.hdf5 import RESULT_NAME
 from ..store.provenance import source_state
@@ -36,10 +36,16 @@ SIDE_CAR = "report_run.json"
 def compose_config(overrides: Sequence[str]) -> dict[str, Any]:
     """The resolved plain config (with ``_choices``) of ``overrides``, as the CLI would build it."""
     from hydra import compose, initialize_config_dir
+    from hydra.errors import HydraException
     from omegaconf import OmegaConf
+    from omegaconf.errors import OmegaConfBaseException
 
     with initialize_config_dir(config_dir=str(CONFIG_DIR), version_base="1.3"):
-        cfg = compose("config", overrides=list(overrides), return_hydra_config=True)
+        try:
+            cfg = compose("config", overrides=list(overrides), return_hydra_config=True)
+        except (HydraException, OmegaConfBaseException) as exc:
+            first = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
+            raise ConfigError(f"config {' '.join(overrides)}: {first}") from None
         choices = {k: v for k, v in cfg.hydra.runtime.choices.items() if not k.startswith("hydra")}
         body = OmegaConf.masked_copy(cfg, [k for k in cfg if k != "hydra"])
         plain = OmegaConf.to_container(body, resolve=True)
