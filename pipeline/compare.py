@@ -1,23 +1,35 @@
 """``flexarm-compare PATH…``: one table of the key figures of one run, many runs or a sweep.
 
 PATH may be a ``result.h5`` file, a run directory or any directory holding run directories
-(a sweep); all ``result.h5`` found below are read. The table is printed and written as CSV
-(``--csv FILE``, default ``comparison.csv`` in the current directory; ``--csv -`` to skip).
+(a sweep); all ``result.h5`` found below are read through xarray (one ``Dataset`` per group) into
+a pandas ``DataFrame``, one row per run. Each row names the run's overrides (``.hydra`` /
+the ``overrides`` attribute), so the rows of a sweep are told apart. Columns whose value is the
+same for every run are printed once above the table; the rest is wrapped into blocks that fit
+the terminal (``--columns`` picks columns, ``--width`` sets the width).
+
+Outputs: ``--csv FILE`` and ``--markdown FILE`` (``-`` to skip); by default
+``comparison.csv`` and ``comparison.md`` beside the runs compared (their common parent
+directory), never in the current directory.
 """
 
 from __future__ import annotations
 
 import argparse
-import csv
 import json
+import os
+import shutil
 import sys
+import textwrap
 from pathlib import Path
 from typing import Any
 
-import h5py
 import numpy as np
+import pandas as pd
+import xarray as xr
 
 from .store.hdf5 import RESULT_NAME
+
+KEY_COLUMNS = ("run", "overrides")
 
 
 def find_results(paths: list[str]) -> list[Path]:
@@ -26,88 +38,136 @@ def find_results(paths: list[str]) -> list[Path]:
     for raw in paths:
         p = Path(raw)
         if p.is_file():
-            found.append(p)
+            found.append(p.resolve())
         elif p.is_dir():
-            found.extend(sorted(p.rglob(RESULT_NAME)))
+            found.extend(q.resolve() for q in sorted(p.rglob(RESULT_NAME)))
         else:
             raise FileNotFoundError(f"{raw}: no such file or directory")
     return sorted(set(found))
 
 
-def _get(f: h5py.File, path: str) -> np.ndarray | None:
-    return f[path][()] if path in f else None
+def _group(path: Path, group: str) -> xr.Dataset | None:
+    try:
+        return xr.open_dataset(path, group=group, engine="h5netcdf", phony_dims="sort")
+    except (OSError, KeyError, ValueError):
+        return None
+
+
+def _text(value: Any) -> str:
+    return value.decode() if isinstance(value, bytes) else str(value)
 
 
 def key_figures(path: Path) -> dict[str, Any]:
-    """The key figures of one result file as a flat dict (SI units)."""
-    with h5py.File(path, "r") as f:
-        choices = json.loads(f.attrs.get("choices", "{}"))
-        row: dict[str, Any] = {
-            "run": str(path.parent), "status": f.attrs.get("status", "?"),
-            "robot": f["/robot"].attrs.get("name", "") if "/robot" in f else "",
-            "task": choices.get("task", ""), "ik": choices.get("ik", ""),
-            "rates": choices.get("rates", ""), "linsolver": choices.get("linsolver", ""),
-        }
-        t = _get(f, "/task/t")
-        row["samples"] = 0 if t is None else len(t)
-        ok = _get(f, "/kinematics/success")
-        if ok is not None:
-            row["ik_success_%"] = round(100.0 * float(np.mean(ok)), 2)
-            row["ik_max_residual_m"] = float(np.max(_get(f, "/kinematics/residual")))
-            row["ik_median_time_s"] = float(np.median(_get(f, "/kinematics/solve_time_s")))
-        rt = _get(f, "/kinematics/rates_solve_time_s")
-        if rt is not None:
-            row["rates_median_time_s"] = float(np.median(rt))
-        freqs = _get(f, "/modal/frequencies_hz")
-        if freqs is not None and freqs.size:
-            for k in range(min(6, freqs.shape[1])):
-                row[f"f{k + 1}_hz"] = float(freqs[0, k])
-        tip = _get(f, "/transient/tip_displacement")
-        if tip is not None and tip.size:
-            row["max_tip_disp_m"] = float(np.max(np.linalg.norm(tip, axis=1)))
-        if "/timing" in f:
-            for k, v in f["/timing"].attrs.items():
-                if k.endswith("_s") and not k.startswith(("ik_", "rates_")):
-                    row[f"time_{k}"] = float(v)
-        if row["status"] != "complete":
-            row["error"] = str(f.attrs.get("error", ""))[:200]
+    """The key figures of one result file as a flat dict (SI units in the column names)."""
+    root = _group(path, "/")
+    attrs = root.attrs if root is not None else {}
+    choices = json.loads(_text(attrs.get("choices", "{}")))
+    overrides = json.loads(_text(attrs.get("overrides", "[]")))
+    row: dict[str, Any] = {
+        "run": str(path.parent), "overrides": " ".join(o for o in overrides if o != "progress=false"),
+        "status": _text(attrs.get("status", "?")),
+        "robot": choices.get("robot", ""), "task": choices.get("task", ""),
+        "ik": choices.get("ik", ""), "rates": choices.get("rates", ""),
+        "linsolver": choices.get("linsolver", ""), "reduction": choices.get("reduction", ""),
+    }
+    robot = _group(path, "robot")
+    if robot is not None:
+        row["robot"] = _text(robot.attrs.get("name", row["robot"]))
+    task = _group(path, "task")
+    row["samples"] = int(task.sizes.get("sample", 0)) if task is not None else 0
+    kin = _group(path, "kinematics")
+    if kin is not None and "success" in kin:
+        row["ik_success_%"] = round(100.0 * float(kin["success"].mean()), 2)
+        row["ik_max_residual_m"] = float(kin["residual"].max())
+        row["ik_median_time_s"] = float(kin["solve_time_s"].median())
+        if "rates_solve_time_s" in kin:
+            row["rates_median_time_s"] = float(kin["rates_solve_time_s"].median())
+    modal = _group(path, "modal")
+    if modal is not None and "frequencies_hz" in modal and modal["frequencies_hz"].size:
+        first = modal["frequencies_hz"].values[0]
+        for k in range(min(6, first.size)):
+            row[f"f{k + 1}_hz"] = float(first[k])
+    tr = _group(path, "transient")
+    if tr is not None and "tip_displacement" in tr and tr["tip_displacement"].size:
+        row["max_tip_disp_m"] = float(np.max(np.linalg.norm(tr["tip_displacement"].values, axis=1)))
+    timing = _group(path, "timing")
+    if timing is not None:
+        for k, v in timing.attrs.items():
+            if k.endswith("_s") and not k.startswith(("ik_", "rates_")):
+                row[f"time_{k}"] = float(v)
+    if row["status"] != "complete":
+        row["error"] = _text(attrs.get("error", ""))[:200]
     return row
 
 
-def _fmt(v: Any) -> str:
-    if isinstance(v, float):
-        return f"{v:.6g}"
-    return str(v)
+def comparison_frame(files: list[Path]) -> pd.DataFrame:
+    """One row per result file (see :func:`key_figures`); ``run`` relative to the common parent."""
+    rows = []
+    for p in files:
+        try:
+            rows.append(key_figures(p))
+        except (OSError, KeyError, ValueError) as exc:
+            print(f"flexarm-compare: warning: cannot read {p}: {exc}", file=sys.stderr)
+    frame = pd.DataFrame(rows)
+    if len(frame):
+        base = common_parent(files)
+        frame["run"] = [os.path.relpath(r, base) for r in frame["run"]]
+    return frame
 
 
-def format_table(rows: list[dict[str, Any]]) -> str:
-    """Rows as an aligned plain-text table (columns = union of keys, in first-seen order)."""
-    cols: list[str] = []
-    for r in rows:
-        cols.extend(k for k in r if k not in cols)
-    cells = [cols] + [[_fmt(r.get(c, "")) for c in cols] for r in rows]
-    widths = [max(len(line[i]) for line in cells) for i in range(len(cols))]
-    lines = ["  ".join(c.ljust(w) for c, w in zip(line, widths)) for line in cells]
-    lines.insert(1, "  ".join("-" * w for w in widths))
-    return "\n".join(lines)
+def common_parent(files: list[Path]) -> Path:
+    """The deepest directory holding every run directory of ``files``."""
+    dirs = [str(p.parent) for p in files]
+    common = Path(os.path.commonpath(dirs))
+    return common.parent if len(files) == 1 else common
 
 
-def write_csv(rows: list[dict[str, Any]], path: Path) -> None:
-    """Write rows as CSV (columns = union of keys)."""
-    cols: list[str] = []
-    for r in rows:
-        cols.extend(k for k in r if k not in cols)
-    with open(path, "w", newline="") as fh:
-        w = csv.DictWriter(fh, fieldnames=cols)
-        w.writeheader()
-        w.writerows(rows)
+def split_constant(frame: pd.DataFrame) -> tuple[dict[str, Any], pd.DataFrame]:
+    """(columns with one value for all rows, the frame without them); keys always stay."""
+    if len(frame) < 2:
+        return {}, frame
+    const = {c: frame[c].iloc[0] for c in frame.columns
+             if c not in KEY_COLUMNS and frame[c].astype(str).nunique(dropna=False) == 1}
+    return const, frame.drop(columns=list(const))
+
+
+def fit_blocks(frame: pd.DataFrame, width: int) -> list[str]:
+    """``frame`` as text blocks no wider than ``width``: the key columns repeat in each block.
+
+    When the overrides are too long to repeat, the first block is a legend (``run: overrides``,
+    wrapped) and the other blocks repeat only ``run``.
+    """
+    keys = [c for c in KEY_COLUMNS if c in frame.columns and frame[c].astype(str).str.len().max()]
+    others = [c for c in frame.columns if c not in KEY_COLUMNS]
+    legend = []
+    if "overrides" in keys and len(frame) and \
+            frame["run"].astype(str).str.len().max() + frame["overrides"].str.len().max() + 2 > width // 2:
+        pad = frame["run"].astype(str).str.len().max()
+        for r, o in zip(frame["run"].astype(str), frame["overrides"]):
+            legend += textwrap.wrap(f"{r.rjust(pad)}: {o}", width, subsequent_indent=" " * (pad + 2))
+        keys = ["run"]
+    text = lambda cols: frame[cols].to_string(index=False, float_format=lambda v: f"{v:.6g}")  # noqa: E731
+    blocks, current = [], []
+    for c in others:
+        trial = keys + current + [c]
+        if current and max(map(len, text(trial).splitlines())) > width:
+            blocks.append(text(keys + current))
+            current = [c]
+        else:
+            current.append(c)
+    if current or not blocks:
+        blocks.append(text(keys + current))
+    return (["\n".join(legend)] if legend else []) + blocks
 
 
 def main(argv: list[str] | None = None) -> int:
     """Console-script entry point; returns the exit code."""
     ap = argparse.ArgumentParser(prog="flexarm-compare", description=__doc__.splitlines()[0])
     ap.add_argument("paths", nargs="+", help="result.h5 files, run dirs or sweep dirs")
-    ap.add_argument("--csv", default="comparison.csv", help="CSV output file ('-' for none)")
+    ap.add_argument("--csv", help="CSV output file ('-' for none; default comparison.csv beside the runs)")
+    ap.add_argument("--markdown", help="Markdown output file ('-' for none; default comparison.md beside the runs)")
+    ap.add_argument("--columns", help="comma-separated columns to show (run and overrides always)")
+    ap.add_argument("--width", type=int, help="terminal width (default: the terminal's)")
     args = ap.parse_args(argv)
     try:
         files = find_results(args.paths)
@@ -118,16 +178,32 @@ def main(argv: list[str] | None = None) -> int:
         print(f"flexarm-compare: error: no {RESULT_NAME} under {' '.join(args.paths)}; give a run "
               "directory, a sweep directory or a result file.", file=sys.stderr)
         return 2
-    rows = []
-    for p in files:
-        try:
-            rows.append(key_figures(p))
-        except (OSError, KeyError) as exc:
-            print(f"flexarm-compare: warning: cannot read {p}: {exc}", file=sys.stderr)
-    print(format_table(rows))
-    if args.csv != "-":
-        write_csv(rows, Path(args.csv))
-        print(f"\nwrote {args.csv} ({len(rows)} runs)")
+    frame = comparison_frame(files)
+    if args.columns:
+        wanted = [c.strip() for c in args.columns.split(",") if c.strip()]
+        unknown = [c for c in wanted if c not in frame.columns]
+        if unknown:
+            print(f"flexarm-compare: error: --columns {','.join(unknown)}: no such column; "
+                  f"available: {', '.join(frame.columns)}", file=sys.stderr)
+            return 2
+        shown = frame[[c for c in KEY_COLUMNS if c not in wanted] + wanted]
+    else:
+        shown = frame
+    const, varying = split_constant(shown)
+    width = args.width or shutil.get_terminal_size((120, 24)).columns
+    if const:
+        print("common to all runs: " + ", ".join(f"{k}={v}" for k, v in const.items()))
+        print()
+    print("\n\n".join(fit_blocks(varying, width)))
+    base = common_parent(files)
+    for flag, default, write in ((args.csv, "comparison.csv", lambda p: frame.to_csv(p, index=False)),
+                                 (args.markdown, "comparison.md",
+                                  lambda p: Path(p).write_text(frame.to_markdown(index=False) + "\n"))):
+        if flag == "-":
+            continue
+        target = Path(flag) if flag else base / default
+        write(target)
+        print(f"\nwrote {target} ({len(frame)} runs)")
     return 0
 
 
