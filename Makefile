@@ -55,10 +55,10 @@ verify: install
 	$(BIN)/python -m flexarm.pipeline.fe.verify
 
 tables: install
-	$(BIN)/python -m flexarm.pipeline.report tables
+	$(BIN)/python -m flexarm.pipeline.report tables $(ARGS)
 
 figures: install
-	$(BIN)/python -m flexarm.pipeline.report figures
+	$(BIN)/python -m flexarm.pipeline.report figures $(ARGS)
 
 report: tables figures
 

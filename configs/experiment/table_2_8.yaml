@@ -20,3 +20,4 @@ report:
     complex: [2.8]
     simplex: [0.015]
     qp: [0.018]
+  note: "Our time per sample covers two solves (the velocity and the acceleration problem); the study's is one velocity solution. The complex row is Box's method (rates=complex), derivative free, stopped at a residual of 1e-7 (1 + |b|)."
