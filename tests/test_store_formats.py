@@ -36,6 +36,7 @@ def results(tmp_path_factory):
     for name, overrides in {
         "stanford": ["robot=stanford", "task=stepped_shaft", "stages=[task,kinematics]"],
         "t3r3_modal": ["experiment=table_3_8", "reduction=cms", "reduction.n_retained=[8,10]"],
+        "t3r3_transient": ["experiment=fig_3_4"],
     }.items():
         cfg = compose_config(overrides + ["progress=false"])
         out[name] = run(cfg, tmp_path_factory.mktemp(name))
@@ -43,13 +44,15 @@ def results(tmp_path_factory):
 
 
 def _datasets(path):
+    """(name, attrs) of every dataset, and of every group that has a ``units`` attribute (CSR)."""
     found = []
     with h5py.File(path) as f:
-        f.visititems(lambda n, o: found.append((n, dict(o.attrs))) if isinstance(o, h5py.Dataset) else None)
+        f.visititems(lambda n, o: found.append((n, dict(o.attrs)))
+                     if isinstance(o, h5py.Dataset) or "units" in o.attrs else None)
     return found
 
 
-@pytest.mark.parametrize("which", ["stanford", "t3r3_modal"])
+@pytest.mark.parametrize("which", ["stanford", "t3r3_modal", "t3r3_transient"])
 def test_every_unit_parses_with_pint(results, which):
     seen = set()
     for name, attrs in _datasets(results[which]):
@@ -87,6 +90,9 @@ def test_xarray_opens_groups_with_named_dims(results):
     red = xr.open_dataset(results["t3r3_modal"], group="reduction/cms", engine="h5netcdf")
     assert red["frequencies_hz"].dims == ("n_retained", "mode")
     assert list(red["n_retained"].values) == [8, 10]
+    tr = xr.open_dataset(results["t3r3_transient"], group="transient", engine="h5netcdf")
+    assert tr["tip_displacement"].dims == ("time", "axis") and tr["q"].dims == ("time", "joint")
+    np.testing.assert_allclose(np.diff(tr["time"].values), 0.01495)
     fe = xr.open_dataset(results["t3r3_modal"], group="fe", engine="h5netcdf")
     assert fe["free_dofs"].dims == ("dof",) and fe.sizes["dof"] == 66
     # pandas: one call from a dataset to a frame with the dims as index
