@@ -206,3 +206,24 @@ def test_bad_experiment_is_a_clear_failure(tmp_path, capsys):
 def test_render_needs_no_rerun(figures):
     path, caption = render("fig_2_22", figures)
     assert path.name == "fig_2_22.png" and "experiment=fig_2_22" in caption
+
+
+def test_converged_step_is_converged(figures):
+    """Halving the 'converged' step changes the response by < 2 % of its amplitude (Newmark's
+    average acceleration is second order: the study's step is far from this)."""
+    rep = report_node("fig_3_6")
+    conv = jobs_of("fig_3_6", rep)[1]
+    dt = float(conv.cfg["transient"]["dt"])
+    keep = [o for o in conv.overrides if not o.startswith(("transient.dt=", "progress="))]
+    half = make_job([*keep, f"transient.dt={dt / 2}"])
+    execute([half], figures, in_process=True)
+    with h5py.File(conv.result(figures)) as a, h5py.File(half.result(figures)) as b:
+        za = a["/transient/tip_displacement"][()][:, 2]
+        zb = b["/transient/tip_displacement"][()][::2, 2][: len(za)]
+        with h5py.File(jobs_of("fig_3_6", rep)[0].result(figures)) as c:
+            t_study, z_study = c["/transient/t"][()], c["/transient/tip_displacement"][()][:, 2]
+        t_conv = a["/transient/t"][()]
+    amplitude = np.max(np.abs(za))
+    assert np.max(np.abs(za - zb)) < 0.02 * amplitude
+    # while the study's step is visibly off the converged curve at its own step times
+    assert np.max(np.abs(np.interp(t_study, t_conv, za) - z_study)) > 0.05 * amplitude

@@ -13,6 +13,7 @@ report:
   table: solve_time
   metric: transient_s        # each run: seconds of its transient stage (23 Newmark steps)
   repeats: 3
+  unit: s
   peers:
     - {label: "SuperLU / LAPACK (scipy_lapack)", overrides: [linsolver=scipy_lapack]}
   rows: {group: linsolver, values: [skyline_ldlt, ldlt, qr, cholesky]}

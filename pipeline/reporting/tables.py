@@ -42,6 +42,7 @@ def _num(v: float | None, fmt: str = ".4g") -> str:
 
 
 # ---------------------------------------------------------------------------- solve times
+_UNIT_SCALE = {"s": 1.0, "ms": 1e3, "us": 1e6}
 def _timing_cases(name: str, rep: dict[str, Any]) -> list[tuple[str, str, list[str]]]:
     """(row label, column label, overrides) of every measured case, peers last."""
     rows, cols = rep["rows"], rep["columns"]
@@ -73,8 +74,12 @@ def timing_table(name: str, rep: dict[str, Any], out: Path) -> Table:
     jobs = iter(timing_jobs(name, rep))
     ref = rep.get("reference_s") or {}
     col_values = list(rep["columns"]["values"])
-    header = [rep["rows"]["group"], rep["columns"]["group"], "ours median (ms)",
-              "ours spread max-min (ms)", "study VAX-8800 (ms)", "study / ours (1)"]
+    unit = str(rep.get("unit", "ms"))
+    scale = _UNIT_SCALE.get(unit)
+    if scale is None:
+        raise FlexarmError(f"experiment {name}: report.unit={unit!r}; use one of {sorted(_UNIT_SCALE)}.")
+    header = [rep["rows"]["group"], rep["columns"]["group"], f"ours median ({unit})",
+              f"ours spread max-min ({unit})", f"study VAX-8800 ({unit})", "study / ours (1)"]
     rows: list[list[str]] = []
     csv_rows: list[list[Any]] = []
     for r, c, _ in _timing_cases(name, rep):
@@ -83,11 +88,11 @@ def timing_table(name: str, rep: dict[str, Any], out: Path) -> Table:
         study_row = ref.get(r)
         study = None if study_row is None else study_row[col_values.index(c)]
         ratio = None if study is None or not med > 0 else study / med
-        rows.append([r, c, _num(med * 1e3), _num(spread * 1e3), _num(None if study is None else study * 1e3),
-                     _num(ratio, ".3g")])
-        csv_rows.append([r, c, med * 1e3, spread * 1e3, None if study is None else study * 1e3, ratio])
+        study_u = None if study is None else study * scale
+        rows.append([r, c, _num(med * scale), _num(spread * scale), _num(study_u), _num(ratio, ".3g")])
+        csv_rows.append([r, c, med * scale, spread * scale, study_u, ratio])
     peers = ", ".join(p["label"] for p in rep.get("peers") or [])
-    notes = [f"ours: median over {n} runs of each run's `{rep['metric']}` (s → ms); spread: max − min "
+    notes = [f"ours: median over {n} runs of each run's `{rep['metric']}` (in {unit}); spread: max − min "
              "over those runs. Study: VAX-8800 seconds of the reference study (SPEC §4.2, §5, §6.8)."]
     if peers:
         notes.append(f"Peers measured in the same invocation, same task and machine: {peers}.")

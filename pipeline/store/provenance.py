@@ -27,19 +27,24 @@ def _git(*args: str) -> str | None:
     return res.stdout if res.returncode == 0 else None
 
 
+# what a run computes with (the report's own rendering code does not change a run's result)
+_CODE = ("pipeline", "plugins", "configs", "flexarm", ":(exclude)pipeline/reporting",
+         ":(exclude)pipeline/report.py")
+
+
 @lru_cache(maxsize=1)
 def source_state() -> dict[str, Any]:
-    """``git_commit`` ("" outside a checkout), ``git_dirty`` (bool) and ``source_diff_sha1`` (SHA-1 of
-    ``git diff HEAD`` of the tracked files plus the names of untracked files under pipeline/,
-    plugins/, configs/; "" when clean). Cached per process."""
+    """``git_commit`` ("" outside a checkout), ``git_dirty`` (any tracked file modified or an
+    untracked file present) and ``source_diff_sha1`` (SHA-1 of ``git diff HEAD`` plus the names of
+    untracked files in the code a run uses, :data:`_CODE`; "" when that code is clean). Cached per
+    process."""
     commit = (_git("rev-parse", "HEAD") or "").strip()
     if not commit:
         return {"git_commit": "", "git_dirty": False, "source_diff_sha1": ""}
-    diff = _git("diff", "HEAD", "--", "pipeline", "plugins", "configs", "flexarm") or ""
-    untracked = _git("ls-files", "--others", "--exclude-standard", "--", "pipeline", "plugins",
-                     "configs", "flexarm") or ""
-    dirty = bool(diff or untracked)
-    digest = hashlib.sha1((diff + untracked).encode()).hexdigest() if dirty else ""
+    dirty = bool((_git("status", "--porcelain", "--untracked-files=normal") or "").strip())
+    diff = _git("diff", "HEAD", "--", *_CODE) or ""
+    untracked = _git("ls-files", "--others", "--exclude-standard", "--", *_CODE) or ""
+    digest = hashlib.sha1((diff + untracked).encode()).hexdigest() if diff or untracked else ""
     return {"git_commit": commit, "git_dirty": dirty, "source_diff_sha1": digest}
 
 
