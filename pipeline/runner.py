@@ -37,6 +37,7 @@ from . import __version__
 from .context import RunContext
 from .errors import ConfigError, FlexarmError, StageError
 from .plan import Plan, make_plan
+from .robot import kinematics
 from .stages import STAGES, store_robot
 from .store.hdf5 import RESULT_NAME, ResultData, write_result
 from .store.mcap_writer import write_mcap
@@ -115,10 +116,14 @@ def _write_mcap(run_dir: Path, plan: Plan, ctx: RunContext) -> None:
         if s.rotation is not None:
             poses[:, :3, :3] = s.rotation
     tr = ctx.transient
-    write_mcap(run_dir, t, list(plan.robot.joint_names),
-               q=None if ctx.ik is None else ctx.ik.q,
+    q = None if ctx.ik is None else ctx.ik.q
+    frames = None  # link frames for Foxglove's 3D panel (/tf, /arm)
+    if q is not None and len(q) and np.all(np.isfinite(q)):
+        d = kinematics.make_data(plan.robot)
+        frames = np.array([kinematics.link_frames(plan.robot, d, qk) for qk in q])
+    write_mcap(run_dir, t, list(plan.robot.joint_names), q=q,
                qd=None if ctx.rates is None else ctx.rates.qd,
-               qdd=None if ctx.rates is None else ctx.rates.qdd, poses=poses,
+               qdd=None if ctx.rates is None else ctx.rates.qdd, poses=poses, link_frames=frames,
                t_tip=None if tr is None else tr.t,
                tip=None if tr is None else tr.tip_displacement)
 

@@ -194,3 +194,24 @@ def test_quaternion_roundtrip_random_rotations():
         qm, _ = np.linalg.qr(rng.normal(size=(3, 3)))
         qm *= np.sign(np.linalg.det(qm))
         np.testing.assert_allclose(_quat_to_matrix(rotation_to_quaternion(qm)), qm, atol=1e-12)
+
+
+def test_pipeline_run_mcap_has_the_link_frame_tree(results):
+    """A real run: /tf holds world → link0 … link_n → tool, composing to the stored tool pose."""
+    run_dir = results["stanford"].parent
+    with h5py.File(results["stanford"]) as f:
+        tool = f["/kinematics/tool_pose"][()]
+        n = int(f["/robot"].attrs["n_joints"])
+    with open(run_dir / "result.mcap", "rb") as fh:
+        msgs = [FrameTransforms.FromString(m.data)
+                for _, _, m in make_reader(fh).iter_messages(topics=["/tf"])]
+    assert len(msgs) == len(tool)
+    for k in (0, len(tool) // 2, len(tool) - 1):
+        T = np.eye(4)
+        for tr in msgs[k].transforms:
+            rel = np.eye(4)
+            rel[:3, :3] = _quat_to_matrix([tr.rotation.x, tr.rotation.y, tr.rotation.z, tr.rotation.w])
+            rel[:3, 3] = [tr.translation.x, tr.translation.y, tr.translation.z]
+            T = T @ rel
+        assert len(msgs[k].transforms) == n + 2 and msgs[k].transforms[-1].child_frame_id == "tool"
+        np.testing.assert_allclose(T, tool[k], atol=1e-9)
