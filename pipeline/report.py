@@ -118,12 +118,21 @@ def render(name: str, out: Path) -> tuple[Path, str]:
 
 
 def _write_index(out: Path, done: list[tuple[str, Path, str]]) -> None:
+    """``out/index.md``: one row per output, merged with the rows of earlier invocations."""
     index = out / "index.md"
+    rows: dict[str, str] = {}
+    if index.is_file():
+        for line in index.read_text().splitlines()[4:]:
+            if line.startswith("| ") and line.count("|") >= 5:
+                rows[line.split("|")[1].strip().rsplit(".", 1)[0]] = line
+    for n, p, cap in done:
+        kind = "figures" if n.startswith("fig") else "tables"
+        rows[n] = (f"| {p.name} | {p.with_suffix('.csv').name} | {cap} | "
+                   f"`python -m flexarm.pipeline.report {kind} --only {n}` |")
+    order = {n: i for i, n in enumerate(experiment_names("figures") + experiment_names("tables"))}
     lines = ["# Reference study: regenerated figures and tables", "",
              "| output | data | caption | command |", "|---|---|---|---|"]
-    lines += [f"| {p.name} | {p.with_suffix('.csv').name} | {cap} | "
-              f"`python -m flexarm.pipeline.report {'figures' if n.startswith('fig') else 'tables'} "
-              f"--only {n}` |" for n, p, cap in done]
+    lines += [rows[n] for n in sorted(rows, key=lambda n: (order.get(n, len(order)), n))]
     index.write_text("\n".join(lines) + "\n")
 
 
@@ -155,8 +164,7 @@ def main(argv: list[str] | None = None) -> int:
         except FlexarmError as exc:
             failures += 1
             print(f"{name}: FAILED: {exc}", file=sys.stderr)
-    if not args.only:
-        _write_index(out, done)
+    _write_index(out, done)
     return 1 if failures else 0
 
 

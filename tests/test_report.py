@@ -227,3 +227,9 @@ def test_converged_step_is_converged(figures):
     assert np.max(np.abs(za - zb)) < 0.02 * amplitude
     # while the study's step is visibly off the converged curve at its own step times
     assert np.max(np.abs(np.interp(t_study, t_conv, za) - z_study)) > 0.05 * amplitude
+
+
+def test_index_lists_every_figure_once(figures):
+    rows = [r for r in (figures / "index.md").read_text().splitlines() if r.startswith("| fig_")]
+    assert sorted(r.split("|")[1].strip() for r in rows) == sorted(f"{n}.png" for n in SPEC_FIGURES)
+    assert all("experiment=" in r for r in rows)
