@@ -34,7 +34,9 @@ UREG = pint.UnitRegistry()
 def results(tmp_path_factory):
     out = {}
     for name, overrides in {
-        "stanford": ["robot=stanford", "task=stepped_shaft", "stages=[task,kinematics]"],
+        # no rate limits: the Stanford arm's default limits make one shaft sample 'partial'
+        "stanford": ["robot=stanford", "task=stepped_shaft", "stages=[task,kinematics]",
+                     "rates.use_rate_limits=false"],
         "t3r3_modal": ["experiment=table_3_8", "reduction=cms", "reduction.n_retained=[8,10]"],
         "t3r3_transient": ["experiment=fig_3_4"],
     }.items():

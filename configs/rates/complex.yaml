@@ -6,7 +6,7 @@ alpha: 1.3                  # reflection factor
 movement_weight: 1.0e-12    # w |x - x_ref|^2: picks a solution of redundant arms
 span: 4.0                   # initial scatter in units of |b|/|J|
 seed_random: 0
-# Pipeline options of the rates group (popped before instantiation; SI units):
+# Problem options (keyword arguments of every rate plugin, pipeline/rates/plugin_base.py; SI):
 use_rate_limits: true       # |qd| <= robot.max_velocity, |qdd| <= robot.max_acceleration
 use_position_limits: true   # bounds from the joint-position limits over the next step
 dt: null                    # s, step of those bounds; null = the task sample spacing

@@ -23,7 +23,7 @@ import numpy as np
 
 from ..errors import FlexarmError
 from .csvout import write_columns
-from .runs import Job, make_job
+from .runs import Job, make_job, run_status
 
 _DERIV = {"joint_position": 0, "joint_velocity": 1, "joint_acceleration": 2}
 _KEY = ("q", "qd", "qdd")
@@ -154,13 +154,19 @@ def figure_curves(name: str, rep: dict[str, Any], out: Path) -> list[Curve]:
     return curves
 
 
-def caption(name: str, rep: dict[str, Any]) -> str:
-    """The caption under a figure: what it shows and the config that made it."""
+def caption(name: str, rep: dict[str, Any], out: Path | None = None) -> str:
+    """The caption under a figure: what it shows, the config that made it, and a note for a run
+    that is only partial (some samples failed in a quantity the figure may not show)."""
     series = rep.get("series") or []
     extra = "; ".join(f"{s['label']}: {' '.join(s.get('overrides', [])) or 'as configured'}"
                       for s in series)
-    return (f"{rep['ref']}: {rep['title']} ({rep['robot']}, {rep['task']}). "
+    text = (f"{rep['ref']}: {rep['title']} ({rep['robot']}, {rep['task']}). "
             f"Config: experiment={name}{' — ' + extra if extra else ''}.")
+    for job in figure_jobs(name, rep) if out is not None else []:
+        status, error = run_status(job, out)
+        if status != "complete":
+            text += f" Run {status}: {error[:160]}"
+    return text
 
 
 def draw_figure(name: str, rep: dict[str, Any], out: Path) -> FigureOutput:
@@ -189,7 +195,7 @@ def draw_figure(name: str, rep: dict[str, Any], out: Path) -> FigureOutput:
     ax.grid(True, alpha=0.3)
     if any(c.label for c in curves) or any(c.marker_x is not None for c in curves):
         ax.legend(fontsize=8)
-    text = caption(name, rep)
+    text = caption(name, rep, out)
     fig.text(0.01, 0.01, text, fontsize=6, wrap=True, va="bottom")
     fig.tight_layout(rect=(0, 0.05, 1, 1))
     png = out / f"{name}.png"

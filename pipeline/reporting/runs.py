@@ -1,8 +1,9 @@
 """The runs behind the report: each is an ordinary Hydra run of ``flexarm`` into
 ``<out>/runs/<key>/`` (``hydra.run.dir``), re-used while fresh and re-run when stale.
 
-A run's ``key`` is the SHA-1 of its resolved config without the ``report`` node, so experiments
-that need the same run (Figs. 2.10–2.12) share it. Beside ``result.h5`` the report keeps
+A run's ``key`` is the SHA-1 of its resolved config without the ``report`` node (but with
+``report.repeat``, the index of a repeated timing run), so experiments that need the same run
+(Figs. 2.10–2.12) share it. Beside ``result.h5`` the report keeps
 ``report_run.json`` with the overrides and the fingerprint of config + code (flexarm version, git
 commit, and the diff of a dirty checkout; :mod:`pipeline.store.provenance`); a run whose
 fingerprint differs, or whose result is missing or failed, is stale and runs again.
@@ -31,6 +32,10 @@ from ..store.provenance import source_state
 
 log = logging.getLogger("flexarm.report")
 SIDE_CAR = "report_run.json"
+#: result statuses a report can draw from: ``partial`` runs (some samples failed) keep every
+#: array; the figure or table says so in its caption
+USABLE = ("complete", "partial")
+_EXIT_USABLE = (0, 3)  # the flexarm command's exit codes of complete and partial runs
 
 
 def compose_config(overrides: Sequence[str]) -> dict[str, Any]:
@@ -74,6 +79,7 @@ def make_job(overrides: Sequence[str]) -> Job:
     overrides = tuple(overrides) + ("progress=false",)
     cfg = compose_config(overrides)
     body = {k: v for k, v in cfg.items() if k != "report"}
+    body["_repeat"] = (cfg.get("report") or {}).get("repeat")  # repeated timing runs differ
     text = json.dumps(body, sort_keys=True, default=str)
     key = hashlib.sha1(text.encode()).hexdigest()[:12]
     s = source_state()
@@ -87,10 +93,16 @@ def is_fresh(job: Job, out: Path) -> bool:
     try:
         meta = json.loads(side.read_text())
         with h5py.File(job.result(out), "r") as f:
-            complete = f.attrs.get("status") == "complete"
+            usable = f.attrs.get("status") in USABLE
     except (OSError, ValueError):
         return False
-    return complete and meta.get("fingerprint") == job.fingerprint
+    return usable and meta.get("fingerprint") == job.fingerprint
+
+
+def run_status(job: Job, out: Path) -> tuple[str, str]:
+    """(status, error text) of ``job``'s stored result."""
+    with h5py.File(job.result(out), "r") as f:
+        return str(f.attrs.get("status", "?")), str(f.attrs.get("error", ""))
 
 
 def _hydra_command(job: Job, run_dir: Path) -> list[str]:
@@ -135,11 +147,12 @@ def execute(jobs: Sequence[Job], out: Path, force: bool = False, in_process: boo
             try:
                 run(job.cfg, run_dir)
             except FlexarmError as exc:
-                raise FlexarmError(f"run {' '.join(job.overrides)} failed: {exc}") from None
+                if not (job.result(out).is_file() and run_status(job, out)[0] in USABLE):
+                    raise FlexarmError(f"run {' '.join(job.overrides)} failed: {exc}") from None
         else:
             res = subprocess.run(_hydra_command(job, run_dir), capture_output=True, text=True,
                                  env=_child_env())
-            if res.returncode != 0:
+            if res.returncode not in _EXIT_USABLE:
                 tail = (res.stderr or res.stdout).strip().splitlines()[-3:]
                 raise FlexarmError(f"run {' '.join(job.overrides)} failed (exit {res.returncode}, "
                                    f"run dir {run_dir}): {' | '.join(tail)}")

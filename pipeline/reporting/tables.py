@@ -24,7 +24,7 @@ import h5py
 import numpy as np
 
 from ..errors import FlexarmError
-from .runs import Job, make_job
+from .runs import USABLE, Job, make_job
 
 
 @dataclass
@@ -55,16 +55,17 @@ def _timing_cases(name: str, rep: dict[str, Any]) -> list[tuple[str, str, list[s
 
 
 def timing_jobs(name: str, rep: dict[str, Any]) -> list[Job]:
-    """Every run of a solve-time table: each case ``repeats`` times (``+report_repeat=i``)."""
+    """Every run of a solve-time table: each case ``repeats`` times (``+report.repeat=i``: the
+    ``report`` node is free-form, and its ``repeat`` is part of the run's key)."""
     n = int(rep.get("repeats", 3))
-    return [make_job([f"experiment={name}", *ov, f"+report_repeat={i}"])
+    return [make_job([f"experiment={name}", *ov, f"+report.repeat={i}"])
             for _, _, ov in _timing_cases(name, rep) for i in range(n)]
 
 
 def _metric(path: Path, metric: str) -> float:
     with h5py.File(path, "r") as f:
-        if f.attrs.get("status") != "complete":
-            raise FlexarmError(f"{path}: run failed: {f.attrs.get('error', '')}")
+        if f.attrs.get("status") not in USABLE:
+            raise FlexarmError(f"{path}: run {f.attrs.get('status')}: {f.attrs.get('error', '')}")
         return float(f["/timing"].attrs.get(metric, np.nan))
 
 

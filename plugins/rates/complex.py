@@ -12,14 +12,17 @@ kinematic residuals; it keeps its own loop (unchanged here), this plugin uses th
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 
 from flexarm.pipeline.optim.box_complex import box_complex
+from flexarm.pipeline.rates.plugin_base import RatePlugin
 from flexarm.pipeline.protocols import RateProblem, RateResult
 from flexarm.pipeline.rates.arrays import make_result, problem_arrays
 
 
-class ComplexRateSolver:
+class ComplexRateSolver(RatePlugin):
     """The ``complex`` rate solver.
 
     Args:
@@ -31,7 +34,9 @@ class ComplexRateSolver:
     """
 
     def __init__(self, residual_tol: float = 1e-7, max_evals: int = 200000, alpha: float = 1.3,
-                 movement_weight: float = 1e-12, span: float = 4.0, seed_random: int = 0) -> None:
+                 movement_weight: float = 1e-12, span: float = 4.0, seed_random: int = 0,
+                 **options: Any) -> None:
+        super().__init__(**options)
         self.residual_tol = residual_tol
         self.max_evals = max_evals
         self.alpha = alpha
