@@ -26,7 +26,7 @@ from .errors import FlexarmError
 from .machine import machine
 from .registry import CONFIG_DIR
 from .reporting.figures import draw_figure, figure_jobs
-from .reporting.runs import Job, compose_config, execute
+from .reporting.runs import Job, compose_checked, compose_config, execute
 from .reporting.tables import Table, frequency_jobs, frequency_table, timing_jobs, timing_table
 
 __all__ = ["compose_config", "experiment_names", "main", "render", "report_node"]
@@ -62,7 +62,7 @@ def experiment_names(kind: str) -> list[str]:
 
 def report_node(name: str) -> dict[str, Any]:
     """The ``report`` node of experiment ``name``."""
-    rep = compose_config([f"experiment={name}"]).get("report")
+    rep = compose_checked([f"experiment={name}"]).get("report")
     if not rep:
         raise FlexarmError(f"experiment {name}: no report node (configs/experiment/{name}.yaml).")
     return rep

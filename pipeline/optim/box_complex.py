@@ -4,7 +4,9 @@ A complex of k points (k = 2n by default) is scattered in a box around the start
 is reflected through the centroid of the others by ``alpha`` and moved halfway back to the centroid
 while it is infeasible or still the worst; a stuck complex collapses halfway towards its best point.
 Bounds are enforced by clipping, other constraints by an infinite cost. It is slow — the study's
-baseline for position IK and joint rates — and needs no derivatives.
+baseline for position IK and joint rates — and needs no derivatives. Known weakness: with
+several bounds active at the optimum the clipped complex can flatten onto a bound face and stall
+short of the optimum (about 1 % of random starts with one active bound in the tests).
 """
 
 from __future__ import annotations

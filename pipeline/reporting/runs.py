@@ -39,23 +39,34 @@ _EXIT_USABLE = (0, 3)  # the flexarm command's exit codes of complete and partia
 
 
 def compose_config(overrides: Sequence[str]) -> dict[str, Any]:
-    """The resolved plain config (with ``_choices``) of ``overrides``, as the CLI would build it."""
+    """The resolved plain config (with ``_choices``) of ``overrides``, as the CLI would build it.
+
+    Raises:
+        hydra.errors.HydraException, omegaconf.errors.OmegaConfBaseException: Hydra refused the
+            overrides (see :func:`compose_checked` for a ConfigError instead).
+    """
     from hydra import compose, initialize_config_dir
-    from hydra.errors import HydraException
     from omegaconf import OmegaConf
-    from omegaconf.errors import OmegaConfBaseException
 
     with initialize_config_dir(config_dir=str(CONFIG_DIR), version_base="1.3"):
-        try:
-            cfg = compose("config", overrides=list(overrides), return_hydra_config=True)
-        except (HydraException, OmegaConfBaseException) as exc:
-            first = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
-            raise ConfigError(f"config {' '.join(overrides)}: {first}") from None
+        cfg = compose("config", overrides=list(overrides), return_hydra_config=True)
         choices = {k: v for k, v in cfg.hydra.runtime.choices.items() if not k.startswith("hydra")}
         body = OmegaConf.masked_copy(cfg, [k for k in cfg if k != "hydra"])
         plain = OmegaConf.to_container(body, resolve=True)
     plain["_choices"] = choices
     return plain
+
+
+def compose_checked(overrides: Sequence[str]) -> dict[str, Any]:
+    """:func:`compose_config`, with Hydra's refusal as a one-line :class:`ConfigError`."""
+    from hydra.errors import HydraException
+    from omegaconf.errors import OmegaConfBaseException
+
+    try:
+        return compose_config(overrides)
+    except (HydraException, OmegaConfBaseException) as exc:
+        first = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
+        raise ConfigError(f"config {' '.join(overrides)}: {first}") from None
 
 
 @dataclass(frozen=True)
@@ -77,7 +88,7 @@ class Job:
 def make_job(overrides: Sequence[str]) -> Job:
     """The :class:`Job` of ``overrides`` (composed now, so a bad override fails early)."""
     overrides = tuple(overrides) + ("progress=false",)
-    cfg = compose_config(overrides)
+    cfg = compose_checked(overrides)
     body = {k: v for k, v in cfg.items() if k != "report"}
     body["_repeat"] = (cfg.get("report") or {}).get("repeat")  # repeated timing runs differ
     text = json.dumps(body, sort_keys=True, default=str)
