@@ -38,7 +38,8 @@ def results(tmp_path_factory):
         "stanford": ["robot=stanford", "task=stepped_shaft", "stages=[task,kinematics]",
                      "rates.use_rate_limits=false"],
         "t3r3_modal": ["experiment=table_3_8", "reduction=cms", "reduction.n_retained=[8,10]"],
-        "t3r3_transient": ["experiment=fig_3_4"],
+        "t3r3_transient": ["experiment=fig_3_4", "stages=[task,kinematics,transient,constrained]",
+                           "constrained.constraints=[{target: tip, axis: z, lower: -1.0, upper: 1.0}]"],
     }.items():
         cfg = compose_config(overrides + ["progress=false"])
         out[name] = run(cfg, tmp_path_factory.mktemp(name))
@@ -95,6 +96,8 @@ def test_xarray_opens_groups_with_named_dims(results):
     tr = xr.open_dataset(results["t3r3_transient"], group="transient", engine="h5netcdf")
     assert tr["tip_displacement"].dims == ("time", "axis") and tr["q"].dims == ("time", "joint")
     np.testing.assert_allclose(np.diff(tr["time"].values), 0.01495)
+    con = xr.open_dataset(results["t3r3_transient"], group="constrained", engine="h5netcdf")
+    assert con["tip_displacement"].dims == ("time", "axis") and con["active"].dims[0] == "time"
     fe = xr.open_dataset(results["t3r3_modal"], group="fe", engine="h5netcdf")
     assert fe["free_dofs"].dims == ("dof",) and fe.sizes["dof"] == 66
     # pandas: one call from a dataset to a frame with the dims as index

@@ -6,8 +6,8 @@ named dims and coordinates::
 Each group gets its own coordinate datasets (HDF5 dimension scales): ``sample`` (task sample
 index), ``time`` (transient step times, s), ``joint`` (joint names), ``axis`` (x, y, z), ``twist``
 (vx … wz), ``mode`` (1 …), ``config`` (modal configuration index), ``dof`` (free DOF index),
-``node``, ``element``, ``row``/``col`` (4×4 or 3×3 matrices), ``dh_param``; ``n_retained`` is its
-own coordinate. A dataset the rules below do not know gets generic ``<name>_dim<i>`` dims.
+``node``, ``element``, ``row``/``col`` (4×4 or 3×3 matrices), ``dh_param``, ``constraint``;
+``n_retained`` is its own coordinate. A dataset the rules below do not know gets generic ``<name>_dim<i>`` dims.
 """
 
 from __future__ import annotations
@@ -33,13 +33,17 @@ _RULES: dict[tuple[str, str], tuple[str, ...]] = {
     ("transient", "t"): ("time",),
     ("transient", "tip_displacement"): ("time", "axis"),
     ("transient", "q"): ("time", "joint"),
+    ("constrained", "t"): ("time",),
+    ("constrained", "active"): ("time", "constraint"),
+    ("constrained", "*"): ("time", "axis"),
     ("fe", "nodes"): ("node", "axis"),
     ("fe", "elements"): ("element", "end"),
     ("fe", "free_dofs"): ("dof",),
     ("reduction", "frequencies_hz"): ("n_retained", "mode"),
 }
 _SCALES = {"sample", "time", "joint", "axis", "twist", "mode", "config", "dof", "node", "element",
-           "end", "row", "col", "dh_param", "n_retained"}
+           "end", "row", "col", "dh_param", "n_retained", "constraint"}
+_TIMED = ("transient", "constrained")  # groups whose ``t`` is copied to a ``time`` coordinate
 
 
 def _dims_of(path: str, shape: tuple[int, ...]) -> tuple[str, ...]:
@@ -88,8 +92,9 @@ def attach_dimensions(f: h5py.File) -> None:
     """Give every dataset of ``f`` named dimensions (creating the coordinate datasets)."""
     datasets: list[h5py.Dataset] = []
     f.visititems(lambda _, o: datasets.append(o) if isinstance(o, h5py.Dataset) else None)
-    if "/transient/t" in f and "time" not in f["/transient"]:
-        f["/transient"].create_dataset("time", data=f["/transient/t"][()]).attrs["units"] = "s"
+    for group in _TIMED:
+        if f"/{group}/t" in f and "time" not in f[group]:
+            f[group].create_dataset("time", data=f[f"/{group}/t"][()]).attrs["units"] = "s"
     for ds in datasets:
         if ds.is_scale or ds.shape in ((), None):
             continue
