@@ -37,7 +37,9 @@ def results(tmp_path_factory):
         # no rate limits: the Stanford arm's default limits make one shaft sample 'partial'
         "stanford": ["robot=stanford", "task=stepped_shaft", "stages=[task,kinematics]",
                      "rates.use_rate_limits=false"],
-        "t3r3_modal": ["experiment=table_3_8", "reduction=cms", "reduction.n_retained=[8,10]"],
+        "t3r3_modal": ["experiment=table_3_8", "reduction=cms", "reduction.n_retained=[8,10]",
+                       "modal.frf={f_min: 0, n_frequencies: 20, damping_ratio: 0.02}",
+                       "modal.node_modes=true"],
         "t3r3_transient": ["experiment=fig_3_4", "stages=[task,kinematics,transient,constrained]",
                            "constrained.constraints=[{target: tip, axis: z, lower: -1.0, upper: 1.0}]"],
     }.items():
@@ -90,6 +92,13 @@ def test_xarray_opens_groups_with_named_dims(results):
     modal = xr.open_dataset(results["t3r3_modal"], group="modal", engine="h5netcdf")
     assert modal["frequencies_hz"].dims == ("config", "mode")
     assert list(modal["mode"].values) == list(range(1, 7))
+    assert modal["compliance"].dims == ("config", "response", "load")
+    assert modal["frf"].dims == ("config", "frf_hz", "response", "load") and modal.sizes["frf_hz"] == 20
+    with h5py.File(results["t3r3_modal"]) as f:
+        grid = np.array(unit_strings(f["/modal/compliance"].attrs["units"])).reshape(6, 6)
+    # compliance blocks: translation per force, rotation per moment, and the two mixed blocks
+    for (i, j), unit in {(0, 0): "m/N", (4, 4): "rad/(N*m)", (1, 5): "m/(N*m)", (5, 1): "rad/N"}.items():
+        assert UREG.parse_units(grid[i, j]) == UREG.parse_units(unit), (i, j, grid[i, j])
     red = xr.open_dataset(results["t3r3_modal"], group="reduction/cms", engine="h5netcdf")
     assert red["frequencies_hz"].dims == ("n_retained", "mode")
     assert list(red["n_retained"].values) == [8, 10]

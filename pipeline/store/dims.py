@@ -30,6 +30,10 @@ _RULES: dict[tuple[str, str], tuple[str, ...]] = {
     ("modal", "frequencies_hz"): ("config", "mode"),
     ("modal", "tip"): ("config", "axis"),
     ("modal", "q"): ("config", "joint"),
+    ("modal", "compliance"): ("config", "response", "load"),
+    ("modal", "modes"): ("config", "mode", "component"),
+    ("modal", "node_modes"): ("config", "mode", "node", "component"),
+    ("modal", "frf"): ("config", "frf_hz", "response", "load"),
     ("transient", "t"): ("time",),
     ("transient", "tip_displacement"): ("time", "axis"),
     ("transient", "q"): ("time", "joint"),
@@ -42,7 +46,7 @@ _RULES: dict[tuple[str, str], tuple[str, ...]] = {
     ("reduction", "frequencies_hz"): ("n_retained", "mode"),
 }
 _SCALES = {"sample", "time", "joint", "axis", "twist", "mode", "config", "dof", "node", "element",
-           "end", "row", "col", "dh_param", "n_retained", "constraint"}
+           "end", "row", "col", "dh_param", "n_retained", "constraint", "frf_hz", "response", "load", "component"}
 _TIMED = ("transient", "constrained")  # groups whose ``t`` is copied to a ``time`` coordinate
 
 
@@ -67,6 +71,8 @@ def _coordinate(dim: str, size: int, f: h5py.File) -> np.ndarray:
         return np.array(["x", "y", "z"], dtype=_STR)
     if dim == "twist" and size == 6:
         return np.array(["vx", "vy", "vz", "wx", "wy", "wz"], dtype=_STR)
+    if dim in ("response", "load", "component") and size == 6:
+        return np.array(["x", "y", "z", "rx", "ry", "rz"], dtype=_STR)
     if dim == "dh_param" and size == 4:
         return np.array(["alpha", "a", "d", "theta"], dtype=_STR)
     if dim == "mode":

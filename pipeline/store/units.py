@@ -3,7 +3,8 @@
 Every dataset of ``result.h5`` has a ``units`` attribute. It is either one unit string
 (``"rad"``, ``"m/s^2"``, ``"Hz"``, ``"1"`` for dimensionless numbers, ``""`` for text) or, when
 the columns of the dataset differ (a Stanford arm's q mixes rad and m), an array with one unit per
-column along the last axis, named by the ``units_axis`` attribute. Free text that used to follow a
+column along the last axis, named by the ``units_axis`` attribute (a 6×6 array, ``units_axis =
+"response,load"``, for the tool compliance and receptance). Free text that used to follow a
 unit ("Hz (NaN where …)") moves to a ``description`` attribute.
 
 Stages may still hand the store the older combined strings ("rad|m (per joint type)",
@@ -35,6 +36,28 @@ def _collapse(units: list[str], axis: str) -> dict[str, Any]:
     return {"units": units, "units_axis": axis}
 
 
+def _pint_friendly(unit: str) -> str:
+    return unit.replace("sqrt(kg)", "kg^0.5").strip()
+
+
+def _blocks(units: str, shape: tuple[int, ...]) -> dict[str, Any] | None:
+    """"A (0-2), B (3-5)[, mixed C]": translation/rotation blocks of a 6-vector (per last axis)
+    or of a 6×6 matrix (last two axes; C for the mixed blocks, rotation rows by force columns
+    in rad/N)."""
+    if " (0-2), " not in units or " (3-5)" not in units:
+        return None
+    lin, rest = units.split(" (0-2), ", 1)
+    ang, mixed = rest.split(" (3-5)", 1)
+    lin, ang = _pint_friendly(lin), _pint_friendly(ang)
+    mixed = mixed.strip().removeprefix(",").strip().removeprefix("mixed").strip()
+    if mixed and len(shape) >= 2 and shape[-2:] == (6, 6):
+        other = f"({ang})*({lin})/({mixed})"     # rad/N: rotation per force
+        grid = [[lin if i < 3 and j < 3 else ang if i >= 3 and j >= 3 else
+                 _pint_friendly(mixed) if i < 3 else other for j in range(6)] for i in range(6)]
+        return {"units": grid, "units_axis": "response,load"}
+    return _collapse([lin] * 3 + [ang] * 3, "component")
+
+
 def unit_attrs(units: str, shape: tuple[int, ...], joint_types: Sequence[str] | None) -> dict[str, Any]:
     """The attributes (``units`` and, where needed, ``units_axis``/``description``) of a dataset.
 
@@ -48,6 +71,9 @@ def unit_attrs(units: str, shape: tuple[int, ...], joint_types: Sequence[str] | 
         n = shape[-1] if shape else 0
         types = list(joint_types) if joint_types is not None and len(joint_types) == n else ["R"] * n
         return _collapse(joint_units(m["r"], m["p"], types), "joint")
+    blocks = _blocks(units, shape)
+    if blocks is not None:
+        return blocks
     m = _ROWS.match(units)
     if m:
         return _collapse([m["lin"]] * 3 + [m["ang"]] * 3, "twist")
@@ -65,4 +91,6 @@ def unit_strings(value: Any) -> list[str]:
     """The unit strings of a ``units`` attribute value (one string or an array of them)."""
     if isinstance(value, (bytes, str)):
         return [value.decode() if isinstance(value, bytes) else value]
-    return [v.decode() if isinstance(v, bytes) else str(v) for v in value]
+    flat = value.ravel().tolist() if hasattr(value, "ravel") else \
+        [u for row in value for u in (row if isinstance(row, (list, tuple)) else [row])]
+    return [v.decode() if isinstance(v, bytes) else str(v) for v in flat]
