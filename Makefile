@@ -5,12 +5,14 @@ BIN    := $(VENV)/bin
 PIP    := $(BIN)/python -m pip
 STAMP  := $(VENV)/.installed-test
 BENCH_STAMP := $(VENV)/.installed-bench
+WARM_STAMP  := $(VENV)/.numba-warm
 ARGS   ?=
 SHELL  := /bin/bash
 
-.PHONY: install run test test-all bench bench-quick verify tables figures report clean clean-numba help
+.PHONY: install warm run test test-all bench bench-quick verify tables figures report clean clean-numba help
 
 help:
+	@echo "make install  set up .venv, install flexarm and compile its numba kernels ahead (once)"
 	@echo "make run      set up .venv and run the default job (T3R3 on the plate task)"
 	@echo "make test     set up .venv and run the test suite"
 	@echo "make bench    run every benchmark (figures in runs/bench/*.json)"
@@ -31,7 +33,15 @@ $(BENCH_STAMP): $(STAMP)
 	$(PIP) install -q -c constraints.txt -e ".[test,bench]"
 	@touch $@
 
-install: $(STAMP)
+# numba compiles the kernels on first use (~1 min on 2 cores): do it once here, not in a run
+$(WARM_STAMP): $(STAMP)
+	@tmp=$$(mktemp -d) && $(BIN)/flexarm hydra.run.dir=$$tmp/warm progress=false > /dev/null \
+	  && rm -rf $$tmp && touch $@
+
+warm:
+	@rm -f $(WARM_STAMP) && $(MAKE) --no-print-directory $(WARM_STAMP)
+
+install: $(WARM_STAMP)
 
 run: install
 	$(BIN)/flexarm $(ARGS)
@@ -63,9 +73,10 @@ figures: install
 report: tables figures
 
 clean:
-	rm -rf .pytest_cache .hypothesis comparison.csv
+	rm -rf .pytest_cache .hypothesis comparison.csv build dist *.egg-info $(WARM_STAMP)
 	find . -path ./$(VENV) -prune -o -name __pycache__ -type d -exec rm -rf {} +
 	find runs -mindepth 1 -not -name README.md -delete 2>/dev/null || true
 
 clean-numba:
+	rm -f $(WARM_STAMP)
 	find pipeline plugins -path '*/__pycache__/*' \( -name '*.nbi' -o -name '*.nbc' \) -delete

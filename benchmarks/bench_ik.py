@@ -1,4 +1,4 @@
-"""Position-IK benchmark (issue 3, SPEC Table 2.7): time per solution, iterations and success.
+"""Position-IK benchmark (the study's Table 2.7): time per solution, iterations and success.
 
 Run: ``.venv/bin/python -m benchmarks.bench_ik [--quick]``. Side by side in one run:
 

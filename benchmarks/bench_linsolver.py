@@ -1,4 +1,4 @@
-"""Benchmark of the linear-solver plugins (SPEC §6.8, issue 5 speed goals), side by side.
+"""Benchmark of the linear-solver plugins (docs/method.md §6.8), side by side.
 
 Matrices: beam-chain-like SPD band matrices — a chain of 6-DOF nodes joined by random SPD
 12×12 "element" blocks plus a mass-like diagonal (the shape of a Newmark K_eff of a meshed

@@ -1,4 +1,4 @@
-"""Benchmark of the reduction plugins (SPEC §8): time per reduction and accuracy of f1…f6.
+"""Benchmark of the reduction plugins (docs/method.md §8): time per reduction and accuracy of f1…f6.
 
 Model: a clamped 1-D Euler–Bernoulli beam (DOF w, θ per node, consistent mass) with a tip mass,
 33 elements = 66 DOF (the size of the T3R3 model), 1,000 DOF and 4,000 DOF (sparse). Finer 1-D

@@ -1,4 +1,4 @@
-"""Benchmark of task generation (SPEC §3): how long building the task samples takes.
+"""Benchmark of task generation (docs/method.md §3): how long building the task samples takes.
 
 Task generation is not a hot path (a run builds its task once), so this only guards against a
 regression and compares the SO(3) path against an established peer:

@@ -1,4 +1,4 @@
-# flexarm — the primary config. Groups and keys are a contract (ARCHITECTURE.md).
+# flexarm — the primary config. Groups and keys are a contract (docs/configs.md).
 # Units at the config level: m and degrees; everything stored is SI.
 defaults:
   - robot: t3r3

@@ -5,16 +5,39 @@ The installed distribution has one top-level import name, ``flexarm``:
 plugins) and ``flexarm.configs`` (the Hydra configs, package data). In a source checkout the
 folders ``pipeline/``, ``plugins/`` and ``configs/`` sit at the repository root beside this
 package; ``__path__`` is extended to the root so the same names import from the checkout.
+
+The Python API (see :mod:`flexarm.api` and docs/configs.md, "Python API")::
+
+    import flexarm
+    robot = flexarm.build_robot("puma560")                     # RobotModel
+    track = flexarm.solve_ik("puma560", "stepped_shaft")       # IKTrack (q, residual, …)
+    path = flexarm.run(["robot=puma560", "task=stepped_shaft"], "out/puma")
+    with flexarm.open_result(path) as res:
+        q = res["/kinematics/q"]
+
+Installed (not a checkout), numba's compiled kernels are cached under the user's cache folder
+(``$XDG_CACHE_HOME/flexarm/numba``, default ``~/.cache/flexarm/numba``) instead of beside the
+sources in site-packages; set ``NUMBA_CACHE_DIR`` yourself to choose another place.
 """
 
 from __future__ import annotations
 
+import os as _os
+import sys as _sys
 from pathlib import Path as _Path
 
 _ROOT = _Path(__file__).resolve().parent.parent
-if (_ROOT / "pipeline" / "__init__.py").is_file() and (_ROOT / "pyproject.toml").is_file():
+CHECKOUT = (_ROOT / "pipeline" / "__init__.py").is_file() and (_ROOT / "pyproject.toml").is_file()
+if CHECKOUT:
     __path__.append(str(_ROOT))  # source checkout: flexarm.pipeline -> <root>/pipeline
+elif "NUMBA_CACHE_DIR" not in _os.environ and "numba" not in _sys.modules:
+    _cache = _Path(_os.environ.get("XDG_CACHE_HOME") or _Path.home() / ".cache")
+    _os.environ["NUMBA_CACHE_DIR"] = str(_cache / "flexarm" / "numba")
 
 from flexarm.pipeline import __version__  # noqa: E402
+from flexarm.pipeline.errors import ConfigError, FlexarmError, StageError  # noqa: E402
 
-__all__ = ["__version__"]
+from .api import Result, build_robot, compose, open_result, plan, run, solve_ik  # noqa: E402
+
+__all__ = ["__version__", "ConfigError", "FlexarmError", "StageError", "Result", "build_robot",
+           "compose", "open_result", "plan", "run", "solve_ik"]

@@ -11,7 +11,7 @@ from benchmarks._beam import beam_1d  # noqa: F401  (re-exported for the tests)
 
 SPEC_A = np.array([[5, -4, 1, 0], [-4, 6, -4, 1], [1, -4, 6, -4], [0, 1, -4, 5]], dtype=float)
 SPEC_B = np.array([0.0, 1.0, 0.0, 0.0])
-SPEC_Q = np.array([1.6, 2.6, 2.4, 1.4])   # SPEC §6.8, Eq. 3.20 (exact)
+SPEC_Q = np.array([1.6, 2.6, 2.4, 1.4])   # docs/method.md §6.8, Eq. 3.20 (exact)
 
 
 def random_spd(n: int, rng: np.random.Generator, cond: float = 1e3) -> np.ndarray:

@@ -43,25 +43,15 @@ def test_task_stage_run_writes_complete_files_and_compare_reads_them(tmp_path, c
 
 
 @pytest.mark.parametrize("overrides, fragment", [
-    (["robot=nosuchrobot"], "Could not find 'robot/nosuchrobot'"),
-    (["task=nosuchtask"], "Could not find 'task/nosuchtask'"),
-    (["ik=nosuchik"], "Could not find 'ik/nosuchik'"),
-    (["robot.dh=[[0,1,0],[0,1,0,0]]", "robot.joint_types=[R,R]", "robot.lower=null",
-      "robot.upper=null", "robot.max_velocity=null", "robot.max_acceleration=null",
-      "robot.joint_names=null"], "robot.dh[0]: expected 4 numbers"),
-    (["robot=urdf", "robot.source=/nonexistent/arm.urdf"], "does not exist"),
-    (["task=pose", "task.position=[nan,0,0]"], "NaN or infinite"),
-    (["stages=[task,bogus]"], "stages[1]: unknown value 'bogus'"),
-    (["structure=nosuch"], "structure=nosuch: no such structure config"),
-    (["transient.dt=-1"], "transient.dt: must be > 0"),
-    (["transient.gamma=0.3"], "transient.gamma: must be ≥ 0.5"),
-    (["modal.n_modes=0"], "modal.n_modes"),
-    (["ik.seed=[1,2]"], "ik.seed: expected an array of shape 6"),
-    (["rates.backend=nosuch"], "Installed backends"),
+    (["robot=nosuchrobot"], "robot=nosuchrobot: no such robot config"),
+    (["robot=puma650"], "Did you mean puma560?"),
+    (["+stage=[task]"], "Did you mean stages?"),
+    (["task=pose", "task.position=[5,0,0]"], "out of the reach of robot t3r3"),
 ])
-def test_bad_input_is_rejected_before_anything_is_written(tmp_path, overrides, fragment):
+def test_console_script_refuses_mistakes_with_exit_2_and_no_run_folder(tmp_path, overrides, fragment):
+    """The installed console script (the full table of mistakes is tests/test_mistakes.py)."""
     res = flexarm(tmp_path, *overrides)
-    assert res.returncode != 0
+    assert res.returncode == 2, res.stderr
     assert fragment in res.stderr, res.stderr
-    assert "Traceback" not in res.stderr
-    assert not (tmp_path / "run" / "result.h5").exists()
+    assert res.stderr.count("flexarm: error:") == 1 and "Traceback" not in res.stderr
+    assert not (tmp_path / "run").exists()

@@ -1,4 +1,4 @@
-"""Section helpers against hand formulas, SPEC §6.4 values and pixel integration."""
+"""Section helpers against hand formulas, docs/method.md §6.4 values and pixel integration."""
 
 from __future__ import annotations
 

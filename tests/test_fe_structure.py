@@ -1,4 +1,4 @@
-"""Structure configs: frame and robot kinds, the T3R3 model of SPEC §6.4, clear errors."""
+"""Structure configs: frame and robot kinds, the T3R3 model of docs/method.md §6.4, clear errors."""
 
 from __future__ import annotations
 
@@ -27,7 +27,7 @@ def test_elbow_up_closed_form_reaches_the_tip(robots):
         q = t3r3_elbow_up(tip)
         frames = dh_oracle.link_frames(robot.dh, q)
         np.testing.assert_allclose(frames[3, :3, 3], tip, atol=1e-12)
-        assert q[2] < 0                                   # elbow-up branch of SPEC §6.4
+        assert q[2] < 0                                   # elbow-up branch of docs/method.md §6.4
         shoulder_tip = np.asarray(tip) / np.linalg.norm(tip)
         elbow = frames[2, :3, 3]
         assert elbow[2] > shoulder_tip[2] * (elbow @ shoulder_tip)   # above the shoulder–tip line

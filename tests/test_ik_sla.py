@@ -1,4 +1,4 @@
-"""The SLA machinery: the general NLP solver (SPEC §4.1 unit example) and the sla IK plugin on
+"""The SLA machinery: the general NLP solver (docs/method.md §4.1 unit example) and the sla IK plugin on
 every built-in robot, the 7-DOF reference task, extra constraints and bad input — checked with
 Pinocchio FK and SciPy's SLSQP (independent of the code under test)."""
 
@@ -101,7 +101,7 @@ def test_urdf_robots(source):
         _check(robot, solver.solve(robot, target, start), target)
 
 
-# ------------------------------------------------------------------ 7-DOF reference (SPEC §2.4)
+# ------------------------------------------------------------------ 7-DOF reference (docs/method.md §2.4)
 CESAR_PREVIOUS = np.array([91.21, -10.99, 16.35, 13.71, 0.5796, -89.81, -63.14]) * DEG
 CESAR_TARGET = PoseTarget(np.array([0.20, 0.35, -0.60]),
                           np.array([[0, 1, 0], [1, 0, 0], [0, 0, -1.0]]))

@@ -48,7 +48,7 @@ def test_protocols(name):
 
 
 def test_spec_example_exact(name):
-    """SPEC §6.8 / Eq. 3.20: q = (1.6, 2.6, 2.4, 1.4), dense and sparse input."""
+    """docs/method.md §6.8 / Eq. 3.20: q = (1.6, 2.6, 2.4, 1.4), dense and sparse input."""
     for A in (SPEC_A, sp.csr_array(SPEC_A), sp.csc_matrix(SPEC_A)):
         q = make(name).factorize(A).solve(SPEC_B)
         assert q.shape == (4,)

@@ -19,7 +19,7 @@ QP_BACKENDS = ["active_set"] + sorted(qpsolvers.available_solvers)
 
 
 def arm3():
-    """The 3-joint T3R3 arm (SPEC §2.1, wrist removed): square 3×3 position Jacobian."""
+    """The 3-joint T3R3 arm (docs/method.md §2.1, wrist removed): square 3×3 position Jacobian."""
     return robot_from_config({
         "name": "t3r3_arm", "kind": "dh", "convention": "standard",
         "dh": [[90, 0, 0, 0], [0, 1.016, 0, 0], [0, 1.5113, 0, 0]],

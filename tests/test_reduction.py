@@ -275,7 +275,7 @@ def test_cms_sparse_eigen_path_matches_dense(monkeypatch):
 
 
 def test_cms_gives_modes_5_6_better_than_guyan_for_the_same_size():
-    """The study's conclusion (SPEC §8), checked on a clamped beam with 8 coordinates."""
+    """The study's conclusion (docs/method.md §8), checked on a clamped beam with 8 coordinates."""
     K, M = beam_1d(30)
     full = eigvals(K, M)[:6]
     g = eigvals(*[Guyan(8).reduce(K, M).__dict__[k] for k in ("K", "M")])[:6]

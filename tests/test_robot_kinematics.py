@@ -1,4 +1,4 @@
-"""Forward kinematics and Jacobians: Pinocchio vs the numpy DH oracle vs SPEC's closed forms,
+"""Forward kinematics and Jacobians: Pinocchio vs the numpy DH oracle vs the closed forms of docs/method.md §2,
 Jacobians vs finite differences, URDF robots vs Pinocchio used directly."""
 
 from __future__ import annotations
@@ -18,7 +18,7 @@ from .conftest import BUILTIN_ROBOTS, random_q
 
 
 def _closed_form_position(name: str, q: np.ndarray) -> np.ndarray:
-    """Wrist-centre / frame-4 position from SPEC §2's printed equations."""
+    """Wrist-centre / frame-4 position from the study's printed equations (docs/method.md §2)."""
     c, s = np.cos, np.sin
     if name == "t3r3":
         l2, l3 = 1.016, 1.5113

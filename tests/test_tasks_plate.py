@@ -1,4 +1,4 @@
-"""Plate spot-welding task (SPEC §3.1): geometry, sampling, labels, velocity vs positions."""
+"""Plate spot-welding task (docs/method.md §3.1): geometry, sampling, labels, velocity vs positions."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""Stepped-shaft gauging task (SPEC §3.2): points, order, segment axes, scale/offset."""
+"""Stepped-shaft gauging task (docs/method.md §3.2): points, order, segment axes, scale/offset."""
 
 from __future__ import annotations
 
@@ -10,14 +10,14 @@ import yaml
 
 from flexarm.pipeline.tasks.build import task_from_config
 
-# SPEC §3.2 (reference Table 2.5), typed in from the spec text.
+# docs/method.md §3.2 (reference Table 2.5), typed in from the study's Table 2.5.
 SPEC_POINTS = [
     ("H1", (0.50, 0.2754, 0.3)), ("H'", (0.50, 0.2754, 0.4)), ("A", (0.50, 0.3500, 0.4)),
     ("B", (0.20, 0.3500, 0.4)), ("C", (0.20, 0.3627, 0.4)), ("D", (-0.10, 0.3627, 0.4)),
     ("E", (-0.10, 0.3754, 0.4)), ("F", (-0.35, 0.3754, 0.4)), ("G", (-0.35, 0.2754, 0.4)),
     ("G'", (-0.35, 0.2754, 0.3)), ("H1", (0.50, 0.2754, 0.3)),
 ]
-# axis of each segment as stated in SPEC §3.2: 0 = x, 1 = y, 2 = z
+# axis of each segment as stated in docs/method.md §3.2: 0 = x, 1 = y, 2 = z
 SPEC_AXES = [2, 1, 0, 1, 0, 1, 0, 1, 2, 0]
 ROBOTS = Path(__file__).resolve().parents[1] / "configs" / "robot"
 
@@ -77,7 +77,7 @@ def test_per_segment_durations():
 
 
 def test_stanford_scale_brings_the_path_within_d3():
-    """SPEC §3.2: unscaled, H' and A need d3 > 0.635 m; scaled by the config, every point needs
+    """docs/method.md §3.2: unscaled, H' and A need d3 > 0.635 m; scaled by the config, every point needs
     d3 ≤ 0.62 m (Stanford wrist centre: |p|² = d2² + d3², d2 = 0.1524)."""
     cfg = yaml.safe_load((ROBOTS / "stanford.yaml").read_text())
     d2 = 0.1524

@@ -1,4 +1,4 @@
-# Box's complex method baseline (SPEC §4.2), derivative free and slow.
+# Box's complex method baseline (docs/method.md §4.2), derivative free and slow.
 _target_: flexarm.plugins.ik.complex.Complex
 seed: null
 previous: null

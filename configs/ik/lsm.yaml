@@ -1,4 +1,4 @@
-# Least-squares baseline (SPEC §4.2): Levenberg–Marquardt with Householder-QR steps.
+# Least-squares baseline (docs/method.md §4.2): Levenberg–Marquardt with Householder-QR steps.
 _target_: flexarm.plugins.ik.lsm.LSM
 seed: null
 previous: null

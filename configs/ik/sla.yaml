@@ -1,4 +1,4 @@
-# Successive Linear Approximation position IK (SPEC §4.1), the reference method.
+# Successive Linear Approximation position IK (docs/method.md §4.1), the reference method.
 _target_: flexarm.plugins.ik.sla.SLA
 # every key is a constructor argument: hydra.utils.instantiate(cfg.ik) builds the plugin.
 # tracking / problem options (read from the plugin by pipeline.ik.config.build_ik)

@@ -1,4 +1,4 @@
-# Seven-DOF redundant arm (CESAR type), SPEC §2.4. Standard DH; rows [alpha, a, d, theta_offset].
+# Seven-DOF redundant arm (CESAR type), docs/method.md §2.4. Standard DH; rows [alpha, a, d, theta_offset].
 kind: dh
 name: cesar7
 convention: standard

@@ -1,4 +1,4 @@
-# PUMA-560, SPEC §2.2. Modified (Craig) DH; rows [alpha_{i-1}, a_{i-1}, d_i, theta_offset].
+# PUMA-560, docs/method.md §2.2. Modified (Craig) DH; rows [alpha_{i-1}, a_{i-1}, d_i, theta_offset].
 kind: dh
 name: puma560
 convention: modified

@@ -1,4 +1,4 @@
-# Stanford arm, SPEC §2.3. Standard DH; rows [alpha, a, d, theta_offset]; joint 3 prismatic.
+# Stanford arm, docs/method.md §2.3. Standard DH; rows [alpha, a, d, theta_offset]; joint 3 prismatic.
 kind: dh
 name: stanford
 convention: standard
@@ -10,7 +10,7 @@ dh:
   - [90, 0.0, 0.0, 0]
   - [0, 0.0, 0.0, 0]
 joint_types: [R, R, P, R, R, R]
-lower: [-170, -170, 0.127, -170, -90, -170]   # d3 limits from SPEC; the rest a project choice
+lower: [-170, -170, 0.127, -170, -90, -170]   # d3 limits from the study; the rest a project choice
 upper: [170, 170, 0.635, 170, 90, 170]
 max_velocity: [400, 400, 1.0, 600, 600, 600]   # deg/s (m/s for P), project choice: above what the reference tasks need
 max_acceleration: [4000, 4000, 10, 6000, 6000, 6000]   # deg/s^2 (m/s^2 for P), project choice

@@ -1,5 +1,5 @@
-# Seven-DOF Stanford arm with a prismatic base, SPEC §2.5 (project choice: d0 along base z, then
-# the Stanford arm of SPEC §2.3). Standard DH; rows [alpha, a, d, theta_offset].
+# Seven-DOF Stanford arm with a prismatic base, docs/method.md §2.5 (project choice: d0 along base z, then
+# the Stanford arm of docs/method.md §2.3). Standard DH; rows [alpha, a, d, theta_offset].
 kind: dh
 name: stanford7
 convention: standard

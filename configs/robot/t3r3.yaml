@@ -1,4 +1,4 @@
-# T3R3 (Cincinnati-Milacron-type arm), SPEC §2.1. Standard DH; angles deg, lengths m.
+# T3R3 (Cincinnati-Milacron-type arm), docs/method.md §2.1. Standard DH; angles deg, lengths m.
 # Rows: [alpha, a, d, theta_offset]. Wrist rows are a project choice (the study gives no table).
 kind: dh
 name: t3r3

@@ -1,4 +1,4 @@
-# T3R3 flexible-arm FE model, SPEC §6.4 (reference Table 3.1 and its program listing).
+# T3R3 flexible-arm FE model, docs/method.md §6.4 (reference Table 3.1 and its program listing).
 # kind: robot — nodes are material points {link: i, point: [x, y, z]} of the robot's links
 # (point in link i's frame, m; standard DH of configs/robot/t3r3.yaml) and follow forward
 # kinematics at each configuration. Link 2's frame origin is the elbow (x along the upper arm),
@@ -13,7 +13,7 @@ materials:
   steel: {E: 2.0e11, rho: 7800, nu: 0.3}
   aluminium: {E: 6.894e10, rho: 2700, nu: 0.3}
 sections:
-  # hollow square 0.1524 outer / 0.1143 inner (values as printed in SPEC §6.4; J = polar moment)
+  # hollow square 0.1524 outer / 0.1143 inner (values as printed in docs/method.md §6.4; J = polar moment)
   upper_arm: {A: 0.01016, Iy: 3.07295e-5, Iz: 3.07295e-5, J: 6.14591e-5}
   # hollow circle 0.1524 / 0.1143
   forearm: {A: 0.00798, Iy: 1.81e-5, Iz: 1.81e-5, J: 3.62e-5}

@@ -1,4 +1,4 @@
-# Plate spot welding, SPEC §3.1: 40 weld points round an 18 in square plate, 10 intervals per side.
+# Plate spot welding, docs/method.md §3.1: 40 weld points round an 18 in square plate, 10 intervals per side.
 # Placement from the robot config: {center: [x,y,z] m, normal: plate-plane normal,
 # first_side: direction of side 1}. Side 2 runs along normal × first_side.
 name: plate

@@ -1,4 +1,4 @@
-# Stepped-shaft gauging, SPEC §3.2: H1→H'→A→B→C→D→E→F→G→G'→H1 (10 straight segments).
+# Stepped-shaft gauging, docs/method.md §3.2: H1→H'→A→B→C→D→E→F→G→G'→H1 (10 straight segments).
 # Placement from the robot config: {scale, offset: [x,y,z] m}; a point p becomes scale·p + offset.
 name: stepped_shaft
 placement: ${robot.workpieces.stepped_shaft}

@@ -1,5 +1,5 @@
-# Straight rest-to-rest segments through waypoints, SPEC §3.3. Defaults: the three T3R3 tip
-# positions of SPEC §6.6.
+# Straight rest-to-rest segments through waypoints, docs/method.md §3.3. Defaults: the three T3R3 tip
+# positions of docs/method.md §6.6.
 name: waypoints
 points:                   # m, at least two
   - [2.0, 0.25, 0.5]

@@ -1,4 +1,4 @@
-"""Flexible-link finite elements (SPEC §6): beam frames, sparse assembly, loads, modal, Newmark.
+"""Flexible-link finite elements (docs/method.md §6): beam frames, sparse assembly, loads, modal, Newmark.
 
 Modules (one job each):
 

@@ -1,4 +1,4 @@
-"""Vectorised sparse assembly of global K and M on the free DOF (SPEC §6.3).
+"""Vectorised sparse assembly of global K and M on the free DOF (docs/method.md §6.3).
 
 :class:`FEModel` numbers the DOF (6 per node: u, v, w, θx, θy, θz), removes the supported ones
 and builds the CSR pattern once (elements, lumped-mass blocks and the diagonal share one pattern,

@@ -1,4 +1,4 @@
-"""The 3-D Euler–Bernoulli beam element in local axes (SPEC §6.1), vectorised over elements.
+"""The 3-D Euler–Bernoulli beam element in local axes (docs/method.md §6.1), vectorised over elements.
 
 DOF order per element: node 1 (u, v, w, θx, θy, θz), node 2 (same); local x runs from node 1
 to node 2. Bending in the x–y plane (v, θz) uses E·Iz; bending in the x–z plane (w, θy) uses

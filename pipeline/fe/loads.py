@@ -1,4 +1,4 @@
-"""Gravity and rigid-body inertia loads on the nodes (SPEC §6.5).
+"""Gravity and rigid-body inertia loads on the nodes (docs/method.md §6.5).
 
 Every node carries its lumped mass (half of each adjacent element's ρAL) at the node; added
 masses sit at their (optional) offset points. A point p fixed in link i accelerates with

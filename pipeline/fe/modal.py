@@ -1,4 +1,4 @@
-"""Natural frequencies of K φ = ω² M φ (SPEC §6.6).
+"""Natural frequencies of K φ = ω² M φ (docs/method.md §6.6).
 
 Small models use the dense LAPACK generalised symmetric solver (``scipy.linalg.eigh`` with a
 subset of eigenvalues); large ones the sparse ARPACK Lanczos in shift-invert mode

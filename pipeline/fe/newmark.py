@@ -1,4 +1,4 @@
-"""Newmark time integration of M ü + C u̇ + K u = F(t) (SPEC §6.7).
+"""Newmark time integration of M ü + C u̇ + K u = F(t) (docs/method.md §6.7).
 
 Each step solves A₁ u_{n+1} = b with A₁ = M/(βΔt²) + γC/(βΔt) + K through a
 :class:`~pipeline.protocols.LinearSolver`; the factorisation is reused while A₁ does not change

@@ -1,7 +1,7 @@
-"""Reference configurations of the T3R3 model (SPEC §6.4, §6.6) for verification and benchmarks.
+"""Reference configurations of the T3R3 model (docs/method.md §6.4, §6.6) for verification and benchmarks.
 
 The runner gets q from the IK stage; this closed-form elbow-up solution of the arm's position
-equations (SPEC §2.1) is only an independent source of q for the verification suite, the tests
+equations (docs/method.md §2.1) is only an independent source of q for the verification suite, the tests
 and the benchmarks.
 """
 

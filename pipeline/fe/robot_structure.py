@@ -1,4 +1,4 @@
-"""Structures whose nodes follow a robot's links (``kind: robot``, SPEC §6.3–6.4).
+"""Structures whose nodes follow a robot's links (``kind: robot``, docs/method.md §6.3–6.4).
 
 Schema (see :mod:`pipeline.fe.structure` for the shared keys and ``configs/structure/t3r3.yaml``):
 ``nodes: {name: {link: i, point: [x, y, z]}}`` — the point in link i's frame (link 0 = base);

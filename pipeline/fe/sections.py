@@ -9,7 +9,7 @@ dimension ``b`` lies along local y and ``h`` along local z, so
 - ``Ip`` = polar moment Iy + Iz (used in the torsional rotary inertia ρ·Ip·L).
 
 All lengths in m, areas in m², moments in m⁴. A section can also be given explicitly
-(``A, Iy, Iz, J`` in the config, as SPEC §6.4 prints them for the T3R3).
+(``A, Iy, Iz, J`` in the config, as docs/method.md §6.4 prints them for the T3R3).
 """
 
 from __future__ import annotations
@@ -73,7 +73,7 @@ def hollow_square(outer: float, inner: float) -> Section:
     """Square tube of outer/inner side lengths.
 
     J is Bredt's closed thin-walled formula on the wall's median line, J = t·b_m³
-    (t wall thickness, b_m median side); give ``J`` explicitly for another value (SPEC §6.4
+    (t wall thickness, b_m median side); give ``J`` explicitly for another value (docs/method.md §6.4
     uses the polar moment for the T3R3 upper arm).
     """
     _check_hollow(outer, inner, "hollow_square")

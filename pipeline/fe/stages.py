@@ -253,7 +253,7 @@ def transient_stage(robot: Any, structure: Structure, t: np.ndarray, q: np.ndarr
         update_matrices: re-assemble M(q), K(q) at every step (else hold those of t[0]).
         load_fit_degree: fit the loads, sampled at ``n_fit_samples`` steps, by a least-squares
             polynomial of this degree in time (the study's option); ``None``: exact loads.
-        initial: ``"rest"`` (u = u̇ = 0, SPEC) or ``"static"`` (start from K⁻¹F(t₀)).
+        initial: ``"rest"`` (u = u̇ = 0, the study) or ``"static"`` (start from K⁻¹F(t₀)).
     """
     t = np.asarray(t, float)
     if t.ndim != 1 or t.size < 2:

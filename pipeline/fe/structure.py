@@ -427,7 +427,7 @@ def tip_index(cfg: Mapping, names: Sequence[str], members: Sequence[MemberSpec])
 
 
 def reference_point(cfg: Mapping) -> np.ndarray:
-    """The world reference point P (SPEC default (0, 0, 10))."""
+    """The world reference point P (default (0, 0, 10), docs/method.md §6.2)."""
     raw = cfg.get("reference_point")
     return DEFAULT_REFERENCE_POINT.copy() if raw is None else \
         as_float_array(raw, "structure.reference_point", (3,))

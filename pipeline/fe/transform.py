@@ -1,4 +1,4 @@
-"""Direction cosines of beam elements and the local → global rotation (SPEC §6.2).
+"""Direction cosines of beam elements and the local → global rotation (docs/method.md §6.2).
 
 Local x runs from node 1 to node 2; local z = normalised x × (P − node 1) for a reference point
 P off the beam axis; local y = z × x (so P lies in the local x–y plane, on the +y side). When P is

@@ -4,8 +4,8 @@ Prints every check with its reference value, our value, the relative error and P
 exits non-zero when a check fails. References are closed forms (Euler–Bernoulli frequencies,
 the tip-mass frequency equation, axial/torsion modes, P·L³/3EI, the discrete solution of the
 average-acceleration scheme) or invariants (symmetry, rigid-body modes, rotation invariance,
-energy balance, modal superposition). The T3R3 frequencies at the three positions of SPEC §6.6
-are printed for information (the study's Tables 3.6–3.8 values are not in the SPEC).
+energy balance, modal superposition). The T3R3 frequencies at the three positions of docs/method.md §6.6
+are printed for information (the study's Tables 3.6–3.8, docs/method.md §6.6).
 """
 
 from __future__ import annotations
@@ -220,7 +220,7 @@ def main(argv: list[str] | None = None) -> int:
         kind = "abs" if c.absolute else "rel"
         print(f"{c.name.ljust(width)}  {c.reference:14.8g}  {c.value:14.8g}  "
               f"{c.error:9.2e}{kind[0]}  {'PASS' if c.passed else 'FAIL'}")
-    print("\nT3R3 natural frequencies (Hz), full model, 66 DOF (SPEC §6.6; reference values not in SPEC):")
+    print("\nT3R3 natural frequencies (Hz), full model, 66 DOF (docs/method.md §6.6):")
     for p, f in zip(T3R3_TIP_POSITIONS, freqs):
         print(f"  tip {tuple(p.tolist())}: " + "  ".join(f"{x:8.3f}" for x in f))
     failed = [c for c in checks if not c.passed]

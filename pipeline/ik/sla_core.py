@@ -1,4 +1,4 @@
-"""The SLA iteration of position IK (SPEC §4.1), written once for compiled and Python kinematics.
+"""The SLA iteration of position IK (docs/method.md §4.1), written once for compiled and Python kinematics.
 
 U = a_N·‖F‖² + ‖q − q⁰‖²_W is minimised with the task first (the a_N → ∞ limit: the linearised
 task equations are kept as equality rows whenever they fit). At the iterate q* the method solves

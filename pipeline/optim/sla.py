@@ -12,7 +12,7 @@ Each iteration linearises f, g and h at x* and solves, with the shared two-phase
 inside the move limits). The step is accepted when the exact ℓ₁ merit f + μ·(Σ g⁺ + Σ|h|)
 decreases by a fraction of the LP's predicted decrease; Δ grows after good steps and shrinks
 after rejected ones (a trust region on the move limits). Converges to vertex solutions in a few
-Newton-like steps (e.g. the unit example of SPEC §4.1, optimum (4, 3), f = −66).
+Newton-like steps (e.g. the unit example of docs/method.md §4.1, optimum (4, 3), f = −66).
 """
 
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""Cartesian tasks (SPEC §3): timing laws, straight/SO(3) paths and the built-in tasks.
+"""Cartesian tasks (docs/method.md §3): timing laws, straight/SO(3) paths and the built-in tasks.
 
 Entry point: :func:`pipeline.tasks.build.task_from_config` → :class:`TaskSamples`.
 Modules: ``timing`` (rest-to-rest laws), ``path`` (segments + slerp), ``plate``,

@@ -1,4 +1,4 @@
-"""Build :class:`TaskSamples` from a task config (the ``task`` group, SPEC §3).
+"""Build :class:`TaskSamples` from a task config (the ``task`` group, docs/method.md §3).
 
 ``task_from_config(cfg, workpieces)`` picks the builder by ``cfg["name"]``. Config units are m,
 s and degrees; the samples are SI. Workpiece placements (plate, stepped shaft) come from

@@ -1,4 +1,4 @@
-"""General tasks (SPEC §3.3): a single pose, a grid of positions, waypoints.
+"""General tasks (docs/method.md §3.3): a single pose, a grid of positions, waypoints.
 
 - ``pose``: one sample at ``position`` [x, y, z] m, optional ``rotation`` (3×3); untimed
   (t = 0, zero velocity and acceleration). Label ``"pose"``.

@@ -1,4 +1,4 @@
-"""Plate spot welding (SPEC §3.1): a square plate, 40 weld points round its perimeter.
+"""Plate spot welding (docs/method.md §3.1): a square plate, 40 weld points round its perimeter.
 
 Geometry (placement from the robot config, ``workpieces.plate``): centre c, plate-plane normal
 n and the direction u of side 1 (vertical in the study); side 2 runs along w = n × u, so the

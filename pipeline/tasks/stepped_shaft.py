@@ -1,4 +1,4 @@
-"""Stepped-shaft gauging (SPEC §3.2, reference Table 2.5): a closed tour of 10 points.
+"""Stepped-shaft gauging (docs/method.md §3.2, reference Table 2.5): a closed tour of 10 points.
 
 Path H1→H'→A→B→C→D→E→F→G→G'→H1 (10 straight rest-to-rest segments, each ``duration`` s,
 sampled every ``dt`` s). Placement from the robot config, ``workpieces.stepped_shaft``:
@@ -22,7 +22,7 @@ from .samples import TaskSamples
 
 KEYS = ("placement", "duration", "durations", "dt", "timing", "accel_fraction", "rotation")
 
-#: SPEC §3.2 points (m), in the base frame of the reference study.
+#: docs/method.md §3.2 points (m), in the base frame of the reference study.
 SHAFT_POINTS: dict[str, tuple[float, float, float]] = {
     "H1": (0.50, 0.2754, 0.3),
     "H'": (0.50, 0.2754, 0.4),

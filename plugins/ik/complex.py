@@ -1,4 +1,4 @@
-"""``ik=complex``: Box's complex method baseline (SPEC §4.2, the study's slow nonlinear search).
+"""``ik=complex``: Box's complex method baseline (docs/method.md §4.2, the study's slow nonlinear search).
 
 Minimises U = ‖F‖² + w·‖q − q⁰‖² by a constrained simplex search: a complex of 2k points
 (k moving joints) is scattered inside the joint limits around the start; the worst point is

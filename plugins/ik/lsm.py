@@ -1,4 +1,4 @@
-"""``ik=lsm``: least-squares method baseline (SPEC §4.2) — Levenberg–Marquardt / Gauss–Newton.
+"""``ik=lsm``: least-squares method baseline (docs/method.md §4.2) — Levenberg–Marquardt / Gauss–Newton.
 
 Each step solves min ‖[J; √λ·I] Δq + [F; 0]‖ by Householder QR (:mod:`pipeline.linalg.householder`;
 the stacked matrix always has full column rank, so under- and over-determined task Jacobians are

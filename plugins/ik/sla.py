@@ -1,4 +1,4 @@
-"""``ik=sla``: Successive Linear Approximation position IK (SPEC §4.1, the reference method).
+"""``ik=sla``: Successive Linear Approximation position IK (docs/method.md §4.1, the reference method).
 
 Minimises a_N·‖F‖² + ‖q − q⁰‖² (minimum movement from the previous configuration q⁰) in the
 a_N → ∞ limit (the task has priority: its linearised equations are equality rows whenever they

@@ -1,4 +1,4 @@
-"""Rate solver ``sla``: successive linearisation of nonlinear constraints (SPEC §5.3).
+"""Rate solver ``sla``: successive linearisation of nonlinear constraints (docs/method.md §5.3).
 
 Problems without ``nonlinear`` constraints are solved exactly like ``qp`` with the own solver;
 problems with them by :func:`pipeline.rates.successive.sla_solve`, started at ``start`` (if

@@ -1,4 +1,4 @@
-"""Component mode synthesis (Craig–Bampton), SPEC §8.2."""
+"""Component mode synthesis (Craig–Bampton), docs/method.md §8.2."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""Guyan (static) condensation, SPEC §8.1: masters by the K_ii/M_ii ranking."""
+"""Guyan (static) condensation, docs/method.md §8.1: masters by the K_ii/M_ii ranking."""
 
 from __future__ import annotations
 
