@@ -57,17 +57,20 @@ def _fail(message: str, code: int) -> NoReturn:
     sys.exit(code)
 
 
-def check_run(overrides: Sequence[str]) -> dict[str, Any]:
-    """Compose and plan the job of ``overrides`` without running it; returns its plain config.
+def check_run(overrides: Sequence[str], plan: bool = True) -> dict[str, Any]:
+    """Compose (and with ``plan``, plan) the job of ``overrides`` without running it; returns
+    its plain config.
 
     Raises:
         FlexarmError: every user mistake (ConfigError, ModelError, …) with its one message.
     """
-    from .compose import compose_config
+    from .compose import check_output_dir, compose_job
     from .plan import make_plan
 
-    cfg = compose_config(overrides)
-    make_plan(cfg)
+    cfg, output_dir = compose_job(overrides)
+    check_output_dir(output_dir)
+    if plan:
+        make_plan(cfg)
     return cfg
 
 
@@ -86,7 +89,11 @@ def _overrides_of(argv: Sequence[str]) -> tuple[list[str], bool] | None:
 
 
 def precheck(argv: Sequence[str]) -> None:
-    """Refuse a bad command line before Hydra starts (exit 2, one message, no run folder)."""
+    """Refuse a bad command line before Hydra starts (exit 2, one message, no run folder).
+
+    A single run is composed and planned. A sweep (``-m``) has every value of every sweep
+    composed (Hydra would abort the whole sweep on a bad option or key), while what the plan
+    refuses stays a per-job verdict (the job is recorded as refused and the others run)."""
     from .compose import job_overrides
 
     parsed = _overrides_of(argv)
@@ -96,7 +103,7 @@ def precheck(argv: Sequence[str]) -> None:
     jobs = job_overrides(overrides) if multirun else [overrides]
     for job in jobs or []:
         try:
-            check_run(job)
+            check_run(job, plan=not multirun)
         except FlexarmError as exc:
             _say(str(exc))
             sys.exit(EXIT_BAD_INPUT)

@@ -160,6 +160,16 @@ def compose_config(overrides: Sequence[str], config_dir: Path = CONFIG_DIR) -> d
     """The resolved plain config (with ``_choices``) of ``overrides``, as the CLI builds it.
 
     Raises:
+        ConfigError: see :func:`compose_job`.
+    """
+    return compose_job(overrides, config_dir)[0]
+
+
+def compose_job(overrides: Sequence[str],
+                config_dir: Path = CONFIG_DIR) -> tuple[dict[str, Any], str]:
+    """(plain config with ``_choices``, Hydra's run or sweep directory) of ``overrides``.
+
+    Raises:
         ConfigError: an unknown option, key or group, an unparsable override, or a value that
             does not resolve — one message naming the override and the accepted values.
     """
@@ -183,7 +193,42 @@ def compose_config(overrides: Sequence[str], config_dir: Path = CONFIG_DIR) -> d
     except OmegaConfBaseException as exc:
         raise ConfigError("config: " + " ".join(str(exc).split())) from None
     plain["_choices"] = choices
-    return plain
+    return plain, _output_dir(cfg)
+
+
+def _output_dir(cfg: Any) -> str:
+    """Hydra's run (or sweep) directory of ``cfg``, resolved (``${now:…}`` at compose time)."""
+    from omegaconf import OmegaConf
+
+    mode = str(OmegaConf.select(cfg, "hydra.mode", default="RUN") or "RUN")
+    key = "hydra.sweep.dir" if mode.endswith("MULTIRUN") else "hydra.run.dir"
+    try:
+        return str(OmegaConf.select(cfg, key, throw_on_resolution_failure=True) or "")
+    except Exception:  # noqa: BLE001 - Hydra reports an unresolvable directory itself
+        return ""
+
+
+def check_output_dir(path: str) -> None:
+    """Refuse a run directory that cannot be created or written (a file on the way, no write
+    permission) before Hydra tries and fails with a traceback.
+
+    Raises:
+        ConfigError: naming the directory and the blocking path.
+    """
+    import os
+
+    if not path:
+        return
+    target = Path(path).absolute()
+    probe = target
+    while not probe.exists():
+        probe = probe.parent
+    if not probe.is_dir():
+        raise ConfigError(f"hydra.run.dir={target}: {probe} is a file, not a folder; choose "
+                          "another hydra.run.dir.")
+    if not os.access(probe, os.W_OK | os.X_OK):
+        raise ConfigError(f"hydra.run.dir={target}: cannot write into {probe}; choose another "
+                          "hydra.run.dir.")
 
 
 def job_overrides(overrides: Sequence[str]) -> list[list[str]] | None:

@@ -101,6 +101,7 @@ MISTAKES: dict[str, tuple[list[str], list[str]]] = {
     "file-linsolver-target": (["hydra.searchpath=[file://{conf}]", "linsolver=bad_target"],
                               ["NoSuchSolver", "skyline_ldlt"]),
     "file-structure-key": (["hydra.searchpath=[file://{conf}]", "structure=bad_keys"], ["suports"]),
+    "run-dir-is-a-file": (["hydra.run.dir={conf}/robot/bad_dh.yaml/run"], ["bad_dh.yaml", "is a file"]),
     "file-reduction-value": (["hydra.searchpath=[file://{conf}]", "reduction=bad_size"],
                              ["reduction.n_retained", "-3"]),
 }

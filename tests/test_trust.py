@@ -135,8 +135,6 @@ def test_a_concurrent_run_into_a_locked_directory_is_refused(tmp_path):
     assert not (run / ".flexarm.lock").exists()
 
 
-@pytest.mark.xfail(reason="Hydra creates the run dir before the app (CLI pre-flight, pkg branch)",
-                   strict=False)
 def test_a_run_dir_that_is_a_file_is_a_one_line_error(tmp_path):
     (tmp_path / "run").write_text("not a directory")
     res = flexarm(tmp_path, "robot=puma560", "task=stepped_shaft", "stages=[task]")
