@@ -1,4 +1,4 @@
-"""Table 3.5 (SPEC §7): the stacked plate velocity LP solved by every LP method, side by side.
+"""Table 3.5 (docs/method.md §7): the stacked plate velocity LP solved by every LP method, side by side.
 
 :func:`measure` solves the LP of :mod:`pipeline.rates.stacked` for each size with each method
 (``repeats`` solves, the median of ``linprog``'s wall time) and checks each answer against

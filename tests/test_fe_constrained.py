@@ -1,4 +1,4 @@
-"""Constrained Newmark steps (SPEC §7) on the T3R3 transient: inactive constraints change
+"""Constrained Newmark steps (docs/method.md §7) on the T3R3 transient: inactive constraints change
 nothing, an active tip bound holds at every step, L1 (every LP method, against HiGHS) and
 bounded least squares agree, and bad constraint sets are clear errors."""
 

@@ -1,4 +1,4 @@
-"""The LP entry point ``linprog``: every method against HiGHS, SPEC §7's worked example, the four
+"""The LP entry point ``linprog``: every method against HiGHS, the worked example of docs/method.md §7, the four
 outcomes (hypothesis), bad input, and the block least-squares projection against LAPACK."""
 
 from __future__ import annotations

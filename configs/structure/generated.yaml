@@ -37,7 +37,7 @@ presets:
     links:
       default: {section: default, material: steel, element_length: 0.25}
 
-  # The study's T3R3 model (SPEC §6.4, reference Table 3.1): reproduces configs/structure/
+  # The study's T3R3 model (docs/method.md §6.4, reference Table 3.1): reproduces configs/structure/
   # t3r3.yaml node for node (tests/test_fe_generated.py checks K and M to round-off).
   t3r3:
     reference_point: [0, 0, 10]

@@ -1,4 +1,4 @@
-"""Constrained dynamic problems (SPEC §7): Newmark steps A₁u = b with added linear constraints.
+"""Constrained dynamic problems (docs/method.md §7): Newmark steps A₁u = b with added linear constraints.
 
 At every Newmark step the system A₁ u = b (A₁ = M/(βΔt²) + γC/(βΔt) + K, b the effective load)
 gets extra rows — bounds on the tip deflection (global X, Y, Z), bounds on chosen DOF, general

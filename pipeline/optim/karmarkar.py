@@ -1,4 +1,4 @@
-"""Karmarkar's projective algorithm for min cᵀx, A x = b, x ≥ 0 (SPEC §7, reference §3.2.5).
+"""Karmarkar's projective algorithm for min cᵀx, A x = b, x ≥ 0 (docs/method.md §7, reference §3.2.5).
 
 Standard form → Karmarkar's canonical form (reference Eqs. 3.46–3.58). With ξ = x·n/σ (σ a
 plausible bound on Σx, so the start x = σ/n·e) the bound Σξ ≤ n gets a slack, a homogenising

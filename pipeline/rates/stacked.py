@@ -1,4 +1,4 @@
-"""Stacked velocity analysis (SPEC §7, reference Table 3.5): many points solved as one LP.
+"""Stacked velocity analysis (docs/method.md §7, reference Table 3.5): many points solved as one LP.
 
 The velocity problems J_k q̇_k = Ẋ_k of K points are posed together as one LP over
 non-negative (restricted) variables with a block-diagonal constraint matrix: per point
