@@ -83,7 +83,7 @@ MISTAKES: dict[str, tuple[list[str], list[str]]] = {
     "initial": (["transient.initial=hot"], ["transient.initial", "hot"]),
     "nan": (["task=pose", "task.position=[nan,0,0]"], ["task.position", "NaN"]),
     "stage-unknown": (["stages=[task,bogus]"], ["bogus", "kinematics"]),
-    "stage-unavailable": (["stages=[constrained]"], ["constrained", "not available"]),
+    "stage-without-input": (["stages=[constrained]"], ["constrained.constraints", "at least one"]),
     "stage-unsupported": (["task=pose", "stages=[transient]"], ["transient", "timed task"]),
     # unreachable targets (the suggested option works as written)
     "pose-out-of-reach": (["task=pose", "task.position=[5,0,0]"],
@@ -105,7 +105,7 @@ MISTAKES: dict[str, tuple[list[str], list[str]]] = {
     "file-reduction-value": (["hydra.searchpath=[file://{conf}]", "reduction=bad_size"],
                              ["reduction.n_retained", "-3"]),
 }
-NEEDS_SCHEMAS = {"file-structure-key"}
+NEEDS_SCHEMAS: set[str] = set()  # cases waiting for a stricter plan (xfail); none left
 
 USER_FILES = {
     "robot/bad_dh.yaml": """\
