@@ -21,7 +21,6 @@ import json
 import logging
 import os
 import signal
-import subprocess
 import time
 import traceback
 from collections.abc import Iterator, Mapping
@@ -41,6 +40,7 @@ from .robot import kinematics
 from .stages import STAGES, store_robot
 from .store.hdf5 import RESULT_NAME, ResultData, write_result
 from .store.mcap_writer import write_mcap
+from .store.provenance import source_state
 
 log = logging.getLogger("flexarm")
 
@@ -80,13 +80,8 @@ def package_versions() -> dict[str, str]:
 
 
 def git_commit() -> str:
-    """The commit of the flexarm checkout, or ``""`` when unknown."""
-    try:
-        res = subprocess.run(["git", "rev-parse", "HEAD"], cwd=Path(__file__).parent,
-                             capture_output=True, text=True, timeout=5)
-        return res.stdout.strip() if res.returncode == 0 else ""
-    except (OSError, subprocess.SubprocessError):
-        return ""
+    """The commit of the flexarm source checkout, or ``""`` (unknown, or an installed wheel)."""
+    return source_state()["git_commit"]
 
 
 def _root_attrs(cfg: Mapping[str, Any], plan: Plan) -> dict[str, Any]:

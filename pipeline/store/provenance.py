@@ -38,7 +38,8 @@ def source_state() -> dict[str, Any]:
     untracked file present) and ``source_diff_sha1`` (SHA-1 of ``git diff HEAD`` plus the names of
     untracked files in the code a run uses, :data:`_CODE`; "" when that code is clean). Cached per
     process."""
-    commit = (_git("rev-parse", "HEAD") or "").strip()
+    checkout = (_SOURCE / "pyproject.toml").is_file()  # not an installed wheel inside some repo
+    commit = (_git("rev-parse", "HEAD") or "").strip() if checkout else ""
     if not commit:
         return {"git_commit": "", "git_dirty": False, "source_diff_sha1": ""}
     dirty = bool((_git("status", "--porcelain", "--untracked-files=normal") or "").strip())
