@@ -25,6 +25,13 @@ VARIANTS = {f"qp:{b}": {**NODES["qp"], "backend": b} for b in installed_backends
     if "qp" in NODES else {}
 NAMES = sorted({n for n in NODES if n != "qp"} | set(VARIANTS))
 TOL = 1e-8
+#: Box's complex method is a derivative-free search that stops at a residual of 1e-7
+#: (configs/rates/complex.yaml): its x is as accurate as cond(J) × 1e-7 allows
+TOLERANCES = {"complex": 1e-6}
+
+
+def tol(name: str) -> float:
+    return TOLERANCES.get(name, TOL)
 
 
 @pytest.fixture(scope="module")
@@ -73,7 +80,7 @@ def test_square_system_matches_numpy(name, robot):
         ref = np.linalg.lstsq(J, b, rcond=None)[0]
         res = solver.solve(RateProblem(J, b, *free(6)))
         assert isinstance(res, RateResult) and res.success, res.message
-        np.testing.assert_allclose(res.x, ref, rtol=0, atol=TOL * (1 + np.abs(ref).max()))
+        np.testing.assert_allclose(res.x, ref, rtol=0, atol=tol(name) * (1 + np.abs(ref).max()))
 
 
 @pytest.mark.parametrize("name", NAMES)
@@ -83,7 +90,7 @@ def test_redundant_system_is_solved_with_no_less_than_minimum_norm(name, robot):
     ref = np.linalg.lstsq(J, b, rcond=None)[0]  # the minimum-norm solution
     res = make(name, robot).solve(RateProblem(J, b, *free(6)))
     assert res.success, res.message
-    assert np.linalg.norm(J @ res.x - b) < TOL
+    assert np.linalg.norm(J @ res.x - b) < tol(name)
     assert np.linalg.norm(res.x) >= np.linalg.norm(ref) * (1 - 1e-9)
 
 

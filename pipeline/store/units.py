@@ -17,6 +17,8 @@ import re
 from collections.abc import Sequence
 from typing import Any
 
+import numpy as np
+
 # "<revolute unit>|<prismatic unit>": one column per joint, chosen by the joint type
 _JOINT_TYPED = re.compile(r"^\s*(?P<r>[^|()]+?)\s*\|\s*(?P<p>[^|()]+?)\s*(\(per joint type\))?\s*$")
 _ROWS = re.compile(r"^\s*(?P<lin>\S+) \(rows 0-2\), (?P<ang>\S+) \(rows 3-5\)\s*$")
@@ -91,6 +93,5 @@ def unit_strings(value: Any) -> list[str]:
     """The unit strings of a ``units`` attribute value (one string or an array of them)."""
     if isinstance(value, (bytes, str)):
         return [value.decode() if isinstance(value, bytes) else value]
-    flat = value.ravel().tolist() if hasattr(value, "ravel") else \
-        [u for row in value for u in (row if isinstance(row, (list, tuple)) else [row])]
+    flat = np.asarray(value, dtype=object).ravel().tolist()
     return [v.decode() if isinstance(v, bytes) else str(v) for v in flat]
