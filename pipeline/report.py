@@ -26,6 +26,7 @@ from .errors import FlexarmError
 from .machine import machine
 from .registry import CONFIG_DIR
 from .reporting.figures import draw_figure, figure_jobs
+from .reporting.maps import draw_map, map_jobs
 from .reporting.runs import Job, compose_checked, compose_config, execute
 from .reporting.tables import Table, frequency_jobs, frequency_table, timing_jobs, timing_table
 
@@ -55,8 +56,9 @@ TABLE_KINDS: dict[str, tuple[Callable[[str, dict], list[Job]], Callable[[str, di
 
 def experiment_names(kind: str) -> list[str]:
     """``fig_*`` or ``table_*`` experiment names, in natural order."""
-    prefix = "fig_" if kind == "figures" else "table_"
-    names = [p.stem for p in (CONFIG_DIR / "experiment").glob(f"{prefix}*.yaml")]
+    prefixes = ("fig_", "map_") if kind == "figures" else ("table_",)
+    names = [p.stem for prefix in prefixes
+             for p in (CONFIG_DIR / "experiment").glob(f"{prefix}*.yaml")]
     return sorted(names, key=lambda n: [int(x) if x.isdigit() else x for x in n.split("_")])
 
 
@@ -80,6 +82,8 @@ def jobs_of(name: str, rep: dict[str, Any]) -> list[Job]:
     """The runs experiment ``name`` needs."""
     if rep.get("kind") == "figure":
         return figure_jobs(name, rep)
+    if rep.get("kind") == "map":
+        return map_jobs(name, rep)
     return _table_kind(name, rep)[0](name, rep)
 
 
@@ -114,6 +118,8 @@ def render(name: str, out: Path) -> tuple[Path, str]:
     if rep.get("kind") == "figure":
         fig = draw_figure(name, rep, out)
         return fig.png, fig.caption
+    if rep.get("kind") == "map":
+        return draw_map(name, rep, out)
     return _write_table(name, rep, out)
 
 
