@@ -14,6 +14,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from flexarm.pipeline.optim.box_complex import box_complex
 from flexarm.pipeline.ik.plugin_base import IKPlugin
 from flexarm.pipeline.ik.data import IKData
 from flexarm.pipeline.ik.problem import IKProblem, finish
@@ -58,45 +59,16 @@ class Complex(IKPlugin):
         evaluate, params, _ = problem.evaluator()
         lo, hi, w = robot.lower, robot.upper, float(self.movement_weight)
         tol = float(self.tol) * 0.5
-        evals = 0
 
         def cost(q):
-            nonlocal evals
-            evals += 1
             F, _, C, _, eq = evaluate(params, q)
             if violation(C, eq) > tol:
                 return np.inf, np.inf
             e = q - problem.q_prev
             return float(F @ F) + w * float(e @ e), task_norm(F, problem.rows)
 
-        rng = np.random.default_rng(int(self.seed_random))
-        n = robot.n
-        k = 2 * n
-        r = np.radians(float(self.radius_deg))
-        pts = np.clip(problem.q_start + rng.uniform(-r, r, size=(k, n)), lo, hi)
-        pts[0] = problem.q_start
-        vals = np.array([cost(p) for p in pts])
-        budget = int(self.max_evals)
-        while evals < budget:
-            best = int(np.argmin(vals[:, 0]))
-            if vals[best, 1] < tol:
-                break
-            worst = int(np.argmax(vals[:, 0]))
-            centroid = (pts.sum(axis=0) - pts[worst]) / (k - 1)
-            cand = np.clip(centroid + float(self.alpha) * (centroid - pts[worst]), lo, hi)
-            cv = cost(cand)
-            tries = 0
-            while cv[0] >= vals[worst, 0] and tries < 30 and evals < budget:
-                cand = 0.5 * (cand + centroid)
-                cv = cost(cand)
-                tries += 1
-            if cv[0] >= vals[worst, 0]:
-                # collapse towards the best point (the complex is stuck)
-                pts = pts[best] + 0.5 * (pts - pts[best])
-                vals = np.array([cost(p) for p in pts])
-                continue
-            pts[worst], vals[worst] = cand, cv
-        best = int(np.argmin(vals[:, 0]))
-        ok = bool(vals[best, 1] < tol)
-        return finish(problem, pts[best].copy(), evals, ok,
-                      "converged" if ok else "evaluation budget spent", float(self.tol))
+        res = box_complex(cost, problem.q_start, lo, hi, np.radians(float(self.radius_deg)),
+                          tol=tol, max_evals=int(self.max_evals), alpha=float(self.alpha),
+                          rng=np.random.default_rng(int(self.seed_random)))
+        return finish(problem, res.x, res.evals, res.converged,
+                      "converged" if res.converged else "evaluation budget spent", float(self.tol))
