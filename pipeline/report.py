@@ -6,7 +6,7 @@ The runs are ordinary Hydra runs of ``flexarm`` into ``<out>/runs/<key>/`` (re-u
 re-run when the config or the code changed; :mod:`pipeline.reporting.runs`); then every output is
 rendered from the stored results: ``<out>/<name>.png`` + ``<name>.csv`` (figures),
 ``<out>/<name>.md`` + ``<name>.csv`` (tables), and ``<out>/index.md`` listing them with captions.
-Every table puts the study's value (where SPEC gives one) beside ours.
+Every table puts the study's value (where the study gives one) beside ours.
 
 Usage: ``python -m flexarm.pipeline.report figures|tables|all [--only NAME …] [--out DIR]
 [--force]``; ``--out`` defaults to ``./runs/report`` under the current directory.

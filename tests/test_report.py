@@ -1,6 +1,6 @@
-"""The report regenerates what SPEC §9 lists, from real runs, with the study's values beside ours.
+"""The report regenerates what docs/method.md §9 lists, from real runs, with the study's values beside ours.
 
-SPEC §9's figure table is transcribed below (tests must not read ../shared): every figure must
+docs/method.md §9's figure table is transcribed below (tests must not read ../shared): every figure must
 plot that robot, task and quantity, and no curve may be all zero. The CSV beside each figure is
 read back with pandas and compared with the stored result it came from.
 """
@@ -20,7 +20,7 @@ from flexarm.pipeline.reporting.figures import along_path, weld_times
 from flexarm.pipeline.reporting.runs import SIDE_CAR, execute, is_fresh, make_job
 from flexarm.pipeline.reporting.tables import timing_table
 
-# SPEC §9: fig → (robot config, task config, quantity, joints)
+# docs/method.md §9: fig → (robot config, task config, quantity, joints)
 SPEC_FIGURES = {
     "fig_2_10": ("t3r3", "plate", "joint_position", [1]),
     "fig_2_11": ("t3r3", "plate", "joint_position", [2]),

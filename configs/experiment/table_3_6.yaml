@@ -15,7 +15,7 @@ report:
   title: "T3R3 natural frequencies (Hz) at tip (2.0,0.25,0.5): full vs reduced models"
   table: frequencies
   methods: [guyan, cms]
-  reference:            # the study's values (SPEC §9; null = illegible in the scan)
+  reference:            # the study's values (docs/method.md §9; null = illegible in the scan)
     full: [21.753, 22.660, 70.803, 76.257, 225.454, 260.288]
     guyan:
       8: [21.76, 22.67, 70.88, 76.50, 322.72, 534.30]

@@ -15,7 +15,7 @@ report:
   title: "T3R3 natural frequencies (Hz) at tip (1.0,0.25,0.5): full vs reduced models"
   table: frequencies
   methods: [guyan, cms]
-  reference:            # the study's values (SPEC §9; null = illegible in the scan)
+  reference:            # the study's values (docs/method.md §9; null = illegible in the scan)
     full: [24.564, 25.45, 66.67, 70.64, 231.96, 257.98]
     guyan:
       8: [24.59, 25.47, 66.78, 70.85, 360.42, 506.15]

@@ -1,6 +1,6 @@
 """Figures of the report: curves read from stored results, drawn to PNG, written beside as CSV.
 
-An experiment ``configs/experiment/fig_*.yaml`` names in its ``report`` node what SPEC §9 lists
+An experiment ``configs/experiment/fig_*.yaml`` names in its ``report`` node what docs/method.md §9 lists
 (``robot``, ``task``, ``quantity``, ``joints``) and optionally ``series``: runs drawn on the same
 axes, each ``{label, overrides}`` (Figs. 3.4–3.6: the study's step beside a converged one), and
 ``static: true`` (add the quasi-static deflection of the last series). Quantities:
@@ -50,7 +50,7 @@ class Curve:
 
 @dataclass
 class FigureOutput:
-    """What a figure shows (checked by the tests against SPEC §9) and where it was written."""
+    """What a figure shows (checked by the tests against docs/method.md §9) and where it was written."""
 
     name: str
     png: Path

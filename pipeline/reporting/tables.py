@@ -94,7 +94,7 @@ def timing_table(name: str, rep: dict[str, Any], out: Path) -> Table:
         csv_rows.append([r, c, med * scale, spread * scale, study_u, ratio])
     peers = ", ".join(p["label"] for p in rep.get("peers") or [])
     notes = [f"ours: median over {n} runs of each run's `{rep['metric']}` (in {unit}); spread: max − min "
-             "over those runs. Study: VAX-8800 seconds of the reference study (SPEC §4.2, §5, §6.8)."]
+             "over those runs. Study: VAX-8800 seconds of the reference study (docs/method.md §4.2, §5, §6.8)."]
     if peers:
         notes.append(f"Peers measured in the same invocation, same task and machine: {peers}.")
     if rep.get("note"):
@@ -175,7 +175,7 @@ def frequency_table(name: str, rep: dict[str, Any], out: Path) -> Table:
             for n, s in sorted(study.get(method, {}).items()):
                 s_rows.append([f"{method} {n}"] + [_num(v, ".3f") for v in s])
                 s_err.append([f"{method} {n}"] + [_num(v, "+.3f") for v in _err(s, study_full)])
-        blocks += [("Study (reference Table, as transcribed in SPEC §9; — = illegible)",
+        blocks += [("Study (reference Table, as transcribed in docs/method.md §9; — = illegible)",
                     ["model"] + modes, s_rows),
                    ("Study: error against the study's full model (%)",
                     ["model"] + [m.replace("Hz", "%") for m in modes], s_err)]
@@ -188,7 +188,7 @@ def frequency_table(name: str, rep: dict[str, Any], out: Path) -> Table:
                      ", ".join(f"f{k + 1} {v:+.3f} %" for k, v in enumerate(d)) + ".")
     else:
         notes.append(str(rep.get("reference_note", "The study's values of this table are not "
-                                                  "legible in the scan (SPEC §9).")))
+                                                  "legible in the scan (docs/method.md §9).")))
     header = ["model", "n_retained (1)", "mode (1)", "ours (Hz)", "ours error vs full (%)",
               "study (Hz)", "study error vs study full (%)"]
     return Table(blocks, notes, header, csv_rows)

@@ -1,6 +1,6 @@
 """The HDF5 result file (``result.h5``) of one run.
 
-Layout and attribute names are a contract (ARCHITECTURE.md, "Result store"). Values are SI; every
+Layout and attribute names are a contract (docs/results.md). Values are SI; every
 dataset carries a ``units`` attribute that pint and UDUNITS parse (:mod:`.units`), and named
 dimensions with coordinates (:mod:`.dims`), so ``xarray.open_dataset(path, group=…,
 engine="h5netcdf")`` and pandas read it directly. Root attributes add the provenance

@@ -1,6 +1,6 @@
 """The MCAP companion file (``result.mcap``) that Foxglove and ``mcap`` readers open.
 
-JSON channels (ARCHITECTURE.md): ``/joint_states`` (name[], position[], velocity[],
+JSON channels (docs/results.md): ``/joint_states`` (name[], position[], velocity[],
 acceleration[]), ``/end_effector`` (pose: position xyz + orientation quaternion xyzw),
 ``/tip_deflection`` (vector x, y, z in m) — Foxglove's Plot panel reads their fields, e.g.
 ``/joint_states.position[1]``, ``/tip_deflection.z``. Protobuf channels with the published Foxglove
