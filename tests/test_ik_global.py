@@ -29,13 +29,12 @@ from flexarm.pipeline.ik.so3 import so3_log
 from flexarm.pipeline.ik.tracking import track
 from flexarm.pipeline.protocols import PoseTarget
 from flexarm.pipeline.robot import kinematics
-from flexarm.pipeline.robot.build import robot_from_config
 from flexarm.pipeline.tasks.samples import TaskSamples
 from flexarm.plugins.ik.lsm import LSM
 from flexarm.plugins.ik.sla import SLA
 
 from .conftest import random_q
-from .test_ik_urdf_joints import iiwa_source
+from .test_ik_urdf_joints import load_arm
 
 CONFIGS = Path(__file__).resolve().parents[1] / "configs" / "ik"
 
@@ -45,14 +44,6 @@ def _configured(name: str):
 
     return instantiate(yaml.safe_load((CONFIGS / f"{name}.yaml").read_text()), _convert_="all")
 
-
-def _arm(name: str):
-    if name == "iiwa":
-        src = iiwa_source()
-        if src is None:
-            pytest.skip("rtb-data (bench extra) not installed")
-        return robot_from_config({"kind": "urdf", "source": src})
-    return robot_from_config({"kind": "urdf", "source": f"example_robot_data:{name}"})
 
 
 def _pose_error(robot, data, q, T) -> tuple[float, float]:
@@ -64,7 +55,7 @@ def _pose_error(robot, data, q, T) -> tuple[float, float]:
 @pytest.mark.parametrize("name", ["ur5", "ur10", "panda", "iiwa"])
 def test_cold_start_full_pose_succeeds(name):
     """Quick version of bench_ik's cold-start table: 40 targets, every one solved."""
-    robot = _arm(name)
+    robot = load_arm(name)
     solver = _configured("sla")
     assert solver.restarts > 0
     data, pdata = ik_data(robot), kinematics.make_data(robot)
@@ -82,7 +73,7 @@ def test_cold_start_full_pose_succeeds(name):
 
 def test_local_solve_alone_often_fails_from_cold_starts():
     """The restarts are what makes the difference (the test above could not fail otherwise)."""
-    robot = _arm("ur5")
+    robot = load_arm("ur5")
     pdata = kinematics.make_data(robot)
     rng = np.random.default_rng(2026)
     ok = 0
@@ -93,7 +84,7 @@ def test_local_solve_alone_often_fails_from_cold_starts():
 
 
 def test_unreachable_target_reports_the_best_residual():
-    robot = _arm("ur5")
+    robot = load_arm("ur5")
     solver = SLA(restarts=10)
     res = solver.solve(robot, PoseTarget(np.array([3.0, 0.0, 0.5]), np.eye(3)), np.zeros(6))
     assert not res.success
@@ -106,7 +97,7 @@ def test_unreachable_target_reports_the_best_residual():
 
 
 def test_time_budget_limits_the_restarts():
-    robot = _arm("ur5")
+    robot = load_arm("ur5")
     res = SLA(restarts=100000, time_budget_s=0.05).solve(
         robot, PoseTarget(np.array([3.0, 0.0, 0.5]), np.eye(3)), np.zeros(6))
     assert not res.success
@@ -115,7 +106,7 @@ def test_time_budget_limits_the_restarts():
 
 
 def test_lsm_restarts():
-    robot = _arm("ur5")
+    robot = load_arm("ur5")
     pdata = kinematics.make_data(robot)
     rng = np.random.default_rng(7)
     T = kinematics.tool_pose(robot, pdata, random_q(robot, rng))
@@ -131,7 +122,7 @@ def test_lsm_restarts():
 
 
 def test_restart_results_are_deterministic():
-    robot = _arm("panda")
+    robot = load_arm("panda")
     pdata = kinematics.make_data(robot)
     rng = np.random.default_rng(3)
     T = kinematics.tool_pose(robot, pdata, random_q(robot, rng))
@@ -169,7 +160,7 @@ def test_halton_starts_are_inside_and_spread(seed, n):
 @settings(max_examples=50, deadline=None)
 @given(q=st.lists(st.floats(-30, 30), min_size=6, max_size=6))
 def test_wrap_into_limits_keeps_the_pose(q):
-    robot = _arm("ur5")
+    robot = load_arm("ur5")
     data = kinematics.make_data(robot)
     q = np.array(q)
     w, inside = wrap_into_limits(q, robot.lower, robot.upper, ik_data(robot).period)
@@ -180,7 +171,7 @@ def test_wrap_into_limits_keeps_the_pose(q):
 
 def test_compiled_urdf_tracking_matches_per_sample_solves():
     """solve_sequence on a URDF chain (one compiled call) against solve() sample by sample."""
-    robot = _arm("ur5")
+    robot = load_arm("ur5")
     data, pdata = ik_data(robot), kinematics.make_data(robot)
     q0 = np.array([0.3, -1.0, 1.2, -0.5, 0.8, 0.2])
     qs = q0 + np.linspace(0, 0.3, 12)[:, None] * np.array([1, 0.5, -0.3, 0.2, 0.1, -0.4])

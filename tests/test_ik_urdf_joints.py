@@ -12,6 +12,7 @@ import numpy as np
 import pinocchio as pin
 import pytest
 
+from benchmarks._ik_global import iiwa_source
 from flexarm.pipeline.errors import ModelError
 from flexarm.pipeline.ik.chain import chain_arrays, chain_frames, chain_point_jacobian
 from flexarm.pipeline.ik.data import ik_data
@@ -30,18 +31,8 @@ ERD_ARMS = ["ur3_robot", "ur5", "ur10", "panda", "kinova", "xarm7", "z1", "so100
             "talos_left_arm", "finger_edu", "double_pendulum_continuous"]
 
 
-def iiwa_source() -> str | None:
-    """The KUKA LBR iiwa 14 URDF shipped with rtb-data (the bench extra), or None."""
-    try:
-        import rtbdata
-    except ImportError:
-        return None
-    path = (Path(rtbdata.__file__).parent / "xacro" / "kuka_description" / "kuka_lbr_iiwa" /
-            "urdf" / "lbr_iiwa_14_r820.urdf")
-    return str(path) if path.is_file() else None
-
-
-def _robot(name: str):
+def load_arm(name: str):
+    """A URDF arm of the tests by name (``synthetic``, ``iiwa`` or an example-robot-data name)."""
     if name == "synthetic":
         return robot_from_config(SYNTHETIC)
     if name == "iiwa":
@@ -54,7 +45,7 @@ def _robot(name: str):
 
 @pytest.mark.parametrize("name", ERD_ARMS + ["iiwa", "synthetic"])
 def test_compiled_chain_matches_pinocchio(name):
-    robot = _robot(name)
+    robot = load_arm(name)
     arrays = chain_arrays(robot)
     assert arrays is not None, "the chain must be on the compiled path"
     data = kinematics.make_data(robot)
@@ -74,7 +65,7 @@ def test_compiled_chain_matches_pinocchio(name):
 
 
 def test_synthetic_arm_joint_kinds():
-    robot = _robot("synthetic")
+    robot = load_arm("synthetic")
     shorts = [j.shortname().removeprefix("JointModel") for j in robot.pin_model.joints[1:]]
     assert shorts == ["RevoluteUnaligned", "RevoluteUnaligned", "RZ", "RevoluteUnaligned",
                       "PrismaticUnaligned", "RevoluteUnaligned"]
@@ -89,7 +80,7 @@ def test_synthetic_arm_joint_kinds():
 
 def test_continuous_joints_match_the_model_pinocchio_loads():
     """The rebuilt model (one coordinate per continuous joint) against the (cos, sin) model."""
-    robot = _robot("synthetic")
+    robot = load_arm("synthetic")
     full = pin.buildModelFromUrdf(SYNTHETIC["source"])
     fdata = full.createData()
     data = robot.pin_model.createData()
@@ -122,7 +113,7 @@ def test_mimic_joint_in_the_chain_is_refused(tmp_path):
 
 
 def test_sla_solves_the_synthetic_arm_on_the_compiled_path():
-    robot = _robot("synthetic")
+    robot = load_arm("synthetic")
     data = ik_data(robot)
     solver = SLA(restarts=50)
     pdata = kinematics.make_data(robot)
