@@ -140,3 +140,24 @@ class IKPlugin(PositionIKDefaults):
         best.message += (f" (best of the start and {used} restart(s) inside the limits; "
                          f"best residual {best.residual:.3g})")
         return best
+
+
+class RestartingIKPlugin(IKPlugin):
+    """Base of the plugins whose local method is a Python ``_solve(problem)``: :meth:`solve`
+    runs it from ``q_start`` and, on failure, from the restart starts (:meth:`with_restarts`)."""
+
+    def solve(self, robot: RobotModel, target: PoseTarget, q_start: np.ndarray,
+              q_previous: np.ndarray | None = None, data: IKData | None = None,
+              local_first: bool = True) -> IKResult:
+        """Solve from ``q_start``, then (``restarts`` > 0) from the restart starts on failure
+        (always local first: ``local_first`` is accepted for the common signature)."""
+        problem = self.problem(robot, target, q_start, q_previous, data)
+        return self.with_restarts(
+            lambda start: self._solve(self.problem(robot, target, start, problem.q_prev,
+                                                   problem.data)),
+            robot, self._solve(problem))
+
+    def _solve(self, problem: IKProblem) -> IKResult:
+        """The plugin's local method from ``problem.q_start``."""
+        raise NotImplementedError
+

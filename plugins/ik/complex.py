@@ -15,16 +15,14 @@ from dataclasses import dataclass
 import numpy as np
 
 from flexarm.pipeline.optim.box_complex import box_complex
-from flexarm.pipeline.ik.plugin_base import IKPlugin
-from flexarm.pipeline.ik.data import IKData
+from flexarm.pipeline.ik.plugin_base import RestartingIKPlugin
 from flexarm.pipeline.ik.problem import IKProblem, finish
 from flexarm.pipeline.ik.sla_core import task_norm, violation
-from flexarm.pipeline.protocols import IKResult, PoseTarget
-from flexarm.pipeline.robot.model import RobotModel
+from flexarm.pipeline.protocols import IKResult
 
 
 @dataclass(kw_only=True, eq=False)
-class Complex(IKPlugin):
+class Complex(RestartingIKPlugin):
     """Box's complex method.
 
     Args:
@@ -41,17 +39,6 @@ class Complex(IKPlugin):
     radius_deg: float = 5.0
     movement_weight: float = 1e-24
     seed_random: int = 0
-
-    def solve(self, robot: RobotModel, target: PoseTarget, q_start: np.ndarray,
-              q_previous: np.ndarray | None = None, data: IKData | None = None,
-              local_first: bool = True) -> IKResult:
-        """Solve from ``q_start``, then (``restarts`` > 0) from the restart starts on failure
-        (always local first: ``local_first`` is accepted for the common signature)."""
-        problem = self.problem(robot, target, q_start, q_previous, data)
-        return self.with_restarts(
-            lambda start: self._solve(self.problem(robot, target, start, problem.q_prev,
-                                                   problem.data)),
-            robot, self._solve(problem))
 
     def _solve(self, problem: IKProblem) -> IKResult:
         """The complex method from ``problem.q_start``."""
