@@ -158,15 +158,21 @@ def test_halton_starts_are_inside_and_spread(seed, n):
 
 
 @settings(max_examples=50, deadline=None)
-@given(q=st.lists(st.floats(-30, 30), min_size=6, max_size=6))
-def test_wrap_into_limits_keeps_the_pose(q):
+@given(q=st.lists(st.floats(-30, 30), min_size=6, max_size=6),
+       ref=st.lists(st.floats(-6, 6), min_size=6, max_size=6))
+def test_wrap_into_limits_keeps_the_pose(q, ref):
+    """Whole-turn shifts into the limits keep the pose; among them the one nearest ``ref``."""
     robot = load_arm("ur5")
     data = kinematics.make_data(robot)
-    q = np.array(q)
-    w, inside = wrap_into_limits(q, robot.lower, robot.upper, ik_data(robot).period)
+    q, ref = np.array(q), np.array(ref)
+    w, inside = wrap_into_limits(q, robot.lower, robot.upper, ik_data(robot).period, ref)
     assert inside and robot.within_limits(w)  # UR5 ranges are ≥ 2π: always possible
     np.testing.assert_allclose(kinematics.tool_pose(robot, data, w),
                                kinematics.tool_pose(robot, data, q), atol=1e-9)
+    for shift in (-2 * np.pi, 2 * np.pi):  # no other fitting shift is nearer the reference
+        other = w + shift
+        fits = (other >= robot.lower) & (other <= robot.upper)
+        assert np.all(np.abs(w - ref)[fits] <= np.abs(other - ref)[fits] + 1e-9)
 
 
 def test_compiled_urdf_tracking_matches_per_sample_solves():

@@ -20,12 +20,16 @@ Panda) goes to the next start.
 tries the starts in order and stops at the first converged one:
 
 - start 0 is the caller's start (when tracking: the previous solution); if its residual is
-  below ``far`` it goes straight to SLA (the local solve of :func:`sla_loop`, unchanged);
+  below ``far`` it goes straight to SLA (the local solve of :func:`sla_loop`, unchanged), and
+  with ``lm_after_local`` (tracking), when that fails (typically stalled beside a singular
+  fold, where the damped LM step is the robust one), to the LM phase from the same start;
 - every other start is the next point of a scrambled Halton sequence inside the limits
   (deterministic given ``seed``; an unlimited side spans 2π from the other, or [−π, π]);
 - from a far start, LM steps (without the limits) run until the residual is below ``switch``
   (then the 2π wrap and SLA), for at most ``lm_iters`` steps, until the damping blows up or
-  while they make progress (``progress_iters``).
+  while they make progress (``progress_iters``). The wrap picks, among the whole-turn shifts
+  that fit the limits, the one nearest the caller's reference ``q_prev``: a tracked path does
+  not jump by a full turn where a joint's range spans more than 2π (the UR arms' ±2π).
 
 The best iterate (lowest residual + violation) is returned when no start converges.
 """
@@ -35,11 +39,12 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from .sla_core import CONVERGED, MAX_ITERS, MAX_PERTURB, STALLED, task_norm, violation
+from .sla_core import (CONVERGED, MAX_ITERS, MAX_PERTURB, STALLED, fold_escape, task_norm,
+                       violation)
 
 # indices of the global-search options vector
 (FAR, SWITCH, LM_ITERS, SHIFT_SEED, FINISH_PERTURB, FINISH_ITERS, MOVE_FROM_START, DAMPING,
- PROGRESS_ITERS, DAMPING_MIN, CLIPPED_FINISH) = range(11)
+ PROGRESS_ITERS, DAMPING_MIN, CLIPPED_FINISH, LM_AFTER_LOCAL) = range(12)
 
 _PRIMES = np.array([2, 3, 5, 7, 11, 13, 17, 19, 23, 29, 31, 37, 41, 43, 47, 53, 59, 61, 67, 71,
                     73, 79, 83, 89, 97, 101, 103, 107, 109, 113], dtype=np.int64)
@@ -49,7 +54,7 @@ def global_options(far: float = 1e-2, switch: float = 1e-3, lm_iters: int = 40,
                    seed: int = 0, finish_perturb: int = 1, finish_iters: int = 200,
                    move_from_start: bool = False, damping: float = 1.0,
                    progress_iters: int = 10, damping_min: float = 1e-3,
-                   clipped_finish: bool = False) -> np.ndarray:
+                   clipped_finish: bool = False, lm_after_local: bool = False) -> np.ndarray:
     """The options vector of :func:`global_loop`.
 
     Args:
@@ -62,14 +67,17 @@ def global_options(far: float = 1e-2, switch: float = 1e-3, lm_iters: int = 40,
         move_from_start: minimum movement after an LM phase refers to the caller's reference
             (true) or to the LM solution (false: any solution of the branch found).
         damping, damping_min: initial and smallest weight w of the LM damping λ = w·½‖F‖².
-        progress_iters: an LM phase that has not halved the residual after this many steps is
+        progress_iters: an LM phase whose residual has not halved in this many steps is
             abandoned (a local minimum or a long valley: the next start is cheaper).
         clipped_finish: when the LM solution lies outside the limits even after wrapping,
             still let SLA finish from its clipped copy (else go to the next start).
+        lm_after_local: when the local solve from a near caller's start fails, run the LM
+            phase from that same start before the restarts (tracking samples after the first:
+            the start is the previous solution, one task step away).
     """
     return np.array([far, switch, lm_iters, seed, finish_perturb, finish_iters,
                      float(move_from_start), damping, progress_iters, damping_min,
-                     float(clipped_finish)], dtype=float)
+                     float(clipped_finish), float(lm_after_local)], dtype=float)
 
 
 @njit(cache=True)
@@ -144,19 +152,22 @@ def damped_step(JF, F, lam, active, n):
 
 
 @njit(cache=True)
-def wrap_into_limits(q, lower, upper, period):
+def wrap_into_limits(q, lower, upper, period, ref):
     """``q`` with each joint of period > 0 (revolute: 2π) shifted by whole periods into
-    [lower, upper] where such a shift exists (the same pose), then clipped into the limits.
+    [lower, upper] (the same pose), choosing among the shifts that fit the one nearest ``ref``
+    (n,) (the previous configuration: no needless full turn between tracking samples); a joint
+    no shift brings inside is clipped into its limits.
     Returns (q (n,), whether no joint had to be clipped)."""
     out = q.copy()
     inside = True
     for j in range(q.shape[0]):
         v = q[j]
-        if period[j] > 0.0 and (v < lower[j] or v > upper[j]):
-            if v < lower[j]:
-                v += period[j] * np.ceil((lower[j] - v) / period[j])
-            else:
-                v -= period[j] * np.ceil((v - upper[j]) / period[j])
+        p = period[j]
+        if p > 0.0:
+            k_lo = np.ceil((lower[j] - v) / p)
+            k_hi = np.floor((upper[j] - v) / p)
+            if k_lo <= k_hi:
+                v += p * min(k_hi, max(k_lo, np.round((ref[j] - v) / p)))
         if v < lower[j] or v > upper[j]:
             inside = False
             v = min(upper[j], max(lower[j], v))
@@ -164,12 +175,16 @@ def wrap_into_limits(q, lower, upper, period):
     return out, inside
 
 
+FOLD_SIZES = np.array([0.4, 0.8])  # rad (m): moves off a fold along J's worst direction
+
+
 def lm_phase(params, q_start, active, rows, lm_iters, switch, w0, progress_iters, w_min):
     """LM from ``q_start`` until θ < ``switch``, without the joint limits (clipping the steps
     into the limits blocks the descent path of about half the starts; the caller wraps the
     result into them): damping λ = w·½‖F‖² with w from ``w0`` (÷10 after an accepted step,
     down to ``w_min``; ×10 after a rejected one); stops after ``lm_iters`` steps, when w blows
-    up or when θ has not halved after ``progress_iters`` steps.
+    up or when θ has not halved in the last ``progress_iters`` steps (a valley or a local
+    minimum: the next start is cheaper).
 
     ``evaluate`` is a global of the function: use a copy made by :func:`~pipeline.ik.sla_core.bind`.
 
@@ -181,12 +196,13 @@ def lm_phase(params, q_start, active, rows, lm_iters, switch, w0, progress_iters
     F, JF, C, JC, ceq = evaluate(params, q)
     E = 0.5 * np.sum(F * F)
     theta = task_norm(F, rows)
-    theta0 = theta
+    theta_ref = theta  # θ at the last halving
+    it_ref = 0
     w = w0
     it = 0
     while theta >= switch and it < lm_iters:
-        if it == progress_iters and theta > 0.5 * theta0:
-            break
+        if it - it_ref >= progress_iters:
+            break  # θ has not halved in the last progress_iters steps
         it += 1
         q_new = q + damped_step(JF, F, w * E + 1e-12, active, n)
         F2, JF2, C2, JC2, ceq2 = evaluate(params, q_new)
@@ -195,6 +211,8 @@ def lm_phase(params, q_start, active, rows, lm_iters, switch, w0, progress_iters
             q, F, JF, E = q_new, F2, JF2, E2
             theta = task_norm(F, rows)
             w = max(w * 0.1, w_min)
+            if theta <= 0.5 * theta_ref:
+                theta_ref, it_ref = theta, it
         else:
             w *= 10.0
             if w > 1e6:
@@ -232,19 +250,44 @@ def global_loop(params, q_start, q_prev, lower, upper, period, active, weights, 
     finish = opts.copy()
     finish[MAX_PERTURB] = gopts[FINISH_PERTURB]
     finish[MAX_ITERS] = gopts[FINISH_ITERS]
+    local = opts
+    if gopts[LM_AFTER_LOCAL] != 0.0 and count > 1:
+        # tracking with restarts: the local solve's own step-aside restarts (each a crawl of
+        # some twenty iterations) are left to the LM fallbacks
+        local = opts.copy()
+        local[MAX_PERTURB] = min(opts[MAX_PERTURB], gopts[FINISH_PERTURB])
     for r in range(first, first + count):
         if r == 0:
             start[:] = q_start
         else:
             halton_start(r, lower, upper, seed, start)
-        F, _, C, _, ceq = evaluate(params, start)
-        q0 = start
-        if r > 0 or task_norm(F, rows) + violation(C, ceq) >= far:
-            q0, theta, its = lm_phase(params, start, active, rows, lm_iters, switch,
+        F, JF, C, _, ceq = evaluate(params, start)
+        lm_starts = 1
+        if r == 0 and task_norm(F, rows) + violation(C, ceq) < far:
+            # a near start (tracking: the previous solution): the plain local solve first
+            q, status, it, theta, viol, _ = sla_solve(params, start, q_prev, lower, upper, active,
+                                                      weights, rows, local)
+            total += it
+            if status == CONVERGED:
+                return q, status, total, theta, viol, r
+            if theta + viol < best_merit:
+                best_q, best_status, best_theta, best_viol = q, status, theta, viol
+                best_merit = theta + viol
+                best_start = r
+            if gopts[LM_AFTER_LOCAL] == 0.0:
+                continue
+            # failed (typically beyond a singular fold of the previous solution's branch): LM
+            # from the start itself and from both sides of it along J's worst-conditioned
+            # direction (where the other branch of the fold lies), before the far restarts
+            lm_starts = 1 + 2 * FOLD_SIZES.shape[0]
+        for c in range(lm_starts):
+            lm_from = start if c == 0 else fold_escape(start, JF, lower, upper, active,
+                                                        FOLD_SIZES[(c - 1) // 2], c)
+            q0, theta, its = lm_phase(params, lm_from, active, rows, lm_iters, switch,
                                       gopts[DAMPING], int(gopts[PROGRESS_ITERS]),
                                       gopts[DAMPING_MIN])
             total += its
-            q0, inside = wrap_into_limits(q0, lower, upper, period)
+            q0, inside = wrap_into_limits(q0, lower, upper, period, q_prev)
             if theta >= switch or (not inside and gopts[CLIPPED_FINISH] == 0.0):
                 if theta < best_merit:
                     F, _, C, _, ceq = evaluate(params, q0)
@@ -253,20 +296,18 @@ def global_loop(params, q_start, q_prev, lower, upper, period, active, weights, 
                     best_merit = theta + best_viol
                     best_start = r
                 continue
-        if q0 is start:
-            q, status, it, theta, viol, _ = sla_solve(params, q0, q_prev, lower, upper, active,
-                                                      weights, rows, opts)
-        else:
             ref = q_prev if gopts[MOVE_FROM_START] != 0.0 else q0
             q, status, it, theta, viol, _ = sla_solve(params, q0, ref, lower, upper, active,
                                                       weights, rows, finish)
-        total += it
-        if status == CONVERGED:
-            return q, status, total, theta, viol, r
-        if theta + viol < best_merit:
-            best_q, best_status, best_theta, best_viol = q, status, theta, viol
-            best_merit = theta + viol
-            best_start = r
+            total += it
+            if status == CONVERGED:
+                # the same pose without a needless full turn away from the reference
+                q = wrap_into_limits(q, lower, upper, period, q_prev)[0]
+                return q, status, total, theta, viol, r
+            if theta + viol < best_merit:
+                best_q, best_status, best_theta, best_viol = q, status, theta, viol
+                best_merit = theta + viol
+                best_start = r
     return best_q, best_status, total, best_theta, best_viol, best_start
 
 

@@ -148,9 +148,10 @@ class RestartingIKPlugin(IKPlugin):
 
     def solve(self, robot: RobotModel, target: PoseTarget, q_start: np.ndarray,
               q_previous: np.ndarray | None = None, data: IKData | None = None,
-              local_first: bool = True) -> IKResult:
+              local_first: bool = True, tracking: bool = False) -> IKResult:
         """Solve from ``q_start``, then (``restarts`` > 0) from the restart starts on failure
-        (always local first: ``local_first`` is accepted for the common signature)."""
+        (always local first: ``local_first`` and ``tracking`` are accepted for the common
+        signature)."""
         problem = self.problem(robot, target, q_start, q_previous, data)
         return self.with_restarts(
             lambda start: self._solve(self.problem(robot, target, start, problem.q_prev,

@@ -84,11 +84,13 @@ NEAR_SEED = np.radians(30.0)  # a first solution within this of the reference is
 
 
 def _solver_call(solver: PositionIK, robot: RobotModel, data: IKData | None):
-    """``solve(target, start, previous)`` of ``solver`` (with the IK data for IK plugins)."""
+    """``solve(target, start, previous, tracking)`` of ``solver`` (with the IK data for IK
+    plugins; ``tracking``: the start is the previous sample's solution)."""
     if isinstance(solver, IKPlugin):
-        return lambda target, start, previous: solver.solve(robot, target, start, previous,
-                                                            data=data, local_first=True)
-    return lambda target, start, previous: solver.solve(robot, target, start, previous)
+        return lambda target, start, previous, tracking=False: solver.solve(
+            robot, target, start, previous, data=data, local_first=True, tracking=tracking)
+    return lambda target, start, previous, tracking=False: solver.solve(robot, target, start,
+                                                                        previous)
 
 
 def _first_sample(robot: RobotModel, solve, samples: TaskSamples,
@@ -163,7 +165,7 @@ def track(robot: RobotModel, solver: PositionIK, samples: TaskSamples, seed: np.
                     times[1:] = elapsed * its / its.sum()
                     res = batch[0]
             if batch is None:
-                res = solve(samples.target(k), start, start)
+                res = solve(samples.target(k), start, start, True)
         if batch is None or k == 0:
             times[k] = time.perf_counter() - t0
         q[k], residual[k], iterations[k] = res.q, res.residual, res.iterations

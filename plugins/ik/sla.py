@@ -91,20 +91,22 @@ class SLA(IKPlugin):
         return kern.sla_entry(kern.pack(params), q, problem.q_prev, robot.lower, robot.upper, active,
                         self._joint_arrays(robot.n)[1], rows, self._options())
 
-    def _global_options(self, local_first: bool) -> np.ndarray:
+    def _global_options(self, local_first: bool, tracking: bool = False) -> np.ndarray:
         """The restart loop's options vector. ``local_first`` (or no restarts): the caller's
-        start always gets the plain local SLA solve, whatever its distance to the target."""
+        start always gets the plain local SLA solve, whatever its distance to the target;
+        ``tracking`` (samples after the first): a failed local solve is followed by LM from
+        the same start (the previous solution) before the restarts."""
         local_first = local_first or int(self.restarts) <= 0
-        key = ("global", local_first, int(self.restart_seed))
+        key = ("global", local_first, tracking, int(self.restart_seed))
         opts = self._cache.get(key)
         if opts is None:
-            opts = global_options(seed=int(self.restart_seed))
+            opts = global_options(seed=int(self.restart_seed), lm_after_local=tracking)
             if local_first:
                 opts[FAR] = np.inf
             self._cache[key] = opts
         return opts
 
-    def _search(self, problem: IKProblem, local_first: bool):
+    def _search(self, problem: IKProblem, local_first: bool, tracking: bool):
         """The cold-start strategy (``restarts`` > 0): the compiled restart loop of
         :mod:`pipeline.ik.global_search` (LM first phase from far starts, then SLA), in chunks
         of starts while ``time_budget_s`` lasts. Returns the loop's outputs and the number of
@@ -113,7 +115,7 @@ class SLA(IKPlugin):
         flat = kern.pack(params)
         robot = problem.robot
         joints, w = self._joint_arrays(robot.n)
-        gopts = self._global_options(local_first)
+        gopts = self._global_options(local_first, tracking)
         total = int(self.restarts) + 1
         budget = self.time_budget_s
         chunk = total if budget is None else min(total, 9)
@@ -153,12 +155,14 @@ class SLA(IKPlugin):
 
     def solve(self, robot: RobotModel, target: PoseTarget, q_start: np.ndarray,
               q_previous: np.ndarray | None = None, data: IKData | None = None,
-              local_first: bool = False) -> IKResult:
+              local_first: bool = False, tracking: bool = False) -> IKResult:
         """Solve FK(q) = target from ``q_start``; with ``restarts`` > 0 a start farther than
         1 cm / 0.01 rad from the target gets the LM first phase, unless ``local_first`` (then
         the local SLA solve from ``q_start`` comes first and the restarts only follow its
         failure: what tracking uses, so that its results are those of the local method
-        whenever it succeeds)."""
+        whenever it succeeds). ``tracking`` (implies ``local_first``): ``q_start`` is the
+        previous solution of a tracked task, and a failed local solve is followed by LM from
+        it before the restarts (the solution nearest the previous one)."""
         problem = self.problem(robot, target, q_start, q_previous, data)
         n = robot.n
         if self.decoupled:
@@ -167,8 +171,8 @@ class SLA(IKPlugin):
                                                            problem.data)),
                 robot, self._decoupled(problem))
         if int(self.restarts) > 0:
-            (q, status, _, theta, viol, start), it_total, tried = self._search(problem,
-                                                                               local_first)
+            (q, status, _, theta, viol, start), it_total, tried = self._search(
+                problem, local_first or tracking, tracking)
             notes = list(problem.notes)
             if status != CONVERGED:
                 notes.append(f"best of {tried} start(s) inside the limits "
@@ -188,7 +192,7 @@ class SLA(IKPlugin):
                        q_seed: np.ndarray, data: IKData | None = None) -> list[IKResult] | None:
         """Samples ``start``… of a task in one compiled call (each from the last converged
         solution, the first from ``q_seed``; with ``restarts`` > 0 a failing sample is
-        restarted as in :meth:`solve` with ``local_first``, without the time budget), or None when this solver/robot
+        restarted as in :meth:`solve` with ``tracking``, without the time budget), or None when this solver/robot
         needs the per-sample path (Python hooks, the decoupled solution, chains the compiled
         kinematics cannot express)."""
         cs = self.constraint_set(robot)
@@ -206,7 +210,7 @@ class SLA(IKPlugin):
         Q, status, iters, theta, viol = kern.track_entry(
             kern.pack(params), np.ascontiguousarray(samples.position[first:]), np.ascontiguousarray(rot),
             problem.q_start, problem.q_start, robot.lower, robot.upper, problem.data.period,
-            joints, w, self._options(), self._global_options(True),
+            joints, w, self._options(), self._global_options(True, tracking=True),
             int(self.restarts) + 1)
         tol = float(self.tol)
         inside = np.all((Q >= robot.lower - 1e-12) & (Q <= robot.upper + 1e-12), axis=1)
