@@ -4,9 +4,9 @@ Cold start: targets are the tool poses of random configurations inside the limit
 from an independent random start inside the limits; ``ik=sla`` as configured in
 ``configs/ik/sla.yaml`` (restarts, built with ``hydra.utils.instantiate``) against the Robotics
 Toolbox C++ ``ik_LM`` with its own random restarts (``slimit=100``, ``ilimit=30``). Warm
-tracking: a smooth joint-space walk (0.02 rad steps), its tool poses solved each from the
-previous solution (sla through ``pipeline.ik.tracking.track``, one compiled call; ik_LM with
-``q0`` = the previous solution). Success is our own check (‖Δp‖, ‖log(R Rₜᵀ)‖ < 1e-10 by
+tracking: smooth joint-space walks (0.02 rad steps), their tool poses solved each from the
+previous solution (sla through ``pipeline.ik.tracking.track``, one compiled call per walk;
+ik_LM with ``q0`` = the previous solution). Success is our own check (‖Δp‖, ‖log(R Rₜᵀ)‖ < 1e-10 by
 Pinocchio FK, limits hold) for both.
 """
 
@@ -129,37 +129,58 @@ def walk(robot, count: int, rng, step: float = 0.02) -> np.ndarray:
     return q
 
 
-def warm_tracking(robot, bot, count: int, rng, tol: float, repeats: int) -> dict:
-    """Per-point time of tracking a smooth path from the previous solution: sla (track, one
-    compiled call) and rtb ik_LM (q0 = previous solution); medians over ``repeats``."""
-    data = kinematics.make_data(robot)
+def _walk_samples(robot, data, count: int, rng):
+    """(joint walk (count, n), its tool poses (count, 4, 4), TaskSamples of the poses)."""
     qs = walk(robot, count, rng)
     poses = np.array([kinematics.tool_pose(robot, data, q) for q in qs])
     samples = TaskSamples("walk", np.arange(count, dtype=float), poses[:, :3, 3].copy(),
                           np.zeros((count, 3)), np.zeros((count, 3)), poses[:, :3, :3].copy(),
                           False)
+    return qs, poses, samples
+
+
+def _rtb_track(bot, poses, q0):
+    """ik_LM along ``poses``, each from the previous solution: the solutions."""
+    q, sols = q0, []
+    for T in poses:
+        sol = bot.ik_LM(T, q0=q, ilimit=30, slimit=100, tol=1e-22, joint_limits=True)
+        if sol.success:
+            q = sol.q
+        sols.append(sol)
+    return sols
+
+
+def warm_tracking(robot, bot, count: int, rng, tol: float, repeats: int, walks: int = 1) -> dict:
+    """Per-point time of tracking ``walks`` smooth paths of ``count`` points, each point from
+    the previous solution: sla (track, one compiled call per path) and rtb ik_LM (q0 = the
+    previous solution). Per path the median over ``repeats`` of its time; reported: the total
+    over the paths per point, and each path's ratio (a path that crosses a singular fold costs
+    restarts: one path alone is a noisy measure)."""
+    data = kinematics.make_data(robot)
     sla, ikd = configured_sla(), ik_data(robot)
-    track(robot, sla, samples, qs[0], multistart=0, data=ikd)  # warm-up
-    per_point, ok = [], 0
-    for _ in range(repeats):
-        t0 = time.perf_counter()
-        tr = track(robot, sla, samples, qs[0], multistart=0, data=ikd)
-        per_point.append((time.perf_counter() - t0) / count)
-    ok = sum(_ok(robot, data, tr.q[k], poses[k], tol) and tr.success[k] for k in range(count))
-    out = {"sla": {"median_s_per_point": statistics.median(per_point), "success": ok / count,
-                   "n": count}}
-    per_point = []
-    for _ in range(repeats):
-        q, ok = qs[0], 0
-        t0 = time.perf_counter()
-        sols = []
-        for k in range(count):
-            sol = bot.ik_LM(poses[k], q0=q, ilimit=30, slimit=100, tol=1e-22, joint_limits=True)
-            if sol.success:
-                q = sol.q
-            sols.append(sol)
-        per_point.append((time.perf_counter() - t0) / count)
-    ok = sum(bool(s.success) and _ok(robot, data, s.q, poses[k], tol) for k, s in enumerate(sols))
-    out["rtb_ik_LM_cpp"] = {"median_s_per_point": statistics.median(per_point),
-                            "success": ok / count, "n": count}
-    return out
+    t_sla, t_rtb, ok_sla, ok_rtb, ratios = 0.0, 0.0, 0, 0, []
+    for _ in range(walks):
+        qs, poses, samples = _walk_samples(robot, data, count, rng)
+        track(robot, sla, samples, qs[0], multistart=0, data=ikd)  # warm-up
+        times = []
+        for _ in range(repeats):
+            t0 = time.perf_counter()
+            tr = track(robot, sla, samples, qs[0], multistart=0, data=ikd)
+            times.append(time.perf_counter() - t0)
+        a = statistics.median(times)
+        ok_sla += sum(_ok(robot, data, tr.q[k], poses[k], tol) and tr.success[k]
+                      for k in range(count))
+        times = []
+        for _ in range(repeats):
+            t0 = time.perf_counter()
+            sols = _rtb_track(bot, poses, qs[0])
+            times.append(time.perf_counter() - t0)
+        b = statistics.median(times)
+        ok_rtb += sum(bool(s.success) and _ok(robot, data, s.q, poses[k], tol)
+                      for k, s in enumerate(sols))
+        t_sla, t_rtb = t_sla + a, t_rtb + b
+        ratios.append(a / b)
+    n = walks * count
+    return {"sla": {"median_s_per_point": t_sla / n, "success": ok_sla / n, "n": n,
+                    "walk_ratios": ratios},
+            "rtb_ik_LM_cpp": {"median_s_per_point": t_rtb / n, "success": ok_rtb / n, "n": n}}

@@ -13,7 +13,7 @@ Run: ``.venv/bin/python -m benchmarks.bench_ik [--quick]``. Side by side in one 
 3. cold-start full-pose IK (issue 11) on ur5, ur10, panda and a KUKA iiwa 14 (rtb-data URDF):
    random reachable targets from random starts inside the limits, ``ik=sla`` as configured
    (restarts) against rtb ``ik_LM`` with its restarts (success, median, p95, ratio), and warm
-   tracking of a smooth path from the previous solution (see benchmarks/_ik_global.py).
+   tracking of five smooth paths from the previous solution (see benchmarks/_ik_global.py).
 
 Figures go to runs/bench/ik.json (medians, ratios against rtb ik_LM (C++) and sla, machine facts).
 """
@@ -247,7 +247,8 @@ def main() -> None:
             robot, kinematics.make_data(robot), q_chk), atol=1e-12)
         results["cold_start"][name] = cold_start(robot, bot, 50 if quick else 500, rng, TOL)
         results["warm_tracking"][name] = warm_tracking(robot, bot, 50 if quick else 200, rng,
-                                                       TOL, 5 if quick else 7)
+                                                       TOL, 5 if quick else 7,
+                                                       walks=1 if quick else 5)
     rows = []
     for name, res in results["cold_start"].items():
         base = res["rtb_ik_LM_cpp"]["median_s"]
@@ -262,10 +263,13 @@ def main() -> None:
         base = res["rtb_ik_LM_cpp"]["median_s_per_point"]
         for m, v in res.items():
             v["ratio_to_rtb_ik_LM"] = v["median_s_per_point"] / base
+            worst = f"{max(v['walk_ratios']):.2f}" if "walk_ratios" in v else ""
             rows.append([name, m, v["n"], f"{100 * v['success']:.2f}%",
-                         fmt_time(v["median_s_per_point"]), f"{v['ratio_to_rtb_ik_LM']:.2f}"])
-    print_table("Warm tracking of a smooth path from the previous solution (per point)",
-                ["robot", "method", "points", "success", "median/point", "× rtb ik_LM"], rows)
+                         fmt_time(v["median_s_per_point"]), f"{v['ratio_to_rtb_ik_LM']:.2f}",
+                         worst])
+    print_table("Warm tracking of smooth paths from the previous solution (per point, all paths)",
+                ["robot", "method", "points", "success", "median/point", "× rtb ik_LM",
+                 "worst path ×"], rows)
     results["machine"] = machine()
     print("\nwritten", write_results("ik", results))
 

@@ -268,10 +268,10 @@ def run_reduction(plan: Plan, ctx: RunContext, data: ResultData) -> None:
         red = plugin.reduce(fe.K, fe.M)
         k = min(n_modes, red.K.shape[0])
         f, _ = natural_frequencies(red.K, red.M, n_modes=k, method="dense")
-        freqs.append(np.pad(f, (0, n_modes - k), constant_values=np.nan))
+        freqs.append(np.pad(f, (0, n_modes - f.size), constant_values=np.nan))
     base = f"/reduction/{plan.reductions.name}"
     data.add(f"{base}/n_retained", np.array(plan.reductions.sizes), "1")
-    data.add(f"{base}/frequencies_hz", np.array(freqs), "Hz (NaN where fewer coordinates than modes)")
+    data.add(f"{base}/frequencies_hz", np.array(freqs), "Hz (NaN where the model has fewer modes: coordinates, or motions with mass)")
 
 
 def _joint_motion_at(plan: Plan, ctx: RunContext,

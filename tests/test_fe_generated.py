@@ -176,9 +176,29 @@ _ROWS = st.lists(st.tuples(st.sampled_from([0.0, 90.0, -90.0, 35.0]), _LENGTH.ma
                            st.floats(-90, 90)), min_size=2, max_size=5)
 
 
-# derandomize: the same examples on every run. A random search also found a chain this test does
-# not cover: all-zero DH rows with two springs in series and no mass between them; the modal
-# stage then refuses with SolverError ("M is not positive definite …") instead of the plan.
+def test_springs_in_series_without_mass_between_give_the_series_spring_mode():
+    """Two joint springs k₁, k₂ about one axis with a massless (zero-length) link between them
+    and a tool inertia I_z: one mode, ω² = k₁k₂/((k₁ + k₂) I_z) (springs in series); the
+    motion ξ₁ = −ξ₂ moves no mass (M singular) and has no frequency: the other modes are NaN,
+    never a spurious ~10⁹ Hz, and the FRF stays finite."""
+    from flexarm.pipeline.fe.response import FRFOptions
+
+    zero = [0.0, 0.0, 0.0, 0.0]
+    robot = _random_chain([zero, zero], "standard", "RR")
+    k1, k2, inertia = 1e3, 4e3, 0.1
+    s = _generated(robot, joint_stiffness=[k1, k2],
+                   payload={"mass": 2.0, "inertia": [0.3, 0.2, inertia]})
+    q = np.array([0.3, -0.4])
+    assert np.linalg.eigvalsh(assemble(s, q).M.toarray()).min() < 1e-12  # independently singular
+    res = modal_stage(robot, s, q[None], n_modes=2, frf=FRFOptions())
+    expected = np.sqrt(k1 * k2 / ((k1 + k2) * inertia)) / (2 * np.pi)
+    np.testing.assert_allclose(res.frequencies_hz[0, 0], expected, rtol=1e-10)
+    assert np.isnan(res.frequencies_hz[0, 1])
+    assert np.all(np.isfinite(res.frf))
+
+
+# derandomize: the same examples on every run (a random search found the chain of the test
+# above: springs in series about one axis with no mass between them).
 @settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.too_slow],
           derandomize=True)
 @given(rows=_ROWS, convention=st.sampled_from(["standard", "modified"]), data=st.data())

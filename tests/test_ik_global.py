@@ -197,6 +197,32 @@ def test_compiled_urdf_tracking_matches_per_sample_solves():
     assert tr.success.all()
 
 
+def test_tracking_crosses_a_singular_fold_without_a_full_turn():
+    """A UR10 walk (found by bench_ik) whose tracked solution reaches a singular fold of its
+    branch at sample 93 (the local solve stalls there): the LM fallback from the previous
+    solution (and from both sides of it along J's worst direction) finds the nearest branch.
+    Every sample is solved (checked by FK), and no joint moves more than 0.5 rad between
+    samples (before: a restart far away, wrapped a full turn: 6.4 rad)."""
+    from benchmarks._ik_global import walk
+
+    robot = load_arm("ur10")
+    data, pdata = ik_data(robot), kinematics.make_data(robot)
+    qs = walk(robot, 100, np.random.default_rng(1))
+    poses = np.array([kinematics.tool_pose(robot, pdata, q) for q in qs])
+    samples = TaskSamples("walk", np.arange(100.0), poses[:, :3, 3].copy(), np.zeros((100, 3)),
+                          np.zeros((100, 3)), poses[:, :3, :3].copy(), False)
+    tr = track(robot, _configured("sla"), samples, qs[0], multistart=0, data=data)
+    assert tr.success.all()
+    for q, T in zip(tr.q, poses):
+        T2 = kinematics.tool_pose(robot, pdata, q)
+        assert np.linalg.norm(T2[:3, 3] - T[:3, 3]) < 1e-9
+        assert np.linalg.norm(so3_log(np.ascontiguousarray(T2[:3, :3] @ T[:3, :3].T))) < 1e-9
+    assert np.abs(np.diff(tr.q, axis=0)).max() < 0.5
+    local = _configured("sla")
+    local.restarts = 0        # the local method alone stalls at the fold
+    assert not track(robot, local, samples, qs[0], multistart=0, data=data).success.all()
+
+
 # ------------------------------------------------------------------ config contract
 @pytest.mark.parametrize("name", ["sla", "lsm", "complex"])
 def test_instantiate_builds_every_ik_config(name):

@@ -77,9 +77,10 @@ def _dense_shift_invert(K: np.ndarray, M: np.ndarray, k: int, sigma: float
         raise SolverError(f"dense eigensolver failed ({exc}): K − σM must be positive definite "
                           "and M positive semi-definite — check for free DOF without stiffness "
                           "or mass, negative properties, or pass a more negative sigma.") from None
-    if np.any(mu <= 0):
-        raise SolverError("dense eigensolver: M is not positive definite on the wanted modes "
-                          "(a free DOF without mass); check densities and lumped masses.")
+    # μ ≈ 0: a motion without mass (M singular, e.g. two joint springs in series about one
+    # axis with a massless link between them) — an infinite eigenvalue, not a mode: dropped
+    finite = mu > 1e-12 * max(float(mu.max()), 0.0)
+    mu, phi = mu[finite], phi[:, finite]
     lam = sigma + 1.0 / mu[::-1]
     return lam, _mass_normalise(d[:, None] * phi[:, ::-1], M)
 
@@ -95,9 +96,11 @@ def natural_frequencies(K, M, n_modes: int = 6, method: str = "auto",
             :data:`DENSE_LIMIT` DOF).
         sigma: shift σ ≤ 0 of the shift-invert solvers (default :func:`default_shift`).
     Returns:
-        freqs_hz (k,) ascending, shapes (n, k) with φᵀMφ = 1.
+        freqs_hz (k,) ascending, shapes (n, k) with φᵀMφ = 1 — fewer than k (dense solver)
+        when M is singular and the wanted modes would include its massless motions (infinite
+        eigenvalues: they have no natural frequency).
     Raises:
-        SolverError: M not positive definite (a DOF without mass) or no convergence.
+        SolverError: no convergence, or K − σM not positive definite.
     """
     n = _check(K, M, n_modes, method)
     use_dense = method == "dense" or (method == "auto" and (n <= DENSE_LIMIT or n_modes >= n - 1))

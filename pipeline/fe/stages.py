@@ -114,7 +114,8 @@ def modal_stage(robot: Any, structure: Structure, q_list: np.ndarray | None, n_m
         robot: the robot (unused beyond the structure's own; kept for a uniform stage API).
         structure: from :func:`~pipeline.fe.structure.structure_from_config`.
         q_list: (n_configs, n_joints) joint values (rad/m); ``None`` for a frame.
-        n_modes: modes per configuration (fewer when the model has fewer DOF; NaN-padded).
+        n_modes: modes per configuration (fewer when the model has fewer DOF or its mass matrix
+            is singular — a motion without mass has no natural frequency; NaN-padded).
         progress: optional callable called with 1 after each configuration (e.g. tqdm.update).
         method: eigen-solver, see :func:`~pipeline.fe.modal.natural_frequencies`.
         compliance: compute the 6×6 tool compliance (needs a supported structure).
@@ -137,21 +138,23 @@ def modal_stage(robot: Any, structure: Structure, q_list: np.ndarray | None, n_m
     for c, q in enumerate(configs):
         mats = model.assemble(q, dense=dense)
         f, phi = natural_frequencies(mats.K, mats.M, k, method)
-        freqs[c, :k] = f
+        m = f.size                       # < k: massless motions (no natural frequency) left out
+        freqs[c, :m] = f
         rows = mats.node_rows(structure.tip_node)
-        modes[c, :k] = tool_modes(rows, phi)
+        modes[c, :m] = tool_modes(rows, phi)
         if want_c:
             comp[c] = static_compliance(mats, rows)
         if node_modes:
-            shapes_all[c, :k] = _node_shapes(mats, phi)
+            shapes_all[c, :m] = _node_shapes(mats, phi)
         tip[c] = mats.nodes[structure.tip_node]
         if progress is not None:
             progress(1)
     H = f_axis = None
     if frf is not None and not free:
         f_axis = frf.axis(float(np.nanmax(freqs)))
-        H = np.array([receptance(freqs[c, :k], modes[c, :k], f_axis, frf.damping_ratio,
-                                 comp[c] if (frf.residual and want_c) else None)
+        have = np.isfinite(freqs)
+        H = np.array([receptance(freqs[c, have[c]], modes[c, have[c]], f_axis,
+                                 frf.damping_ratio, comp[c] if (frf.residual and want_c) else None)
                       for c in range(len(configs))])
     return ModalResult(freqs, tip, model.n_dof, time.perf_counter() - t0, compliance=comp,
                        modes=modes, frf=H, frf_hz=f_axis, node_modes=shapes_all,
@@ -221,6 +224,9 @@ def _rayleigh(damping: Any, mats: FEMatrices) -> tuple[float, float]:
     if form == "coefficients":
         return values
     f, _ = natural_frequencies(mats.K, mats.M, max(values))
+    if f.size < max(values):
+        raise ConfigError(f"transient.damping: Rayleigh damping on mode {max(values)}, but the "
+                          f"model has {f.size} mode(s) with mass; pick lower modes.")
     omega = [2 * np.pi * f[m - 1] for m in values]
     return rayleigh_coefficients(omega, list(ratios))
 

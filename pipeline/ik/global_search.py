@@ -250,8 +250,10 @@ def global_loop(params, q_start, q_prev, lower, upper, period, active, weights, 
     finish = opts.copy()
     finish[MAX_PERTURB] = gopts[FINISH_PERTURB]
     finish[MAX_ITERS] = gopts[FINISH_ITERS]
+    # restarts configured (more than the one start): LM fallbacks after a failed local solve
+    lm_after_local = gopts[LM_AFTER_LOCAL] != 0.0 and first + count > 1
     local = opts
-    if gopts[LM_AFTER_LOCAL] != 0.0 and count > 1:
+    if lm_after_local:
         # tracking with restarts: the local solve's own step-aside restarts (each a crawl of
         # some twenty iterations) are left to the LM fallbacks
         local = opts.copy()
@@ -274,7 +276,7 @@ def global_loop(params, q_start, q_prev, lower, upper, period, active, weights, 
                 best_q, best_status, best_theta, best_viol = q, status, theta, viol
                 best_merit = theta + viol
                 best_start = r
-            if gopts[LM_AFTER_LOCAL] == 0.0:
+            if not lm_after_local:
                 continue
             # failed (typically beyond a singular fold of the previous solution's branch): LM
             # from the start itself and from both sides of it along J's worst-conditioned
