@@ -39,8 +39,8 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from .sla_core import (CONVERGED, MAX_ITERS, MAX_PERTURB, STALLED, fold_escape, task_norm,
-                       violation)
+from .sla_core import (CONVERGED, MAX_ITERS, MAX_PERTURB, STALLED, fold_escape,
+                       min_norm_correction, task_norm, violation)
 
 # indices of the global-search options vector
 (FAR, SWITCH, LM_ITERS, SHIFT_SEED, FINISH_PERTURB, FINISH_ITERS, MOVE_FROM_START, DAMPING,
@@ -109,49 +109,6 @@ def halton_start(index, lower, upper, seed, out):
 
 
 @njit(cache=True)
-def damped_step(JF, F, lam, active, n):
-    """Δq (n,) = −J_aᵀ (J_a J_aᵀ + λI)⁻¹ F over the active joints (the LM step in its m × m
-    form, m ≤ 6, Cholesky by hand)."""
-    m = F.shape[0]
-    k = active.shape[0]
-    A = np.empty((m, m))
-    for i in range(m):
-        for j in range(i + 1):
-            acc = 0.0
-            for a in range(k):
-                acc += JF[i, active[a]] * JF[j, active[a]]
-            A[i, j] = acc
-        A[i, i] += lam
-    L = np.zeros((m, m))
-    for i in range(m):
-        for j in range(i + 1):
-            acc = A[i, j]
-            for r in range(j):
-                acc -= L[i, r] * L[j, r]
-            if i == j:
-                L[i, i] = np.sqrt(max(acc, 1e-300))
-            else:
-                L[i, j] = acc / L[j, j]
-    y = F.copy()
-    for i in range(m):
-        for r in range(i):
-            y[i] -= L[i, r] * y[r]
-        y[i] /= L[i, i]
-    for i in range(m - 1, -1, -1):
-        for r in range(i + 1, m):
-            y[i] -= L[r, i] * y[r]
-        y[i] /= L[i, i]
-    d = np.zeros(n)
-    for a in range(k):
-        j = active[a]
-        acc = 0.0
-        for i in range(m):
-            acc += JF[i, j] * y[i]
-        d[j] = -acc
-    return d
-
-
-@njit(cache=True)
 def wrap_into_limits(q, lower, upper, period, ref):
     """``q`` with each joint of period > 0 (revolute: 2π) shifted by whole periods into
     [lower, upper] (the same pose), choosing among the shifts that fit the one nearest ``ref``
@@ -191,7 +148,6 @@ def lm_phase(params, q_start, active, rows, lm_iters, switch, w0, progress_iters
     Returns:
         (q (n,), θ, steps taken).
     """
-    n = q_start.shape[0]
     q = q_start.copy()
     F, JF, C, JC, ceq = evaluate(params, q)
     E = 0.5 * np.sum(F * F)
@@ -204,7 +160,7 @@ def lm_phase(params, q_start, active, rows, lm_iters, switch, w0, progress_iters
         if it - it_ref >= progress_iters:
             break  # θ has not halved in the last progress_iters steps
         it += 1
-        q_new = q + damped_step(JF, F, w * E + 1e-12, active, n)
+        q_new = q + min_norm_correction(F, JF, active, w * E + 1e-12)
         F2, JF2, C2, JC2, ceq2 = evaluate(params, q_new)
         E2 = 0.5 * np.sum(F2 * F2)
         if E2 < E:

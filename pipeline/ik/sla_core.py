@@ -306,9 +306,10 @@ def _active_columns(JF, active):
 
 
 @njit(cache=True)
-def _gram_cholesky(Ja):
-    """Cholesky factor L (m, m) of G = Ja Jaᵀ (m ≤ 6, by hand: no LAPACK call overhead in the
-    hot loop) and the smallest pivot ratio min L_ii² / max G_ii (0 when G is singular)."""
+def _gram_cholesky(Ja, shift=0.0):
+    """Cholesky factor L (m, m) of G = Ja Jaᵀ + shift·I (m ≤ 6, by hand: no LAPACK call
+    overhead in the hot loop) and the smallest pivot ratio min L_ii² / max (Ja Jaᵀ)_ii (0 when
+    G is singular)."""
     m, k = Ja.shape
     L = np.zeros((m, m))
     gmax = 0.0
@@ -319,6 +320,7 @@ def _gram_cholesky(Ja):
                 acc += Ja[i, a] * Ja[j, a]
             if i == j:
                 gmax = max(gmax, acc)
+                acc += shift
             for r in range(j):
                 acc -= L[i, r] * L[j, r]
             if i == j:
@@ -355,12 +357,13 @@ def _row_space_step(Ja, L, b):
 
 
 @njit(cache=True)
-def min_norm_correction(F, JF, active):
-    """Δq (n,) = −J⁺F over the active joints (minimum-norm Newton step, J of full row rank);
-    zero when J Jᵀ is singular."""
+def min_norm_correction(F, JF, active, damping=0.0):
+    """Δq (n,) = −J_aᵀ (J_a J_aᵀ + λI)⁻¹ F over the active joints, λ = ``damping``: the
+    minimum-norm Newton step (λ = 0, J of full row rank) or the damped least-squares (LM)
+    step; zero when J_a J_aᵀ + λI is singular."""
     out = np.zeros(JF.shape[1])
     Ja = _active_columns(JF, active)
-    L, ratio = _gram_cholesky(Ja)
+    L, ratio = _gram_cholesky(Ja, damping)
     if ratio == 0.0:
         return out
     x = _row_space_step(Ja, L, F)
