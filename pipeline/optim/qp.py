@@ -184,6 +184,41 @@ def refine_kkt(H, Hinv, f, C, d, active, k, x, u, HiN, S, no_tol, steps):
 
 
 @njit(cache=True)
+def _dual_step_limit(active, k, n_eq, r, u, sign):
+    """(t₁, position): the longest dual step ``sign``·t along −r before a working inequality's
+    multiplier u (k,) reaches zero, and that row's working-set position (−1: none blocks)."""
+    t1 = np.inf
+    drop = -1
+    for a in range(k):
+        if active[a] < n_eq:
+            continue
+        ra = sign * r[a]
+        if ra > 1e-14 * (1.0 + abs(u[a])) and u[a] / ra < t1:
+            t1 = u[a] / ra
+            drop = a
+    return t1, drop
+
+
+@njit(cache=True)
+def _take_step(x, z, u, r, k, step):
+    """The primal–dual step of the core: x −= step·z, u[:k] −= step·r[:k]."""
+    for i in range(x.shape[0]):
+        x[i] -= step * z[i]
+    for a in range(k):
+        u[a] -= step * r[a]
+
+
+@njit(cache=True)
+def _drop_working_row(active, u, is_active, drop, k):
+    """Remove working-set position ``drop`` (row and multiplier); returns the new size."""
+    is_active[active[drop]] = False
+    for a in range(drop, k - 1):
+        active[a] = active[a + 1]
+        u[a] = u[a + 1]
+    return k - 1
+
+
+@njit(cache=True)
 def gi_solve(H, Hinv, f, C, d, n_eq, x, lam, max_iter, tol, work):
     """Goldfarb–Idnani dual active-set core.
 
@@ -286,15 +321,7 @@ def gi_solve(H, Hinv, f, C, d, n_eq, x, lam, max_iter, tol, work):
             sign = 1.0
             if is_eq and viol < 0.0:
                 sign = -1.0   # an equality may need the opposite direction
-            t1 = np.inf
-            drop = -1
-            for a in range(k):
-                if active[a] < n_eq:
-                    continue
-                ra = sign * r[a]
-                if ra > 1e-14 * (1.0 + abs(u[a])) and u[a] / ra < t1:
-                    t1 = u[a] / ra
-                    drop = a
+            t1, drop = _dual_step_limit(active, k, n_eq, r, u, sign)
             dependent = zn <= _TOL_DEP * npHnp
             t2 = np.inf
             if dependent:
@@ -307,10 +334,7 @@ def gi_solve(H, Hinv, f, C, d, n_eq, x, lam, max_iter, tol, work):
             else:
                 t2 = abs(viol) / zn
                 t = min(t1, t2)
-            for i in range(n):
-                x[i] -= sign * t * z[i]
-            for a in range(k):
-                u[a] -= sign * t * r[a]
+            _take_step(x, z, u, r, k, sign * t)
             u_p += sign * t
             if not dependent and t2 <= t1:
                 active[k] = cand
@@ -319,11 +343,7 @@ def gi_solve(H, Hinv, f, C, d, n_eq, x, lam, max_iter, tol, work):
                 k += 1
                 break
             # partial step: drop the blocking row and retry cand
-            is_active[active[drop]] = False
-            for a in range(drop, k - 1):
-                active[a] = active[a + 1]
-                u[a] = u[a + 1]
-            k -= 1
+            k = _drop_working_row(active, u, is_active, drop, k)
         if status != OPTIMAL:
             break
     if status == OPTIMAL:
@@ -743,15 +763,7 @@ def gi_solve_factored(H, f, C, d, n_eq, x, lam, max_iter, tol, state, warm):
             sign = 1.0
             if is_eq and viol < 0.0:
                 sign = -1.0   # an equality may need the opposite direction
-            t1 = np.inf
-            drop = -1
-            for a in range(k):
-                if active[a] < n_eq:
-                    continue
-                ra = sign * r[a]
-                if ra > 1e-14 * (1.0 + abs(u[a])) and u[a] / ra < t1:
-                    t1 = u[a] / ra
-                    drop = a
+            t1, drop = _dual_step_limit(active, k, n_eq, r, u, sign)
             dependent = zn <= _TOL_DEP * npHnp
             t2 = np.inf
             if dependent:
@@ -774,10 +786,7 @@ def gi_solve_factored(H, f, C, d, n_eq, x, lam, max_iter, tol, state, warm):
             else:
                 t2 = abs(viol) / zn
                 t = min(t1, t2)
-            for i in range(n):
-                x[i] -= sign * t * z[i]
-            for a in range(k):
-                u[a] -= sign * t * r[a]
+            _take_step(x, z, u, r, k, sign * t)
             u_p += sign * t
             if not dependent and t2 <= t1:
                 _add_to_factor(JT, R, k, dv, z)
@@ -789,11 +798,7 @@ def gi_solve_factored(H, f, C, d, n_eq, x, lam, max_iter, tol, state, warm):
                 break
             # partial step: drop the blocking row and retry cand
             _drop_from_factor(JT, R, k, drop)
-            is_active[active[drop]] = False
-            for a in range(drop, k - 1):
-                active[a] = active[a + 1]
-                u[a] = u[a + 1]
-            k -= 1
+            k = _drop_working_row(active, u, is_active, drop, k)
         if status != OPTIMAL:
             break
     size[0] = k
