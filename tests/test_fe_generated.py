@@ -10,6 +10,7 @@ import scipy.linalg as la
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
+from flexarm.pipeline.errors import ConfigError
 from flexarm.pipeline.fe.assembly import assemble
 from flexarm.pipeline.fe.check import check_structure, rigid_body_modes
 from flexarm.pipeline.fe.generated import skeleton
@@ -174,6 +175,34 @@ def _random_chain(draw_rows, convention, types):
 _LENGTH = st.one_of(st.just(0.0), st.floats(0.05, 0.8), st.floats(-0.5, -0.05))
 _ROWS = st.lists(st.tuples(st.sampled_from([0.0, 90.0, -90.0, 35.0]), _LENGTH.map(abs), _LENGTH,
                            st.floats(-90, 90)), min_size=2, max_size=5)
+
+
+def test_beam_mass_counts_each_links_mass_once():
+    """URDF arm with its inertials: ``beam_mass: auto`` makes the beams of every link with an
+    inertial massless, so the model's mass is Σ URDF link masses + the base link's beams (it
+    has no inertial); ``true`` adds every beam's ρAL on top, ``false`` none. Checked against
+    the Pinocchio model's masses and ρAL summed by hand over the elements."""
+    from flexarm.pipeline.fe.assembly import fe_model
+
+    robot = _urdf("ur5")
+    q = random_q(robot, np.random.default_rng(2))
+    urdf = sum(robot.pin_model.inertias[i].mass for i in range(1, robot.n + 1))
+
+    def total(mode):
+        s = _generated(robot, beam_mass=mode)
+        mats = fe_model(s).assemble(q)
+        L = np.linalg.norm(mats.nodes[s.elements[:, 1]] - mats.nodes[s.elements[:, 0]], axis=1)
+        return float(mats.node_masses.sum()), s, L
+
+    heavy, s, L = total(True)
+    link = np.array([int(s.member_names[m].split("_")[0][4:]) for m in s.element_member])
+    rho_al = s.rho * s.A * L
+    np.testing.assert_allclose(heavy, urdf + rho_al.sum(), rtol=1e-12)
+    np.testing.assert_allclose(total("auto")[0], urdf + rho_al[link == 0].sum(), rtol=1e-12)
+    np.testing.assert_allclose(total(False)[0], urdf, rtol=1e-12)
+    assert rho_al[link == 0].sum() > 0 and rho_al[link > 0].sum() > 0.1 * urdf
+    with pytest.raises(ConfigError, match="beam_mass: use auto, true or false"):
+        _generated(robot, beam_mass="maybe")
 
 
 def test_springs_in_series_without_mass_between_give_the_series_spring_mode():

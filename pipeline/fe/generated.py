@@ -32,6 +32,10 @@ Masses: the robot's own inertials (URDF; ``inertials: auto``) or ``link_masses``
 mass, centre ``com`` and ``inertia`` about it, in the link's frame) become rigid lumped masses on
 an offset from the link's nearest node with the full 3×3 tensor; ``motor_masses`` (kg per joint)
 sit at the joint points on link i−1; ``payload`` {mass, offset, inertia} in the tool frame.
+A link's mass is counted once: with ``beam_mass: auto`` the beams of a link that has its own
+inertial (a URDF inertial or a ``link_masses`` entry with mass > 0 — the whole link's mass) are
+massless (stiffness only), the beams of the other links carry their material's mass;
+``true``: every beam carries its mass (on top of any inertial), ``false``: no beam does.
 Extra ``nodes``, ``members`` and ``masses`` in the ``kind: robot`` format may name the
 generated nodes (e.g. the T3R3's rear extension).
 
@@ -50,6 +54,7 @@ Config (``configs/structure/generated.yaml``; every key optional)::
     link_masses: {link2: {mass: 10, com: [-0.5, 0, 0], inertia: [0.1, 1, 1]}}
     motor_masses: null                 # [m1, …, mn] kg
     payload: {mass: 5, offset: [0, 0, 0.05], inertia: [0.01, 0.01, 0.01]}
+    beam_mass: auto                    # auto | true | false (see below)
     reference_point: null              # null: per member, fixed in its link (see below)
     supports: {base: all}
     presets: {<robot name>: {…the same keys…}}
@@ -64,7 +69,7 @@ the base rotates the whole model.
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Any
 
 import numpy as np
@@ -81,8 +86,8 @@ from .structure import Structure, inertia_tensor
 GENERATED_KEYS = ("name", "kind", "materials", "sections", "links", "joint_stiffness",
                   "stated_joint_stiffness",
                   "joint_stiffness_other", "rigid_links", "inertials", "link_masses",
-                  "motor_masses", "payload", "reference_point", "supports", "refine", "nodes",
-                  "members", "masses", "tip", "presets")
+                  "motor_masses", "payload", "beam_mass", "reference_point", "supports",
+                  "refine", "nodes", "members", "masses", "tip", "presets")
 LINK_KEYS = ("section", "material", "n_elements", "element_length")
 _MERGE_TOL = 1e-9
 _PRIORITY = ("base", "tool")
@@ -90,7 +95,7 @@ _DEFAULT_LINK = {"section": "default", "material": "steel", "element_length": 0.
 _DEFAULTS = {"materials": {"steel": {"E": 2.0e11, "rho": 7800.0, "nu": 0.3}},
              "sections": {"default": {"shape": "hollow_circle", "outer": 0.1, "inner": 0.08}},
              "links": {"default": _DEFAULT_LINK}, "rigid_links": False, "inertials": "auto",
-             "supports": {"base": "all"}, "refine": 1}
+             "beam_mass": "auto", "supports": {"base": "all"}, "refine": 1}
 
 
 def effective_config(cfg: Mapping, robot_name: str) -> dict[str, Any]:
@@ -388,11 +393,14 @@ def generated_structure_from_config(cfg: Mapping, robot: RobotModel) -> Structur
         dirs, ks = _joint_directions(sk.axes[i], bool(sk.prismatic[i]), k_axis[i], k_other[i])
         slave, master = lines[i + 1][0][0], _resolve(sk.proximal[i], aliases)
         couplings.append(CouplingSpec(slave, master, i + 1, dirs, ks, f"joint{i + 1}"))
-    masses = _lumped_masses(robot, eff, lines, aliases, sk)
-    if rigid_links and not masses and not eff.get("masses"):
-        raise ConfigError(f"structure.rigid_links=true: robot {robot.name!r} has no masses "
-                          "(massless rigid links); give its inertials (URDF), "
-                          "structure.link_masses, motor_masses or a payload.")
+    inertials = _inertials(robot, eff)
+    massless_links = _massless_beam_links(eff, inertials, n)
+    masses = _lumped_masses(robot, eff, lines, aliases, sk, inertials)
+    if (rigid_links or len(massless_links) == n + 1) and not masses and not eff.get("masses"):
+        why = "rigid_links=true" if rigid_links else "beam_mass=false"
+        raise ConfigError(f"structure.{why}: robot {robot.name!r} has no masses (massless "
+                          "links); give its inertials (URDF), structure.link_masses, "
+                          "motor_masses or a payload.")
     extra_nodes = eff.get("nodes") or {}
     if not isinstance(extra_nodes, Mapping):
         raise ConfigError("structure.nodes: expected name: {link, point}.")
@@ -433,7 +441,25 @@ def generated_structure_from_config(cfg: Mapping, robot: RobotModel) -> Structur
     if not out["members"] and not any(c.stiffness.size for c in couplings):
         raise ConfigError("structure: rigid_links=true with rigid joints leaves nothing "
                           "flexible; give structure.joint_stiffness=[k1, …, kn] (N·m/rad, N/m).")
-    return robot_structure_from_config(out, robot, tuple(couplings))
+    structure = robot_structure_from_config(out, robot, tuple(couplings))
+    massless = {m["name"] for m in members if m["link"] in massless_links}
+    if not massless:
+        return structure
+    drop = np.array([structure.member_names[k] in massless for k in structure.element_member],
+                    dtype=bool)
+    return replace(structure, rho=np.where(drop, 0.0, structure.rho))
+
+
+def _massless_beam_links(eff: Mapping, inertials: Sequence[tuple], n: int) -> set[int]:
+    """Links 0…n whose generated beams carry no mass (``beam_mass``, see the module docs)."""
+    mode = eff.get("beam_mass", "auto")
+    if mode not in ("auto", True, False):
+        raise ConfigError(f"structure.beam_mass: use auto, true or false, got {mode!r}.")
+    if mode is True:
+        return set()
+    if mode is False:
+        return set(range(n + 1))
+    return {link for link, mass, _, _ in inertials if mass > 0.0}
 
 
 def _nearest(lines: Sequence[Sequence[tuple[str, np.ndarray]]], link: int,
@@ -443,10 +469,12 @@ def _nearest(lines: Sequence[Sequence[tuple[str, np.ndarray]]], link: int,
     return name, point - p
 
 
-def _lumped_masses(robot: RobotModel, eff: Mapping, lines, aliases, sk: Skeleton) -> list[dict]:
-    """Masses of the inertials, motors and payload as ``kind: robot`` mass entries."""
+def _lumped_masses(robot: RobotModel, eff: Mapping, lines, aliases, sk: Skeleton,
+                   inertials: Sequence[tuple]) -> list[dict]:
+    """Masses of the inertials (from :func:`_inertials`), motors and payload as ``kind: robot``
+    mass entries."""
     out = []
-    for link, mass, com, inertia in _inertials(robot, eff):
+    for link, mass, com, inertia in inertials:
         node, offset = _nearest(lines, link, com)
         out.append({"node": node, "mass": mass, "offset": offset.tolist(),
                     "inertia": inertia.tolist(), "link": link})
