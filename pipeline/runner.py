@@ -20,7 +20,6 @@ import importlib.metadata
 import json
 import logging
 import os
-import signal
 import time
 import traceback
 from collections.abc import Iterator, Mapping
@@ -35,6 +34,7 @@ import yaml
 from . import __version__
 from .context import RunContext
 from .errors import ConfigError, FlexarmError, StageError
+from .interrupts import Interrupted, check_interrupt, interruptible, requested
 from .plan import Plan, make_plan
 from .robot import kinematics
 from .stages import STAGES, store_robot
@@ -49,10 +49,6 @@ KEY_PACKAGES = ("numpy", "scipy", "numba", "pin", "hydra-core", "h5py", "mcap", 
 LOCK_NAME = ".flexarm.lock"
 #: exit codes of the ``flexarm`` command per status (2 = refused before anything ran)
 EXIT_CODES = {"complete": 0, "failed": 1, "partial": 3, "interrupted": 130}
-
-
-class Interrupted(BaseException):
-    """SIGINT or SIGTERM arrived while stages ran."""
 
 
 @dataclass(frozen=True)
@@ -179,23 +175,6 @@ def prepare_run_dir(run_dir: Path) -> None:
         log.warning("kept the earlier result of %s as result.%d.h5", run_dir, k)
 
 
-@contextmanager
-def _interruptible() -> Iterator[None]:
-    """Turn SIGTERM into :class:`Interrupted` (SIGINT's KeyboardInterrupt is caught too)."""
-    def handler(signum, frame):  # noqa: ARG001
-        raise Interrupted(signal.Signals(signum).name)
-
-    try:
-        previous = signal.signal(signal.SIGTERM, handler)
-    except ValueError:  # not the main thread (e.g. a joblib worker thread): leave as is
-        yield
-        return
-    try:
-        yield
-    finally:
-        signal.signal(signal.SIGTERM, previous)
-
-
 def _status(ctx: RunContext, skipped: dict[str, str]) -> str:
     return "partial" if ctx.failures or skipped else "complete"
 
@@ -246,9 +225,14 @@ def run_plan(plan: Plan, cfg: Mapping[str, Any], run_dir: Path) -> RunOutcome:
 
     log.info("robot %s (%d joints), task %s (%d samples), stages %s", plan.robot.name,
              plan.robot.n, plan.samples.name, len(plan.samples), list(plan.stages))
-    with run_lock(run_dir), _interruptible():
+    def stage_checkpoint(data: ResultData, status: str, error: str = "") -> Path:
+        path = checkpoint(data, status, error)
+        check_interrupt()
+        return path
+
+    with run_lock(run_dir), interruptible():
         try:
-            skipped = _execute(plan, ctx, data, checkpoint)
+            skipped = _execute(plan, ctx, data, stage_checkpoint)
             ctx.notes.update({f"skipped {k}": v for k, v in skipped.items()})
             status, error = _status(ctx, skipped), ""
         except (KeyboardInterrupt, Interrupted) as exc:
@@ -259,6 +243,8 @@ def run_plan(plan: Plan, cfg: Mapping[str, Any], run_dir: Path) -> RunOutcome:
             log.error(error)
         except StageError as exc:
             status, error = "failed", str(exc)
+            if requested() is not None:   # broken by an interrupt it swallowed
+                status, error = "interrupted", f"interrupted by {requested()} ({exc})"
             cause = exc.__cause__
             if cause is not None and not isinstance(cause, FlexarmError):
                 log.error("%s\n%s", error, "".join(traceback.format_exception(cause)))

@@ -149,3 +149,37 @@ def test_an_unwritable_run_dir_is_a_one_line_error(tmp_path):
                           "robot=puma560", "task=stepped_shaft", "stages=[task]"],
                          cwd=tmp_path, capture_output=True, text=True, timeout=300)
     assert res.returncode != 0 and "Traceback" not in res.stderr, res.stderr
+
+
+def test_an_interrupt_during_numba_compilation_waits_for_its_end(capsys):
+    """SIGINT / SIGTERM while numba compiles (an exception inside its code generator leaves
+    half-built libraries: the next call fails or hangs) is held back to the end of the outermost
+    compilation, then raised; a second signal raises at once; a signal that some code swallowed
+    is raised by check_interrupt() (long loops, and the runner after every stage)."""
+    from numba.core import event
+
+    from flexarm.pipeline.interrupts import Interrupted, check_interrupt, interruptible
+
+    with interruptible():
+        with pytest.raises(KeyboardInterrupt):
+            with event.trigger_event("numba:compile", data={}):
+                with event.trigger_event("numba:compile", data={}):   # a nested compilation
+                    signal.raise_signal(signal.SIGINT)
+                    held = True                    # still running: the signal is held back
+                assert held
+        assert "stopping once numba has finished compiling" in capsys.readouterr().err
+    with interruptible():
+        with pytest.raises(Interrupted):
+            with event.trigger_event("numba:compile", data={}):
+                signal.raise_signal(signal.SIGTERM)
+                signal.raise_signal(signal.SIGTERM)   # again: stop now
+                pytest.fail("the second signal did not raise")
+    with interruptible():
+        try:
+            signal.raise_signal(signal.SIGTERM)
+        except Interrupted:
+            pass                                       # swallowed, as a finalizer would
+        with pytest.raises(Interrupted):
+            check_interrupt()                          # what long loops and the runner call
+    check_interrupt()                                  # outside a run: nothing
+    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler   # handlers restored

@@ -21,6 +21,7 @@ import numpy as np
 import scipy.sparse as sp
 
 from ..errors import ConfigError
+from ..interrupts import check_interrupt
 from ..protocols import Factorization, LinearSolver, refactorize
 
 Matrices = tuple  # (M, K), dense or sparse
@@ -144,6 +145,7 @@ def newmark(system: Matrices | Callable[[int], Matrices], loads: np.ndarray | Ca
     store(0, M, K)
     stepper = _Stepper(linsolver)
     for k in range(1, n_steps):
+        check_interrupt()  # a run's signal that some code swallowed (see pipeline.interrupts)
         M, K = mats(k)
         f_new = np.asarray(force(k), float)
         A1 = combine(c0 + d0 * ca, M, 1.0 + d0 * cb, K)

@@ -20,6 +20,7 @@ from typing import Any
 import numpy as np
 
 from ..errors import ConfigError
+from ..interrupts import check_interrupt
 from ..protocols import LinearSolver
 from .assembly import FEMatrices, fe_model
 from .loads import nodal_loads
@@ -136,6 +137,7 @@ def modal_stage(robot: Any, structure: Structure, q_list: np.ndarray | None, n_m
     t0 = time.perf_counter()
     dense = method != "sparse" and model.n_dof <= DENSE_LIMIT and not node_modes
     for c, q in enumerate(configs):
+        check_interrupt()
         mats = model.assemble(q, dense=dense)
         f, phi = natural_frequencies(mats.K, mats.M, k, method)
         m = f.size                       # < k: massless motions (no natural frequency) left out
