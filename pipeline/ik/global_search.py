@@ -126,7 +126,9 @@ def wrap_into_limits(q, lower, upper, period, ref):
             if k_lo <= k_hi:
                 v += p * min(k_hi, max(k_lo, np.round((ref[j] - v) / p)))
         if v < lower[j] or v > upper[j]:
-            inside = False
+            # outside by more than the round-off of the shift: no whole turn fits
+            inside = inside and (lower[j] - v <= 1e-12 * (1.0 + abs(v)) and
+                                 v - upper[j] <= 1e-12 * (1.0 + abs(v)))
             v = min(upper[j], max(lower[j], v))
         out[j] = v
     return out, inside
