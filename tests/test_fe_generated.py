@@ -177,32 +177,62 @@ _ROWS = st.lists(st.tuples(st.sampled_from([0.0, 90.0, -90.0, 35.0]), _LENGTH.ma
                            st.floats(-90, 90)), min_size=2, max_size=5)
 
 
-def test_beam_mass_counts_each_links_mass_once():
-    """URDF arm with its inertials: ``beam_mass: auto`` makes the beams of every link with an
-    inertial massless, so the model's mass is Σ URDF link masses + the base link's beams (it
-    has no inertial); ``true`` adds every beam's ρAL on top, ``false`` none. Checked against
-    the Pinocchio model's masses and ρAL summed by hand over the elements."""
+def _rigid_body_inertia(s, q):
+    """6×6 spatial inertia about the world origin ([t; ω] ordering) of the free structure ``s``
+    from its FE mass matrix: R̃ᵀ M R̃ with the rigid motion [t + ω × p; ω] on every independent
+    node DOF and zero joint coordinates."""
     from flexarm.pipeline.fe.assembly import fe_model
+
+    model = fe_model(s)
+    mats = model.assemble(q)
+    R = np.zeros((mats.n_dof, 6))
+    for i, full in enumerate(model.free_dofs):
+        node, k = divmod(int(full), 6)
+        p = mats.nodes[node]
+        basis = np.zeros((6, 6))
+        basis[:3, :3] = basis[3:, 3:] = np.eye(3)
+        basis[:3, 3:] = -np.array([[0, -p[2], p[1]], [p[2], 0, -p[0]], [-p[1], p[0], 0]])
+        R[i] = basis[k]
+    return R.T @ mats.M @ R
+
+
+def test_beam_mass_split_keeps_each_links_inertia():
+    """URDF arm with its inertials. ``beam_mass: split`` (default) shares each link's inertial
+    with its beams, so the arm's whole rigid-body inertia is Pinocchio's Σ oMᵢ·Yᵢ plus the base
+    link's beams (no inertial there); ``added`` puts every beam's mass on top. The oracles:
+    Pinocchio's inertias and the FE mass matrix of the beams alone (a free structure under
+    rigid motions), not the split's own rod formulas. The split model also integrates (its M is
+    positive definite; massless beams would make M singular)."""
+    from dataclasses import replace
+
+    from tests.fe_support import SciPySolver
+
+    from flexarm.pipeline.fe.stages import transient_stage
 
     robot = _urdf("ur5")
     q = random_q(robot, np.random.default_rng(2))
-    urdf = sum(robot.pin_model.inertias[i].mass for i in range(1, robot.n + 1))
-
-    def total(mode):
-        s = _generated(robot, beam_mass=mode)
-        mats = fe_model(s).assemble(q)
-        L = np.linalg.norm(mats.nodes[s.elements[:, 1]] - mats.nodes[s.elements[:, 0]], axis=1)
-        return float(mats.node_masses.sum()), s, L
-
-    heavy, s, L = total(True)
-    link = np.array([int(s.member_names[m].split("_")[0][4:]) for m in s.element_member])
-    rho_al = s.rho * s.A * L
-    np.testing.assert_allclose(heavy, urdf + rho_al.sum(), rtol=1e-12)
-    np.testing.assert_allclose(total("auto")[0], urdf + rho_al[link == 0].sum(), rtol=1e-12)
-    np.testing.assert_allclose(total(False)[0], urdf, rtol=1e-12)
-    assert rho_al[link == 0].sum() > 0 and rho_al[link > 0].sum() > 0.1 * urdf
-    with pytest.raises(ConfigError, match="beam_mass: use auto, true or false"):
-        _generated(robot, beam_mass="maybe")
+    free = {"supports": {"tool": []}}
+    model, data = robot.pin_model, robot.pin_model.createData()
+    pin.forwardKinematics(model, data, q)
+    Y = sum((data.oMi[i].act(model.inertias[i]) for i in range(2, robot.n + 1)),
+            data.oMi[1].act(model.inertias[1]))
+    urdf = Y.matrix()
+    beams = _generated(robot, inertials="none", beam_mass="added", **free)
+    link = np.array([int(beams.member_names[m].split("_")[0][4:]) for m in beams.element_member])
+    base_beams = replace(beams, rho=np.where(link == 0, beams.rho, 0.0))
+    scale = np.abs(urdf).max()
+    np.testing.assert_allclose(_rigid_body_inertia(_generated(robot, **free), q),
+                               urdf + _rigid_body_inertia(base_beams, q), atol=1e-10 * scale)
+    np.testing.assert_allclose(_rigid_body_inertia(_generated(robot, beam_mass="added", **free), q),
+                               urdf + _rigid_body_inertia(beams, q), atol=1e-10 * scale)
+    assert _rigid_body_inertia(beams, q)[0, 0] - _rigid_body_inertia(base_beams, q)[0, 0] > 3.0
+    s = _generated(robot, joint_stiffness="stated")
+    Q = np.repeat(q[None], 3, axis=0)
+    res = transient_stage(robot, s, np.arange(3) * 0.01, Q, 0 * Q, 0 * Q, SciPySolver(),
+                          initial="static")
+    assert np.all(np.isfinite(res.tip_displacement))
+    with pytest.raises(ConfigError, match="beam_mass: use split or added"):
+        _generated(robot, beam_mass="auto")
 
 
 def test_springs_in_series_without_mass_between_give_the_series_spring_mode():

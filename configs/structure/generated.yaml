@@ -19,8 +19,8 @@ inertials: null              # auto (URDF / robot inertials) | none
 link_masses: null            # DH robots: {link<i>: {mass, com, inertia}} in link i's frame
 motor_masses: null           # [m1, …, mn] kg at the joint points
 payload: null                # {mass, offset, inertia} in the tool frame
-beam_mass: null              # null = auto: a link with its own inertial (URDF, link_masses) has
-                             # massless beams (its mass counted once); true | false
+beam_mass: null              # null = split: a link with its own inertial (URDF, link_masses)
+                             # shares it with its beams (its mass counted once) | added
 reference_point: null        # null = section axes fixed in each link
 supports: null               # null = {base: all}
 refine: null

@@ -32,10 +32,11 @@ Masses: the robot's own inertials (URDF; ``inertials: auto``) or ``link_masses``
 mass, centre ``com`` and ``inertia`` about it, in the link's frame) become rigid lumped masses on
 an offset from the link's nearest node with the full 3×3 tensor; ``motor_masses`` (kg per joint)
 sit at the joint points on link i−1; ``payload`` {mass, offset, inertia} in the tool frame.
-A link's mass is counted once: with ``beam_mass: auto`` the beams of a link that has its own
-inertial (a URDF inertial or a ``link_masses`` entry with mass > 0 — the whole link's mass) are
-massless (stiffness only), the beams of the other links carry their material's mass;
-``true``: every beam carries its mass (on top of any inertial), ``false``: no beam does.
+A link's mass is counted once: with ``beam_mass: split`` (the default) a link that has its own
+inertial (a URDF inertial or a ``link_masses`` entry with mass > 0 — the whole link's mass)
+shares it between its beams and a lumped rest with the link's exact mass, centre and inertia
+(:mod:`pipeline.fe.link_inertia`); the beams of the other links carry their material's mass.
+``beam_mass: added``: every beam's mass comes on top of the inertials.
 Extra ``nodes``, ``members`` and ``masses`` in the ``kind: robot`` format may name the
 generated nodes (e.g. the T3R3's rear extension).
 
@@ -54,7 +55,7 @@ Config (``configs/structure/generated.yaml``; every key optional)::
     link_masses: {link2: {mass: 10, com: [-0.5, 0, 0], inertia: [0.1, 1, 1]}}
     motor_masses: null                 # [m1, …, mn] kg
     payload: {mass: 5, offset: [0, 0, 0.05], inertia: [0.01, 0.01, 0.01]}
-    beam_mass: auto                    # auto | true | false (see below)
+    beam_mass: split                   # split | added (see below)
     reference_point: null              # null: per member, fixed in its link (see below)
     supports: {base: all}
     presets: {<robot name>: {…the same keys…}}
@@ -68,6 +69,7 @@ the base rotates the whole model.
 
 from __future__ import annotations
 
+import logging
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field, replace
 from typing import Any
@@ -79,6 +81,7 @@ from ..robot import kinematics as kin
 from ..robot.model import RobotModel
 from ..validate import as_float_array, as_positive
 from .coupling import CouplingSpec
+from .link_inertia import about_origin, beam_inertias, split_inertial
 from .robot_structure import robot_structure_from_config
 from .schema import check_keys
 from .structure import Structure, inertia_tensor
@@ -89,13 +92,14 @@ GENERATED_KEYS = ("name", "kind", "materials", "sections", "links", "joint_stiff
                   "motor_masses", "payload", "beam_mass", "reference_point", "supports",
                   "refine", "nodes", "members", "masses", "tip", "presets")
 LINK_KEYS = ("section", "material", "n_elements", "element_length")
+log = logging.getLogger("flexarm")
 _MERGE_TOL = 1e-9
 _PRIORITY = ("base", "tool")
 _DEFAULT_LINK = {"section": "default", "material": "steel", "element_length": 0.25}
 _DEFAULTS = {"materials": {"steel": {"E": 2.0e11, "rho": 7800.0, "nu": 0.3}},
              "sections": {"default": {"shape": "hollow_circle", "outer": 0.1, "inner": 0.08}},
              "links": {"default": _DEFAULT_LINK}, "rigid_links": False, "inertials": "auto",
-             "beam_mass": "auto", "supports": {"base": "all"}, "refine": 1}
+             "beam_mass": "split", "supports": {"base": "all"}, "refine": 1}
 
 
 def effective_config(cfg: Mapping, robot_name: str) -> dict[str, Any]:
@@ -394,13 +398,14 @@ def generated_structure_from_config(cfg: Mapping, robot: RobotModel) -> Structur
         slave, master = lines[i + 1][0][0], _resolve(sk.proximal[i], aliases)
         couplings.append(CouplingSpec(slave, master, i + 1, dirs, ks, f"joint{i + 1}"))
     inertials = _inertials(robot, eff)
-    massless_links = _massless_beam_links(eff, inertials, n)
+    beam_mass = eff.get("beam_mass", "split")
+    if beam_mass not in ("split", "added"):
+        raise ConfigError(f"structure.beam_mass: use split or added, got {beam_mass!r}.")
     masses = _lumped_masses(robot, eff, lines, aliases, sk, inertials)
-    if (rigid_links or len(massless_links) == n + 1) and not masses and not eff.get("masses"):
-        why = "rigid_links=true" if rigid_links else "beam_mass=false"
-        raise ConfigError(f"structure.{why}: robot {robot.name!r} has no masses (massless "
-                          "links); give its inertials (URDF), structure.link_masses, "
-                          "motor_masses or a payload.")
+    if rigid_links and not masses and not eff.get("masses"):
+        raise ConfigError(f"structure.rigid_links=true: robot {robot.name!r} has no masses "
+                          "(massless rigid links); give its inertials (URDF), "
+                          "structure.link_masses, motor_masses or a payload.")
     extra_nodes = eff.get("nodes") or {}
     if not isinstance(extra_nodes, Mapping):
         raise ConfigError("structure.nodes: expected name: {link, point}.")
@@ -424,16 +429,17 @@ def generated_structure_from_config(cfg: Mapping, robot: RobotModel) -> Structur
         if not isinstance(m, Mapping):
             raise ConfigError(f"structure.members[{k}]: expected a mapping, got {m!r}.")
         extra_members.append({**m, **{e: ref(m[e]) for e in ("from", "to") if e in m}})
+    extra_masses = []
     for k, m in enumerate(eff.get("masses") or []):
         if not isinstance(m, Mapping):
             raise ConfigError(f"structure.masses[{k}]: expected a mapping, got {m!r}.")
-        masses.append({**m, "node": ref(m.get("node"))})
+        extra_masses.append({**m, "node": ref(m.get("node"))})
     supports = eff.get("supports") or {}
     if not isinstance(supports, Mapping):
         raise ConfigError("structure.supports: expected node: all | pinned | [dofs].")
     out = {"name": str(eff.get("name") or f"generated_{robot.name}"), "kind": "robot",
            "materials": eff.get("materials"), "sections": eff.get("sections"), "nodes": nodes,
-           "members": members + extra_members, "masses": masses,
+           "members": members + extra_members, "masses": masses + extra_masses,
            "supports": {ref(k): v for k, v in supports.items()},
            "tip": ref(eff.get("tip") or "tool"), "refine": eff.get("refine", 1)}
     if P_world is not None:
@@ -442,24 +448,36 @@ def generated_structure_from_config(cfg: Mapping, robot: RobotModel) -> Structur
         raise ConfigError("structure: rigid_links=true with rigid joints leaves nothing "
                           "flexible; give structure.joint_stiffness=[k1, …, kn] (N·m/rad, N/m).")
     structure = robot_structure_from_config(out, robot, tuple(couplings))
-    massless = {m["name"] for m in members if m["link"] in massless_links}
-    if not massless:
+    if beam_mass == "added" or rigid_links or not inertials:
         return structure
-    drop = np.array([structure.member_names[k] in massless for k in structure.element_member],
-                    dtype=bool)
-    return replace(structure, rho=np.where(drop, 0.0, structure.rho))
-
-
-def _massless_beam_links(eff: Mapping, inertials: Sequence[tuple], n: int) -> set[int]:
-    """Links 0…n whose generated beams carry no mass (``beam_mass``, see the module docs)."""
-    mode = eff.get("beam_mass", "auto")
-    if mode not in ("auto", True, False):
-        raise ConfigError(f"structure.beam_mass: use auto, true or false, got {mode!r}.")
-    if mode is True:
-        return set()
-    if mode is False:
-        return set(range(n + 1))
-    return {link for link, mass, _, _ in inertials if mass > 0.0}
+    # the inertials' links share their mass with their beams (pipeline.fe.link_inertia)
+    link_of = {m["name"]: m["link"] for m in members}
+    element_links = np.array([link_of.get(structure.member_names[k], -1)
+                              for k in structure.element_member], dtype=int)
+    beams = beam_inertias(structure, element_links)
+    materials = dict(eff.get("materials") or {})
+    shared, scales = [], {}
+    for link, mass, com, inertia in inertials:
+        if link not in beams or mass <= 0.0:
+            shared.append((link, mass, com, inertia))
+            continue
+        part = split_inertial(about_origin(mass, com, inertia), beams[link])
+        if part.clipped > 1e-9 * max(1.0, float(np.abs(inertia).max())):
+            log.warning("structure: link%d's beams hold more rotational inertia than its "
+                        "inertial states; the lumped rest's inertia is clipped by %.3g kg·m²",
+                        link, part.clipped)
+        shared.append((link, part.mass, part.centre, part.inertia))
+        scales[link] = part.scale
+    for m in members:
+        scale = scales.get(m["link"], 1.0)
+        if scale < 1.0:
+            name = f"{m['material']}@link{m['link']}"
+            base = materials[m["material"]]
+            materials[name] = {**base, "rho": float(base["rho"]) * scale}
+            m["material"] = name
+    out["materials"] = materials
+    out["masses"] = _lumped_masses(robot, eff, lines, aliases, sk, shared) + extra_masses
+    return robot_structure_from_config(out, robot, tuple(couplings))
 
 
 def _nearest(lines: Sequence[Sequence[tuple[str, np.ndarray]]], link: int,
