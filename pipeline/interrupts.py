@@ -63,7 +63,8 @@ def _handler(signum, frame) -> None:  # noqa: ARG001
 @contextmanager
 def interruptible() -> Iterator[None]:
     """Install the handlers of SIGINT and SIGTERM for the block (main thread only; elsewhere
-    the block runs unchanged) and restore the previous ones after it."""
+    the block runs unchanged; a signal ignored on entry stays ignored) and restore the previous
+    ones after it."""
     from numba.core import event
 
     class _Compiling(event.Listener):
@@ -76,8 +77,11 @@ def interruptible() -> Iterator[None]:
                 name, _state.pending = _state.pending, None
                 raise _error(name)
 
+    # an ignored SIGINT (inherited by a background job of a script) stays ignored
+    wanted = [sig for sig in (signal.SIGINT, signal.SIGTERM)
+              if signal.getsignal(sig) is not signal.SIG_IGN]
     try:
-        previous = {sig: signal.signal(sig, _handler) for sig in (signal.SIGINT, signal.SIGTERM)}
+        previous = {sig: signal.signal(sig, _handler) for sig in wanted}
     except ValueError:  # not the main thread (e.g. a joblib worker thread): leave as is
         yield
         return

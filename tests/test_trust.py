@@ -50,8 +50,10 @@ def _start_slow_transient(tmp_path: Path) -> subprocess.Popen:
     """A plate run whose transient stage takes many seconds (tiny Newmark step)."""
     args = [str(BIN / "flexarm"), f"hydra.run.dir={tmp_path / 'run'}", "progress=false",
             "robot=t3r3", "task=plate", "transient.dt=2e-5"]
+    # SIGINT at its default (a test run in a script's background job inherits it ignored)
     return subprocess.Popen(args, cwd=tmp_path, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                            text=True)
+                            text=True,
+                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
 
 
 def _wait_for_checkpoint(path: Path, stage: str, proc: subprocess.Popen, timeout: float = 240):
@@ -156,10 +158,19 @@ def test_an_interrupt_during_numba_compilation_waits_for_its_end(capsys):
     half-built libraries: the next call fails or hangs) is held back to the end of the outermost
     compilation, then raised; a second signal raises at once; a signal that some code swallowed
     is raised by check_interrupt() (long loops, and the runner after every stage)."""
+    inherited = signal.signal(signal.SIGINT, signal.default_int_handler)   # maybe ignored
+    try:
+        _interrupts_during_compilation(capsys)
+    finally:
+        signal.signal(signal.SIGINT, inherited)
+
+
+def _interrupts_during_compilation(capsys):
     from numba.core import event
 
     from flexarm.pipeline.interrupts import Interrupted, check_interrupt, interruptible
 
+    before = signal.getsignal(signal.SIGINT), signal.getsignal(signal.SIGTERM)
     with interruptible():
         with pytest.raises(KeyboardInterrupt):
             with event.trigger_event("numba:compile", data={}):
@@ -182,4 +193,4 @@ def test_an_interrupt_during_numba_compilation_waits_for_its_end(capsys):
         with pytest.raises(Interrupted):
             check_interrupt()                          # what long loops and the runner call
     check_interrupt()                                  # outside a run: nothing
-    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler   # handlers restored
+    assert (signal.getsignal(signal.SIGINT), signal.getsignal(signal.SIGTERM)) == before
