@@ -71,6 +71,26 @@ def test_cold_start_full_pose_succeeds(name):
     assert not failures, failures
 
 
+def test_a_target_with_a_joint_at_its_limit_is_solved_from_a_clipped_lm_solution():
+    """Panda target whose configuration has the elbow (joint 4) 1e-4 rad from its limit (found
+    by a 3000-target cold-start run): every LM phase ends just beyond that limit; before, all
+    101 starts were dropped and the best residual was 3.8e-7. An LM solution at most 0.05 rad
+    outside is now clipped and finished by SLA, which moves along the self-motion inside."""
+    robot = load_arm("panda")
+    q_true = np.array([-2.256193809924803, -1.7462974729408016, 2.490519682504734,
+                       -3.071749232838985, 1.3176920364873044, 0.16944648378916827,
+                       1.4277089932491003])
+    start = np.array([1.4539907093113267, 0.434189368900626, -0.2976174224394881,
+                      -1.295516959647569, -2.6127856453071896, 1.8634626127108223,
+                      2.693198922175942])
+    data, pdata = ik_data(robot), kinematics.make_data(robot)
+    assert q_true[3] - robot.lower[3] < 2e-4
+    T = kinematics.tool_pose(robot, pdata, q_true)
+    res = _configured("sla").solve(robot, PoseTarget(T[:3, 3], T[:3, :3]), start, data=data)
+    ep, er = _pose_error(robot, pdata, res.q, T)
+    assert res.success and ep < 1e-10 and er < 1e-10 and robot.within_limits(res.q)
+
+
 def test_local_solve_alone_often_fails_from_cold_starts():
     """The restarts are what makes the difference (the test above could not fail otherwise)."""
     robot = load_arm("ur5")
@@ -165,8 +185,8 @@ def test_wrap_into_limits_keeps_the_pose(q, ref):
     robot = load_arm("ur5")
     data = kinematics.make_data(robot)
     q, ref = np.array(q), np.array(ref)
-    w, inside = wrap_into_limits(q, robot.lower, robot.upper, ik_data(robot).period, ref)
-    assert inside and robot.within_limits(w)  # UR5 ranges are ≥ 2π: always possible
+    w, excess = wrap_into_limits(q, robot.lower, robot.upper, ik_data(robot).period, ref)
+    assert excess == 0.0 and robot.within_limits(w)  # UR5 ranges are ≥ 2π: always possible
     np.testing.assert_allclose(kinematics.tool_pose(robot, data, w),
                                kinematics.tool_pose(robot, data, q), atol=1e-9)
     for shift in (-2 * np.pi, 2 * np.pi):  # no other fitting shift is nearer the reference

@@ -14,7 +14,8 @@ So the first phase from far starts is LM (damped Gauss–Newton on ½‖F‖², 
 λ = w·½‖F‖²) *without* the limits, its result shifted by multiples of 2π into them
 (:func:`wrap_into_limits`); SLA takes over near the solution for the exact, limit- and
 constraint-respecting finish. A result that no shift brings inside (tight limits, e.g. the
-Panda) goes to the next start.
+Panda) is clipped and finished by SLA when it is at most ``clip_tol`` outside, else it goes to
+the next start.
 
 :func:`global_loop` (written once, bound per evaluator with :func:`pipeline.ik.sla_core.bind`)
 tries the starts in order and stops at the first converged one:
@@ -44,7 +45,7 @@ from .sla_core import (CONVERGED, MAX_ITERS, MAX_PERTURB, STALLED, fold_escape,
 
 # indices of the global-search options vector
 (FAR, SWITCH, LM_ITERS, SHIFT_SEED, FINISH_PERTURB, FINISH_ITERS, MOVE_FROM_START, DAMPING,
- PROGRESS_ITERS, DAMPING_MIN, CLIPPED_FINISH, LM_AFTER_LOCAL) = range(12)
+ PROGRESS_ITERS, DAMPING_MIN, CLIP_TOL, LM_AFTER_LOCAL) = range(12)
 
 _PRIMES = np.array([2, 3, 5, 7, 11, 13, 17, 19, 23, 29, 31, 37, 41, 43, 47, 53, 59, 61, 67, 71,
                     73, 79, 83, 89, 97, 101, 103, 107, 109, 113], dtype=np.int64)
@@ -54,7 +55,7 @@ def global_options(far: float = 1e-2, switch: float = 1e-3, lm_iters: int = 40,
                    seed: int = 0, finish_perturb: int = 1, finish_iters: int = 200,
                    move_from_start: bool = False, damping: float = 1.0,
                    progress_iters: int = 10, damping_min: float = 1e-3,
-                   clipped_finish: bool = False, lm_after_local: bool = False) -> np.ndarray:
+                   clip_tol: float = 0.05, lm_after_local: bool = False) -> np.ndarray:
     """The options vector of :func:`global_loop`.
 
     Args:
@@ -69,15 +70,17 @@ def global_options(far: float = 1e-2, switch: float = 1e-3, lm_iters: int = 40,
         damping, damping_min: initial and smallest weight w of the LM damping λ = w·½‖F‖².
         progress_iters: an LM phase whose residual has not halved in this many steps is
             abandoned (a local minimum or a long valley: the next start is cheaper).
-        clipped_finish: when the LM solution lies outside the limits even after wrapping,
-            still let SLA finish from its clipped copy (else go to the next start).
+        clip_tol: an LM solution that lies outside the limits even after wrapping, but by at
+            most this much (rad / m), is clipped into them and finished by SLA (a redundant
+            arm moves along its self-motion to a solution inside); farther out, the next
+            start follows.
         lm_after_local: when the local solve from a near caller's start fails, run the LM
             phase from that same start before the restarts (tracking samples after the first:
             the start is the previous solution, one task step away).
     """
     return np.array([far, switch, lm_iters, seed, finish_perturb, finish_iters,
                      float(move_from_start), damping, progress_iters, damping_min,
-                     float(clipped_finish), float(lm_after_local)], dtype=float)
+                     float(clip_tol), float(lm_after_local)], dtype=float)
 
 
 @njit(cache=True)
@@ -114,9 +117,10 @@ def wrap_into_limits(q, lower, upper, period, ref):
     [lower, upper] (the same pose), choosing among the shifts that fit the one nearest ``ref``
     (n,) (the previous configuration: no needless full turn between tracking samples); a joint
     no shift brings inside is clipped into its limits.
-    Returns (q (n,), whether no joint had to be clipped)."""
+    Returns (q (n,), the largest distance a joint was clipped by, rad / m: 0 when every joint
+    fits, round-off of the shift aside)."""
     out = q.copy()
-    inside = True
+    excess = 0.0
     for j in range(q.shape[0]):
         v = q[j]
         p = period[j]
@@ -126,12 +130,12 @@ def wrap_into_limits(q, lower, upper, period, ref):
             if k_lo <= k_hi:
                 v += p * min(k_hi, max(k_lo, np.round((ref[j] - v) / p)))
         if v < lower[j] or v > upper[j]:
-            # outside by more than the round-off of the shift: no whole turn fits
-            inside = inside and (lower[j] - v <= 1e-12 * (1.0 + abs(v)) and
-                                 v - upper[j] <= 1e-12 * (1.0 + abs(v)))
+            gap = max(lower[j] - v, v - upper[j])
+            if gap > 1e-12 * (1.0 + abs(v)):   # more than the round-off of the shift
+                excess = max(excess, gap)
             v = min(upper[j], max(lower[j], v))
         out[j] = v
-    return out, inside
+    return out, excess
 
 
 FOLD_SIZES = np.array([0.4, 0.8])  # rad (m): moves off a fold along J's worst direction
@@ -247,8 +251,8 @@ def global_loop(params, q_start, q_prev, lower, upper, period, active, weights, 
                                       gopts[DAMPING], int(gopts[PROGRESS_ITERS]),
                                       gopts[DAMPING_MIN])
             total += its
-            q0, inside = wrap_into_limits(q0, lower, upper, period, q_prev)
-            if theta >= switch or (not inside and gopts[CLIPPED_FINISH] == 0.0):
+            q0, excess = wrap_into_limits(q0, lower, upper, period, q_prev)
+            if theta >= switch or excess > gopts[CLIP_TOL]:
                 if theta < best_merit:
                     F, _, C, _, ceq = evaluate(params, q0)
                     best_q, best_status, best_theta = q0, STALLED, theta
