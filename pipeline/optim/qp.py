@@ -183,7 +183,7 @@ def refine_kkt(H, Hinv, f, C, d, active, k, x, u, HiN, S, no_tol, steps):
             u[a] += r2[a]
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _dual_step_limit(active, k, n_eq, r, u, sign):
     """(t₁, position): the longest dual step ``sign``·t along −r before a working inequality's
     multiplier u (k,) reaches zero, and that row's working-set position (−1: none blocks)."""
@@ -199,7 +199,7 @@ def _dual_step_limit(active, k, n_eq, r, u, sign):
     return t1, drop
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _take_step(x, z, u, r, k, step):
     """The primal–dual step of the core: x −= step·z, u[:k] −= step·r[:k]."""
     for i in range(x.shape[0]):
@@ -208,7 +208,7 @@ def _take_step(x, z, u, r, k, step):
         u[a] -= step * r[a]
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _drop_working_row(active, u, is_active, drop, k):
     """Remove working-set position ``drop`` (row and multiplier); returns the new size."""
     is_active[active[drop]] = False
