@@ -91,6 +91,26 @@ def test_a_target_with_a_joint_at_its_limit_is_solved_from_a_clipped_lm_solution
     assert res.success and ep < 1e-10 and er < 1e-10 and robot.within_limits(res.q)
 
 
+def test_lm_solutions_beyond_the_limits_are_repaired_along_the_self_motion():
+    """A Panda target (found by a 500-target cold-start run) whose LM phases all end outside
+    the limits — 66 of 100 by more than 0.05 rad — and whose clipped copies SLA cannot finish:
+    101 starts failed with residual 3.6e-7. limit_repair slides such a solution (at most 0.3 rad
+    outside, from the 8th start on) along the task's null space into the limits."""
+    robot = load_arm("panda")
+    q_true = np.array([0.18275488066750079, -1.4361047477261961, 2.09943538097532,
+                       -2.863907892770946, -2.001941531466999, 3.541832890194195,
+                       0.35639556492544955])
+    start = np.array([1.0140399941090883, 1.1316917474373898, 0.9535427784409962,
+                      -1.7389981931606289, 0.24916442722878251, 1.4847839021444547,
+                      0.4472876365345759])
+    data, pdata = ik_data(robot), kinematics.make_data(robot)
+    T = kinematics.tool_pose(robot, pdata, q_true)
+    solver = _configured("sla")
+    res = solver.solve(robot, PoseTarget(T[:3, 3], T[:3, :3]), start, data=data)
+    ep, er = _pose_error(robot, pdata, res.q, T)
+    assert res.success and ep < 1e-10 and er < 1e-10 and robot.within_limits(res.q)
+
+
 def test_local_solve_alone_often_fails_from_cold_starts():
     """The restarts are what makes the difference (the test above could not fail otherwise)."""
     robot = load_arm("ur5")

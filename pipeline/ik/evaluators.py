@@ -31,7 +31,7 @@ from ..robot.model import RobotModel
 from .chain import chain_frames, chain_point_jacobian
 from .constraints import (LINEAR, ConstraintSet, PackedConstraints, evaluate_python,
                           geometric_value)
-from .global_search import global_loop, lm_phase
+from .global_search import global_loop, limit_repair, lm_phase
 from .sla_core import bind, bind_loop
 from .so3 import task_residual
 
@@ -141,8 +141,9 @@ def _bind_global(evaluator, sla_solve, suffix: str, compile_: bool):
     """(lm_phase, global_loop) of :mod:`pipeline.ik.global_search` bound to ``evaluator``."""
     wrap = njit(cache=True) if compile_ else (lambda f: f)
     lm = wrap(bind(lm_phase, f"lm_phase_{suffix}", evaluate=evaluator))
+    repair = wrap(bind(limit_repair, f"limit_repair_{suffix}", evaluate=evaluator))
     glob = wrap(bind(global_loop, f"global_solve_{suffix}", evaluate=evaluator,
-                     sla_solve=sla_solve, lm_phase=lm))
+                     sla_solve=sla_solve, lm_phase=lm, limit_repair=repair))
     return lm, glob
 
 

@@ -45,7 +45,8 @@ from .sla_core import (CONVERGED, MAX_ITERS, MAX_PERTURB, STALLED, fold_escape,
 
 # indices of the global-search options vector
 (FAR, SWITCH, LM_ITERS, SHIFT_SEED, FINISH_PERTURB, FINISH_ITERS, MOVE_FROM_START, DAMPING,
- PROGRESS_ITERS, DAMPING_MIN, CLIP_TOL, LM_AFTER_LOCAL) = range(12)
+ PROGRESS_ITERS, DAMPING_MIN, CLIP_TOL, LM_AFTER_LOCAL, REPAIR_ITERS, REPAIR_MAX,
+ REPAIR_FROM) = range(15)
 
 _PRIMES = np.array([2, 3, 5, 7, 11, 13, 17, 19, 23, 29, 31, 37, 41, 43, 47, 53, 59, 61, 67, 71,
                     73, 79, 83, 89, 97, 101, 103, 107, 109, 113], dtype=np.int64)
@@ -55,7 +56,9 @@ def global_options(far: float = 1e-2, switch: float = 1e-3, lm_iters: int = 40,
                    seed: int = 0, finish_perturb: int = 1, finish_iters: int = 200,
                    move_from_start: bool = False, damping: float = 1.0,
                    progress_iters: int = 10, damping_min: float = 1e-3,
-                   clip_tol: float = 0.05, lm_after_local: bool = False) -> np.ndarray:
+                   clip_tol: float = 0.05, lm_after_local: bool = False,
+                   repair_iters: int = 30, repair_max: float = 0.3,
+                   repair_from: int = 8) -> np.ndarray:
     """The options vector of :func:`global_loop`.
 
     Args:
@@ -74,13 +77,20 @@ def global_options(far: float = 1e-2, switch: float = 1e-3, lm_iters: int = 40,
             most this much (rad / m), is clipped into them and finished by SLA (a redundant
             arm moves along its self-motion to a solution inside); farther out, the next
             start follows.
+        repair_iters, repair_max: an LM solution more than ``clip_tol`` but at most
+            ``repair_max`` outside the limits gets up to ``repair_iters`` steps of
+            :func:`limit_repair` (0: none); farther out, repairing costs more than the next
+            start (measured on the Panda: the median doubles when every LM solution is repaired).
+        repair_from: the first start index whose LM solution may be repaired (the first
+            starts are cheaper to replace than to repair: the median stays that of no repair).
         lm_after_local: when the local solve from a near caller's start fails, run the LM
             phase from that same start before the restarts (tracking samples after the first:
             the start is the previous solution, one task step away).
     """
     return np.array([far, switch, lm_iters, seed, finish_perturb, finish_iters,
                      float(move_from_start), damping, progress_iters, damping_min,
-                     float(clip_tol), float(lm_after_local)], dtype=float)
+                     float(clip_tol), float(lm_after_local), float(repair_iters),
+                     float(repair_max), float(repair_from)], dtype=float)
 
 
 @njit(cache=True)
@@ -112,12 +122,12 @@ def halton_start(index, lower, upper, seed, out):
 
 
 @njit(cache=True)
-def wrap_into_limits(q, lower, upper, period, ref):
+def wrap_into_limits(q, lower, upper, period, ref, clip=True):
     """``q`` with each joint of period > 0 (revolute: 2π) shifted by whole periods into
     [lower, upper] (the same pose), choosing among the shifts that fit the one nearest ``ref``
     (n,) (the previous configuration: no needless full turn between tracking samples); a joint
-    no shift brings inside is clipped into its limits.
-    Returns (q (n,), the largest distance a joint was clipped by, rad / m: 0 when every joint
+    no shift brings inside is clipped into its limits (left outside with ``clip=False``).
+    Returns (q (n,), the largest distance a joint lies outside, rad / m: 0 when every joint
     fits, round-off of the shift aside)."""
     out = q.copy()
     excess = 0.0
@@ -133,7 +143,8 @@ def wrap_into_limits(q, lower, upper, period, ref):
             gap = max(lower[j] - v, v - upper[j])
             if gap > 1e-12 * (1.0 + abs(v)):   # more than the round-off of the shift
                 excess = max(excess, gap)
-            v = min(upper[j], max(lower[j], v))
+            if clip:
+                v = min(upper[j], max(lower[j], v))
         out[j] = v
     return out, excess
 
@@ -182,6 +193,43 @@ def lm_phase(params, q_start, active, rows, lm_iters, switch, w0, progress_iters
     return q, theta, it
 
 
+def limit_repair(params, q_start, lower, upper, active, rows, iters, tol):
+    """Move an LM solution q_start (already wrapped by whole turns) that lies outside the joint
+    limits back inside along the task's null space, keeping the task: per step
+    Δq = −J⁺F − (I − J⁺J)·v with v the excess over the limits (v_j = q_j − clip(q_j)), the
+    joints' largest move capped at 0.2 rad (m). A redundant arm slides along its self-motion
+    into the box where that is possible. Stops when no joint is more than ``tol`` outside, after
+    ``iters`` steps, or when the excess stops falling.
+
+    ``evaluate`` is a global of the function: use a copy made by :func:`~pipeline.ik.sla_core.bind`.
+
+    Returns:
+        (q (n,), θ at q).
+    """
+    n = q_start.shape[0]
+    q = q_start.copy()
+    v = np.zeros(n)
+    F, JF, C, JC, ceq = evaluate(params, q)
+    best = np.inf
+    for _ in range(iters):
+        excess = 0.0
+        for j in range(n):
+            v[j] = q[j] - min(upper[j], max(lower[j], q[j]))
+            excess = max(excess, abs(v[j]))
+        if excess <= tol or excess >= best:
+            break
+        best = excess
+        Jv = JF @ v
+        d = min_norm_correction(F, JF, active, 1e-12) - v - min_norm_correction(Jv, JF, active,
+                                                                                  1e-12)
+        big = np.max(np.abs(d))
+        if big > 0.2:
+            d *= 0.2 / big
+        q = q + d
+        F, JF, C, JC, ceq = evaluate(params, q)
+    return q, task_norm(F, rows)
+
+
 def global_loop(params, q_start, q_prev, lower, upper, period, active, weights, rows, opts,
                 gopts, first, count):
     """Starts ``first`` … ``first + count − 1`` (0 = ``q_start``, then Halton points) until one
@@ -189,8 +237,8 @@ def global_loop(params, q_start, q_prev, lower, upper, period, active, weights, 
     (n,) is 2π for revolute joints, 0 for prismatic ones), then the SLA loop (``opts``: its
     options).
 
-    ``evaluate``, ``lm_phase`` and ``sla_solve`` are globals of the function: use a copy made by
-    :func:`~pipeline.ik.sla_core.bind`.
+    ``evaluate``, ``lm_phase``, ``limit_repair`` and ``sla_solve`` are globals of the function:
+    use a copy made by :func:`~pipeline.ik.sla_core.bind`.
 
     Returns:
         (q (n,), status, iterations (LM + SLA, all starts), θ, violation, index of the start of
@@ -251,6 +299,12 @@ def global_loop(params, q_start, q_prev, lower, upper, period, active, weights, 
                                       gopts[DAMPING], int(gopts[PROGRESS_ITERS]),
                                       gopts[DAMPING_MIN])
             total += its
+            q0, excess = wrap_into_limits(q0, lower, upper, period, q_prev, False)
+            if (r >= gopts[REPAIR_FROM] and theta < switch and
+                    gopts[CLIP_TOL] < excess <= gopts[REPAIR_MAX]):
+                # outside the limits: slide along the self-motion into them, if possible
+                q0, theta = limit_repair(params, q0, lower, upper, active, rows,
+                                         int(gopts[REPAIR_ITERS]), gopts[CLIP_TOL])
             q0, excess = wrap_into_limits(q0, lower, upper, period, q_prev)
             if theta >= switch or excess > gopts[CLIP_TOL]:
                 if theta < best_merit:
