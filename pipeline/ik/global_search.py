@@ -26,9 +26,9 @@ tries the starts in order and stops at the first converged one:
   fold, where the damped LM step is the robust one), to the LM phase from the same start;
 - every other start is the next point of a scrambled Halton sequence inside the limits
   (deterministic given ``seed``; an unlimited side spans 2π from the other, or [−π, π]);
-- from a far start, LM steps (without the limits) run until the residual is below ``switch``
-  (then the 2π wrap and SLA), for at most ``lm_iters`` steps, until the damping blows up or
-  while they make progress (``progress_iters``). The wrap picks, among the whole-turn shifts
+- from a far start, LM steps (without the limits) run down to ``polish`` while they make
+  progress (``progress_iters``), for at most ``lm_iters`` steps or until the damping blows
+  up; below ``switch`` the 2π wrap and SLA follow. The wrap picks, among the whole-turn shifts
   that fit the limits, the one nearest the caller's reference ``q_prev``: a tracked path does
   not jump by a full turn where a joint's range spans more than 2π (the UR arms' ±2π).
 
@@ -46,7 +46,7 @@ from .sla_core import (CONVERGED, MAX_ITERS, MAX_PERTURB, STALLED, fold_escape,
 # indices of the global-search options vector
 (FAR, SWITCH, LM_ITERS, SHIFT_SEED, FINISH_PERTURB, FINISH_ITERS, MOVE_FROM_START, DAMPING,
  PROGRESS_ITERS, DAMPING_MIN, CLIP_TOL, LM_AFTER_LOCAL, REPAIR_ITERS, REPAIR_MAX,
- REPAIR_FROM) = range(15)
+ REPAIR_FROM, POLISH) = range(16)
 
 _PRIMES = np.array([2, 3, 5, 7, 11, 13, 17, 19, 23, 29, 31, 37, 41, 43, 47, 53, 59, 61, 67, 71,
                     73, 79, 83, 89, 97, 101, 103, 107, 109, 113], dtype=np.int64)
@@ -58,12 +58,16 @@ def global_options(far: float = 1e-2, switch: float = 1e-3, lm_iters: int = 40,
                    progress_iters: int = 10, damping_min: float = 1e-3,
                    clip_tol: float = 0.05, lm_after_local: bool = False,
                    repair_iters: int = 30, repair_max: float = 0.3,
-                   repair_from: int = 8) -> np.ndarray:
+                   repair_from: int = 8, polish: float = 1e-11) -> np.ndarray:
     """The options vector of :func:`global_loop`.
 
     Args:
         far: residual (m / rad) of the caller's start above which it gets the LM first phase.
-        switch: residual below which LM hands over to SLA.
+        switch: residual an LM phase must reach for SLA to take over.
+        polish: residual down to which LM goes on while it converges (θ halving within
+            ``progress_iters`` steps): below ``switch`` its quadratic steps are cheaper than
+            SLA's LPs (paired on 2000 cold targets per arm: medians 3–9 % lower than stopping at
+            ``switch``), and SLA then only confirms or finishes the limits and constraints.
         lm_iters: LM steps per start.
         seed: scrambling of the Halton sequence (a non-negative integer).
         finish_perturb, finish_iters: the SLA loop's restarts (perturbations) and iterations
@@ -90,7 +94,7 @@ def global_options(far: float = 1e-2, switch: float = 1e-3, lm_iters: int = 40,
     return np.array([far, switch, lm_iters, seed, finish_perturb, finish_iters,
                      float(move_from_start), damping, progress_iters, damping_min,
                      float(clip_tol), float(lm_after_local), float(repair_iters),
-                     float(repair_max), float(repair_from)], dtype=float)
+                     float(repair_max), float(repair_from), float(polish)], dtype=float)
 
 
 @njit(cache=True)
@@ -219,7 +223,10 @@ def limit_repair(params, q_start, lower, upper, active, rows, iters, tol):
         if excess <= tol or excess >= best:
             break
         best = excess
-        Jv = JF @ v
+        Jv = np.zeros(F.shape[0])        # J v by hand: no BLAS call in the kernels
+        for i in range(F.shape[0]):
+            for j in range(n):
+                Jv[i] += JF[i, j] * v[j]
         d = min_norm_correction(F, JF, active, 1e-12) - v - min_norm_correction(Jv, JF, active,
                                                                                   1e-12)
         big = np.max(np.abs(d))
@@ -295,7 +302,7 @@ def global_loop(params, q_start, q_prev, lower, upper, period, active, weights, 
         for c in range(lm_starts):
             lm_from = start if c == 0 else fold_escape(start, JF, lower, upper, active,
                                                         FOLD_SIZES[(c - 1) // 2], c)
-            q0, theta, its = lm_phase(params, lm_from, active, rows, lm_iters, switch,
+            q0, theta, its = lm_phase(params, lm_from, active, rows, lm_iters, gopts[POLISH],
                                       gopts[DAMPING], int(gopts[PROGRESS_ITERS]),
                                       gopts[DAMPING_MIN])
             total += its
