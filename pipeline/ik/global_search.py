@@ -156,8 +156,8 @@ def wrap_into_limits(q, lower, upper, period, ref, clip=True):
 FOLD_SIZES = np.array([0.4, 0.8])  # rad (m): moves off a fold along J's worst direction
 
 
-def lm_phase(params, q_start, active, rows, lm_iters, switch, w0, progress_iters, w_min):
-    """LM from ``q_start`` until θ < ``switch``, without the joint limits (clipping the steps
+def lm_phase(params, q_start, active, rows, lm_iters, target, w0, progress_iters, w_min):
+    """LM from ``q_start`` until θ < ``target``, without the joint limits (clipping the steps
     into the limits blocks the descent path of about half the starts; the caller wraps the
     result into them): damping λ = w·½‖F‖² with w from ``w0`` (÷10 after an accepted step,
     down to ``w_min``; ×10 after a rejected one); stops after ``lm_iters`` steps, when w blows
@@ -177,7 +177,7 @@ def lm_phase(params, q_start, active, rows, lm_iters, switch, w0, progress_iters
     it_ref = 0
     w = w0
     it = 0
-    while theta >= switch and it < lm_iters:
+    while theta >= target and it < lm_iters:
         if it - it_ref >= progress_iters:
             break  # θ has not halved in the last progress_iters steps
         it += 1
