@@ -81,10 +81,10 @@ def make_problem(robot: RobotModel, target: PoseTarget, q_start: np.ndarray,
                  orientation: bool = True, data: IKData | None = None) -> IKProblem:
     """Prepare a solve; ``orientation=False`` ignores a target rotation (position only);
     ``data``: the robot's IK data (built here when None)."""
-    q0 = np.asarray(q_start, dtype=float).reshape(robot.n)
+    q_clip = np.asarray(q_start, dtype=float).reshape(robot.n)
     notes = []
-    q_clip = np.minimum(np.maximum(q0, robot.lower), robot.upper)
-    if not inside_limits(q0, robot.lower, robot.upper, 0.0):
+    if not inside_limits(q_clip, robot.lower, robot.upper, 0.0):
+        q0, q_clip = q_clip, np.minimum(np.maximum(q_clip, robot.lower), robot.upper)
         bad = np.flatnonzero(q_clip != q0)
         notes.append(f"start outside the joint limits at joint(s) {', '.join(str(j + 1) for j in bad)}"
                      " (clipped)")

@@ -117,14 +117,17 @@ class SLA(IKPlugin):
         joints, w = self._joint_arrays(robot.n)
         gopts = self._global_options(local_first, tracking)
         total = int(self.restarts) + 1
+        args = (flat, problem.q_start, problem.q_prev, robot.lower, robot.upper,
+                problem.data.period, joints, w, problem.rows, self._options(), gopts)
         budget = self.time_budget_s
-        chunk = total if budget is None else min(total, 9)
-        t_end = np.inf if budget is None else time.perf_counter() + float(budget)
+        if budget is None:  # every start in one call
+            out = kern.search_entry(*args, 0, total)
+            return out, out[2], total
+        chunk = min(total, 9)
+        t_end = time.perf_counter() + float(budget)
         first, its, best = 0, 0, None
         while first < total:
-            out = kern.search_entry(flat, problem.q_start, problem.q_prev, robot.lower, robot.upper,
-                              problem.data.period, joints, w, problem.rows, self._options(),
-                              gopts, first, min(chunk, total - first))
+            out = kern.search_entry(*args, first, min(chunk, total - first))
             its += out[2]
             first += min(chunk, total - first)
             if best is None or out[1] == CONVERGED or out[3] + out[4] < best[3] + best[4]:
