@@ -263,6 +263,55 @@ def test_tracking_crosses_a_singular_fold_without_a_full_turn():
     assert not track(robot, local, samples, qs[0], multistart=0, data=data).success.all()
 
 
+def _plate_task(name, robot):
+    """(the plate task's samples, the robot config's seed) of a built-in robot."""
+    from flexarm.pipeline.tasks.build import task_from_config
+
+    from .conftest import robot_config
+
+    rcfg = robot_config(name)
+    tcfg = yaml.safe_load((CONFIGS.parent / "task" / "plate.yaml").read_text())
+    tcfg = {k: v for k, v in tcfg.items() if not (isinstance(v, str) and v.startswith("${"))}
+    return (task_from_config(tcfg, rcfg.get("workpieces")),
+            robot.from_display_units(np.array(rcfg["seed"], float)))
+
+
+def test_tracking_passes_the_tracking_keyword_only_to_plugins_that_declare_it(robots):
+    """An IKPlugin whose ``solve`` predates the ``tracking`` keyword (a third-party plugin) is
+    still tracked sample by sample; one that declares ``takes_tracking`` gets it from the
+    second sample on."""
+    calls = []
+
+    class OldSignature(SLA):
+        takes_tracking = False
+
+        def solve(self, robot, target, q_start, q_previous=None, data=None, local_first=False):
+            calls.append(local_first)
+            return super().solve(robot, target, q_start, q_previous, data=data,
+                                 local_first=local_first)
+
+        def solve_sequence(self, *args, **kwargs):
+            return None                       # the per-sample path
+
+    class Declared(OldSignature):
+        takes_tracking = True
+
+        def solve(self, robot, target, q_start, q_previous=None, data=None, local_first=False,
+                  tracking=False):
+            calls.append(tracking)
+            return SLA.solve(self, robot, target, q_start, q_previous, data=data,
+                             local_first=local_first, tracking=tracking)
+
+    robot = robots["puma560"]
+    samples, seed = _plate_task("puma560", robot)
+    assert track(robot, OldSignature(restarts=4), samples, seed).success.all()
+    assert calls and all(calls)                # local_first=True at every sample
+    calls.clear()
+    assert track(robot, Declared(restarts=4), samples, seed).success.all()
+    later = len(samples) - 1                   # sample 0 (and its multistart) come first
+    assert not any(calls[:-later]) and all(calls[-later:]) and len(calls) > later
+
+
 # ------------------------------------------------------------------ config contract
 @pytest.mark.parametrize("name", ["sla", "lsm", "complex"])
 def test_instantiate_builds_every_ik_config(name):
@@ -300,16 +349,8 @@ def test_no_ability_probing_in_the_ik_area():
 def test_tracking_results_are_those_of_the_local_method(robots, name):
     """Tracking tries the local solve first at every sample: with restarts configured, a task
     the local method solves gives bit-identical joint values (the experiments' results)."""
-    from .conftest import robot_config
-
-    rcfg = robot_config(name)
-    tcfg = yaml.safe_load((CONFIGS.parent / "task" / "plate.yaml").read_text())
-    tcfg = {k: v for k, v in tcfg.items() if not (isinstance(v, str) and v.startswith("${"))}
-    from flexarm.pipeline.tasks.build import task_from_config
-
-    samples = task_from_config(tcfg, rcfg.get("workpieces"))
     robot = robots[name]
-    seed = robot.from_display_units(np.array(rcfg["seed"], float))
+    samples, seed = _plate_task(name, robot)
     local = track(robot, SLA(), samples, seed)
     configured = track(robot, _configured("sla"), samples, seed)
     assert local.success.all()

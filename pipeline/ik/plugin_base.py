@@ -72,6 +72,9 @@ class IKPlugin(PositionIKDefaults):
 
     #: the plugin honours extra constraints (``ik.constraints``)
     takes_constraints: ClassVar[bool] = True
+    #: ``solve`` takes ``tracking=True`` (the start is the previous sample's solution; tracking
+    #: passes it from the second sample on only to plugins that declare this)
+    takes_tracking: ClassVar[bool] = False
 
     def use_constraints(self, constraints: Any) -> None:
         """Adopt the extra constraints (a ConstraintSet from build_ik, or a raw config list)."""
@@ -148,10 +151,9 @@ class RestartingIKPlugin(IKPlugin):
 
     def solve(self, robot: RobotModel, target: PoseTarget, q_start: np.ndarray,
               q_previous: np.ndarray | None = None, data: IKData | None = None,
-              local_first: bool = True, tracking: bool = False) -> IKResult:
+              local_first: bool = True) -> IKResult:
         """Solve from ``q_start``, then (``restarts`` > 0) from the restart starts on failure
-        (always local first: ``local_first`` and ``tracking`` are accepted for the common
-        signature)."""
+        (always local first: ``local_first`` is accepted for the common signature)."""
         problem = self.problem(robot, target, q_start, q_previous, data)
         return self.with_restarts(
             lambda start: self._solve(self.problem(robot, target, start, problem.q_prev,

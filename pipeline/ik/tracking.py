@@ -86,11 +86,16 @@ NEAR_SEED = np.radians(30.0)  # a first solution within this of the reference is
 def _solver_call(solver: PositionIK, robot: RobotModel, data: IKData | None):
     """``solve(target, start, previous, tracking)`` of ``solver`` (with the IK data for IK
     plugins; ``tracking``: the start is the previous sample's solution)."""
-    if isinstance(solver, IKPlugin):
-        return lambda target, start, previous, tracking=False: solver.solve(
-            robot, target, start, previous, data=data, local_first=True, tracking=tracking)
-    return lambda target, start, previous, tracking=False: solver.solve(robot, target, start,
-                                                                        previous)
+    if not isinstance(solver, IKPlugin):
+        return lambda target, start, previous, tracking=False: solver.solve(robot, target, start,
+                                                                            previous)
+    takes_tracking = solver.takes_tracking
+
+    def call(target, start, previous, tracking=False):
+        extra = {"tracking": tracking} if takes_tracking else {}
+        return solver.solve(robot, target, start, previous, data=data, local_first=True, **extra)
+
+    return call
 
 
 def _first_sample(robot: RobotModel, solve, samples: TaskSamples,

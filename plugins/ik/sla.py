@@ -18,6 +18,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 import time
 from dataclasses import dataclass
+from typing import ClassVar
 
 import numpy as np
 
@@ -52,6 +53,8 @@ class SLA(IKPlugin):
         weights: per-joint weights of the movement term (default 1).
         constraints: extra constraints (a ConstraintSet from build_ik, or the raw config list).
     """
+
+    takes_tracking: ClassVar[bool] = True
 
     step_tol: float = 1e-9
     move_limit_deg: float = 11.5
