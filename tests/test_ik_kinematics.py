@@ -117,25 +117,12 @@ def test_task_residual_jacobian_finite_differences(robots):
 
 @pytest.mark.parametrize("source", ["ur5", "panda", "dh:puma560", "dh:stanford7"])
 def test_chain_kinematics_matches_pinocchio(robots, source):
-    from flexarm.pipeline.ik.chain import chain_arrays, chain_frames, chain_point_jacobian
     from flexarm.pipeline.robot.build import robot_from_config
+
+    from .test_ik_urdf_joints import assert_chain_matches_kinematics
 
     if source.startswith("dh:"):
         robot = robots[source[3:]]
     else:
         robot = robot_from_config({"kind": "urdf", "source": f"example_robot_data:{source}"})
-    arrays = chain_arrays(robot)
-    assert arrays is not None
-    data = kinematics.make_data(robot)
-    rng = np.random.default_rng(5)
-    for _ in range(10):
-        q = random_q(robot, rng)
-        joints, links = chain_frames(*arrays, q)
-        np.testing.assert_allclose(links, kinematics.link_frames(robot, data, q), atol=1e-12)
-        point = rng.normal(size=3) * 0.1
-        for link in range(robot.n + 1):
-            p, J = chain_point_jacobian(joints, arrays[1], arrays[2], links, link, point, 6)
-            np.testing.assert_allclose(p, kinematics.point_position(robot, data, q, link, point),
-                                       atol=1e-12)
-            np.testing.assert_allclose(J, kinematics.point_jacobian(robot, data, q, link, point),
-                                       atol=1e-12)
+    assert_chain_matches_kinematics(robot, np.random.default_rng(5), 10)

@@ -43,14 +43,13 @@ def load_arm(name: str):
     return robot_from_config({"kind": "urdf", "source": f"example_robot_data:{name}"})
 
 
-@pytest.mark.parametrize("name", ERD_ARMS + ["iiwa", "synthetic"])
-def test_compiled_chain_matches_pinocchio(name):
-    robot = load_arm(name)
+def assert_chain_matches_kinematics(robot, rng, count: int) -> None:
+    """The compiled chain (frames, point positions and Jacobians of every link) against the
+    robot's Pinocchio kinematics at ``count`` random configurations."""
     arrays = chain_arrays(robot)
     assert arrays is not None, "the chain must be on the compiled path"
     data = kinematics.make_data(robot)
-    rng = np.random.default_rng(11)
-    for _ in range(8):
+    for _ in range(count):
         q = random_q(robot, rng)
         joints, links = chain_frames(*arrays, q)
         np.testing.assert_allclose(links, kinematics.link_frames(robot, data, q), atol=1e-12)
@@ -62,6 +61,11 @@ def test_compiled_chain_matches_pinocchio(name):
                                        atol=1e-12)
             np.testing.assert_allclose(J, kinematics.point_jacobian(robot, data, q, link, point),
                                        atol=1e-12)
+
+
+@pytest.mark.parametrize("name", ERD_ARMS + ["iiwa", "synthetic"])
+def test_compiled_chain_matches_pinocchio(name):
+    assert_chain_matches_kinematics(load_arm(name), np.random.default_rng(11), 8)
 
 
 def test_synthetic_arm_joint_kinds():
