@@ -1,19 +1,25 @@
-"""Plugin discovery and instantiation.
+"""Plugin discovery and instantiation: the catalogue of every plugin of every kind.
 
-Built-in plugins are the YAML files of ``configs/<group>/``. Third-party packages register
-plugins through the entry-point group ``flexarm.plugins``: an entry point named
-``<group>.<name>`` whose value is ``module:Class`` makes ``<group>=<name>`` selectable on the
-command line without copying any YAML (it is stored in Hydra's ConfigStore as
-``{_target_: module.Class}`` plus the class's optional ``flexarm_defaults`` dict). For example,
-in the plugin package's ``pyproject.toml``::
+Built-in plugins are the YAML files of ``configs/<kind>/`` (each naming its class in
+``_target_``). Third-party packages register plugins through the entry-point group
+``flexarm.plugins``: an entry point named ``<kind>.<name>`` whose value is ``module:Class`` makes
+``<kind>=<name>`` selectable on the command line without copying any YAML (it is stored in
+Hydra's ConfigStore as ``{_target_: module.Class}`` plus the class's optional
+``flexarm_defaults`` dict). For example, in the plugin package's ``pyproject.toml``::
 
     [project.entry-points."flexarm.plugins"]
     "ik.my_solver" = "my_package.ik:MySolver"
-"""
 
+:func:`plugins` is the one list the runner, the conformance suites and the benchmarks read: adding
+a plugin is one module plus one config (or entry point), and nothing else names it. It is read
+once per process (:func:`refresh` reads it again). A third-party plugin that fails to import, or
+an entry point with a malformed name, fails only the runs that select it: the plugin stays listed
+with its error (:attr:`Plugin.error`), which :func:`instantiate_plugin` raises.
+"""
 from __future__ import annotations
 
 import dataclasses
+import functools
 import importlib
 import importlib.metadata
 import inspect
@@ -34,59 +40,123 @@ PLUGIN_GROUPS = tuple(PLUGIN_KINDS)
 CONFIG_DIR = Path(__file__).resolve().parents[1] / "configs"
 
 
-def _entry_points() -> list[importlib.metadata.EntryPoint]:
-    return list(importlib.metadata.entry_points(group=ENTRY_POINT_GROUP))
+@dataclasses.dataclass(frozen=True)
+class Plugin:
+    """One selectable plugin: ``<kind>=<name>`` builds ``node`` (``_target_`` + arguments).
+
+    ``origin`` is the YAML file or ``"entry point <name> = <value>"``; ``error`` says why a
+    third-party plugin cannot be built (import failure), ``None`` when it can.
+    """
+
+    kind: str
+    name: str
+    node: Mapping[str, Any]
+    origin: str
+    error: str | None = None
+
+    @property
+    def target(self) -> str:
+        """The ``_target_`` of the config node (``module.Class``)."""
+        return str(self.node.get("_target_", ""))
+
+
+def _target_of(value: str) -> str:
+    module, _, attr = value.partition(":")
+    return f"{module}.{attr}" if attr else module
+
+
+def _entry_point_plugin(ep: importlib.metadata.EntryPoint) -> Plugin | None:
+    """The plugin of one ``flexarm.plugins`` entry point (its class imported for its
+    ``flexarm_defaults``), or ``None`` when its name is not ``<kind>.<name>``."""
+    kind, _, name = ep.name.partition(".")
+    if kind not in PLUGIN_GROUPS or not name:
+        return None
+    node: dict[str, Any] = {"_target_": _target_of(ep.value)}
+    origin = f"entry point {ep.name} = {ep.value}"
+    try:
+        defaults = getattr(ep.load(), "flexarm_defaults", None)
+    except Exception as exc:  # noqa: BLE001 - third-party code: fail only the runs selecting it
+        return Plugin(kind, name, node, origin,
+                      f"plugin {ep.name!r} from entry point {ep.value!r} fails to import: "
+                      f"{type(exc).__name__}: {exc}")
+    if isinstance(defaults, Mapping):
+        node.update(defaults)
+    return Plugin(kind, name, node, origin)
+
+
+class _Catalog(typing.NamedTuple):
+    plugins: dict[str, dict[str, Plugin]]   # kind → name → plugin
+    targets: dict[str, dict[str, str]]      # kind → registered _target_ → plugin name
+    malformed: tuple[str, ...]              # entry points not named <kind>.<name>
+
+
+@functools.cache
+def _catalog() -> _Catalog:
+    """Every plugin of every kind, read once per process (:func:`refresh`)."""
+    found: dict[str, dict[str, Plugin]] = {kind: {} for kind in PLUGIN_GROUPS}
+    targets: dict[str, dict[str, str]] = {kind: {} for kind in PLUGIN_GROUPS}
+    malformed = []
+    entry_points = [_entry_point_plugin(ep) or f"{ep.name} = {ep.value}"
+                    for ep in importlib.metadata.entry_points(group=ENTRY_POINT_GROUP)]
+    built_in = [Plugin(kind, path.stem, yaml.safe_load(path.read_text()) or {}, str(path))
+                for kind in PLUGIN_GROUPS for path in sorted((CONFIG_DIR / kind).glob("*.yaml"))]
+    for plugin in entry_points + built_in:   # a built-in config wins over an entry point's name
+        if isinstance(plugin, str):
+            malformed.append(plugin)
+            continue
+        found[plugin.kind][plugin.name] = plugin
+        if plugin.target:
+            targets[plugin.kind][plugin.target] = plugin.name
+    return _Catalog({k: dict(sorted(v.items())) for k, v in found.items()}, targets,
+                    tuple(malformed))
+
+
+def refresh() -> None:
+    """Read the configs and entry points again (after installing a plugin in this process)."""
+    _catalog.cache_clear()
+
+
+def plugins(kind: str) -> dict[str, Plugin]:
+    """name → :class:`Plugin` of every plugin of ``kind``, sorted by name: the built-in YAML
+    files of ``configs/<kind>/`` and the entry points ``<kind>.<name>``."""
+    return dict(_catalog().plugins[kind])
+
+
+def malformed_entry_points() -> tuple[str, ...]:
+    """``name = value`` of the ``flexarm.plugins`` entry points not named ``<kind>.<name>``
+    (ignored: no run can select them; named in the registry's messages)."""
+    return _catalog().malformed
 
 
 def register_entry_point_plugins() -> list[str]:
-    """Store every ``flexarm.plugins`` entry point in Hydra's ConfigStore; returns their names.
+    """Store every entry-point plugin in Hydra's ConfigStore; returns their ``<kind>.<name>``.
 
-    Raises:
-        ConfigError: an entry point whose name is not ``<group>.<name>`` of a plugin group.
+    A plugin whose import fails is stored too (as its bare ``_target_``): selecting it fails
+    that run with the import error, every other run is unaffected.
     """
     store = ConfigStore.instance()
     names = []
-    for ep in _entry_points():
-        group, _, name = ep.name.partition(".")
-        if group not in PLUGIN_GROUPS or not name:
-            raise ConfigError(f"entry point {ep.name!r} = {ep.value!r} (group {ENTRY_POINT_GROUP}): "
-                              f"its name must be '<group>.<name>' with group one of "
-                              f"{list(PLUGIN_GROUPS)}.")
-        module, _, attr = ep.value.partition(":")
-        node: dict[str, Any] = {"_target_": f"{module}.{attr}" if attr else module}
-        try:
-            defaults = getattr(ep.load(), "flexarm_defaults", None)
-        except Exception as exc:  # a broken third-party package must not hide the others
-            raise ConfigError(f"plugin {ep.name!r} from entry point {ep.value!r} fails to import: "
-                              f"{exc}") from None
-        if isinstance(defaults, Mapping):
-            node.update(defaults)
-        store.store(group=group, name=name, node=node)
-        names.append(ep.name)
+    for kind in PLUGIN_GROUPS:
+        for plugin in plugins(kind).values():
+            if not plugin.origin.startswith("entry point"):
+                continue
+            store.store(group=kind, name=plugin.name, node=dict(plugin.node))
+            names.append(f"{kind}.{plugin.name}")
     return names
 
 
 def available(group: str) -> list[str]:
-    """Names selectable in ``group``: built-in YAML files plus entry-point plugins."""
-    names = {p.stem for p in (CONFIG_DIR / group).glob("*.yaml")}
-    names |= {ep.name.partition(".")[2] for ep in _entry_points() if ep.name.startswith(group + ".")}
-    return sorted(names)
+    """Names selectable in ``group``: built-in YAML files plus entry-point plugins (config
+    groups that are not plugin kinds, e.g. ``structure``: their YAML files)."""
+    if group in PLUGIN_GROUPS:
+        return list(plugins(group))
+    return sorted(p.stem for p in (CONFIG_DIR / group).glob("*.yaml"))
 
 
 def registered_targets(group: str) -> dict[str, str]:
     """``_target_`` strings a config of ``group`` may name → the plugin name: the targets of
     the built-in YAML files and the entry points of the group. Nothing else is ever imported."""
-    out: dict[str, str] = {}
-    for path in sorted((CONFIG_DIR / group).glob("*.yaml")):
-        target = (yaml.safe_load(path.read_text()) or {}).get("_target_")
-        if target:
-            out[str(target)] = path.stem
-    for ep in _entry_points():
-        kind, _, name = ep.name.partition(".")
-        if kind == group and name:
-            module, _, attr = ep.value.partition(":")
-            out[f"{module}.{attr}" if attr else module] = name
-    return out
+    return dict(_catalog().targets[group])
 
 
 def check_target(group: str, target: Any) -> None:
@@ -97,24 +167,32 @@ def check_target(group: str, target: Any) -> None:
     """
     targets = registered_targets(group)
     if not isinstance(target, str) or target not in targets:
+        ignored = malformed_entry_points()
         raise PluginNotFound(
             f"{group}._target_={target!r} is not a registered {group} plugin"
             f"{did_you_mean(target, targets)}; a config may only name the plugins of its kind "
             f"({', '.join(sorted(targets))}). Available {group} plugins: "
             f"{', '.join(available(group))}. Register a third-party class through the "
-            f"'{ENTRY_POINT_GROUP}' entry-point group.")
+            f"'{ENTRY_POINT_GROUP}' entry-point group" + (
+                f" (ignored, not named '<kind>.<name>': {', '.join(ignored)})" if ignored else "")
+            + ".")
 
 
 def _plugin_class(group: str, target: str) -> type:
     """The registered class ``target`` of ``group``, with the kind's optional abilities mixed
     in when it does not derive from them; refused (never imported) when not registered."""
     check_target(group, target)
+    broken = [p.error for p in plugins(group).values() if p.target == target and p.error]
+    if broken:
+        raise PluginNotFound(f"{group}: {broken[0]}. Available {group} plugins: "
+                             f"{', '.join(available(group))}.")
     module, _, attr = target.rpartition(".")
     try:
         cls = getattr(importlib.import_module(module), attr)
-    except (ImportError, AttributeError) as exc:
-        raise PluginNotFound(f"{group}: cannot load plugin {target!r} ({exc}). Available "
-                             f"{group} plugins: {', '.join(available(group))}.") from None
+    except Exception as exc:  # noqa: BLE001 - third-party code fails only the runs selecting it
+        raise PluginNotFound(f"{group}: cannot load plugin {target!r} ({type(exc).__name__}: "
+                             f"{exc}). Available {group} plugins: "
+                             f"{', '.join(available(group))}.") from None
     if not isinstance(cls, type):
         raise ConfigError(f"{group}: {target!r} is not a class.")
     defaults = PLUGIN_KINDS[group][1]

@@ -1,33 +1,36 @@
-"""One conformance suite run over every linsolver plugin (built from its YAML config)."""
+"""One conformance suite for every linsolver plugin (configs/linsolver/*.yaml and entry points),
+each built from its config as a run builds it (:func:`pipeline.registry.instantiate_plugin`).
+
+Contract, each part checked against a solver the plugins do not use (numpy, SciPy's SuperLU):
+the worked example of docs/method.md §6.8 exactly; random SPD and sparse 2-D Laplacian systems;
+factorize once, solve many (b untouched, deterministic); refactorize gives the new solution;
+singular, non-2-D, NaN and wrong right-hand sides refused with a SolverError saying why; a
+non-symmetric or non-square matrix is either solved (the numpy solution / least squares) or
+refused with a SolverError saying "not symmetric" / "square" — never solved wrongly.
+"""
 
 from __future__ import annotations
 
-from pathlib import Path
-
-import hydra.utils
 import numpy as np
 import pytest
 import scipy.sparse as sp
-import yaml
 from hypothesis import given, settings, strategies as st
 
+from tests._conformance import with_variants
 from tests._linalg_matrices import SPEC_A, SPEC_B, SPEC_Q, beam_1d, laplacian_2d, random_spd
 from flexarm.pipeline.errors import SolverError
 from flexarm.pipeline.protocols import Factorization, LinearSolver
+from flexarm.pipeline.registry import instantiate_plugin
 
-CONFIG_DIR = Path(__file__).resolve().parents[1] / "configs" / "linsolver"
-CONFIGS = ["skyline_ldlt", "ldlt", "cholesky", "qr", "scipy_lapack"]
-VARIANTS = {"skyline_ldlt:rcm": {"ordering": "rcm"}, "scipy_lapack:general": {"assume": "general"}}
-NAMES = CONFIGS + list(VARIANTS)
-SYMMETRIC_ONLY = {"skyline_ldlt", "skyline_ldlt:rcm", "ldlt", "cholesky"}
+#: options of built-in plugins that change the code path (a plugin not listed runs its config)
+VARIANTS = {"skyline_ldlt": [{"ordering": "rcm"}], "scipy_lapack": [{"assume": "general"}]}
+NODES = with_variants("linsolver", VARIANTS)
+NAMES = list(NODES)
 
 
 def make(name: str) -> LinearSolver:
-    """The plugin of ``configs/linsolver/<config>.yaml`` (``config:variant`` adds overrides)."""
-    config = name.split(":")[0]
-    cfg = yaml.safe_load((CONFIG_DIR / f"{config}.yaml").read_text())
-    cfg.update(VARIANTS.get(name, {}))
-    return hydra.utils.instantiate(cfg)
+    """The plugin of ``NODES[name]``, built as the plan builds ``cfg.linsolver``."""
+    return instantiate_plugin("linsolver", NODES[name])
 
 
 @pytest.fixture(params=NAMES)
@@ -35,8 +38,11 @@ def name(request) -> str:
     return request.param
 
 
-def test_every_config_is_tested():
-    assert sorted(p.stem for p in CONFIG_DIR.glob("*.yaml")) == sorted(CONFIGS)
+def test_registry_lists_every_config():
+    from tests._conformance import ROOT
+
+    on_disk = {p.stem for p in (ROOT / "configs" / "linsolver").glob("*.yaml")}
+    assert on_disk <= set(NODES) and {"skyline_ldlt", "ldlt", "cholesky", "qr"} <= on_disk
 
 
 def test_protocols(name):
@@ -55,21 +61,20 @@ def test_spec_example_exact(name):
         np.testing.assert_allclose(q, SPEC_Q, rtol=0, atol=1e-12)
 
 
+@pytest.mark.parametrize("name", NAMES)
 @settings(max_examples=25, deadline=None)
 @given(n=st.integers(1, 30), k=st.integers(1, 4), seed=st.integers(0, 2**32 - 1))
-def test_random_spd_matches_numpy(n, k, seed):
+def test_random_spd_matches_numpy(name, n, k, seed):
     rng = np.random.default_rng(seed)
     A = random_spd(n, rng, cond=1e4)
     B = rng.standard_normal((n, k))
     X_ref = np.linalg.solve(A, B)
-    for name in NAMES:
-        fact = make(name).factorize(A)
-        X = fact.solve(B)
-        assert X.shape == (n, k)
-        np.testing.assert_allclose(X, X_ref, rtol=1e-8, atol=1e-8 * np.abs(X_ref).max(),
-                                   err_msg=name)
-        np.testing.assert_allclose(fact.solve(B[:, 0]), X_ref[:, 0], rtol=1e-8,
-                                   atol=1e-8 * np.abs(X_ref).max(), err_msg=name)
+    fact = make(name).factorize(A)
+    X = fact.solve(B)
+    assert X.shape == (n, k)
+    np.testing.assert_allclose(X, X_ref, rtol=1e-8, atol=1e-8 * np.abs(X_ref).max())
+    np.testing.assert_allclose(fact.solve(B[:, 0]), X_ref[:, 0], rtol=1e-8,
+                               atol=1e-8 * np.abs(X_ref).max())
 
 
 def test_sparse_2d_laplacian_matches_scipy(name):
@@ -112,10 +117,10 @@ def test_singular_free_free_beam_refused(name):
         make(name).factorize(K)
 
 
-def test_singular_zero_row_refused(name):
+def test_singular_zero_row_refused_naming_the_dof(name):
     A = SPEC_A.copy()
     A[2, :] = A[:, 2] = 0.0
-    with pytest.raises(SolverError, match=name.split(":")[0]):
+    with pytest.raises(SolverError, match=r"(singular|rank deficient).*(DOF|column) 2\b"):
         make(name).factorize(A)
 
 
@@ -125,13 +130,16 @@ def test_not_a_matrix_refused(name, bad):
         make(name).factorize(bad)
 
 
-def test_non_square_refused_except_qr(name):
-    A = np.random.default_rng(4).standard_normal((6, 4))
-    if name == "qr":
-        assert make(name).factorize(A).solve(np.ones(6)).shape == (4,)
-    else:
-        with pytest.raises(SolverError, match="square"):
-            make(name).factorize(A)
+def test_non_square_solved_by_least_squares_or_refused(name):
+    """An over-determined A (6×4): the least-squares solution (numpy) or "square" refused."""
+    rng = np.random.default_rng(4)
+    A, b = rng.standard_normal((6, 4)), rng.standard_normal(6)
+    try:
+        fact = make(name).factorize(A)
+    except SolverError as exc:
+        assert "square" in str(exc), str(exc)
+        return
+    np.testing.assert_allclose(fact.solve(b), np.linalg.lstsq(A, b, rcond=None)[0], rtol=1e-10)
 
 
 def test_nan_refused(name):
@@ -148,14 +156,15 @@ def test_wrong_rhs_shape_refused(name):
             fact.solve(b)
 
 
-def test_non_symmetric(name):
-    """Symmetric solvers refuse a non-symmetric matrix; qr and scipy_lapack solve it."""
+def test_non_symmetric_solved_or_refused(name):
+    """A non-symmetric regular matrix: numpy's solution, or "not symmetric" refused (a
+    symmetric solver reading one triangle would give a wrong x: the test fails)."""
     rng = np.random.default_rng(5)
     A = random_spd(6, rng) + 0.3 * rng.standard_normal((6, 6))
     b = rng.standard_normal(6)
-    if name in SYMMETRIC_ONLY:
-        with pytest.raises(SolverError, match="not symmetric"):
-            make(name).factorize(A)
-    else:
-        np.testing.assert_allclose(make(name).factorize(A).solve(b), np.linalg.solve(A, b),
-                                   rtol=1e-10)
+    try:
+        fact = make(name).factorize(A)
+    except SolverError as exc:
+        assert "not symmetric" in str(exc), str(exc)
+        return
+    np.testing.assert_allclose(fact.solve(b), np.linalg.solve(A, b), rtol=1e-10)

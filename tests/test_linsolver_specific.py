@@ -297,3 +297,21 @@ def test_skyline_random_sparse_patterns(n, density, seed):
     A2.data = A.data * 2.0
     np.testing.assert_allclose(fact.refactorize(A2).solve(b), sla.solve(2 * Ad, b), rtol=1e-9,
                                atol=1e-12)
+
+
+@pytest.mark.parametrize("solver", [SkylineLDLT(), SkylineLDLT(ordering="rcm"), LDLT(),
+                                    Cholesky(), ScipyLapack(assume="spd")],
+                         ids=["skyline_ldlt", "skyline_rcm", "ldlt", "cholesky", "lapack_spd"])
+def test_symmetric_solvers_refuse_a_non_symmetric_matrix(solver):
+    """The conformance suite accepts "solved or refused"; these solvers must refuse."""
+    rng = np.random.default_rng(5)
+    A = random_spd(6, rng) + 0.3 * rng.standard_normal((6, 6))
+    with pytest.raises(SolverError, match="not symmetric"):
+        solver.factorize(A)
+
+
+@pytest.mark.parametrize("solver", [SkylineLDLT(), LDLT(), Cholesky(), ScipyLapack()],
+                         ids=["skyline_ldlt", "ldlt", "cholesky", "scipy_lapack"])
+def test_square_solvers_refuse_a_rectangular_matrix(solver):
+    with pytest.raises(SolverError, match="square"):
+        solver.factorize(np.random.default_rng(4).standard_normal((6, 4)))

@@ -1,55 +1,30 @@
-"""Reduction plugins (none, guyan, cms): Rayleigh–Ritz bounds, convergence, static exactness,
-full-spectrum reproduction, master selection, errors — on a spring–mass chain and a 1-D beam."""
+"""The built-in reduction plugins one by one (none, guyan, cms): Rayleigh–Ritz bounds of each
+variant, convergence, static exactness, full-spectrum reproduction, master selection, errors — on
+a spring–mass chain and a 1-D beam. The contract every reduction plugin meets, built from its
+config: tests/test_reduction_conformance.py."""
 
 from __future__ import annotations
 
-from pathlib import Path
-
-import hydra.utils
 import numpy as np
 import pytest
 import scipy.linalg as sla
 import scipy.sparse as sp
-import yaml
 from hypothesis import given, settings, strategies as st
 
 from flexarm.pipeline.errors import ConfigError, ModelError, SolverError
 from flexarm.pipeline.linalg import condensation
-from flexarm.pipeline.protocols import ReducedModel, Reduction
 from flexarm.plugins.reduction.cms import CraigBampton
 from flexarm.plugins.reduction.guyan import Guyan
 from flexarm.plugins.reduction.none import NoReduction
 from tests._linalg_matrices import beam_1d, spring_mass_chain
 
-CONFIG_DIR = Path(__file__).resolve().parents[1] / "configs" / "reduction"
-NAMES = ["none", "guyan", "cms"]
 RTOL_BOUND = 1e-9       # Rayleigh–Ritz: ω_r,i ≥ ω_i up to round-off
-
-
-def make(name: str, **overrides) -> Reduction:
-    cfg = yaml.safe_load((CONFIG_DIR / f"{name}.yaml").read_text())
-    cfg.update(overrides)
-    return hydra.utils.instantiate(cfg)
 
 
 def eigvals(K, M) -> np.ndarray:
     K = K.toarray() if sp.issparse(K) else K
     M = M.toarray() if sp.issparse(M) else M
     return sla.eigh(K, M, eigvals_only=True)
-
-
-def test_configs_and_protocol():
-    assert sorted(p.stem for p in CONFIG_DIR.glob("*.yaml")) == sorted(NAMES)
-    K, M = spring_mass_chain(12)
-    for name in NAMES:
-        red = make(name)
-        assert isinstance(red, Reduction)
-        out = red.reduce(K, M)
-        assert isinstance(out, ReducedModel)
-        k = out.T.shape[1]
-        assert out.T.shape == (12, k) and out.K.shape == out.M.shape == (k, k)
-        np.testing.assert_allclose(out.K, out.K.T)
-        np.testing.assert_allclose(out.M, out.M.T)
 
 
 def test_test_beam_matches_euler_bernoulli():
