@@ -44,9 +44,7 @@ def _interior_quadratic(seed: int):
     return res, c
 
 
-# derandomized: the seeds are the same on every run (CI reproducible); the bound-face stall the
-# module docstring names also hits interior minima close to a bound — seed 72 (c₁ = −0.888,
-# the complex flattens onto x₁ = −1) is kept below as a strict xfail.
+# derandomized: the seeds are the same on every run (CI reproducible)
 @settings(max_examples=20, deadline=None, derandomize=True)
 @given(st.integers(0, 10_000))
 def test_box_complex_finds_the_minimiser_of_a_quadratic_inside_the_box(seed):
@@ -55,20 +53,32 @@ def test_box_complex_finds_the_minimiser_of_a_quadratic_inside_the_box(seed):
     assert not res.converged and res.evals >= 4000            # tol < 0: spends the budget
 
 
-@pytest.mark.xfail(strict=True, reason="Box's complex stalls on a bound face (clipping flattens "
-                                        "the complex) next to an interior minimum near the bound")
-def test_box_complex_near_a_bound_known_stall():
-    res, c = _interior_quadratic(72)
+@pytest.mark.parametrize("seed", [72, 170])
+def test_box_complex_leaves_a_bound_face_next_to_an_interior_minimum(seed):
+    """Seeds where clipping flattened the complex onto x₁ = −1 (c₁ = −0.888 for 72) and it
+    stalled there (errors 0.11 and 0.16) before flattened complexes were re-scattered."""
+    res, c = _interior_quadratic(seed)
     np.testing.assert_allclose(res.x, c, atol=1e-4)
 
 
 def test_box_complex_with_an_active_bound():
-    """The clipped minimiser; Box's method can stall on a bound face (clipping flattens the
-    complex; about 1 % of random starts with one active bound), so one known-good case."""
+    """The clipped minimiser (one bound active at the optimum)."""
     c = np.array([0.3, -0.2, 1.7, 0.1])
     lo, hi = -np.ones(4), np.ones(4)
     res = box_complex(lambda x: (float(((x - c) ** 2).sum()), 0.0), np.zeros(4), lo, hi, 0.5,
                       tol=-1.0, max_evals=4000, rng=np.random.default_rng(0))
+    np.testing.assert_allclose(res.x, np.clip(c, lo, hi), atol=1e-4)
+
+
+@pytest.mark.parametrize("seed", [172, 218, 273])
+def test_box_complex_reaches_a_minimiser_on_a_bound(seed):
+    """c ~ U(−1.5, 1.5)⁴, one coordinate outside the box: seeds whose complex stalled on a face
+    (errors 0.01–0.10) before flattened complexes were re-scattered (0 of 300 seeds fail now)."""
+    rng = np.random.default_rng(seed)
+    c = rng.uniform(-1.5, 1.5, 4)
+    lo, hi = -np.ones(4), np.ones(4)
+    res = box_complex(lambda x: (float(((x - c) ** 2).sum()), 0.0), np.zeros(4), lo, hi, 0.5,
+                      tol=-1.0, max_evals=4000, rng=np.random.default_rng(seed))
     np.testing.assert_allclose(res.x, np.clip(c, lo, hi), atol=1e-4)
 
 

@@ -5,8 +5,10 @@ is reflected through the centroid of the others by ``alpha`` and moved halfway b
 while it is infeasible or still the worst; a stuck complex collapses halfway towards its best point.
 Bounds are enforced by clipping, other constraints by an infinite cost. It is slow — the study's
 baseline for position IK and joint rates — and needs no derivatives. Known weakness: with
-several bounds active at the optimum the clipped complex can flatten onto a bound face and stall
-short of the optimum (about 1 % of random starts with one active bound in the tests).
+Clipping can flatten the complex onto a bound face (every point with x_i on its bound), after
+which reflections never leave the face; a flattened complex is therefore re-scattered around its
+best point with its current size (``_flattened``), the remedy Box's paper leaves implicit in
+moving clipped points "a small distance inside" the bound.
 """
 
 from __future__ import annotations
@@ -51,8 +53,7 @@ def box_complex(cost: Callable[[np.ndarray], tuple[float, float]], x0: np.ndarra
         evals += 1
         return cost(x)
 
-    pts = np.clip(x0 + rng.uniform(-1.0, 1.0, size=(k, n)) * radius, lower, upper)
-    pts[0] = np.clip(x0, lower, upper)
+    pts = _scatter(x0, radius, lower, upper, rng, k)
     vals = np.array([f(p) for p in pts])
     while evals < max_evals:
         best = int(np.argmin(vals[:, 0]))
@@ -69,9 +70,28 @@ def box_complex(cost: Callable[[np.ndarray], tuple[float, float]], x0: np.ndarra
             tries += 1
         if cv[0] >= vals[worst, 0]:
             pts = pts[best] + 0.5 * (pts - pts[best])
+            extent = pts.max(axis=0) - pts.min(axis=0)
+            if _flattened(extent, lower, upper):
+                pts = _scatter(pts[best], extent.max(), lower, upper, rng, k)
             vals = np.array([f(p) for p in pts])
             continue
         pts[worst], vals[worst] = cand, cv
     best = int(np.argmin(vals[:, 0]))
     return ComplexResult(pts[best].copy(), float(vals[best, 0]), float(vals[best, 1]), evals,
                          bool(vals[best, 1] < tol))
+
+
+def _scatter(centre: np.ndarray, radius: np.ndarray | float, lower: np.ndarray,
+             upper: np.ndarray, rng: np.random.Generator, k: int) -> np.ndarray:
+    """k points (k, n): ``centre`` clipped to the box, then uniform within ±radius of it, clipped."""
+    pts = np.clip(centre + rng.uniform(-1.0, 1.0, size=(k, centre.size)) * radius, lower, upper)
+    pts[0] = np.clip(centre, lower, upper)
+    return pts
+
+
+def _flattened(extent: np.ndarray, lower: np.ndarray, upper: np.ndarray,
+               ratio: float = 1e-3) -> bool:
+    """Whether the complex (per-coordinate extent (n,)) has collapsed in a coordinate that is free
+    to move (lower < upper) while it still spans ≥ 1/ratio times that in another."""
+    free = upper > lower
+    return bool(np.any(free & (extent < ratio * extent.max())) and extent.max() > 0)
