@@ -8,7 +8,8 @@ rendered from the stored results: ``<out>/<name>.png`` + ``<name>.csv`` (figures
 ``<out>/<name>.md`` + ``<name>.csv`` (tables), and ``<out>/index.md`` listing them with captions.
 Every table puts the study's value (where the study gives one) beside ours; every figure says
 that the study printed it as a curve (no numbers to set beside ours). The runs of all the
-experiments asked for are collected first and each distinct run (by key) is run once.
+experiments asked for are collected first and each distinct run (by key) is run once, all of them
+in one child process.
 
 Usage: ``python -m flexarm.pipeline.report figures|tables|all [--only NAME …] [--out DIR]
 [--force]``; ``--out`` defaults to ``./runs/report`` under the current directory.
@@ -29,7 +30,7 @@ from .machine import machine
 from .registry import CONFIG_DIR
 from .reporting.figures import draw_figure, figure_jobs
 from .reporting.maps import draw_map, map_jobs
-from .reporting.runs import Job, compose_checked, compose_config, execute
+from .reporting.runs import Job, compose_checked, compose_config, run_jobs
 from .reporting.tables import Table, frequency_jobs, frequency_table, timing_jobs, timing_table
 
 __all__ = ["compose_config", "experiment_names", "main", "render", "report_node"]
@@ -66,7 +67,7 @@ def experiment_names(kind: str) -> list[str]:
 
 def report_node(name: str) -> dict[str, Any]:
     """The ``report`` node of experiment ``name``."""
-    rep = compose_checked([f"experiment={name}"]).get("report")
+    rep = compose_checked([f"experiment={name}", "progress=false"]).get("report")  # = its job's
     if not rep:
         raise FlexarmError(f"experiment {name}: no report node (configs/experiment/{name}.yaml).")
     return rep
@@ -144,17 +145,6 @@ def _write_index(out: Path, done: list[tuple[str, Path, str]]) -> None:
     index.write_text("\n".join(lines) + "\n")
 
 
-def run_all(jobs: list[Job], out: Path, force: bool, in_process: bool) -> dict[str, str]:
-    """Run each distinct job of ``jobs`` once (by key); returns key → error of those that failed."""
-    errors: dict[str, str] = {}
-    for job in {j.key: j for j in jobs}.values():
-        try:
-            execute([job], out, force=force, in_process=in_process)
-        except FlexarmError as exc:
-            errors[job.key] = str(exc)
-    return errors
-
-
 def main(argv: list[str] | None = None) -> int:
     """Command-line entry point; returns the exit code."""
     ap = argparse.ArgumentParser(prog="python -m flexarm.pipeline.report",
@@ -180,8 +170,8 @@ def main(argv: list[str] | None = None) -> int:
         except FlexarmError as exc:
             failures += 1
             print(f"{name}: FAILED: {exc}", file=sys.stderr)
-    run_errors = run_all([j for jobs in needs.values() for j in jobs], out, args.force,
-                         args.in_process)
+    run_errors = run_jobs([j for jobs in needs.values() for j in jobs], out, args.force,
+                          args.in_process)
     for name, jobs in needs.items():
         try:
             errors = [run_errors[j.key] for j in jobs if j.key in run_errors]

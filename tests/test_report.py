@@ -17,7 +17,7 @@ import pytest
 
 from flexarm.pipeline.report import experiment_names, jobs_of, main, render, report_node
 from flexarm.pipeline.reporting.figures import along_path, weld_times
-from flexarm.pipeline.reporting.runs import SIDE_CAR, execute, is_fresh, make_job
+from flexarm.pipeline.reporting.runs import SIDE_CAR, execute, is_fresh, make_job, timings
 from flexarm.pipeline.reporting.tables import timing_table
 
 # docs/method.md §9: fig → (robot config, task config, quantity, joints)
@@ -174,10 +174,11 @@ def test_timing_table_cells_are_single_numbers_with_spread(tmp_path):
     for row in rows:
         for cell in row[2:]:
             assert cell == "—" or np.isfinite(float(cell))   # one number per cell
-    values = []
-    for job in jobs[:2]:
-        with h5py.File(job.result(tmp_path)) as f:
-            values.append(f["/timing"].attrs["rates_solve_median_s"] * 1e3)
+    assert len(jobs) == 2 and all(j.repeats == 2 for j in jobs)   # qp and the DAQP peer: one run each
+    values = [t["rates_solve_median_s"] * 1e3 for t in timings(jobs[0], tmp_path)]
+    with h5py.File(jobs[0].result(tmp_path)) as f:                 # the first is the stored run's
+        assert values[0] == f["/timing"].attrs["rates_solve_median_s"] * 1e3
+    assert not list(jobs[0].run_dir(tmp_path).glob(".repeat-*"))   # the repeats leave no folder
     assert float(rows[0][2]) == pytest.approx(np.median(values), rel=1e-3)
     assert float(rows[0][3]) == pytest.approx(max(values) - min(values), rel=1e-3, abs=1e-6)
     assert float(rows[0][4]) == 18.0 and rows[1][0] == "qp (qpsolvers DAQP)"

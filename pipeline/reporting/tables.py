@@ -2,9 +2,10 @@
 
 ``report.table`` of a ``table_*`` experiment selects the kind:
 
-- ``solve_time`` (Tables 2.7, 2.8, 3.2): for each (row, column) choice, ``repeats`` runs; each
-  run gives ``metric`` (a ``/timing`` attribute, s; an unknown name is refused with the known
-  ones); a cell is the median over the runs, with the spread (max − min) in its own column, the
+- ``solve_time`` (Tables 2.7, 2.8, 3.2): for each (row, column) choice, one run executed
+  ``repeats`` times in one process; each execution gives ``metric`` (a ``/timing`` attribute, s;
+  an unknown name is refused with the known ones); a cell is the median over the executions,
+  with the spread (max − min) in its own column, the
   study's VAX-8800 time (converted to the table's unit) and the ratio. ``peers`` are extra rows
   (established solvers run through the same pipeline, e.g. a qpsolvers backend). A ``partial``
   run is flagged in the notes (its samples that failed are not in its median).
@@ -29,7 +30,7 @@ import numpy as np
 
 from ..errors import FlexarmError
 from .peer_share import backend_times
-from .runs import USABLE, Job, make_job
+from .runs import USABLE, Job, make_job, run_status, timings
 
 
 @dataclass
@@ -60,29 +61,28 @@ def _timing_cases(name: str, rep: dict[str, Any]) -> list[tuple[str, str, list[s
 
 
 def timing_jobs(name: str, rep: dict[str, Any]) -> list[Job]:
-    """Every run of a solve-time table: each case ``repeats`` times (``+report.repeat=i``: the
-    ``report`` node is free-form, and its ``repeat`` is part of the run's key)."""
+    """One run per case of a solve-time table, executed ``repeats`` times (the repeats are the
+    same computation: one key, their timings kept apart)."""
     n = int(rep.get("repeats", 3))
-    return [make_job([f"experiment={name}", *ov, f"+report.repeat={i}"])
-            for _, _, ov in _timing_cases(name, rep) for i in range(n)]
+    return [make_job([f"experiment={name}", *ov], repeats=n) for _, _, ov in _timing_cases(name, rep)]
 
 
-def _metric(path: Path, metric: str) -> tuple[float, str]:
-    """(``metric`` of the run at ``path`` in s, its status).
+def _metric(job: Job, out: Path, metric: str) -> tuple[list[float], str]:
+    """(``metric`` of each timed execution of ``job``'s run in s, the run's status).
 
     Raises:
         FlexarmError: the run is not usable, or has no ``/timing`` attribute ``metric``.
     """
-    with h5py.File(path, "r") as f:
-        status = str(f.attrs.get("status", "?"))
-        if status not in USABLE:
-            raise FlexarmError(f"{path}: run {status}: {f.attrs.get('error', '')}")
-        timing = f["/timing"].attrs
-        if metric not in timing:
-            known = sorted(k for k in timing if k.endswith("_s"))
-            raise FlexarmError(f"report.metric={metric!r}: not a /timing attribute of {path}; "
-                               f"known: {', '.join(known)}.")
-        return float(timing[metric]), status
+    status, error = run_status(job, out)
+    if status not in USABLE:
+        raise FlexarmError(f"{job.result(out)}: run {status}: {error}")
+    runs = timings(job, out)
+    missing = [t for t in runs if metric not in t]
+    if missing:
+        known = sorted(k for k in missing[0] if k.endswith("_s"))
+        raise FlexarmError(f"report.metric={metric!r}: not a /timing attribute of {job.result(out)}; "
+                           f"known: {', '.join(known)}.")
+    return [float(t[metric]) for t in runs], status
 
 
 def timing_table(name: str, rep: dict[str, Any], out: Path) -> Table:
@@ -101,9 +101,9 @@ def timing_table(name: str, rep: dict[str, Any], out: Path) -> Table:
     csv_rows: list[list[Any]] = []
     partial: list[str] = []
     for r, c, _ in _timing_cases(name, rep):
-        measured = [_metric(next(jobs).result(out), rep["metric"]) for _ in range(n)]
-        values = np.array([v for v, _ in measured])
-        partial += [f"{r} / {c}"] * any(s != "complete" for _, s in measured)
+        measured, status = _metric(next(jobs), out, rep["metric"])
+        values = np.array(measured)
+        partial += [f"{r} / {c}"] * (status != "complete")
         med, spread = float(np.median(values)), float(values.max() - values.min())
         study_row = ref.get(r)
         study = None if study_row is None else study_row[col_values.index(c)]
@@ -113,10 +113,8 @@ def timing_table(name: str, rep: dict[str, Any], out: Path) -> Table:
         csv_rows.append([r, c, med * scale, spread * scale, study_u, ratio])
     for peer in [p for p in rep.get("peers") or [] if p.get("backend_share")]:
         for c in col_values:
-            shares = np.array([backend_times(make_job([f"experiment={name}", *peer["overrides"],
-                                                       f"{rep['columns']['group']}={c}",
-                                                       f"+report.repeat={i}"]), out)
-                               for i in range(n)])
+            job = make_job([f"experiment={name}", *peer["overrides"], f"{rep['columns']['group']}={c}"])
+            shares = np.array([backend_times(job, out) for _ in range(n)])
             for label, k in (("the backend's calls alone", 0), ("flexarm around them", 1)):
                 med, spread = float(np.median(shares[:, k])), float(np.ptp(shares[:, k]))
                 rows.append([f"{peer['label']}: {label} (mean per sample)", c, _num(med * scale),
@@ -125,8 +123,11 @@ def timing_table(name: str, rep: dict[str, Any], out: Path) -> Table:
                                  spread * scale, None, None])
     split = [p["label"] for p in rep.get("peers") or [] if p.get("backend_share")]
     peers = ", ".join(p["label"] for p in rep.get("peers") or [])
-    notes = [f"ours: median over {n} runs of each run's `{rep['metric']}` (in {unit}); spread: max − min "
-             f"over those runs. Study: the reference study's VAX-8800 times, converted to {unit} "
+    notes = [f"ours: median of `{rep['metric']}` (in {unit}) over {n} executions of each case's run, "
+             "one after another in one process (numba's compile and cache-load seconds are not in "
+             "a stage's time; every execution's numbers are checked equal to the stored run's); "
+             f"spread: max − min over those executions. Study: the reference study's VAX-8800 "
+             f"times, converted to {unit} "
              "(docs/method.md §4.2, §5, §6.8). The two machines differ by decades of hardware: the "
              "ratio says how much faster this machine and code are, not which method is better."]
     if partial:
@@ -140,7 +141,7 @@ def timing_table(name: str, rep: dict[str, Any], out: Path) -> Table:
                      "backend's calls alone' is their time (qpsolvers' conversion included), "
                      "'flexarm around them' the rest of the qp plugin's time (proximal rounds' "
                      "set-up, active-set polish, KKT certificate), both as means per sample over "
-                     "all samples (the median of those means over the runs; spread: max − min).")
+                     f"all samples (the median of those means over {n} re-solves; spread: max − min).")
     for key in ("variants", "note"):
         if rep.get(key):
             notes.append(str(rep[key]))
