@@ -1,8 +1,10 @@
-"""``flexarm --help``: a usage line, the config groups with their options, the keys most runs
-set, and where the documentation is (Hydra's own help stays behind ``--hydra-help``).
+"""``flexarm --help``: a usage line, the config groups with their options, the stages, the keys
+most runs set, and where the documentation is (Hydra's own help stays behind ``--hydra-help``).
 
 The groups and options are read from the config tree and the plugin registry at call time
-(entry-point plugins included), so the text never lists an option that does not exist.
+(entry-point plugins included), and the stages from their declarations
+(:data:`pipeline.stages.STAGES`), so the text never lists an option or a stage that does not
+exist.
 """
 
 from __future__ import annotations
@@ -35,6 +37,27 @@ def group_options(group: str) -> list[str]:
     return available(group)
 
 
+def stage_lines(width: int = 100) -> list[str]:
+    """One entry per declared stage: what it computes, what it needs, its option keys."""
+    import typing
+
+    from .options import RunOptions
+    from .stage import REQUIREMENTS
+    from .stages import STAGES
+
+    keys = {tp: k for k, tp in typing.get_type_hints(RunOptions).items()}
+    out = []
+    for stage in STAGES.values():
+        facts = [f"after {', '.join(stage.needs)}"] if stage.needs else []
+        facts += [f"needs {' and '.join(REQUIREMENTS[r].label for r in stage.requires)}"] \
+            if stage.requires else []
+        facts += [f"options {', '.join(keys[c] + '.*' for c in stage.options)}"] \
+            if stage.options else []
+        line = f"  {stage.name:<12} {stage.doc}" + (f" ({'; '.join(facts)})" if facts else "")
+        out += textwrap.wrap(line, width, subsequent_indent=" " * 15)
+    return out
+
+
 def help_text(prog: str = "flexarm", width: int = 100) -> str:
     """The whole help text (lines at most ``width`` characters)."""
     out = [f"usage: {prog} [-m] [GROUP=OPTION ...] [KEY=VALUE ...] [+NEW_KEY=VALUE ...]", ""]
@@ -46,6 +69,8 @@ def help_text(prog: str = "flexarm", width: int = 100) -> str:
         names = group_options(group)
         line = f"  {group:<10} " + ", ".join(names)
         out += textwrap.wrap(line, width, subsequent_indent=" " * 13)
+    out += ["", "stages (stages=[NAME,...]; null: every supported one but those run on request):"]
+    out += stage_lines(width)
     out += ["", "most-used keys (KEY=VALUE):"]
     out += [f"  {k}={v}".ljust(38) + f" {what}" for k, v, what in COMMON_KEYS]
     out += ["", "examples:",

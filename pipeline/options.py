@@ -13,9 +13,6 @@ from typing import Any, Literal
 from .fe.response import FRFOptions
 from .schema import at_least, greater_than
 
-STAGE_ORDER = ("task", "kinematics", "modal", "reduction", "transient", "constrained")
-
-
 @dataclass(frozen=True)
 class ModalOptions:
     """``modal``: natural frequencies at configurations of the task.
@@ -111,15 +108,15 @@ class RunOptions:
     """The primary config's own keys (the groups are parsed by their builders).
 
     Attributes:
-        stages: which stages run (null = every stage the task and robot support).
+        stages: which stages run (null = every stage the task and robot support); the names
+            are those of :data:`pipeline.stages.STAGES`, checked by the plan.
         allow_unreachable: continue past unreachable task samples (the result is ``partial``).
         progress: progress bars on a terminal.
         modal, transient, constrained, limits: stage options and size budgets.
         report: what an ``experiment`` config draws or tabulates (read by the report).
     """
 
-    stages: tuple[Literal["task", "kinematics", "modal", "reduction", "transient",
-                          "constrained"], ...] | None = None
+    stages: tuple[str, ...] | None = None
     allow_unreachable: bool = False
     progress: bool = True
     modal: ModalOptions = field(default_factory=ModalOptions)

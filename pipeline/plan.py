@@ -20,22 +20,17 @@ from .fe.stages import check_damping
 from .fe.structure import Structure
 from .ik.data import IKData, ik_data
 from .ik.tracking import TrackingOptions
-from .options import GROUP_KEYS, STAGE_ORDER, RunOptions
+from .options import ConstrainedOptions, GROUP_KEYS, RunOptions, TransientOptions
 from .protocols import LinearSolver, PositionIK, RateSolver, Reduction
 from .rates.problem import RateOptions
 from .registry import available, instantiate_plugin
 from .robot.build import robot_from_config
 from .robot.model import RobotModel
 from .schema import check_keys, parse
+from .stage import StageFacts, resolve_stages, uses
+from .stages import STAGES
 from .tasks.samples import TaskSamples
 
-#: stages each stage reads from (pulled in when a later stage is requested alone)
-UPSTREAM = {"kinematics": ("task",), "modal": ("task", "kinematics"),
-            "reduction": ("task", "kinematics"), "transient": ("task", "kinematics"),
-            "constrained": ("task", "kinematics")}
-#: stages that run only when asked for (``stages=[…, constrained]``)
-ON_REQUEST = ("constrained",)
-FE_STAGES = ("modal", "reduction", "transient", "constrained")
 #: root keys besides the groups and the RunOptions fields (Hydra's and the CLI's own)
 META_KEYS = ("hydra", "experiment")
 
@@ -108,36 +103,6 @@ def run_options(cfg: Mapping[str, Any]) -> RunOptions:
     return parse(RunOptions, own, "")
 
 
-def resolve_stages(options: RunOptions, samples: TaskSamples, has_structure: bool,
-                   reduction_name: str) -> tuple[str, ...]:
-    """The stages to run, in pipeline order: ``stages`` checked against what the task and
-    structure allow, plus the upstream stages they read from (``stages=[modal]`` also runs
-    ``task`` and ``kinematics``); every supported stage when ``stages`` is null."""
-    supported = {"task": True, "kinematics": True, "modal": has_structure,
-                 "reduction": has_structure, "transient": has_structure and samples.timed,
-                 "constrained": has_structure and samples.timed}
-    why_not = {"modal": "the robot has no structure config (add structure=NAME; available: "
-                        f"{', '.join(available('structure'))})",
-               "reduction": "the robot has no structure config",
-               "transient": "it needs a structure config and a timed task (plate, stepped_shaft, "
-                            "waypoints)"}
-    why_not["constrained"] = why_not["transient"]
-    requested = options.stages
-    if requested is None:
-        return tuple(s for s in STAGE_ORDER if supported[s] and s not in ON_REQUEST
-                     and not (s == "reduction" and reduction_name == "none"))
-    if not requested:
-        raise ConfigError("stages=[]: no stage to run; list at least one of "
-                          f"{list(STAGE_ORDER)} or leave stages null for every supported one.")
-    for s in requested:
-        if not supported[s]:
-            raise ConfigError(f"stages: {s!r} cannot run for task={samples.name}: {why_not[s]}.")
-    wanted = set(requested)
-    for s in requested:
-        wanted |= set(UPSTREAM.get(s, ()))
-    return tuple(s for s in STAGE_ORDER if s in wanted)
-
-
 def _free_dofs(structure: Structure) -> int:
     """Free coordinates of the FE model of ``structure`` (after supports and couplings)."""
     from .fe.assembly import fe_model
@@ -149,7 +114,7 @@ def _check_model_sizes(options: RunOptions, stages: tuple[str, ...], structure: 
                        reductions: Reductions | None) -> None:
     """Sizes bounded by the FE model's free DOF: Rayleigh damping modes, reduction sizes."""
     n_dof = _free_dofs(structure)
-    if "transient" in stages or "constrained" in stages:
+    if uses(STAGES, stages, option=TransientOptions):
         form, modes, _ = check_damping(options.transient.damping)
         if form == "modes" and max(modes) > n_dof:
             raise ConfigError(f"transient.damping: modes {list(modes)} for the Rayleigh damping, "
@@ -341,14 +306,15 @@ def _make_plan(cfg: Mapping[str, Any]) -> Plan:
     _check_reach(robot, samples)
     structure = _structure(cfg, robot, options.limits.max_free_dofs)
     reduction_name = choices.get("reduction") or "none"
-    stages = resolve_stages(options, samples, structure is not None, reduction_name)
-    if "transient" in stages or "constrained" in stages:
+    facts = StageFacts(samples.name, samples.timed, structure is not None, reduction_name)
+    stages = resolve_stages(STAGES, options.stages, facts)
+    if uses(STAGES, stages, option=TransientOptions):
         _check_transient_span(options, samples)
         check_damping(options.transient.damping)
-    if "constrained" in stages:
+    if uses(STAGES, stages, option=ConstrainedOptions):
         _check_constraints(options, structure)
     parts: dict[str, Any] = {}
-    if "kinematics" in stages:
+    if uses(STAGES, stages, plugin="ik"):
         from .ik.config import build_ik
 
         parts["ik"], parts["tracking"] = build_ik(cfg["ik"], robot,
@@ -358,11 +324,11 @@ def _make_plan(cfg: Mapping[str, Any]) -> Plan:
             from .rates.config import build_rates
 
             parts["rates"], parts["rate_options"] = build_rates(cfg["rates"], robot)
-    if not any(s in stages for s in FE_STAGES):
+    if not uses(STAGES, stages, requirement="structure"):
         structure = None
-    if "transient" in stages or "constrained" in stages:
+    if uses(STAGES, stages, plugin="linsolver"):
         parts["linsolver"] = instantiate_plugin("linsolver", cfg["linsolver"])
-    if "reduction" in stages:
+    if uses(STAGES, stages, plugin="reduction"):
         parts["reductions"] = _reductions(cfg["reduction"], reduction_name)
     plan = Plan(robot=robot, samples=samples, stages=stages, options=options, choices=choices,
                 structure=structure, **parts)

@@ -1,54 +1,29 @@
-"""The stages of a run: each reads the typed :class:`Plan` and the outputs of earlier stages
-(:class:`RunContext`), computes, and adds its arrays to the :class:`ResultData`.
+"""The stages of a run and :data:`STAGES`, their one ordered list of declarations.
 
-A stage declares the result paths it writes (derived from its path tables) and the earlier
-outputs it needs; the runner skips a stage whose inputs are missing or failed (saying why) and
-checks after each stage that it wrote exactly what it declared. Only the runner touches files.
+Each stage reads the typed :class:`Plan` and the outputs of earlier stages
+(:class:`RunContext`), computes, and adds its arrays to the :class:`ResultData`. Its
+:class:`~pipeline.stage.Stage` declaration says what it needs, when it is supported, its options
+and the result paths it writes; the runner skips a stage whose inputs are missing or failed
+(saying why) and checks after each stage that it wrote exactly what it declared. Only the runner
+touches files.
 """
 
 from __future__ import annotations
 
-import fnmatch
-from collections.abc import Callable
-from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from .context import RunContext
 from .errors import StageError
-from .plan import Plan
+from .options import ConstrainedOptions, ModalOptions, TransientOptions
 from .progress import progress_bar, throttled
 from .robot import kinematics
+from .stage import Stage, StageFacts, check_stage_list
 from .store.hdf5 import ResultData
 
-
-@dataclass(frozen=True)
-class Stage:
-    """A pipeline stage.
-
-    Attributes:
-        name: stage name (``stages=[…]``).
-        run: ``run(plan, ctx, data)`` fills ``ctx`` (its typed output) and ``data``.
-        writes: result paths it always writes (``*`` matches a method name).
-        may_write: result paths it writes only in some runs (e.g. rates of timed tasks).
-        blocked: ``blocked(plan, ctx)`` → why the stage cannot run on what the earlier stages
-            produced (``None``: it can).
-    """
-
-    name: str
-    run: Callable[[Plan, RunContext, ResultData], None]
-    writes: tuple[str, ...]
-    may_write: tuple[str, ...] = ()
-    blocked: Callable[[Plan, RunContext], str | None] = lambda plan, ctx: None
-
-    def check_writes(self, written: set[str]) -> None:
-        """Raise :class:`StageError` when the paths written differ from the declaration."""
-        declared = (*self.writes, *self.may_write)
-        extra = sorted(p for p in written if not any(fnmatch.fnmatch(p, d) for d in declared))
-        missing = sorted(d for d in self.writes if not any(fnmatch.fnmatch(p, d) for p in written))
-        if extra or missing:
-            raise StageError(f"stage {self.name!r} broke its declaration: undeclared paths "
-                             f"{extra}, missing paths {missing} (a bug; see pipeline/stages.py).")
+if TYPE_CHECKING:
+    from .plan import Plan
 
 
 def store_robot(plan: Plan, data: ResultData) -> None:
@@ -387,16 +362,38 @@ def run_constrained(plan: Plan, ctx: RunContext, data: ResultData) -> None:
                                        else "") + ")")
 
 
-STAGES: dict[str, Stage] = {
-    "task": Stage("task", run_task, (*TASK_PATHS, "/task/velocity", "/task/acceleration"),
-                  ("/task/rotation", "/task/labels")),
-    "kinematics": Stage("kinematics", run_kinematics, (*IK_PATHS, POSE_PATH), tuple(RATE_PATHS)),
-    "modal": Stage("modal", run_modal, (*FE_PATHS, *MODAL_PATHS), MODAL_OPTIONAL,
-                   blocked=_ik_failed),
-    "reduction": Stage("reduction", run_reduction, ("/reduction/*/n_retained",
-                                                    "/reduction/*/frequencies_hz"),
-                       FE_PATHS, blocked=_ik_failed),
-    "transient": Stage("transient", run_transient, TRANSIENT_PATHS, blocked=_rates_failed),
-    "constrained": Stage("constrained", run_constrained, tuple(CONSTRAINED_PATHS),
-                         blocked=_rates_failed),
-}
+def _reduction_chosen(facts: StageFacts) -> bool:
+    return facts.reduction != "none"
+
+
+def _never(facts: StageFacts) -> bool:
+    return False
+
+
+#: every stage, in pipeline order (the one list the plan, runner, help and docs read)
+STAGES: dict[str, Stage] = check_stage_list((
+    Stage("task", run_task, "the task's samples (positions, times, velocities)",
+          writes=(*TASK_PATHS, "/task/velocity", "/task/acceleration"),
+          may_write=("/task/rotation", "/task/labels")),
+    Stage("kinematics", run_kinematics, "position IK along the task, then joint rates of timed "
+          "tasks", needs=("task",), plugins=("ik", "rates"), writes=(*IK_PATHS, POSE_PATH),
+          may_write=tuple(RATE_PATHS)),
+    Stage("modal", run_modal, "natural frequencies, tool compliance and mode shapes at the "
+          "task's configurations", needs=("kinematics",), requires=("structure",),
+          options=(ModalOptions,), writes=(*FE_PATHS, *MODAL_PATHS), may_write=MODAL_OPTIONAL,
+          blocked=_ik_failed),
+    Stage("reduction", run_reduction, "frequencies of reduced FE models (reduction=NAME)",
+          needs=("kinematics",), requires=("structure",), by_default=_reduction_chosen,
+          options=(ModalOptions,), plugins=("reduction",),
+          writes=("/reduction/*/n_retained", "/reduction/*/frequencies_hz"), may_write=FE_PATHS,
+          blocked=_ik_failed),
+    Stage("transient", run_transient, "Newmark response to gravity and inertia loads along "
+          "the task", needs=("kinematics",), requires=("structure", "timed_task"),
+          options=(TransientOptions,), plugins=("linsolver",), writes=TRANSIENT_PATHS,
+          blocked=_rates_failed),
+    Stage("constrained", run_constrained, "the Newmark response with added linear constraints "
+          "(contacts); only when asked for", needs=("kinematics",),
+          requires=("structure", "timed_task"), by_default=_never,
+          options=(TransientOptions, ConstrainedOptions), plugins=("linsolver",),
+          writes=tuple(CONSTRAINED_PATHS), blocked=_rates_failed),
+))

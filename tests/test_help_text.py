@@ -58,3 +58,13 @@ def test_flexarm_help_is_ours_and_hydra_help_is_hydras():
         assert res.returncode == 0 and res.stdout == help_text(), res.stderr[-500:]
     res = cli("--hydra-help")
     assert res.returncode == 0 and "Hydra" in res.stdout and "usage: flexarm" not in res.stdout
+
+
+def test_every_declared_stage_is_listed_in_order():
+    from flexarm.pipeline.stages import STAGES
+
+    text = help_text(width=100)
+    section = text.index("\nstages (")
+    starts = [text.index(f"\n  {name} ", section) for name in STAGES]
+    assert starts == sorted(starts)
+    assert "options transient.*, constrained.*" in " ".join(text.split())

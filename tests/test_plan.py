@@ -19,7 +19,8 @@ from flexarm.pipeline.protocols import PLUGIN_KINDS
 from flexarm.pipeline.registry import CONFIG_DIR, instantiate_plugin, registered_targets
 from flexarm.pipeline.report import compose_config
 from flexarm.pipeline.schema import parse
-from flexarm.pipeline.stages import STAGES, Stage
+from flexarm.pipeline.stage import Stage, StageFacts, check_stage_list, resolve_stages
+from flexarm.pipeline.stages import STAGES
 
 T3R3_PLATE = ["robot=t3r3", "task=plate"]
 
@@ -176,10 +177,49 @@ def test_stage_that_breaks_its_declaration_is_caught():
     stage = dataclasses.replace(STAGES["task"], writes=("/task/t", "/task/nothing"))
     with pytest.raises(StageError, match="missing paths"):
         stage.check_writes({"/task/t", "/task/position", "/task/velocity", "/task/acceleration"})
-    strict = Stage("x", lambda *a: None, ("/x/a",))
+    strict = Stage("x", lambda *a: None, "test", writes=("/x/a",))
     with pytest.raises(StageError, match="undeclared paths"):
         strict.check_writes({"/x/a", "/x/b"})
     strict.check_writes({"/x/a"})
+
+
+def _fake(name: str, **kw) -> Stage:
+    return Stage(name, lambda *a: None, "test", **kw)
+
+
+def test_stage_resolution_follows_the_declarations():
+    """Needs are pulled in transitively and in list order; requirements and defaults apply."""
+    stages = check_stage_list((_fake("a"), _fake("b", needs=("a",)),
+                               _fake("c", needs=("b",), requires=("timed_task",)),
+                               _fake("d", needs=("a",), by_default=lambda f: False)))
+    timed = StageFacts("plate", True, False)
+    assert resolve_stages(stages, None, timed) == ("a", "b", "c")
+    assert resolve_stages(stages, None, dataclasses.replace(timed, timed=False)) == ("a", "b")
+    assert resolve_stages(stages, ("d", "c"), timed) == ("a", "b", "c", "d")
+    with pytest.raises(ConfigError, match="'c' cannot run for task=pose: it needs a timed task"):
+        resolve_stages(stages, ("c",), StageFacts("pose", False, True))
+    with pytest.raises(ConfigError, match=r"stages\[0\]: unknown value 'e'"):
+        resolve_stages(stages, ("e",), timed)
+
+
+@pytest.mark.parametrize("bad, message", [
+    ((_fake("a", needs=("b",)), _fake("b")), "needs \\['b'\\], not declared before"),
+    ((_fake("a"), _fake("a")), "declared twice"),
+    ((_fake("a", requires=("gpu",)),), "unknown requirements"),
+])
+def test_stage_list_is_checked(bad, message):
+    with pytest.raises(ValueError, match=message):
+        check_stage_list(bad)
+
+
+def test_stage_options_are_run_options():
+    """Each option dataclass a stage declares is the type of one RunOptions field."""
+    import typing
+
+    hints = typing.get_type_hints(RunOptions)
+    for stage in STAGES.values():
+        for cls in stage.options:
+            assert [k for k, tp in hints.items() if tp is cls], (stage.name, cls)
 
 
 def test_no_plugin_ability_is_probed():
