@@ -15,7 +15,6 @@ the CLI calls it after composing), derandomized so that CI sees the same cases e
 from __future__ import annotations
 
 import copy
-import functools
 import signal
 import time
 import xml.etree.ElementTree as ET
@@ -28,7 +27,6 @@ import yaml
 from hypothesis import HealthCheck, given, note, settings
 from hypothesis import strategies as st
 
-from flexarm.pipeline import registry
 from flexarm.pipeline.compose import compose_config
 from flexarm.pipeline.errors import ConfigError
 from flexarm.pipeline.plan import make_plan
@@ -63,16 +61,6 @@ class Hang(Exception):
 
 def _alarm(signum, frame):  # noqa: ARG001 - signal handler signature
     raise Hang(f"the plan check ran longer than {HANG_S} s")
-
-
-@pytest.fixture(scope="module", autouse=True)
-def cached_registry():
-    """The registry reads the shipped plugin configs and entry points on every look-up (~0.1 s);
-    they do not change during this module, so look them up once (plan semantics unchanged)."""
-    original = registry.registered_targets
-    registry.registered_targets = functools.cache(original)
-    yield
-    registry.registered_targets = original
 
 
 @pytest.fixture(scope="module")
