@@ -20,6 +20,7 @@ from __future__ import annotations
 import argparse
 import csv
 import logging
+import os
 import sys
 from collections.abc import Callable
 from pathlib import Path
@@ -65,11 +66,25 @@ def experiment_names(kind: str) -> list[str]:
     return sorted(names, key=lambda n: [int(x) if x.isdigit() else x for x in n.split("_")])
 
 
+#: environment variable of the quick check (docs/report.md): every output, shortened
+QUICK_ENV = "FLEXARM_REPORT_QUICK"
+
+
+def quick() -> bool:
+    """True when ``FLEXARM_REPORT_QUICK`` is set to anything but ``""``/``0``."""
+    return os.environ.get(QUICK_ENV, "") not in ("", "0")
+
+
 def report_node(name: str) -> dict[str, Any]:
-    """The ``report`` node of experiment ``name``."""
+    """The ``report`` node of experiment ``name``; under :func:`quick`, a timing table executes
+    each run once and Table 3.5 solves its smallest LP once (``quick: true`` marks the output)."""
     rep = compose_checked([f"experiment={name}", "progress=false"]).get("report")  # = its job's
     if not rep:
         raise FlexarmError(f"experiment {name}: no report node (configs/experiment/{name}.yaml).")
+    if quick() and rep.get("table") in ("solve_time", "lp_stacked"):
+        rep = {**rep, "repeats": 1, "quick": True}
+        if rep["table"] == "lp_stacked":
+            rep["sides"] = list(rep["sides"])[:1]
     return rep
 
 
@@ -95,6 +110,9 @@ def _markdown(name: str, rep: dict[str, Any], table: Table) -> str:
     lines = [f"# {rep['ref']}: {rep['title']}", "",
              f"Config: `experiment={name}` (configs/experiment/{name}.yaml). Machine: {m['cpu']}, "
              f"{m['cores']} cores, Python {m['python']}; the study: VAX-8800.", ""]
+    if rep.get("quick"):
+        lines += [f"**QUICK check ({QUICK_ENV}=1): one execution per case, only the first size; "
+                  "not the table's measurement.**", ""]
     for heading, header, rows in table.blocks:
         if heading:
             lines += [f"**{heading}**", ""]

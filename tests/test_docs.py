@@ -14,11 +14,15 @@ the checkout. Placeholders: ``<date>`` and ``<time>`` (Hydra's run-directory nam
 newest existing directory of that pattern in the block's directory — the run or sweep an earlier
 command of the block made. Nothing else is changed in a command.
 
-Not run by default (:data:`NOT_RUN`, each with its reason): ``make test``/``make test-all`` (this
-test is part of that suite) and the commands that take minutes (all figures, all outputs with
-``--force``); set ``FLEXARM_DOCS_LONG=1`` to run the long ones too. Commands selecting an optional
-Hydra launcher that is not installed (``hydra/launcher=ray``/``submitit_*``) are skipped.
-:func:`test_every_command_is_covered` fails when a documented command is neither run nor listed.
+Every command runs; two documented environment variables shorten the long ones
+(:data:`SHORTENED`): ``FLEXARM_REPORT_QUICK=1`` (docs/report.md: a timing table executes each
+run once, Table 3.5 solves its smallest LP) and, for ``make test`` — the suite this test is part
+of — pytest's ``PYTEST_ADDOPTS=--collect-only`` (the target installs and collects every test
+without running them; README.md). Only commands selecting an optional Hydra launcher that is
+not installed (``hydra/launcher=ray``/``submitit_*``) are skipped. The blocks are independent,
+so the commands of the selected tests run up front, ``FLEXARM_DOCS_JOBS`` blocks at a time
+(default 2; one block's commands in order), and each test checks its command's outcome.
+:func:`test_every_command_is_covered` fails when a documented command is not one this test runs.
 """
 
 from __future__ import annotations
@@ -29,6 +33,7 @@ import shlex
 import subprocess
 import sys
 import textwrap
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -42,15 +47,11 @@ LINKED = ("tests", "Makefile", "pyproject.toml", "constraints.txt")
 #: the first words of a shell command this test knows how to run
 PROGRAMS = ("flexarm", "flexarm-compare", ".venv/bin/flexarm", ".venv/bin/flexarm-compare",
             ".venv/bin/python", "make")
-#: commands (their words up to the first option/override) not run by default, and why
-NOT_RUN: dict[tuple[str, ...], str] = {
-    ("make", "test"): "runs the whole test suite, of which this test is part",
-    ("make", "test-all"): "runs the whole test suite, of which this test is part",
-    ("make", "figures"): "long: every figure's runs (minutes); FLEXARM_DOCS_LONG=1 runs it",
-    ("make", "report"): "long: every figure's and table's runs (minutes); FLEXARM_DOCS_LONG=1",
-    ("make", "bench"): "long: every benchmark (many minutes); FLEXARM_DOCS_LONG=1 runs it",
-}
-LONG_MARKERS = ("--force",)   # a report command re-running every result is long too
+#: the documented environment variables that shorten long commands (see the module docstring)
+SHORTENED = {"FLEXARM_REPORT_QUICK": "1"}
+#: commands (their words up to the first option/override) that would run this suite again:
+#: they collect it instead (pytest's documented PYTEST_ADDOPTS)
+SUITE = (("make", "test"), ("make", "test-all"), ("make", "test-fast"))
 OPTIONAL_LAUNCHERS = ("hydra/launcher=ray", "hydra/launcher=submitit")
 TIMEOUT_S = 900
 
@@ -116,18 +117,10 @@ def snippets(paths: list[Path] = DOCS) -> list[Snippet]:
     return found
 
 
-def not_run_reason(words: list[str]) -> str | None:
-    """Why a command is not run here (None: it is run). A report command limited to some
-    outputs (``--only``) is never long."""
-    if any("--only" in w for w in words):
-        return None
+def runs_the_suite(words: list[str]) -> bool:
+    """True when the command would run this test suite (it then only collects it)."""
     plain = [w for w in words if not w.startswith("-") and "=" not in w]
-    for key, reason in NOT_RUN.items():
-        if tuple(plain[:len(key)]) == key:
-            return reason
-    if "flexarm.pipeline.report" in words and any(m in words for m in LONG_MARKERS):
-        return "long: re-runs every figure's and table's runs (minutes); FLEXARM_DOCS_LONG=1"
-    return None
+    return any(tuple(plain[:len(key)]) == key for key in SUITE)
 
 
 def _optional_launcher(words: list[str]) -> str | None:
@@ -158,13 +151,8 @@ def _workdir(base: Path) -> Path:
     return base
 
 
-@pytest.fixture(scope="module")
-def block_dirs(tmp_path_factory) -> dict[tuple[str, int], Path]:
-    """One working directory per (doc, block), made on first use."""
-    return {}
-
-
 def _dir_of(dirs: dict, tmp_path_factory, s: Snippet) -> Path:
+    """The working directory of ``s``'s block (made on first use; ``dirs`` holds them)."""
     key = (s.doc, s.block)
     if key not in dirs:
         dirs[key] = _workdir(tmp_path_factory.mktemp(re.sub(r"\W", "_", f"{s.doc}_{s.block}")))
@@ -196,27 +184,71 @@ def _env() -> dict[str, str]:
     return env
 
 
-@pytest.mark.slow
-@pytest.mark.parametrize("snippet", BASH, ids=[s.id for s in BASH])
-def test_documented_command_runs(snippet: Snippet, block_dirs, tmp_path_factory) -> None:
-    words = shlex.split(snippet.text)
-    reason = not_run_reason(words)
-    if reason and ("test suite" in reason or not os.environ.get("FLEXARM_DOCS_LONG")):
-        pytest.skip(f"{snippet.text}: {reason}")
+@dataclass(frozen=True)
+class Outcome:
+    """What a documented command did: skipped (why), or its exit code and the end of its output."""
+
+    skipped: str | None = None
+    returncode: int | None = None
+    tail: str = ""
+
+
+def run_command(s: Snippet, cwd: Path) -> Outcome:
+    """Run one documented command in ``cwd`` as written (see the module docstring)."""
+    words = shlex.split(s.text)
     launcher = _optional_launcher(words)
     if launcher:
-        pytest.skip(f"{snippet.text}: {launcher}")
+        return Outcome(skipped=f"{s.text}: {launcher}")
+    env = {**_env(), **SHORTENED}
     if words[0] == "make":
         if Path(sys.prefix).resolve() != (ROOT / ".venv").resolve():
-            pytest.skip("make targets use the checkout's .venv, not this interpreter")
-        if subprocess.run(["make", "-q", "install"], cwd=ROOT, env=_env()).returncode != 0:
-            pytest.skip("`make install` is not up to date: make would reinstall .venv first")
-    cwd = _dir_of(block_dirs, tmp_path_factory, snippet)
-    words = resolve_placeholders(words, cwd)
-    res = subprocess.run(words, cwd=cwd, env=_env(), capture_output=True, text=True,
-                         timeout=TIMEOUT_S)
-    tail = "\n".join((res.stdout + res.stderr).strip().splitlines()[-8:])
-    assert res.returncode == 0, f"{snippet.id}: `{snippet.text}` exited {res.returncode}:\n{tail}"
+            return Outcome(skipped="make targets use the checkout's .venv, not this interpreter")
+        if subprocess.run(["make", "-q", "install"], cwd=ROOT, env=env).returncode != 0:
+            return Outcome(skipped="`make install` is not up to date: make would reinstall .venv")
+        if runs_the_suite(words):
+            env["PYTEST_ADDOPTS"] = "--collect-only -q"
+    res = subprocess.run(resolve_placeholders(words, cwd), cwd=cwd, env=env, capture_output=True,
+                         text=True, timeout=TIMEOUT_S)
+    return Outcome(None, res.returncode, "\n".join((res.stdout + res.stderr).strip().splitlines()[-8:]))
+
+
+def _run_block(snips: list[Snippet], cwd: Path) -> dict[str, Outcome]:
+    """The commands of one block, in order (a later one may read what an earlier one wrote)."""
+    return {s.id: run_command(s, cwd) for s in snips}
+
+
+@pytest.fixture(scope="session")
+def outcomes(request, tmp_path_factory):
+    """snippet id → future of its block's outcomes: every selected command, its block's
+    commands in order, ``FLEXARM_DOCS_JOBS`` blocks at a time, started on first use."""
+    selected = [item.callspec.params["snippet"] for item in request.session.items
+                if getattr(item, "originalname", "") == "test_documented_command_runs"]
+    blocks: dict[tuple[str, int], list[Snippet]] = {}
+    for s in selected:
+        blocks.setdefault((s.doc, s.block), []).append(s)
+    dirs: dict = {}
+    pool = ThreadPoolExecutor(max_workers=max(1, int(os.environ.get("FLEXARM_DOCS_JOBS", "2"))))
+    futures = {}
+    for snips in blocks.values():
+        future = pool.submit(_run_block, snips, _dir_of(dirs, tmp_path_factory, snips[0]))
+        futures.update({s.id: future for s in snips})
+    yield futures
+    pool.shutdown(cancel_futures=True)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("snippet", BASH, ids=[s.id for s in BASH])
+def test_documented_command_runs(snippet: Snippet, outcomes) -> None:
+    got = outcomes[snippet.id].result()[snippet.id]
+    if got.skipped:
+        pytest.skip(got.skipped)
+    assert got.returncode == 0, f"{snippet.id}: `{snippet.text}` exited {got.returncode}:\n{got.tail}"
+
+
+@pytest.fixture(scope="module")
+def python_dirs() -> dict:
+    """The working directory of each file's Python blocks (one per file)."""
+    return {}
 
 
 @pytest.fixture(scope="module")
@@ -227,10 +259,11 @@ def namespaces() -> dict[str, dict]:
 
 @pytest.mark.slow
 @pytest.mark.parametrize("snippet", PYTHON, ids=[s.id for s in PYTHON])
-def test_documented_python_runs(snippet: Snippet, namespaces, block_dirs, tmp_path_factory,
-                                monkeypatch) -> None:
+def test_documented_python_runs(snippet: Snippet, namespaces, python_dirs, tmp_path_factory,
+                                monkeypatch, outcomes) -> None:
+    """(``outcomes``: the commands start first and run beside the snippets.)"""
     first = next(s for s in PYTHON if s.doc == snippet.doc)
-    monkeypatch.chdir(_dir_of(block_dirs, tmp_path_factory, first))  # one folder per file
+    monkeypatch.chdir(_dir_of(python_dirs, tmp_path_factory, first))  # one folder per file
     ns = namespaces.setdefault(snippet.doc, {"__name__": "__doc_snippet__"})
     exec(compile(snippet.text, snippet.id, "exec"), ns)  # noqa: S102 — the docs are the test input
 
@@ -253,10 +286,8 @@ def test_extraction(tmp_path: Path) -> None:
     assert [(s.lang, s.line, s.text) for s in got] == [
         ("bash", 3, "flexarm a=1 b=2"), ("bash", 7, "make tables 'ARGS=--only t'"),
         ("python", 13, "x = 1\n  # indented comment")]
-    assert not_run_reason(["make", "test"]) and not_run_reason(["make", "tables"]) is None
-    assert not_run_reason([".venv/bin/python", "-m", "flexarm.pipeline.report", "all", "--force"])
-    assert not_run_reason([".venv/bin/python", "-m", "flexarm.pipeline.report", "tables"]) is None
-    assert not_run_reason(["make", "figures", "ARGS=--only fig_2_10"]) is None
+    assert runs_the_suite(["make", "test"]) and runs_the_suite(["make", "test", "ARGS=-x"])
+    assert not runs_the_suite(["make", "tables"]) and not runs_the_suite(["make", "testing"])
     assert shlex.split(got[1].text) == ["make", "tables", "ARGS=--only t"]   # one argument
     with pytest.raises(ValueError, match="unclosed"):
         code_blocks("```bash\nflexarm\n")

@@ -15,6 +15,7 @@ report:
   title: "T3R3 natural frequencies (Hz) at tip (2.0,0.25,0.5): full vs reduced models"
   table: frequencies
   methods: [guyan, cms]
+  variants: "Our variants: full = the T3R3 beam FE model (docs/method.md §6) at the pose's IK solution, its lowest six modes; guyan = Guyan condensation to n physical masters, the n DOF with the lowest K_ii/M_ii in one ranking (reduction=guyan, selection=ratio; the study ranks the same way but does not list its masters); cms = Craig–Bampton (reduction=cms): n − n//2 interface DOF by the same ranking plus n//2 fixed-interface normal modes (the study does not list its split). Differences use the study's own full model as the reference for the study's errors and ours for ours."
   reference:            # the study's values, transcribed from its scan (null = illegible)
     full: [21.753, 22.660, 70.803, 76.257, 225.454, 260.288]
     guyan:

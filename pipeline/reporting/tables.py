@@ -142,9 +142,7 @@ def timing_table(name: str, rep: dict[str, Any], out: Path) -> Table:
                      "'flexarm around them' the rest of the qp plugin's time (proximal rounds' "
                      "set-up, active-set polish, KKT certificate), both as means per sample over "
                      f"all samples (the median of those means over {n} re-solves; spread: max − min).")
-    for key in ("variants", "note"):
-        if rep.get(key):
-            notes.append(str(rep[key]))
+    notes += [str(rep[key]) for key in ("variants", "note") if rep.get(key)]
     return Table([("", header, rows)], notes, header, csv_rows)
 
 
@@ -257,6 +255,7 @@ def frequency_table(name: str, rep: dict[str, Any], out: Path) -> Table:
     else:
         notes.append(str(rep.get("reference_note", "The study's values of this table are not "
                                                   "legible in the scan.")))
+    notes += [str(rep[key]) for key in ("variants", "note") if rep.get(key)]
     header = ["model", "n_retained (1)", "mode (1)", "ours (Hz)", "ours error vs full (%)",
               "study (Hz)", "study error vs study full (%)"]
     return Table(blocks, notes, header, csv_rows)
