@@ -3,7 +3,10 @@
 Matrices: beam-chain-like SPD band matrices — a chain of 6-DOF nodes joined by random SPD
 12×12 "element" blocks plus a mass-like diagonal (the shape of a Newmark K_eff of a meshed
 arm, half bandwidth 11). Sizes: 66 and 120 DOF (T3R3-like), 10³, ≈10⁴ and ≈10⁵ DOF (finely
-meshed arm; the dense plugins only up to 2,000 DOF).
+meshed arm). Every linsolver plugin of the registry (configs/linsolver/*.yaml and entry points,
+built from its config) is measured on the sparse matrix and, up to 2,000 DOF, on its dense copy
+(``name(dense in)``); above 2,000 DOF only the plugins that keep sparse input sparse
+(``sparse_input``, pipeline/protocols.py).
 
 Measured (medians over repeats, same run):
 - per solve with a fixed factorization, one right-hand side, for every plugin and for LAPACK
@@ -24,13 +27,11 @@ import scipy.linalg as sla
 import scipy.sparse as sp
 
 from benchmarks._util import fmt_time, median_time, print_table, write_results
-from flexarm.plugins.linsolver.cholesky import Cholesky
-from flexarm.plugins.linsolver.ldlt import LDLT
-from flexarm.plugins.linsolver.qr import QR
-from flexarm.plugins.linsolver.scipy_lapack import ScipyLapack
-from flexarm.plugins.linsolver.skyline_ldlt import SkylineLDLT
+from flexarm.pipeline.registry import instantiate_plugin, plugin_nodes
 
 DENSE_LIMIT = 2000          # dense plugins are O(n³): measured up to this size only
+#: options of built-in plugins that change the code path (a plugin not listed runs its config)
+VARIANTS = {"skyline_ldlt": [{"ordering": "rcm"}]}
 
 
 def beam_chain_matrix(n_dof: int, rng: np.random.Generator) -> sp.csr_array:
@@ -93,13 +94,13 @@ def bench_size(n: int, rng: np.random.Generator, repeats: int, min_time: float) 
 
     dense = A.toarray() if n <= DENSE_LIMIT else None
     dense2 = A2.toarray() if n <= DENSE_LIMIT else None
-    plugins = {"skyline_ldlt": (SkylineLDLT(), A, A2),
-               "scipy_lapack(splu)": (ScipyLapack(), A, A2)}
-    if dense is not None:
-        plugins.update({"ldlt": (LDLT(), dense, dense2), "cholesky": (Cholesky(), dense, dense2),
-                        "qr": (QR(), dense, dense2),
-                        "scipy_lapack(cho)": (ScipyLapack(), dense, dense2),
-                        "skyline_ldlt(dense in)": (SkylineLDLT(), dense, dense2)})
+    plugins = {}
+    for name, node in plugin_nodes("linsolver", VARIANTS).items():
+        solver = instantiate_plugin("linsolver", node)
+        if dense is not None or solver.sparse_input:
+            plugins[name] = (solver, A, A2)
+        if dense is not None:
+            plugins[f"{name}(dense in)"] = (solver, dense, dense2)
     for name, (solver, M1, M2) in plugins.items():
         fact = solver.factorize(M1)
         err = np.abs(fact.solve(b) - x_ref).max() / np.abs(x_ref).max()

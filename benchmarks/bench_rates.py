@@ -1,6 +1,7 @@
 """Benchmark of the rate solvers: per-solve and per-sample (velocity + acceleration) times of
-every plugin and qp backend on the 3-, 6- and 7-joint arms, side by side in one run, and the rate
-part of the kinematics stage on the 40-point plate (T3R3).
+every rates plugin the registry offers (configs/rates/*.yaml and entry points, each built from
+its config) and every installed qp backend on the 3-, 6- and 7-joint arms, side by side in one
+run, and the rate part of the kinematics stage on the 40-point plate (T3R3).
 
 Run: ``.venv/bin/python -m benchmarks.bench_rates [--quick]``; figures go to
 ``runs/bench/rates.json``. Ratios are against the qpsolvers DAQP backend measured in the same run.
@@ -11,22 +12,22 @@ from __future__ import annotations
 from pathlib import Path
 
 import numpy as np
-import qpsolvers
 import yaml
 
 from benchmarks._cli import bench_settings
 from benchmarks._util import fmt_time, median_time, print_table, write_results
 from flexarm.pipeline.rates.analysis import rate_analysis
 from flexarm.pipeline.rates.problem import RateOptions, acceleration_problem, task_jacobian, velocity_problem
+from flexarm.pipeline.registry import instantiate_plugin, plugin_nodes
 from flexarm.pipeline.robot.build import robot_from_config
 from flexarm.pipeline.robot.kinematics import make_data, tool_bias_acceleration, tool_jacobian, tool_pose
 from flexarm.pipeline.tasks.build import task_from_config
-from flexarm.plugins.rates.lsm import LSMRateSolver
-from flexarm.plugins.rates.qp import QPRateSolver
-from flexarm.plugins.rates.simplex import SimplexRateSolver
-from flexarm.plugins.rates.sla import SLARateSolver
+from flexarm.plugins.rates.qp import OWN_BACKENDS, installed_backends
 
 ROOT = Path(__file__).resolve().parents[1]
+BASELINE = "qp:backend=daqp"     # the ratios' reference, measured in the same run
+#: solvers timed on the whole plate stage (the own QP and simplex, a qpsolvers backend, LSM)
+PLATE_SOLVERS = ("qp", "simplex", BASELINE, "lsm")
 ARM3 = {"name": "t3r3_arm", "kind": "dh", "convention": "standard",
         "dh": [[90, 0, 0, 0], [0, 1.016, 0, 0], [0, 1.5113, 0, 0]],
         "lower": [-170, -60, -170], "upper": [170, 150, 170],
@@ -45,14 +46,12 @@ def _robot(cfg):
     return robot_from_config(cfg)
 
 
-def solvers(quick: bool) -> list[tuple[str, object]]:
-    """(name, solver) of the own solvers and every installed qp backend (``quick`` unused)."""
-    names = sorted(qpsolvers.available_solvers)   # every backend, also in --quick
-    out = [("qp/active_set (own)", QPRateSolver())]
-    out += [(f"qp/{b}", QPRateSolver(backend=b)) for b in names]
-    out += [("simplex (own)", SimplexRateSolver()), ("sla", SLARateSolver()),
-            ("lsm", LSMRateSolver())]
-    return out
+def solvers() -> list[tuple[str, object]]:
+    """(name, solver) of every rates plugin of the registry, built from its config, with the
+    qp plugin also once per installed qpsolvers backend (``qp:backend=daqp``, …)."""
+    nodes = plugin_nodes("rates", {"qp": [{"backend": b} for b in installed_backends()
+                                          if b not in OWN_BACKENDS]})
+    return [(name, instantiate_plugin("rates", node)) for name, node in nodes.items()]
 
 
 def problems(robot, dim, q_deg):
@@ -103,23 +102,23 @@ def main(argv: list[str] | None = None) -> None:
         q, pv, pa, opts = problems(robot, dim, q_deg)
         data = make_data(robot)
         base = None
-        for name, solver in solvers(quick):
+        for name, solver in solvers():
             t_solve = median_time(lambda: solver.solve(pv), repeats, min_time=min_time)
             t_sample = median_time(lambda: (solver.solve(pv), solver.solve(pa)), repeats,
                                    min_time=min_time)
             t_full = median_time(lambda: full_sample(robot, data, solver, q, pv.b,
                                                      pa.b + 0.0, dim, opts),
                                  repeats, min_time=min_time)
-            if name == "qp/daqp":
+            if name == BASELINE:
                 base = t_solve
             results["per_solve_s"].setdefault(case, {})[name] = t_solve
             results["per_sample_s"].setdefault(case, {})[name] = t_sample
             results["full_sample_s"].setdefault(case, {})[name] = t_full
             rows.append([case, name, fmt_time(t_solve), fmt_time(t_sample), fmt_time(t_full)])
-        for r in rows[-len(solvers(quick)):]:
+        for r in rows[-len(solvers()):]:
             r.append(f"{results['per_solve_s'][case][r[1]] / base:.2f}" if base else "-")
     print_table("rate solvers: one velocity solve, velocity + acceleration (solver only), full "
-                "sample (J, J̇q̇, problems, both solves); ratio = per-solve time / qp/daqp",
+                "sample (J, J̇q̇, problems, both solves); ratio = per-solve time / " + BASELINE,
                 ["case", "solver", "per solve", "vel+acc", "full sample", "ratio vs daqp"], rows)
 
     # the rate part of the kinematics stage on the 40-point plate (T3R3, position task)
@@ -132,8 +131,7 @@ def main(argv: list[str] | None = None) -> None:
     opts = RateOptions(use_rate_limits=False)
     plate_rows = []
     results["plate_t3r3_rate_stage_s"] = {}
-    names = ["qp/active_set (own)", "simplex (own)", "qp/daqp", "lsm"]
-    for name, solver in [s for s in solvers(quick) if s[0] in names]:
+    for name, solver in [s for s in solvers() if s[0] in PLATE_SOLVERS]:
         t = median_time(lambda: rate_analysis(robot, solver, samples, q, opts), repeats,
                         min_time=min_time)
         results["plate_t3r3_rate_stage_s"][name] = t

@@ -173,6 +173,10 @@ class Factorization(Protocol):
 class LinearSolverDefaults(PluginDefaults):
     """Optional abilities of a linear solver."""
 
+    #: whether ``factorize`` keeps scipy.sparse input sparse (memory O(profile), not O(n²)): the
+    #: benchmarks give only such solvers the models above a few thousand DOF
+    sparse_input: bool = False
+
     def refactorize(self, factorization: Factorization, A: Any) -> Factorization:
         """Factorise a new matrix of the same size and pattern as ``factorization``'s, reusing
         its symbolic work where the solver can (profile, scatter maps); Newmark calls it when

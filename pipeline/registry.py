@@ -122,6 +122,20 @@ def plugins(kind: str) -> dict[str, Plugin]:
     return dict(_catalog().plugins[kind])
 
 
+def plugin_nodes(kind: str, variants: Mapping[str, list[Mapping[str, Any]]] | None = None
+                 ) -> dict[str, dict[str, Any]]:
+    """name → config node of every plugin of ``kind`` (what the conformance suites and the
+    benchmarks run), plus ``name:key=value`` variants: option overrides of the plugins named in
+    ``variants`` (a name without such a plugin is skipped), sorted by name."""
+    nodes = {name: dict(p.node) for name, p in plugins(kind).items()}
+    out = dict(nodes)
+    for name, overrides in (variants or {}).items():
+        for extra in overrides if name in nodes else ():
+            label = ",".join(f"{k}={v}" for k, v in extra.items())
+            out[f"{name}:{label}"] = {**nodes[name], **extra}
+    return dict(sorted(out.items()))
+
+
 def malformed_entry_points() -> tuple[str, ...]:
     """``name = value`` of the ``flexarm.plugins`` entry points not named ``<kind>.<name>``
     (ignored: no run can select them; named in the registry's messages)."""

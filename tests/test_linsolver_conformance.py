@@ -16,7 +16,7 @@ import pytest
 import scipy.sparse as sp
 from hypothesis import given, settings, strategies as st
 
-from tests._conformance import with_variants
+from tests._conformance import plugin_nodes
 from tests._linalg_matrices import SPEC_A, SPEC_B, SPEC_Q, beam_1d, laplacian_2d, random_spd
 from flexarm.pipeline.errors import SolverError
 from flexarm.pipeline.protocols import Factorization, LinearSolver
@@ -24,7 +24,7 @@ from flexarm.pipeline.registry import instantiate_plugin
 
 #: options of built-in plugins that change the code path (a plugin not listed runs its config)
 VARIANTS = {"skyline_ldlt": [{"ordering": "rcm"}], "scipy_lapack": [{"assume": "general"}]}
-NODES = with_variants("linsolver", VARIANTS)
+NODES = plugin_nodes("linsolver", VARIANTS)
 NAMES = list(NODES)
 
 

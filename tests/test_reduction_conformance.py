@@ -16,7 +16,7 @@ import pytest
 import scipy.linalg as sla
 import scipy.sparse as sp
 
-from tests._conformance import with_variants
+from tests._conformance import plugin_nodes
 from tests._linalg_matrices import beam_1d, spring_mass_chain
 from flexarm.pipeline.errors import ConfigError, FlexarmError
 from flexarm.pipeline.protocols import ReducedModel, Reduction
@@ -24,7 +24,7 @@ from flexarm.pipeline.registry import instantiate_plugin
 
 #: options of built-in plugins that change the code path (a plugin not listed runs its config)
 VARIANTS = {"guyan": [{"selection": "iterative"}], "cms": [{"n_modes": 6}]}
-NODES = with_variants("reduction", VARIANTS)
+NODES = plugin_nodes("reduction", VARIANTS)
 NAMES = list(NODES)
 RTOL_BOUND = 1e-9       # Rayleigh–Ritz: ω_r,i ≥ ω_i up to round-off
 

@@ -109,6 +109,8 @@ class ScipyLapack(ReusingLinearSolver):
         pivot_tol: refuse a pivot ≤ pivot_tol × the matrix scale (singular matrix).
     """
 
+    sparse_input = True
+
     def __init__(self, assume: str = "auto", pivot_tol: float = 1e-12) -> None:
         self.assume = assume
         self.pivot_tol = pivot_tol

@@ -178,6 +178,8 @@ class SkylineLDLT(ReusingLinearSolver):
             renumbering to reduce the profile).
     """
 
+    sparse_input = True
+
     def __init__(self, pivot_tol: float = 1e-12, check_symmetry: bool = True,
                  ordering: str = "natural") -> None:
         self.pivot_tol = pivot_tol
