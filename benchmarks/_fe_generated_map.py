@@ -27,7 +27,7 @@ ROOT = Path(__file__).resolve().parents[1]
 
 
 def _structure(element_length: float = 0.2):
-    from flexarm.pipeline.fe.structure import structure_from_config
+    from flexarm.pipeline.fe.build import structure_from_config
     from flexarm.pipeline.robot.build import robot_from_config
 
     robot = robot_from_config({"kind": "urdf", "source": "example_robot_data:ur5"})

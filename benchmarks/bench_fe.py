@@ -39,7 +39,7 @@ from flexarm.pipeline.fe.modal import natural_frequencies  # noqa: E402
 from flexarm.pipeline.fe.newmark import newmark  # noqa: E402
 from flexarm.pipeline.fe.reference_poses import t3r3_elbow_up  # noqa: E402
 from flexarm.pipeline.fe.stages import modal_stage, transient_stage  # noqa: E402
-from flexarm.pipeline.fe.structure import structure_from_config  # noqa: E402
+from flexarm.pipeline.fe.build import structure_from_config  # noqa: E402
 from flexarm.pipeline.fe.transform import direction_cosines  # noqa: E402
 from flexarm.pipeline.robot.build import robot_from_config  # noqa: E402
 

@@ -179,7 +179,7 @@ def _structure(cfg: Mapping[str, Any], robot: RobotModel, max_dofs: int) -> Stru
     ``structure=NAME`` without such a config is refused (the default ``structure: ${robot}`` is
     optional, so a typo would otherwise silently drop the FE stages); a mesh above
     ``max_dofs`` DOF is refused before it is built."""
-    from .fe.structure import structure_from_config
+    from .fe.build import structure_from_config
 
     choices = cfg.get("_choices", {})
     chosen = choices.get("structure")

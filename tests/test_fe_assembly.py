@@ -11,7 +11,7 @@ from benchmarks._fe_naive import naive_dense_assembly
 from flexarm.pipeline.fe.assembly import FEModel, assemble, lumped_mass_blocks
 from flexarm.pipeline.fe.modal import natural_frequencies
 from flexarm.pipeline.fe.reference_poses import t3r3_elbow_up
-from flexarm.pipeline.fe.structure import structure_from_config
+from flexarm.pipeline.fe.build import structure_from_config
 
 from .fe_support import structure_config
 

@@ -11,7 +11,7 @@ from flexarm.pipeline.errors import ConfigError, ModelError
 from flexarm.pipeline.fe.assembly import assemble
 from flexarm.pipeline.fe.check import check_structure, rigid_body_modes
 from flexarm.pipeline.fe.modal import natural_frequencies
-from flexarm.pipeline.fe.structure import structure_from_config
+from flexarm.pipeline.fe.build import structure_from_config
 
 from .fe_support import beam_config, structure_config
 

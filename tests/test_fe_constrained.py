@@ -13,7 +13,7 @@ from flexarm.pipeline.errors import ConfigError, SolverError
 from flexarm.pipeline.fe.constrained import (build_constraints, constrained_step,
                                              constrained_transient)
 from flexarm.pipeline.fe.reference_poses import t3r3_elbow_up
-from flexarm.pipeline.fe.structure import structure_from_config
+from flexarm.pipeline.fe.build import structure_from_config
 
 from .fe_support import SciPySolver, structure_config
 from .test_fe_stages import _side_trajectory

@@ -109,7 +109,7 @@ def test_static_contact_stays_put_with_the_static_reaction():
     round-off (the law's fixed point for β = ¼, γ = ½; with Rayleigh damping too)."""
     from flexarm.pipeline.fe.assembly import assemble
     from flexarm.pipeline.fe.sections import solid_rectangle
-    from flexarm.pipeline.fe.structure import structure_from_config
+    from flexarm.pipeline.fe.build import structure_from_config
 
     m = assemble(structure_from_config(verify._beam(4)))
     EI = verify.E * solid_rectangle(verify.B, verify.H).Iz

@@ -16,7 +16,7 @@ from flexarm.pipeline.fe.check import check_structure, rigid_body_modes
 from flexarm.pipeline.fe.generated import skeleton
 from flexarm.pipeline.fe.robot_structure import place
 from flexarm.pipeline.fe.stages import modal_stage
-from flexarm.pipeline.fe.structure import structure_from_config
+from flexarm.pipeline.fe.build import structure_from_config
 from flexarm.pipeline.robot import kinematics as kin
 from flexarm.pipeline.robot.build import robot_from_config
 

@@ -15,7 +15,7 @@ from flexarm.pipeline.fe.lattice import equivalent_beam, lattice_frame_config
 from flexarm.pipeline.fe.modal import natural_frequencies
 from flexarm.pipeline.fe.newmark import newmark
 from flexarm.pipeline.fe.sections import hollow_circle
-from flexarm.pipeline.fe.structure import structure_from_config
+from flexarm.pipeline.fe.build import structure_from_config
 
 from .fe_support import SciPySolver, structure_config
 

@@ -8,7 +8,7 @@ import pytest
 from flexarm.pipeline.fe.assembly import FEModel
 from flexarm.pipeline.fe.loads import nodal_loads, point_accelerations
 from flexarm.pipeline.fe.reference_poses import t3r3_elbow_up
-from flexarm.pipeline.fe.structure import structure_from_config
+from flexarm.pipeline.fe.build import structure_from_config
 from flexarm.pipeline.robot import dh as dh_oracle
 from flexarm.pipeline.robot import kinematics as kin
 

@@ -12,7 +12,7 @@ from flexarm.pipeline.fe.assembly import assemble
 from flexarm.pipeline.fe.modal import natural_frequencies
 from flexarm.pipeline.fe.sections import solid_rectangle
 from flexarm.pipeline.fe.static import static_deflection
-from flexarm.pipeline.fe.structure import structure_from_config
+from flexarm.pipeline.fe.build import structure_from_config
 
 from .fe_support import beam_config, mode_family
 

@@ -10,7 +10,7 @@ from flexarm.pipeline.errors import ConfigError
 from flexarm.pipeline.fe.assembly import assemble
 from flexarm.pipeline.fe.modal import natural_frequencies
 from flexarm.pipeline.fe.newmark import combine, newmark, rayleigh_coefficients
-from flexarm.pipeline.fe.structure import structure_from_config
+from flexarm.pipeline.fe.build import structure_from_config
 
 from .fe_support import SciPySolver, beam_config
 

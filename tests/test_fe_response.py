@@ -10,7 +10,7 @@ from flexarm.pipeline.errors import ConfigError
 from flexarm.pipeline.fe.assembly import assemble
 from flexarm.pipeline.fe.response import FRFOptions
 from flexarm.pipeline.fe.stages import modal_stage
-from flexarm.pipeline.fe.structure import structure_from_config
+from flexarm.pipeline.fe.build import structure_from_config
 
 from .conftest import random_q
 from .fe_support import structure_config

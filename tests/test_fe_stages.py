@@ -8,7 +8,7 @@ import pytest
 from flexarm.pipeline.errors import ConfigError
 from flexarm.pipeline.fe.reference_poses import T3R3_TIP_POSITIONS, t3r3_elbow_up
 from flexarm.pipeline.fe.stages import fe_reference, modal_stage, transient_stage
-from flexarm.pipeline.fe.structure import structure_from_config
+from flexarm.pipeline.fe.build import structure_from_config
 
 from .fe_support import SciPySolver, beam_config, structure_config
 

@@ -10,7 +10,7 @@ import pytest
 from flexarm.pipeline.errors import ConfigError, ModelError
 from flexarm.pipeline.fe.assembly import assemble
 from flexarm.pipeline.fe.reference_poses import t3r3_elbow_up
-from flexarm.pipeline.fe.structure import structure_from_config
+from flexarm.pipeline.fe.build import structure_from_config
 from flexarm.pipeline.robot import dh as dh_oracle
 
 from .fe_support import beam_config, structure_config

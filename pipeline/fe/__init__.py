@@ -28,11 +28,12 @@ Modules (one job each):
 """
 
 from .assembly import FEMatrices, FEModel, assemble, fe_model
+from .build import structure_from_config
 from .check import check_structure
 from .modal import natural_frequencies
 from .response import FRFOptions
 from .stages import ModalResult, TransientResult, fe_reference, modal_stage, transient_stage
-from .structure import Structure, structure_from_config
+from .structure import Structure
 
 __all__ = ["FEMatrices", "FEModel", "FRFOptions", "ModalResult", "Structure", "TransientResult",
            "assemble", "check_structure", "fe_model", "fe_reference", "modal_stage",

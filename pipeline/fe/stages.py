@@ -113,7 +113,7 @@ def modal_stage(robot: Any, structure: Structure, q_list: np.ndarray | None, n_m
 
     Args:
         robot: the robot (unused beyond the structure's own; kept for a uniform stage API).
-        structure: from :func:`~pipeline.fe.structure.structure_from_config`.
+        structure: from :func:`~pipeline.fe.build.structure_from_config`.
         q_list: (n_configs, n_joints) joint values (rad/m); ``None`` for a frame.
         n_modes: modes per configuration (fewer when the model has fewer DOF or its mass matrix
             is singular — a motion without mass has no natural frequency; NaN-padded).

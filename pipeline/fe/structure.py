@@ -39,7 +39,7 @@ then in link frames (``reference_point`` stays a world point).
 families), expanded into a ``kind: frame`` config; schema in :mod:`pipeline.fe.lattice`.
 
 ``kind: generated`` — the link skeleton of any robot (DH or URDF), see
-:mod:`pipeline.fe.generated`.
+:mod:`pipeline.fe.generated`. :func:`pipeline.fe.build.structure_from_config` builds any kind.
 
 Nodes are merged by name (a node shared by members is one node). Element masses for loads are
 lumped half to each node. Every key is checked (:mod:`pipeline.fe.schema`): an unknown key is
@@ -505,45 +505,3 @@ def frame_structure_from_config(cfg: Mapping, max_dofs: int | None = None) -> St
                      mass_offsets=offsets, mass_inertia=inertia,
                      fixed=parse_supports(cfg.get("supports"), index),
                      tip_node=tip_index(cfg, names, members), nodes=xyz, **props)
-
-
-def structure_from_config(cfg: Mapping, robot: Any = None,
-                          max_dofs: int | None = None) -> Structure:
-    """Build a :class:`Structure` from a ``structure`` config (``kind: frame``, ``robot``,
-    ``lattice`` or ``generated``).
-
-    Args:
-        cfg: the plain mapping of ``configs/structure/<name>.yaml`` (OmegaConf containers are
-            converted by the caller or accepted as mappings).
-        robot: the :class:`~pipeline.robot.model.RobotModel` the nodes follow (``kind: robot``).
-        max_dofs: size budget (``limits.max_free_dofs``): a mesh of more DOF (6 per node,
-            estimated from the counts and lengths) is refused before it is built; None = any.
-    Raises:
-        ConfigError: malformed values; ModelError: inconsistent structure (unknown node,
-        section or material, zero-length element, free node …).
-    """
-    if not isinstance(cfg, Mapping):
-        raise ConfigError(f"structure: expected a mapping, got {type(cfg).__name__}.")
-    kind = str(cfg.get("kind", "frame"))
-    if kind == "generated":
-        if robot is None:
-            raise ConfigError("structure kind: generated builds the links of a robot; it needs "
-                              "the robot model (pass robot=...).")
-        from .generated import generated_structure_from_config
-
-        return generated_structure_from_config(cfg, robot, max_dofs)
-    if kind == "frame":
-        return frame_structure_from_config(cfg, max_dofs)
-    if kind == "robot":
-        if robot is None:
-            raise ConfigError(f"structure {cfg.get('name', '')!r} is kind: robot; it needs the "
-                              "robot model (pass robot=...), or use a kind: frame structure.")
-        from .robot_structure import robot_structure_from_config
-
-        return robot_structure_from_config(cfg, robot, max_dofs=max_dofs)
-    if kind == "lattice":
-        from .lattice import lattice_structure_from_config
-
-        return lattice_structure_from_config(cfg, max_dofs)
-    raise ConfigError(f"structure.kind: {kind!r} is not 'frame', 'robot', 'lattice' or "
-                      "'generated'.")

@@ -30,7 +30,7 @@ from .reference_poses import T3R3_TIP_POSITIONS, t3r3_elbow_up
 from .sections import solid_rectangle
 from .stages import modal_stage
 from .static import static_deflection
-from .structure import structure_from_config
+from .build import structure_from_config
 
 CONFIGS = Path(__file__).resolve().parents[2] / "configs"
 L, E, RHO, NU, B, H = 2.0, 2.0e11, 7800.0, 0.3, 0.05, 0.1

@@ -23,7 +23,7 @@ def static_tip_deflection(cfg: dict[str, Any], result: h5py.File) -> tuple[np.nd
     """
     from ..fe.assembly import fe_model
     from ..fe.loads import nodal_loads
-    from ..fe.structure import structure_from_config
+    from ..fe.build import structure_from_config
     from ..robot.build import robot_from_config
 
     robot = robot_from_config(cfg["robot"])
