@@ -30,6 +30,7 @@ import numpy as np
 from numba import njit
 
 from .certificate import certify_lp_status
+from .basis_lu import btran, eta_room, factor, ftran, n_updates, new_factor, update
 from .common import SolverStatus
 from .standard_form import LPArrays
 
@@ -38,8 +39,12 @@ STATUS_NAMES = ("optimal", "iteration_limit", "infeasible", "unbounded", "numeri
 
 _TOL_FEAS = 1e-9      # primal feasibility (absolute; Harris ratio test)
 _TOL_OPT = 1e-9       # dual feasibility (reduced costs)
-_TOL_PIV = 1e-9       # smallest acceptable pivot |α_r|
-_REFACTOR = 50        # pivots between explicit recomputations of B⁻¹ and x_B
+_TOL_PIV = 1e-9       # smallest acceptable pivot |α_r| (absolute)
+_TOL_PIV_REL = 1e-9   # ... relative to max|α| (ratio-test candidates)
+_TOL_PIV_SMALL = 1e-6  # a pivot below this × max|α| is retried on fresh factors
+_TOL_ACCURACY = 1e-9  # |α_r − ρᵀa_q| / (1 + |α_r|) above which the factors are rebuilt
+_TOL_SINGULAR = 1e-10  # LU pivot ≤ this × max|column|: the basis column is dependent
+_REFACTOR = 100       # eta updates between factorizations of the basis
 _DEGENERATE_SWITCH = 30  # consecutive degenerate pivots before Bland's rule
 _REPAIRS = 5         # phase-1 restarts after a singular-basis repair left the rows
 _DEVEX_SIZE = 60      # rows + columns above which pricing uses Devex weights (else Dantzig)
@@ -99,110 +104,66 @@ def _csc(A):
 
 
 @njit(cache=True)
-def _binv_column(start, row, val, Binv, j, alpha):
-    """alpha ← B⁻¹ a_j for the sparse column j (a sum over its nonzeros; no BLAS)."""
-    m = alpha.shape[0]
-    alpha[:] = 0.0
+def _ftran_column(start, row, val, fac, basis, j, dense, alpha):
+    """alpha ← B⁻¹a_j for the sparse column j (``dense`` (m,) zero scratch, left zero)."""
     for p in range(start[j], start[j + 1]):
-        i = row[p]
-        a = val[p]
-        for k in range(m):
-            alpha[k] += Binv[k, i] * a
+        dense[row[p]] = val[p]
+    ftran(fac, start, row, val, dense, alpha)
+    for p in range(start[j], start[j + 1]):
+        dense[row[p]] = 0.0
 
 
 @njit(cache=True)
-def _pivot_inverse(Binv, alpha, r):
-    """Product-form update of B⁻¹ when the column with B⁻¹a = alpha replaces basis position r.
+def _refactor(start, row, val, basis, is_basic, fac, x, b, n_art0):
+    """Factor the basis afresh and recompute x_B = B⁻¹(b − N x_N).
 
-    Rows with alpha_k = 0 are untouched, so the cost is m·nnz(alpha).
-    """
-    m = alpha.shape[0]
-    piv = alpha[r]
-    for i in range(m):
-        Binv[r, i] /= piv
-    for k in range(m):
-        ak = alpha[k]
-        if k != r and ak != 0.0:
-            for i in range(m):
-                Binv[k, i] -= ak * Binv[r, i]
-
-
-@njit(cache=True)
-def _refactor(start, row, val, basis, is_basic, Binv, x, b, n_art0):
-    """Rebuild B⁻¹ of the basic set from scratch and recompute x_B = B⁻¹(b − N x_N).
-
-    Starts from the identity (every position a virtual unit column), places the unit columns
-    (slacks, artificials) on their rows, then brings each other basic column in by a
-    product-form pivot on the virtual position with the largest |B⁻¹a_j| — a Gauss–Jordan
-    inverse whose cost follows the sparsity of the basis. A column without an acceptable pivot
-    (a singular basis) leaves the basis and the artificial of a remaining row (index
-    ``n_art0`` + row) takes its place. Positions are renumbered; the set is kept otherwise.
+    A column the LU finds dependent on the others (a numerically singular basis) leaves the
+    basis — nonbasic at its current value — and the artificial (index ``n_art0`` + row) of a
+    row no column covers takes its position; then the basis is factored again.
     """
     m = basis.shape[0]
-    for k in range(m):
-        for i in range(m):
-            Binv[k, i] = 0.0
-        Binv[k, k] = 1.0
-    slot = np.full(m, -1, dtype=np.int64)
-    pending = np.empty(m, dtype=np.int64)
-    npend = 0
-    for k in range(m):
-        j = basis[k]
-        if start[j + 1] - start[j] == 1 and slot[row[start[j]]] < 0:
-            i = row[start[j]]
-            slot[i] = j
-            Binv[i, i] = 1.0 / val[start[j]]
-        else:
-            pending[npend] = j
-            npend += 1
-    alpha = np.empty(m)
-    for t in range(npend):
-        j = pending[t]
-        _binv_column(start, row, val, Binv, j, alpha)
-        r = -1
-        best = 0.0
-        big = 0.0
-        for k in range(m):
-            big = max(big, abs(alpha[k]))
-            if slot[k] < 0 and abs(alpha[k]) > best:
-                best = abs(alpha[k])
-                r = k
-        if r < 0 or best <= 1e-11 * max(big, 1.0):
-            is_basic[j] = False   # dependent on the columns placed so far
-            continue
-        _pivot_inverse(Binv, alpha, r)
-        slot[r] = j
-    for k in range(m):
-        if slot[k] < 0:
-            a = n_art0 + k
-            slot[k] = a
+    drop_pos = np.empty(m, dtype=np.int64)
+    drop_row = np.empty(m, dtype=np.int64)
+    while True:
+        d = factor(fac, start, row, val, basis, _TOL_SINGULAR, drop_pos, drop_row)
+        if d == 0:
+            break
+        for s in range(d):
+            is_basic[basis[drop_pos[s]]] = False
+            a = n_art0 + drop_row[s]
+            basis[drop_pos[s]] = a
             is_basic[a] = True
-            Binv[k, k] = 1.0 / val[start[a]]   # untouched row: the artificial is ±e_k
-    basis[:] = slot
-    _basic_values(start, row, val, basis, is_basic, Binv, x, b)
+    _basic_values(start, row, val, basis, is_basic, fac, x, b)
 
 
 @njit(cache=True)
-def _basic_values(start, row, val, basis, is_basic, Binv, x, b):
-    """x_B = B⁻¹(b − N x_N) with the current B⁻¹."""
-    m = basis.shape[0]
-    r = b.copy()
+def _residual(start, row, val, skip_basic, is_basic, x, b, r):
+    """r ← b − Σ_j a_j x_j over all columns (nonbasic ones only when ``skip_basic``)."""
+    r[:] = b
     for j in range(start.shape[0] - 1):
-        if not is_basic[j] and x[j] != 0.0:
+        if x[j] != 0.0 and not (skip_basic and is_basic[j]):
             for p in range(start[j], start[j + 1]):
                 r[row[p]] -= val[p] * x[j]
-    for k in range(m):
-        s = 0.0
-        for i in range(m):
-            s += Binv[k, i] * r[i]
-        x[basis[k]] = s
 
 
 @njit(cache=True)
-def _lift_artificials(start, val, basis, Binv, x, hi, cost1, n_art0, tol):
+def _basic_values(start, row, val, basis, is_basic, fac, x, b):
+    """x_B = B⁻¹(b − N x_N) with the current factors."""
+    m = basis.shape[0]
+    r = np.empty(m)
+    xb = np.empty(m)
+    _residual(start, row, val, True, is_basic, x, b, r)
+    ftran(fac, start, row, val, r, xb)
+    for k in range(m):
+        x[basis[k]] = xb[k]
+
+
+@njit(cache=True)
+def _lift_artificials(start, val, basis, x, hi, cost1, n_art0, tol):
     """Make the basic artificials that :func:`_refactor` put in with a value outside their
     bounds phase-1 variables again: column sign chosen so the value is ≥ 0, upper bound +inf,
-    phase-1 cost 1. Returns True when there was one (phase 1 must run again)."""
+    phase-1 cost 1. Returns True when there was one (phase 1 must run again; the sign change
+    needs a new factorization, which every phase starts with)."""
     lifted = False
     for k in range(basis.shape[0]):
         a = basis[k]
@@ -210,8 +171,6 @@ def _lift_artificials(start, val, basis, Binv, x, hi, cost1, n_art0, tol):
             continue
         if x[a] < 0.0:
             val[start[a]] = -val[start[a]]
-            for i in range(basis.shape[0]):
-                Binv[k, i] = -Binv[k, i]
             x[a] = -x[a]
         if x[a] > hi[a] + tol:
             hi[a] = np.inf
@@ -221,51 +180,43 @@ def _lift_artificials(start, val, basis, Binv, x, hi, cost1, n_art0, tol):
 
 
 @njit(cache=True)
-def _refine(start, row, val, basis, Binv, x, b, cost, y, rounds):
-    """Iterative refinement of x_B (B x_B = b − N x_N) and y (Bᵀy = c_B) with the current,
-    possibly drifted B⁻¹: ``rounds`` steps x_B += B⁻¹(b − A x), y += B⁻ᵀ(c_B − Bᵀy)."""
+def _refine(start, row, val, basis, is_basic, fac, x, b, cost, y, rounds):
+    """Iterative refinement of x_B (B x_B = b − N x_N) and y (Bᵀy = c_B) with the current
+    factors: ``rounds`` steps x_B += B⁻¹(b − A x), y += B⁻ᵀ(c_B − Bᵀy)."""
     m = basis.shape[0]
     r = np.empty(m)
+    dx = np.empty(m)
     for _ in range(rounds):
-        r[:] = b
-        for j in range(start.shape[0] - 1):
-            if x[j] != 0.0:
-                for p in range(start[j], start[j + 1]):
-                    r[row[p]] -= val[p] * x[j]
+        _residual(start, row, val, False, is_basic, x, b, r)
+        ftran(fac, start, row, val, r, dx)
         for k in range(m):
-            s = 0.0
-            for i in range(m):
-                s += Binv[k, i] * r[i]
-            x[basis[k]] += s
+            x[basis[k]] += dx[k]
         for k in range(m):
             j = basis[k]
             s = cost[j]
             for p in range(start[j], start[j + 1]):
                 s -= val[p] * y[row[p]]
             r[k] = s
-        for k in range(m):
-            if r[k] != 0.0:
-                for i in range(m):
-                    y[i] += r[k] * Binv[k, i]
+        btran(fac, start, row, val, r, dx)
+        for i in range(m):
+            y[i] += dx[i]
 
 
 @njit(cache=True)
-def _row_duals(cost, basis, Binv, y):
+def _row_duals(start, row, val, cost, basis, fac, y):
     """y ← B⁻ᵀ c_B (m,) of the current basis."""
     m = basis.shape[0]
-    y[:] = 0.0
+    cb = np.empty(m)
     for k in range(m):
-        ck = cost[basis[k]]
-        if ck != 0.0:
-            for i in range(m):
-                y[i] += ck * Binv[k, i]
+        cb[k] = cost[basis[k]]
+    btran(fac, start, row, val, cb, y)
 
 
 @njit(cache=True)
-def _reduced_costs(start, row, val, cost, basis, is_basic, Binv, d):
+def _reduced_costs(start, row, val, cost, basis, is_basic, fac, d):
     """d_j = c_j − yᵀa_j for the nonbasic j (0 for basic ones), y = B⁻ᵀc_B."""
     y = np.empty(basis.shape[0])
-    _row_duals(cost, basis, Binv, y)
+    _row_duals(start, row, val, cost, basis, fac, y)
     for j in range(start.shape[0] - 1):
         if is_basic[j]:
             d[j] = 0.0
@@ -277,34 +228,37 @@ def _reduced_costs(start, row, val, cost, basis, is_basic, Binv, d):
 
 
 @njit(cache=True)
-def _phase(start, row, val, b, cost, lo, hi, basis, is_basic, Binv, x, max_iter, it0, n_art0,
+def _phase(start, row, val, b, cost, lo, hi, basis, is_basic, fac, x, max_iter, it0, n_art0,
            devex, work, info):
     """Run simplex iterations on min costᵀx, A x = b, lo ≤ x ≤ hi from a feasible basis.
 
-    A is given by compressed columns (start, row, val). Reduced costs are updated with the
-    pivot row (ρ_r = row r of B⁻¹ times the nonbasic columns) and recomputed at every
-    refactorization. ``devex``: price by d_j²/w_j with Devex reference weights w_j, else by
-    |d_j| (Dantzig). ``work`` = (alpha (m,), rho (m,), d (ntot,), w (ntot,)) scratch arrays.
-    Returns (status, iterations so far): OPTIMAL, UNBOUNDED or ITERATION_LIMIT. On UNBOUNDED,
-    ``info`` (2,) holds the entering column and its direction (±1) and ``alpha`` its B⁻¹a_q.
+    A is given by compressed columns (start, row, val); ``fac`` is the basis factorization
+    (:mod:`.basis_lu`), rebuilt at the start, when the eta file is full, and when an accuracy
+    check fails: the pivot α_r of B⁻¹a_q against the pivot row (B⁻ᵀe_r)ᵀa_q, or a pivot
+    below ``_TOL_PIV_REL``·max|α| (then the iteration is repeated on fresh factors). Reduced
+    costs are updated with the pivot row and recomputed at every refactorization. ``devex``
+    (np.int64 flag): price by d_j²/w_j with Devex reference weights w_j, else by |d_j|
+    (Dantzig). ``work`` = (alpha (m,), rho (m,), d (ntot,), w (ntot,), dense (m,) zeros,
+    erow (m,)) scratch arrays. Returns (status, iterations so far): OPTIMAL, UNBOUNDED or
+    ITERATION_LIMIT. On UNBOUNDED, ``info`` (2,) holds the entering column and its direction
+    (±1) and ``alpha`` its B⁻¹a_q.
     """
     ntot = start.shape[0] - 1
     m = basis.shape[0]
     it = it0
-    since_refactor = 0
     degenerate_run = 0
     bland = False
-    alpha, rho, d, w = work
+    alpha, rho, d, w, dense, erow = work
     w[:] = 1.0
-    _reduced_costs(start, row, val, cost, basis, is_basic, Binv, d)
+    refactor = True
     fresh = True   # d was recomputed since the last pivot
     while True:
         if it >= max_iter:
             return ITERATION_LIMIT, it
-        if since_refactor >= _REFACTOR:
-            _refactor(start, row, val, basis, is_basic, Binv, x, b, n_art0)
-            _reduced_costs(start, row, val, cost, basis, is_basic, Binv, d)
-            since_refactor = 0
+        if refactor or not eta_room(fac):
+            _refactor(start, row, val, basis, is_basic, fac, x, b, n_art0)
+            _reduced_costs(start, row, val, cost, basis, is_basic, fac, d)
+            refactor = False
             fresh = True
         # ---- pricing
         enter = -1
@@ -334,12 +288,15 @@ def _phase(start, row, val, b, cost, lo, hi, basis, is_basic, Binv, x, max_iter,
             if fresh:
                 return OPTIMAL, it
             # confirm optimality with reduced costs recomputed from y = B⁻ᵀc_B
-            _reduced_costs(start, row, val, cost, basis, is_basic, Binv, d)
+            _reduced_costs(start, row, val, cost, basis, is_basic, fac, d)
             fresh = True
             continue
-        _binv_column(start, row, val, Binv, enter, alpha)
+        _ftran_column(start, row, val, fac, basis, enter, dense, alpha)
         # ---- ratio test (Harris two-pass; basic x_k moves by -direction*alpha_k per unit step)
-        tol_piv = _TOL_PIV
+        amax = 0.0
+        for k in range(m):
+            amax = max(amax, abs(alpha[k]))
+        tol_piv = max(_TOL_PIV, _TOL_PIV_REL * amax)
         t_max = np.inf
         for k in range(m):
             delta = -direction * alpha[k]
@@ -383,9 +340,25 @@ def _phase(start, row, val, b, cost, lo, hi, basis, is_basic, Binv, x, max_iter,
             t_step = flip
             leave = -1
         if t_step == np.inf:
+            if n_updates(fac) > 0:
+                refactor = True   # confirm on fresh factors
+                continue
             info[0] = enter
             info[1] = direction
             return UNBOUNDED, it
+        if leave >= 0:
+            # ---- pivot row ρ = B⁻ᵀe_r and the accuracy check of α_r against ρᵀa_q
+            erow[:] = 0.0
+            erow[leave] = 1.0
+            btran(fac, start, row, val, erow, rho)
+            piv = alpha[leave]
+            piv_row = 0.0
+            for p in range(start[enter], start[enter + 1]):
+                piv_row += rho[row[p]] * val[p]
+            if n_updates(fac) > 0 and (abs(piv - piv_row) > _TOL_ACCURACY * (1.0 + abs(piv))
+                                       or abs(piv) < _TOL_PIV_SMALL * amax):
+                refactor = True
+                continue
         # ---- update primal values
         if t_step != 0.0:
             for k in range(m):
@@ -406,10 +379,7 @@ def _phase(start, row, val, b, cost, lo, hi, basis, is_basic, Binv, x, max_iter,
                 x[v] = lo[v]
             else:
                 x[v] = hi[v]
-            # ---- reduced costs and Devex weights from the pivot row ρ_r A_N
-            piv = alpha[leave]
-            for i in range(m):
-                rho[i] = Binv[leave, i]
+            # ---- reduced costs and Devex weights from the pivot row ρᵀA_N
             theta = d[enter] / piv
             wq = w[enter]
             for j in range(ntot):
@@ -430,8 +400,7 @@ def _phase(start, row, val, b, cost, lo, hi, basis, is_basic, Binv, x, max_iter,
             is_basic[v] = False
             is_basic[enter] = True
             basis[leave] = enter
-            _pivot_inverse(Binv, alpha, leave)
-            since_refactor += 1
+            update(fac, alpha, leave)
             fresh = False
         it += 1
 
@@ -449,13 +418,13 @@ def simplex_solve_full(c, A_ub, b_ub, A_eq, b_eq, lb, ub, max_iter):
         ray: on UNBOUNDED the direction of the entering column (A_ub r ≤ 0, A_eq r = 0,
         cᵀr < 0), zeros otherwise.
     """
-    return _two_phase(c, A_ub, b_ub, A_eq, b_eq, lb, ub, max_iter, True)
+    return _two_phase(c, A_ub, b_ub, A_eq, b_eq, lb, ub, max_iter, np.int64(1))
 
 
 @njit(cache=True)
 def _two_phase(c, A_ub, b_ub, A_eq, b_eq, lb, ub, max_iter, with_duals):
-    """The two-phase simplex of :func:`simplex_solve_full`; ``with_duals`` False leaves y and
-    ray empty (the IK and rate kernels' path).
+    """The two-phase simplex of :func:`simplex_solve_full`; ``with_duals`` (np.int64 flag) 0
+    leaves y and ray empty (the IK and rate kernels' path).
     """
     n = c.shape[0]
     p = A_ub.shape[0]
@@ -497,7 +466,6 @@ def _two_phase(c, A_ub, b_ub, A_eq, b_eq, lb, ub, max_iter, with_duals):
     basis = np.empty(m, dtype=np.int64)
     is_basic = np.zeros(ntot, dtype=np.bool_)
     phase1_cost = np.zeros(ntot)
-    Binv = np.eye(m)
     for i in range(m):
         a = n + p + i
         lo[a] = 0.0
@@ -510,15 +478,15 @@ def _two_phase(c, A_ub, b_ub, A_eq, b_eq, lb, ub, max_iter, with_duals):
         else:
             sign = 1.0 if r[i] >= 0.0 else -1.0
             A[i, a] = sign
-            Binv[i, i] = sign
             basis[i] = a
             x[a] = abs(r[i])
             hi[a] = np.inf
             phase1_cost[a] = 1.0
         is_basic[basis[i]] = True
     start, row, val = _csc(A)
-    devex = m + n > _DEVEX_SIZE
-    work = (np.empty(m), np.empty(m), np.empty(ntot), np.empty(ntot))
+    devex = np.int64(m + n > _DEVEX_SIZE)
+    fac = new_factor(m, _REFACTOR)
+    work = (np.empty(m), np.empty(m), np.empty(ntot), np.empty(ntot), np.zeros(m), np.empty(m))
     info = np.zeros(2, dtype=np.int64)
     y = np.zeros(m if with_duals else 0)
     ray = np.zeros(n if with_duals else 0)
@@ -534,13 +502,13 @@ def _two_phase(c, A_ub, b_ub, A_eq, b_eq, lb, ub, max_iter, with_duals):
     status = OPTIMAL
     for attempt in range(_REPAIRS + 1):
         if need_phase1:
-            status, it = _phase(start, row, val, b, phase1_cost, lo, hi, basis, is_basic, Binv,
+            status, it = _phase(start, row, val, b, phase1_cost, lo, hi, basis, is_basic, fac,
                                 x, max_iter, it, n + p, devex, work, info)
             if status == ITERATION_LIMIT:
                 if with_duals:
-                    _row_duals(phase1_cost, basis, Binv, y)
+                    _row_duals(start, row, val, phase1_cost, basis, fac, y)
                 return ITERATION_LIMIT, x[:n].copy(), _dot(c, x), it, y, ray
-            if attempt < _REPAIRS and _lift_artificials(start, val, basis, Binv, x, hi,
+            if attempt < _REPAIRS and _lift_artificials(start, val, basis, x, hi,
                                                         phase1_cost, n + p, 1e-9 * scale):
                 continue
             infeas = 0.0
@@ -548,21 +516,21 @@ def _two_phase(c, A_ub, b_ub, A_eq, b_eq, lb, ub, max_iter, with_duals):
                 infeas += abs(x[n + p + i])
             if infeas > 1e-8 * scale:
                 if with_duals:
-                    _row_duals(phase1_cost, basis, Binv, y)
+                    _row_duals(start, row, val, phase1_cost, basis, fac, y)
                 return INFEASIBLE, x[:n].copy(), _dot(c, x), it, y, ray
             for i in range(m):
                 a = n + p + i
                 hi[a] = 0.0
                 if not is_basic[a]:
                     x[a] = 0.0
-        status, it = _phase(start, row, val, b, cost, lo, hi, basis, is_basic, Binv, x,
+        status, it = _phase(start, row, val, b, cost, lo, hi, basis, is_basic, fac, x,
                             max_iter, it, n + p, devex, work, info)
         if status == ITERATION_LIMIT or attempt == _REPAIRS or not _lift_artificials(
-                start, val, basis, Binv, x, hi, phase1_cost, n + p, 1e-9 * scale):
+                start, val, basis, x, hi, phase1_cost, n + p, 1e-9 * scale):
             break
         need_phase1 = True   # a repaired singular basis left the rows: phase 1 again
     if with_duals:
-        _row_duals(cost, basis, Binv, y)
+        _row_duals(start, row, val, cost, basis, fac, y)
         if status == UNBOUNDED:
             alpha = work[0]
             if info[0] < n:
@@ -572,9 +540,9 @@ def _two_phase(c, A_ub, b_ub, A_eq, b_eq, lb, ub, max_iter, with_duals):
                     ray[basis[k]] = -info[1] * alpha[k]
     if it > 0:
         # basic values that satisfy the rows to round-off
-        _basic_values(start, row, val, basis, is_basic, Binv, x, b)
+        _basic_values(start, row, val, basis, is_basic, fac, x, b)
         if with_duals:
-            _refine(start, row, val, basis, Binv, x, b, cost, y, 2)
+            _refine(start, row, val, basis, is_basic, fac, x, b, cost, y, 2)
     xs = x[:n].copy()
     # clip round-off outside the bounds
     for j in range(n):
@@ -597,7 +565,8 @@ def simplex_solve(c, A_ub, b_ub, A_eq, b_eq, lb, ub, max_iter):
     Returns:
         (status, x (n,), cᵀx, iterations); :func:`simplex_solve_full` adds duals and rays.
     """
-    status, x, fun, it, _, _ = _two_phase(c, A_ub, b_ub, A_eq, b_eq, lb, ub, max_iter, False)
+    status, x, fun, it, _, _ = _two_phase(c, A_ub, b_ub, A_eq, b_eq, lb, ub, max_iter,
+                                    np.int64(0))
     return status, x, fun, it
 
 
