@@ -183,8 +183,8 @@ def test_timing_table_cells_are_single_numbers_with_spread(tmp_path):
     assert float(rows[0][3]) == pytest.approx(max(values) - min(values), rel=1e-3, abs=1e-6)
     assert float(rows[0][4]) == 18.0 and rows[1][0] == "qp (qpsolvers DAQP)"
     # DAQP's own calls and flexarm's wrapper around them, measured apart
-    assert rows[2][0] == "qp (qpsolvers DAQP): the backend's calls alone (mean per sample)"
-    assert rows[3][0] == "qp (qpsolvers DAQP): flexarm around them (mean per sample)"
+    assert rows[2][0] == "qp (qpsolvers DAQP): the backend's calls alone (median per sample)"
+    assert rows[3][0] == "qp (qpsolvers DAQP): flexarm around them (median per sample)"
     assert float(rows[2][2]) > 0 and float(rows[3][2]) > 0 and rows[2][4] == "—"
 
 

@@ -3,8 +3,8 @@
 The ``qp`` rate plugin with a qpsolvers backend runs proximal rounds (one backend solve each),
 polishes each round on its active set and certifies the answer; the run's
 ``rates_solve_time_s`` times all of it. :func:`backend_times` re-solves the stored run's rate
-problems in this process with every ``qpsolvers.solve_problem`` call timed, which splits the
-time per sample into the backend's calls (qpsolvers' conversion included) and the rest.
+problems in this process with every ``qpsolvers.solve_problem`` call timed, which splits each
+sample's time into the backend's calls (qpsolvers' conversion included) and the rest.
 """
 
 from __future__ import annotations
@@ -44,12 +44,14 @@ def timed_backend_calls() -> Iterator[list[float]]:
 
 
 def backend_times(job: Job, out: Path) -> tuple[float, float]:
-    """(backend, wrapper) mean seconds per sample of the rate solves of ``job``'s stored run.
+    """(backend, wrapper) median seconds per sample of the rate solves of ``job``'s stored run.
 
     The run's position solutions ``/kinematics/q`` are re-used; the rate analysis runs once
     untimed on the first samples (as the pipeline does, so compilation is not counted), then
-    once over every sample with the backend's calls timed. wrapper = the solver's whole time
-    per sample − the backend's.
+    once over every sample with the backend's calls timed and assigned to their sample (a
+    sample is two solver calls: velocity and acceleration). Per sample, wrapper = the solver's
+    whole time − the backend's; both are medians over the samples, like the run's
+    ``rates_solve_median_s``.
     """
     from ..plan import make_plan
     from ..rates.analysis import rate_analysis
@@ -59,8 +61,24 @@ def backend_times(job: Job, out: Path) -> tuple[float, float]:
         q = f["/kinematics/q"][()]
     warm = min(len(q), 8)
     rate_analysis(plan.robot, plan.rates, plan.samples.head(warm), q[:warm], plan.rate_options)
+    solver, per_solve = plan.rates, []
+    solve, own = solver.solve, "solve" in vars(solver)
     with timed_backend_calls() as calls:
-        rates = rate_analysis(plan.robot, plan.rates, plan.samples, q, plan.rate_options)
-    n = len(q)
-    backend = float(np.sum(calls)) / n
-    return backend, float(np.sum(rates.solve_time_s)) / n - backend
+        def counted(problem):
+            first = len(calls)
+            try:
+                return solve(problem)
+            finally:
+                per_solve.append(float(np.sum(calls[first:])))
+
+        solver.solve = counted
+        try:
+            rates = rate_analysis(plan.robot, solver, plan.samples, q, plan.rate_options)
+        finally:
+            if own:
+                solver.solve = solve
+            else:
+                del solver.solve               # the class's method again
+    backend = np.asarray(per_solve).reshape(len(q), 2).sum(axis=1)
+    whole = np.asarray(rates.solve_time_s)
+    return float(np.median(backend)), float(np.median(whole - backend))

@@ -117,9 +117,9 @@ def timing_table(name: str, rep: dict[str, Any], out: Path) -> Table:
             shares = np.array([backend_times(job, out) for _ in range(n)])
             for label, k in (("the backend's calls alone", 0), ("flexarm around them", 1)):
                 med, spread = float(np.median(shares[:, k])), float(np.ptp(shares[:, k]))
-                rows.append([f"{peer['label']}: {label} (mean per sample)", c, _num(med * scale),
+                rows.append([f"{peer['label']}: {label} (median per sample)", c, _num(med * scale),
                              _num(spread * scale), "—", "—"])
-                csv_rows.append([f"{peer['label']}: {label} (mean per sample)", c, med * scale,
+                csv_rows.append([f"{peer['label']}: {label} (median per sample)", c, med * scale,
                                  spread * scale, None, None])
     split = [p["label"] for p in rep.get("peers") or [] if p.get("backend_share")]
     peers = ", ".join(p["label"] for p in rep.get("peers") or [])
@@ -140,8 +140,9 @@ def timing_table(name: str, rep: dict[str, Any], out: Path) -> Table:
                      "the report's process with every qpsolvers.solve_problem call timed; 'the "
                      "backend's calls alone' is their time (qpsolvers' conversion included), "
                      "'flexarm around them' the rest of the qp plugin's time (proximal rounds' "
-                     "set-up, active-set polish, KKT certificate), both as means per sample over "
-                     f"all samples (the median of those means over {n} re-solves; spread: max − min).")
+                     "set-up, active-set polish, KKT certificate), each sample's two solves "
+                     "(velocity, acceleration) together; both are medians over the samples (as "
+                     f"the metric), their median over {n} re-solves (spread: max − min).")
     notes += [str(rep[key]) for key in ("variants", "note") if rep.get(key)]
     return Table([("", header, rows)], notes, header, csv_rows)
 
