@@ -126,3 +126,21 @@ def test_chain_kinematics_matches_pinocchio(robots, source):
     else:
         robot = robot_from_config({"kind": "urdf", "source": f"example_robot_data:{source}"})
     assert_chain_matches_kinematics(robot, np.random.default_rng(5), 10)
+
+
+def test_dh_arrays_belong_to_the_model(robots):
+    """The compiled kinematics' arrays are made with the model (no id-keyed cache): a model
+    built by ``dataclasses.replace`` with another base gets its own, matching the new base."""
+    robot = robots["puma560"]
+    arrays = dh_arrays(robot)
+    assert arrays is robot.dh_arrays and arrays.table.shape == (robot.n, 4)
+    np.testing.assert_array_equal(arrays.table, robot.dh.as_array())
+    np.testing.assert_array_equal(arrays.prismatic, [t == "P" for t in robot.joint_types])
+    base = np.eye(4)
+    base[:3, 3] = [0.1, -0.2, 0.3]
+    moved = dataclasses.replace(robot, base=base)
+    np.testing.assert_array_equal(dh_arrays(moved).base, base)
+    np.testing.assert_array_equal(dh_arrays(robot).base, robot.base)
+    q = np.linspace(-0.5, 0.5, robot.n)
+    shift = dh_frames(*dh_arrays(moved), q)[-1][:3, 3] - dh_frames(*arrays, q)[-1][:3, 3]
+    np.testing.assert_allclose(shift, base[:3, 3] - robot.base[:3, 3], atol=1e-12)

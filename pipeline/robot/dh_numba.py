@@ -2,7 +2,7 @@
 
 Same conventions as :mod:`pipeline.robot.dh` (standard and modified/Craig); checked against the
 Pinocchio model of :mod:`pipeline.robot.kinematics` in the tests. The table is passed as plain
-arrays (see :func:`dh_arrays`) so that other ``@njit`` code can call these functions directly.
+arrays (:class:`~pipeline.robot.model.DHArrays`, see :func:`dh_arrays`) so that other ``@njit`` code can call these functions directly.
 """
 
 from __future__ import annotations
@@ -10,29 +10,19 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from .model import RobotModel
+from .model import DHArrays, RobotModel
 
 
-def dh_arrays(robot: RobotModel) -> tuple[bool, np.ndarray, np.ndarray, np.ndarray]:
-    """The DH table of ``robot`` for the compiled functions.
+def dh_arrays(robot: RobotModel) -> DHArrays:
+    """The DH table of ``robot`` for the compiled functions (made with the model).
 
     Returns:
         (modified, table (n, 4) with columns α, a, d, θ (rad, m), prismatic (n,) bool,
         base (4, 4)).
     """
-    if robot.dh is None:
+    if robot.dh_arrays is None:
         raise ValueError(f"robot {robot.name!r} has no DH table (URDF robots use Pinocchio)")
-    hit = _ARRAYS.get(id(robot))
-    if hit is None or hit[0] is not robot:
-        arrays = (robot.dh.convention == "modified", np.ascontiguousarray(robot.dh.as_array()),
-                  np.array([t == "P" for t in robot.joint_types]),
-                  np.ascontiguousarray(robot.base))
-        hit = (robot, arrays)
-        _ARRAYS[id(robot)] = hit
-    return hit[1]
-
-
-_ARRAYS: dict[int, tuple] = {}  # per robot (models are immutable); treat the arrays as read-only
+    return robot.dh_arrays
 
 
 @njit(cache=True)

@@ -4,16 +4,28 @@ Following Pinocchio's model/data split, a :class:`RobotModel` never changes duri
 per-configuration quantities are computed by the functions of :mod:`pipeline.robot.kinematics`.
 Both DH and URDF robots carry a Pinocchio model (``pin_model``) with one 1-DOF joint per robot
 joint and one operational frame per link (``link_frame_ids[i]`` is the frame of link i; link 0
-is the base). DH robots also keep their :class:`~pipeline.robot.dh.DHTable`.
+is the base). DH robots also keep their :class:`~pipeline.robot.dh.DHTable` and, for compiled
+code, the same table as plain arrays (:class:`DHArrays`), made once with the model.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import NamedTuple
 
 import numpy as np
 
 from .dh import DHTable
+
+
+class DHArrays(NamedTuple):
+    """A DH table as the compiled kinematics take it (:mod:`pipeline.robot.dh_numba`); the
+    arrays belong to the model: read them, never write them."""
+
+    modified: bool          # modified (Craig) convention, else standard
+    table: np.ndarray       # (n, 4) rows α, a, d, θ (rad, m)
+    prismatic: np.ndarray   # (n,) bool
+    base: np.ndarray        # (4, 4) world pose of link 0
 
 
 @dataclass(frozen=True)
@@ -32,6 +44,7 @@ class RobotModel:
         pin_model: Pinocchio model of the chain (one RZ/PZ or URDF joint per robot joint).
         link_frame_ids: n+1 Pinocchio frame ids (link 0 = base … link n).
         tool_frame_id: Pinocchio frame id of the tool point (added on construction).
+        dh_arrays: the DH table as :class:`DHArrays` (made on construction), ``None`` for URDF.
         source: where the model came from (config name, URDF path).
     """
 
@@ -49,6 +62,7 @@ class RobotModel:
     link_frame_ids: tuple[int, ...] = field(repr=False)
     source: str = ""
     tool_frame_id: int = field(init=False, repr=False, default=-1)
+    dh_arrays: DHArrays | None = field(init=False, repr=False, compare=False, default=None)
 
     def __post_init__(self) -> None:
         """Add the tool point as an operational frame (the hot-path frame of tool Jacobians and
@@ -68,6 +82,10 @@ class RobotModel:
             fid = model.addFrame(frame)
         object.__setattr__(self, "pin_model", model)
         object.__setattr__(self, "tool_frame_id", int(fid))
+        if self.dh is not None:
+            object.__setattr__(self, "dh_arrays", DHArrays(
+                self.dh.convention == "modified", np.ascontiguousarray(self.dh.as_array()),
+                np.array([t == "P" for t in self.joint_types]), np.ascontiguousarray(self.base)))
 
     @property
     def n(self) -> int:
