@@ -119,3 +119,60 @@ def test_property_highs_certified_and_shifted_objective_fails(seed, n, p, q, eps
                        list(zip(lp.lb, lp.ub)))
     assert tilted.c @ other < tilted.c @ r.x - TOL["gap"] * (1 + abs(tilted.c @ r.x))
     assert not certify_lp(tilted, r.x).passed
+
+
+def stiff_l1_lp(n: int = 12, k: float = 3e10):
+    """The constrained stage's L1 step LP on a chain of n springs of stiffness k (N/m; the
+    T3R3 step matrices reach 3·10¹⁰): min Σ(r⁺ + r⁻) s.t. K u − r⁺ + r⁻ = f, −u_n ≤ 8·10⁻⁴
+    (a stop at half the free tip deflection), u free, r± ≥ 0 — rows of size 10¹⁰ next to
+    rows of size 1."""
+    K = k * (2 * np.eye(n) - np.eye(n, k=1) - np.eye(n, k=-1))
+    K[-1, -1] = k
+    f = np.zeros(n)
+    f[-1] = -1.6e-3 * k / n            # free tip deflection −1.6 mm
+    I = np.eye(n)
+    G = np.zeros((1, 3 * n))
+    G[0, n - 1] = -1.0
+    bounds = [(None, None)] * n + [(0, None)] * (2 * n)
+    return lp_arrays(np.r_[np.zeros(n), np.ones(2 * n)], G, [8e-4], np.hstack([K, -I, I]), f,
+                     bounds)
+
+
+def scaled_rows(lp, seed: int):
+    """The same LP with every row multiplied by a random 10^u, u in [−4, 4], and the factors
+    (p,), (q,) (the duals of the scaled rows are y / factor)."""
+    rng = np.random.default_rng(seed)
+    s_ub, s_eq = 10.0 ** rng.uniform(-4, 4, lp.b_ub.size), 10.0 ** rng.uniform(-4, 4,
+                                                                               lp.b_eq.size)
+    return lp_arrays(lp.c, np.diag(s_ub) @ lp.A_ub.toarray(), s_ub * lp.b_ub,
+                     np.diag(s_eq) @ lp.A_eq.toarray(), s_eq * lp.b_eq,
+                     list(zip(lp.lb, lp.ub))), s_ub, s_eq
+
+
+def test_badly_scaled_lp_right_answer_passes_wrong_answers_fail():
+    """Backward-error measures: HiGHS's answer of the stiff L1 LP is certified (the old
+    1 + ‖g‖∞ scaling of the dual residual called it 1.5e-4 off); a displacement off by 10⁻⁹ m
+    (a residual of 30 N in a row of size 3·10⁷) or a dual off by 10⁻³ on the unit rows is not;
+    and the verdicts are the same when the rows are scaled by 10^±4 (duals with them)."""
+    lp = stiff_l1_lp()
+    r = highs(lp)
+    n = lp.c.size // 3
+    y_ub, y_eq = r.ineqlin.marginals, r.eqlin.marginals
+    assert abs(r.x[n - 1] + 8e-4) < 1e-12 and np.abs(lp.A_eq.toarray()).max() >= 3e10
+    bad_x = r.x.copy()
+    bad_x[n // 2] += 1e-9
+    bad_y = y_eq.copy()
+    bad_y[n - 1] += 1e-3
+    answers = {"right": (r.x, y_ub, y_eq), "x off": (bad_x, y_ub, y_eq),
+               "y off": (r.x, y_ub, bad_y), "y sign": (r.x, y_ub + 1e-3 + 2 * abs(y_ub), y_eq)}
+    expect = {"right": True, "x off": False, "y off": False, "y sign": False}
+    for seed in (None, 1, 2, 3):
+        form, s_ub, s_eq = (lp, np.ones(1), np.ones(n)) if seed is None else scaled_rows(lp, seed)
+        for name, (x, yu, ye) in answers.items():
+            c = check(form, x, yu / s_ub, ye / s_eq)
+            assert c.passed == expect[name], (seed, name, c)
+    # HiGHS on a scaled form gives the same certified optimum
+    form, *_ = scaled_rows(lp, 4)
+    r4 = highs(form)
+    assert check(form, r4.x, r4.ineqlin.marginals, r4.eqlin.marginals).passed
+    assert certify_lp(lp, r4.x).passed and abs(r4.fun - r.fun) <= 1e-9 * abs(r.fun)

@@ -13,15 +13,19 @@ Duals follow ``scipy.optimize.linprog``'s marginals: ``y_ub ≤ 0`` for the ≤ 
 the reduced gradient ``d = g − A_ubᵀ y_ub − A_eqᵀ y_eq`` (g = Hx + c) is the multiplier of the
 bounds: d_j > 0 needs a finite lb_j, d_j < 0 a finite ub_j.
 
-Measured quantities (all relative, infinity norms; stated tolerances in :data:`TOL`):
+Measured quantities (all relative, infinity norms; stated tolerances in :data:`TOL`). They are
+backward errors, row by row and column by column, so that a badly scaled problem (rows of
+size 10¹⁰ next to rows of size 1) is judged by each row's own size, and scaling a row (with its
+dual) by any factor leaves the verdict unchanged:
 
-- ``primal_residual`` — the largest row or bound violation of x, each divided by
-  1 + |its right-hand side|;
-- ``dual_residual`` — the largest sign violation of the duals (y_ub > 0, d_j of the wrong sign
-  or on an infinite bound), divided by 1 + ‖g‖∞;
+- ``primal_residual`` — the largest violation of a row aᵢx ≤ bᵢ (or = bᵢ; a bound is the row
+  ±xⱼ ≤ ±boundⱼ) divided by 1 + (|A||x|)ᵢ + |bᵢ|;
+- ``dual_residual`` — the largest part of the reduced gradient no bound can carry (d_j of the
+  wrong sign or on an infinite bound), plus the change (|A|ᵀy_ub⁺)_j that zeroing wrong-sign
+  duals y_ub > 0 would make, in column j divided by 1 + |g_j| + (|A|ᵀ|y|)_j;
 - ``gap`` — the complementarity Σ|y_ub,i|·slack_i + Σ d_j⁺(x_j − lb_j) + Σ d_j⁻(ub_j − x_j),
   divided by 1 + |objective|: for an LP this is the duality gap cᵀx − (dual objective), for a
-  QP the KKT complementarity.
+  QP the KKT complementarity (scaling a row and its dual leaves every product unchanged).
 
 INFEASIBLE is certified by a Farkas ray y (y_ub ≤ 0): with d = −Aᵀy,
 bᵀy + Σ lb_j d_j⁺ − Σ ub_j d_j⁻ > 0 and no d_j on an infinite bound — then no x satisfies the
@@ -74,32 +78,46 @@ def _rmatvec(A, y: np.ndarray) -> np.ndarray:
     return np.asarray(A.T @ y, dtype=float).ravel()
 
 
+def _absdot(A, v: np.ndarray) -> np.ndarray:
+    """|A| v for v ≥ 0 (dense or sparse A)."""
+    return _matvec(abs(A), v)
+
+
+def _primal(A_ub, b_ub, A_eq, b_eq, lb, ub, x: np.ndarray) -> tuple[float, np.ndarray]:
+    """(``primal_residual`` of x, the slacks b_ub − A_ub x (p,)) — one product per block."""
+    absx = np.abs(x)
+    worst = 0.0
+    slack = np.zeros(0)
+    if A_ub is not None and A_ub.shape[0]:
+        slack = b_ub - _matvec(A_ub, x)
+        size = 1.0 + _absdot(A_ub, absx) + np.abs(b_ub)
+        worst = max(worst, float(np.max(-slack / size)))
+    if A_eq is not None and A_eq.shape[0]:
+        size = 1.0 + _absdot(A_eq, absx) + np.abs(b_eq)
+        worst = max(worst, float(np.max(np.abs(_matvec(A_eq, x) - b_eq) / size)))
+    if x.size:
+        with np.errstate(invalid="ignore"):
+            lo = np.where(np.isfinite(lb), (lb - x) / (1.0 + absx + np.abs(lb)), 0.0)
+            hi = np.where(np.isfinite(ub), (x - ub) / (1.0 + absx + np.abs(ub)), 0.0)
+        worst = max(worst, float(lo.max()), float(hi.max()))
+    return max(worst, 0.0), slack
+
+
 def primal_violation(A_ub, b_ub, A_eq, b_eq, lb, ub, x) -> float:
     """The largest relative row or bound violation of x (``primal_residual``; 0 = feasible)."""
     x = np.asarray(x, dtype=float)
     if not np.isfinite(x).all():
         return float("inf")
-    worst = 0.0
-    if A_ub is not None and A_ub.shape[0]:
-        worst = max(worst, float(np.max((_matvec(A_ub, x) - b_ub) / (1.0 + np.abs(b_ub)))))
-    if A_eq is not None and A_eq.shape[0]:
-        worst = max(worst, float(np.max(np.abs(_matvec(A_eq, x) - b_eq) / (1.0 + np.abs(b_eq)))))
-    with np.errstate(invalid="ignore"):
-        lo = np.where(np.isfinite(lb), (lb - x) / (1.0 + np.abs(lb)), 0.0)
-        hi = np.where(np.isfinite(ub), (x - ub) / (1.0 + np.abs(ub)), 0.0)
-    if x.size:
-        worst = max(worst, float(lo.max()), float(hi.max()))
-    return max(worst, 0.0)
+    return _primal(A_ub, b_ub, A_eq, b_eq, lb, ub, x)[0]
 
 
 def _sign_split(d: np.ndarray, lb: np.ndarray, ub: np.ndarray) -> tuple[np.ndarray, np.ndarray,
-                                                                          float]:
-    """(d⁺ on finite lb, d⁻ on finite ub, largest part of d no finite bound can carry)."""
+                                                                          np.ndarray]:
+    """(d⁺ on finite lb, d⁻ on finite ub, the part of d no finite bound can carry), each (n,)."""
     dp, dm = np.maximum(d, 0.0), np.maximum(-d, 0.0)
     has_lo, has_hi = np.isfinite(lb), np.isfinite(ub)
-    wrong = np.concatenate([dp[~has_lo], dm[~has_hi]])
-    return (np.where(has_lo, dp, 0.0), np.where(has_hi, dm, 0.0),
-            float(wrong.max()) if wrong.size else 0.0)
+    wrong = np.where(has_lo, 0.0, dp) + np.where(has_hi, 0.0, dm)
+    return np.where(has_lo, dp, 0.0), np.where(has_hi, dm, 0.0), wrong
 
 
 def check_optimal(g, x, A_ub, b_ub, A_eq, b_eq, lb, ub, y_ub, y_eq, objective: float,
@@ -117,22 +135,28 @@ def check_optimal(g, x, A_ub, b_ub, A_eq, b_eq, lb, ub, y_ub, y_eq, objective: f
     p = 0 if A_ub is None else A_ub.shape[0]
     q = 0 if A_eq is None else A_eq.shape[0]
     y_ub, y_eq = _dense(y_ub, p), _dense(y_eq, q)
-    primal = primal_violation(A_ub, b_ub, A_eq, b_eq, lb, ub, x)
+    if not np.isfinite(x).all():
+        return Certificate("optimal", False, float("inf"), float("inf"), float("inf"),
+                           "non-finite x")
+    primal, slack = _primal(A_ub, b_ub, A_eq, b_eq, lb, ub, x)
     if not (np.isfinite(y_ub).all() and np.isfinite(y_eq).all() and np.isfinite(g).all()):
         return Certificate("optimal", False, primal, float("inf"), float("inf"),
                            "non-finite duals or gradient")
     d = g.copy()
+    size = 1.0 + np.abs(g)            # 1 + |g_j| + (|A|ᵀ|y|)_j
+    wrong_sign = np.zeros_like(g)     # (|A_ub|ᵀ y_ub⁺)_j
     if p:
         d -= _rmatvec(A_ub, y_ub)
+        absA = abs(A_ub)
+        size += _rmatvec(absA, np.abs(y_ub))
+        if y_ub.max() > 0.0:
+            wrong_sign = _rmatvec(absA, np.maximum(y_ub, 0.0))
     if q:
         d -= _rmatvec(A_eq, y_eq)
+        size += _rmatvec(abs(A_eq), np.abs(y_eq))
     dp, dm, wrong = _sign_split(d, lb, ub)
-    wrong = max(wrong, float(y_ub.max()) if p else 0.0)
-    gscale = 1.0 + (float(np.abs(g).max()) if g.size else 0.0)
-    dual = wrong / gscale
-    comp = 0.0
-    if p:
-        comp += float(np.abs(np.minimum(y_ub, 0.0)) @ np.abs(b_ub - _matvec(A_ub, x)))
+    dual = float(np.max((wrong + wrong_sign) / size)) if g.size else 0.0
+    comp = float(np.abs(np.minimum(y_ub, 0.0)) @ np.abs(slack)) if p else 0.0
     with np.errstate(invalid="ignore"):
         comp += float(np.sum(np.where(dp > 0, dp * np.abs(x - lb), 0.0)))
         comp += float(np.sum(np.where(dm > 0, dm * np.abs(ub - x), 0.0)))
@@ -175,7 +199,8 @@ def check_infeasible(A_ub, b_ub, A_eq, b_eq, lb, ub, y_ub, y_eq, tol=TOL) -> Cer
         size += _rmatvec(abs(A_eq), np.abs(y_eq))
     ref = 1.0 + (float(size.max()) if n else 0.0)
     d = np.where(np.abs(d) <= tol["ray"] * ref, 0.0, d)   # round-off of an exact cancellation
-    dp, dm, wrong = _sign_split(d, lb, ub)
+    dp, dm, wrong_j = _sign_split(d, lb, ub)
+    wrong = float(wrong_j.max()) if n else 0.0
     with np.errstate(invalid="ignore"):
         value = ((float(b_ub @ y_ub) if p else 0.0) + (float(b_eq @ y_eq) if q else 0.0)
                  + float(np.sum(np.where(dp > 0, dp * lb, 0.0)))
@@ -194,8 +219,10 @@ def check_unbounded(c, H, x, r, A_ub, b_ub, A_eq, b_eq, lb, ub, tol=TOL) -> Cert
     """Check a feasible x and a ray r along which the objective decreases without bound.
 
     ``primal_residual`` is x's violation, ``dual_residual`` the ray's violation of the recession
-    cone (A_ub r ≤ 0, A_eq r = 0, r ≥ 0 on finite lb, ≤ 0 on finite ub; Hr = 0), both relative
-    to ‖r‖∞ and the row sizes; ``gap`` is cᵀr/(‖c‖∞‖r‖∞) (must be < −``tol["ray"]``).
+    cone (A_ub r ≤ 0, A_eq r = 0, r ≥ 0 on finite lb, ≤ 0 on finite ub; Hr = 0): a row's
+    (A r)ᵢ relative to (|A||r|)ᵢ (0 when the row misses the ray), a bound's relative to ‖r‖∞;
+    ``gap`` is cᵀr/(|c|ᵀ|r|) (must be < −``tol["ray"]``). Both measures are invariant under
+    row and column scaling.
     """
     c = np.asarray(c, dtype=float)
     r = np.asarray(r, dtype=float)
@@ -204,17 +231,18 @@ def check_unbounded(c, H, x, r, A_ub, b_ub, A_eq, b_eq, lb, ub, tol=TOL) -> Cert
     if not np.isfinite(rs) or rs == 0.0:
         return Certificate("unbounded", False, primal, float("inf"), float("inf"), "no ray")
     r = r / rs
+    absr = np.abs(r)
     cone = [np.where(np.isfinite(lb), np.maximum(-r, 0.0), 0.0),
             np.where(np.isfinite(ub), np.maximum(r, 0.0), 0.0)]
-    for A, eq in ((A_ub, False), (A_eq, True)):
+    blocks = [(A_ub, False), (A_eq, True)] + ([] if H is None else [(H, True)])
+    for A, eq in blocks:
         if A is not None and A.shape[0]:
-            v = _matvec(A, r) / (1.0 + _matvec(abs(A), np.ones_like(r)))
+            size = _absdot(A, absr)
+            v = np.divide(_matvec(A, r), size, out=np.zeros_like(size), where=size > 0)
             cone.append(np.abs(v) if eq else np.maximum(v, 0.0))
-    if H is not None:
-        Hr = _matvec(H, r)
-        cone.append(np.abs(Hr) / (1.0 + float(abs(H).max())))
     dual = max(float(v.max()) for v in cone if v.size) if any(v.size for v in cone) else 0.0
-    slope = float(c @ r) / (1.0 + (float(np.abs(c).max()) if c.size else 0.0))
+    size = float(np.abs(c) @ absr)
+    slope = float(c @ r) / size if size > 0 else 0.0
     ok = primal <= tol["primal"] and dual <= tol["ray"] and slope < -tol["ray"]
     detail = "" if ok else ("infeasible point" if primal > tol["primal"] else
                             "ray leaves the feasible cone" if dual > tol["ray"] else
@@ -227,7 +255,8 @@ def recover_duals(g, x, A_ub, b_ub, A_eq, b_eq, lb, ub, active_tol: float = 1e-9
     """Duals (y_ub ≤ 0, y_eq) for a point x from a solver that returned none.
 
     Bounded least squares min ‖g − A_actᵀy − z‖ over the rows and bounds active at x (relative
-    slack ≤ ``active_tol``), each multiplier with its sign (:func:`scipy.optimize.lsq_linear`).
+    slack ≤ ``active_tol``), each multiplier with its sign (:func:`scipy.optimize.lsq_linear`),
+    on the system equilibrated by :func:`.scaling.scale_factors` (exact powers of 2).
     Exact at a KKT point; elsewhere the best duals the active set allows, so
     :func:`check_optimal` then measures how far x is from one.
     """
@@ -262,12 +291,17 @@ def recover_duals(g, x, A_ub, b_ub, A_eq, b_eq, lb, ub, active_tol: float = 1e-9
         return y_ub, y_eq
     from scipy.optimize import lsq_linear
 
+    from .scaling import scale_factors
+
     lo_v, hi_v = np.concatenate(lo), np.concatenate(hi)
+    sc = scale_factors(M)     # rows of size 10¹⁰ next to rows of size 1: equilibrate first
+    Ms = sp.diags(sc.row) @ M @ sp.diags(sc.col)
     if M.shape[1] <= 3000:
-        sol = lsq_linear(M.toarray(), g, bounds=(lo_v, hi_v), method="bvls", tol=1e-13)
+        sol = lsq_linear(Ms.toarray(), sc.row * g, bounds=(lo_v, hi_v), method="bvls",
+                         tol=1e-13)
     else:
-        sol = lsq_linear(M, g, bounds=(lo_v, hi_v), lsmr_tol="auto", tol=1e-13)
-    y = sol.x
+        sol = lsq_linear(Ms, sc.row * g, bounds=(lo_v, hi_v), lsmr_tol="auto", tol=1e-13)
+    y = sc.col * sol.x
     y_ub[act_ub] = y[:act_ub.size]
     y_eq[:] = y[act_ub.size:act_ub.size + q]
     return y_ub, y_eq

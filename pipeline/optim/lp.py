@@ -18,8 +18,10 @@ Every answer is checked on the problem as the user gave it (:mod:`.certificate`)
 returned: OPTIMAL only with a passing KKT check (duals from the method, else recovered from the
 active set), INFEASIBLE only with a checked Farkas ray, UNBOUNDED only with a checked ray;
 otherwise NUMERICAL with the point and its measured residuals. ``presolve=True`` (default; own
-methods) solves the reduced problem of :mod:`.presolve` and maps x and the duals back. When a
-method's claim has no certificate, the own simplex supplies one where it can and the result
+methods) solves the reduced problem of :mod:`.presolve` and maps x and the duals back;
+``scale=True`` (default; own methods) solves that problem scaled by powers of 2
+(:mod:`.scaling`: geometric-mean passes, then equilibration) and unscales x, duals and rays.
+When a method's claim has no certificate, the own simplex supplies one where it can and the result
 says so (``crossover``); ``polished`` names a repair that turned NUMERICAL into OPTIMAL.
 
 :func:`read_lp` reads an MPS file (the project's reader, :mod:`.mps`) into ``linprog``'s
@@ -45,6 +47,7 @@ from .certificate import Certificate, certify_lp_status, primal_violation
 from .karmarkar import karmarkar
 from .mps import read_mps
 from .presolve import Presolved, presolve as run_presolve
+from .scaling import scale_lp
 from .simplex import simplex_solve_full
 from .standard_form import LPArrays, lp_arrays, to_standard
 
@@ -70,12 +73,14 @@ class LinprogResult(SolverStatus, names=STATUS_NAMES):
         y_ub (p,) ≤ 0, y_eq (q,): duals (scipy's marginals) when optimal, the Farkas ray when
             infeasible; ray: (n,) the primal ray when unbounded (else None).
         polished: the repair that turned an uncertified answer into a certified one ("" none:
-            ``"without_presolve"`` = solved again on the original rows).
+            ``"without_scaling"`` = solved again unscaled, ``"without_presolve"`` = solved
+            again on the original rows).
         crossover: the method that supplied the certificate when the chosen one had none
             (``"simplex"``), else "".
         stop_reason: Karmarkar's reason to stop ("" for the other methods).
         extra: method-specific details (``karmarkar_gap``: Karmarkar's last relative gap;
-            ``presolve``: what presolve removed).
+            ``presolve``: what presolve removed; ``scaled``: True when the method ran on a
+            scaled problem).
     """
 
     x: np.ndarray
@@ -275,13 +280,22 @@ def _decomposed(lp: LPArrays, method: str, **options) -> _Answer:
 _CLAIMS = {OPTIMAL: "optimal", INFEASIBLE: "infeasible", UNBOUNDED: "unbounded"}
 
 
-def _solve(lp: LPArrays, method: str, decompose: bool, options: dict) -> _Answer:
-    """One method on ``lp`` (an empty problem, e.g. everything presolved away, is optimal)."""
+def _solve(lp: LPArrays, method: str, decompose: bool, options: dict,
+           scale: bool = False) -> _Answer:
+    """One method on ``lp`` (an empty problem, e.g. everything presolved away, is optimal);
+    ``scale``: on the powers-of-2 scaled problem of :mod:`.scaling`, x, duals and rays mapped
+    back to ``lp``."""
     if lp.c.size == 0:
         return _Answer(np.zeros(0), OPTIMAL, 0, np.zeros(lp.b_ub.size), np.zeros(lp.b_eq.size))
-    if decompose:
-        return _decomposed(lp, method, **options)
-    return _SOLVE[method](lp, **options)
+    sc = None
+    if scale:
+        lp, sc = scale_lp(lp)
+    a = _decomposed(lp, method, **options) if decompose else _SOLVE[method](lp, **options)
+    if sc is None or sc.identity:
+        return a
+    y_ub, y_eq = sc.duals(a.y_ub, a.y_eq)
+    return _Answer(sc.x(a.x), a.status, a.iterations, y_ub, y_eq,
+                   None if a.ray is None else sc.x(a.ray), {**a.extra, "scaled": True})
 
 
 def _map_back(ps: Presolved | None, a: _Answer) -> _Answer:
@@ -308,13 +322,15 @@ def _certify(lp: LPArrays, a: _Answer) -> Certificate | None:
 
 def linprog(c, A_ub=None, b_ub=None, A_eq=None, b_eq=None, bounds=(0, None),
             method: str = "simplex", decompose: bool = False, presolve: bool = True,
-            **options) -> LinprogResult:
+            scale: bool = True, **options) -> LinprogResult:
     """Solve an LP given as ``scipy.optimize.linprog`` takes it (see the module docstring).
 
     ``decompose=True`` solves the LP's independent blocks (connected components of rows and
     columns, e.g. the points of a stacked analysis) one by one with ``method``; the iterations
-    are then summed over the blocks and the status is the worst block's. ``presolve`` applies
-    to the own methods (HiGHS presolves itself).
+    are then summed over the blocks and the status is the worst block's. ``presolve`` and
+    ``scale`` (row/column scaling by powers of 2, :mod:`.scaling`, after presolve) apply to
+    the own methods (HiGHS presolves and scales itself); the certificate is always measured on
+    the problem as given.
 
     Raises:
         ConfigError: unknown method or option (names the accepted ones).
@@ -325,6 +341,7 @@ def linprog(c, A_ub=None, b_ub=None, A_eq=None, b_eq=None, bounds=(0, None),
     t0 = time.perf_counter()
     lp = lp_arrays(c, A_ub, b_ub, A_eq, b_eq, bounds)
     ps = run_presolve(lp) if presolve and method != "highs" else None
+    own_scale = scale and method != "highs"
     extra_pre = {} if ps is None else {"presolve": dict(ps.removed)}
     if ps is not None and ps.infeasible:
         extra_pre["presolve"]["infeasible"] = ps.reason
@@ -332,20 +349,27 @@ def linprog(c, A_ub=None, b_ub=None, A_eq=None, b_eq=None, bounds=(0, None),
     elif ps is not None and ps.lp.c.size == 0:
         ps = None   # presolve solved it: the method still runs (and checks its options)
     try:
-        a = _map_back(ps, _solve(lp if ps is None else ps.lp, method, decompose, options))
+        a = _map_back(ps, _solve(lp if ps is None else ps.lp, method, decompose, options,
+                                 own_scale))
     except TypeError as exc:
         if "argument" not in str(exc):
             raise
         raise ConfigError(f"linprog {method}: bad option in {sorted(options)} ({exc}).") from None
     cert = _certify(lp, a)
     polished = crossover = ""
+    if a.extra.get("scaled") and (a.status == NUMERICAL or cert is not None and not cert.passed):
+        b = _map_back(ps, _solve(lp if ps is None else ps.lp, method, decompose, options))
+        cert_b = _certify(lp, b)
+        if cert_b is not None and cert_b.passed:
+            a, cert, polished = b, cert_b, "without_scaling"
     if cert is not None and not cert.passed and ps is not None and method == "simplex":
-        b = _solve(lp, method, decompose, options)
+        b = _solve(lp, method, decompose, options, own_scale)
         cert_b = _certify(lp, b)
         if cert_b is not None and cert_b.passed:
             a, cert, polished = b, cert_b, "without_presolve"
     if cert is not None and not cert.passed and a.status != OPTIMAL and method != "simplex":
-        b = _map_back(ps, _solve(lp if ps is None else ps.lp, "simplex", decompose, {}))
+        b = _map_back(ps, _solve(lp if ps is None else ps.lp, "simplex", decompose, {},
+                                 scale))
         cert_b = _certify(lp, b)
         if b.status == a.status and cert_b is not None and cert_b.passed:
             a, cert, crossover = _Answer(a.x if a.status != UNBOUNDED else b.x, a.status,

@@ -49,63 +49,73 @@ def kkt_residuals(H, f, A_ub, b_ub, A_eq, b_eq, lb, ub, x, lam):
         nb += (ub[j] < np.inf) + (lb[j] > -np.inf)
     off = q + nb
     primal = 0.0
-    wrong = 0.0
     comp = 0.0
     finite = True      # the multipliers
     finite_x = True
-    # rows: violations, sign of y_ub = −λ, complementarity |y_ub|·|slack|
+    for j in range(n):
+        finite_x = finite_x and np.isfinite(x[j])
+    if not finite_x:
+        return np.inf, np.inf, np.inf
+    # rows: violations relative to 1 + (|A||x|)_i + |b_i|, complementarity |y_ub|·|slack|
     for i in range(q):
         s = -b_eq[i]
+        size = 1.0 + abs(b_eq[i])
         for j in range(n):
             s += A_eq[i, j] * x[j]
-        primal = max(primal, abs(s) / (1.0 + abs(b_eq[i])))
+            size += abs(A_eq[i, j] * x[j])
+        primal = max(primal, abs(s) / size)
         finite = finite and np.isfinite(lam[i])
     for i in range(p):
         li = lam[off + i]
         s = -b_ub[i]
+        size = 1.0 + abs(b_ub[i])
         for j in range(n):
             s += A_ub[i, j] * x[j]
-        primal = max(primal, s / (1.0 + abs(b_ub[i])))
-        wrong = max(wrong, -li)
+            size += abs(A_ub[i, j] * x[j])
+        primal = max(primal, s / size)
         comp += max(li, 0.0) * abs(s)
         finite = finite and np.isfinite(li)
     # columns: g = H x + f, the reduced gradient d = g + A_eqᵀλ_eq + A_ubᵀλ_ub carried by the
-    # bounds (no scratch array: one column at a time)
-    gmax = 0.0
+    # bounds, relative to 1 + |g_j| + (|A|ᵀ|λ|)_j; wrong-sign λ_ub < 0 count by (|A_ub|ᵀλ⁻)_j
+    dual = 0.0
     obj = 0.0
     for j in range(n):
         xj = x[j]
-        finite_x = finite_x and np.isfinite(xj)
         t = 0.0
         for k in range(H.shape[0]):
             t += H[j, k] * x[k]
         g = t + f[j]
-        gmax = max(gmax, abs(g))
         obj += xj * (0.5 * t + f[j])
         dj = g
+        size = 1.0 + abs(g)
+        wrong = 0.0
         for i in range(q):
             dj += lam[i] * A_eq[i, j]
+            size += abs(lam[i] * A_eq[i, j])
         for i in range(p):
-            dj += lam[off + i] * A_ub[i, j]
+            li = lam[off + i]
+            dj += li * A_ub[i, j]
+            size += abs(li * A_ub[i, j])
+            if li < 0.0:
+                wrong -= li * abs(A_ub[i, j])
         if lb[j] > -np.inf:
-            primal = max(primal, (lb[j] - xj) / (1.0 + abs(lb[j])))
+            primal = max(primal, (lb[j] - xj) / (1.0 + abs(xj) + abs(lb[j])))
         if ub[j] < np.inf:
-            primal = max(primal, (xj - ub[j]) / (1.0 + abs(ub[j])))
+            primal = max(primal, (xj - ub[j]) / (1.0 + abs(xj) + abs(ub[j])))
         if dj > 0.0:          # the lower bound's multiplier
             if lb[j] > -np.inf:
                 comp += dj * abs(xj - lb[j])
             else:
-                wrong = max(wrong, dj)
+                wrong += dj
         elif dj < 0.0:        # the upper bound's
             if ub[j] < np.inf:
                 comp += -dj * abs(ub[j] - xj)
             else:
-                wrong = max(wrong, -dj)
-    if not finite_x:
-        return np.inf, np.inf, np.inf
-    if not (finite and np.isfinite(gmax)):
+                wrong -= dj
+        dual = max(dual, wrong / size)
+    if not (finite and np.isfinite(dual)):
         return primal, np.inf, np.inf
-    return primal, wrong / (1.0 + gmax), comp / (1.0 + abs(obj))
+    return primal, dual, comp / (1.0 + abs(obj))
 
 
 @njit(cache=True)
