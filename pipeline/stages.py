@@ -20,6 +20,7 @@ from .options import ConstrainedOptions, ModalOptions, TransientOptions
 from .progress import progress_bar, throttled
 from .robot import kinematics
 from .stage import Stage, StageFacts, check_stage_list
+from .store import result_schema as rs
 from .store.hdf5 import ResultData
 
 if TYPE_CHECKING:
@@ -29,56 +30,43 @@ if TYPE_CHECKING:
 def store_robot(plan: Plan, data: ResultData) -> None:
     """``/robot``: name, joint types and limits (and the DH table of DH robots)."""
     r = plan.robot
-    data.set_attrs("/robot", name=r.name, n_joints=r.n, source=r.source,
+    data.set_attrs(rs.ROBOT, name=r.name, n_joints=r.n, source=r.source,
                    convention=r.dh.convention if r.dh is not None else "urdf")
-    data.add("/robot/joint_types", np.array(list(r.joint_types), dtype=object), "")
-    data.add("/robot/joint_names", np.array(r.joint_names, dtype=object), "")
-    data.add("/robot/lower", r.lower, "rad|m")
-    data.add("/robot/upper", r.upper, "rad|m")
+    data.add(rs.ROBOT_JOINT_TYPES, list(r.joint_types))
+    data.add(rs.ROBOT_JOINT_NAMES, list(r.joint_names))
+    data.add(rs.ROBOT_LOWER, r.lower)
+    data.add(rs.ROBOT_UPPER, r.upper)
     if r.dh is not None:
-        data.add("/robot/dh", r.dh.as_array(), "rad,m,m,rad (alpha, a, d, theta)")
+        data.add(rs.ROBOT_DH, r.dh.as_array())
 
 
 # ----------------------------------------------------------------------------- task
-TASK_PATHS = {"/task/t": "s", "/task/position": "m"}
-
-
 def run_task(plan: Plan, ctx: RunContext, data: ResultData) -> None:
     """Task samples (built and checked by the plan) into ``/task``."""
     s = plan.samples
-    for path, units in TASK_PATHS.items():
-        data.add(path, getattr(s, path.rsplit("/", 1)[1]), units)
-    lin_ang = "m/s (rows 0-2), rad/s (rows 3-5)" if s.task_dim == 6 else "m/s"
-    data.add("/task/velocity", s.velocity, lin_ang)
-    data.add("/task/acceleration", s.acceleration, lin_ang.replace("/s", "/s^2"))
+    for ds, value in ((rs.TASK_T, s.t), (rs.TASK_POSITION, s.position),
+                      (rs.TASK_VELOCITY, s.velocity), (rs.TASK_ACCELERATION, s.acceleration)):
+        data.add(ds, value)
     if s.rotation is not None:
-        data.add("/task/rotation", s.rotation, "1")
-    data.set_attrs("/task", name=s.name, n_samples=len(s), timed=s.timed)
+        data.add(rs.TASK_ROTATION, s.rotation)
+    data.set_attrs(rs.TASK, name=s.name, n_samples=len(s), timed=s.timed)
     if s.labels:
-        data.add("/task/labels", np.array(s.labels, dtype=object), "")
+        data.add(rs.TASK_LABELS, list(s.labels))
 
 
 # ----------------------------------------------------------------------------- kinematics
-# result path → (field of the IKTrack / RateHistory, units)
-IK_PATHS = {"/kinematics/q": ("q", "rad|m (per joint type)"),
-            "/kinematics/residual": ("residual", "m"),
-            "/kinematics/iterations": ("iterations", "1"),
-            "/kinematics/success": ("success", "1"),
-            "/kinematics/solve_time_s": ("solve_time_s", "s"),
-            "/kinematics/messages": ("messages", "")}
-RATE_PATHS = {"/kinematics/qd": ("qd", "rad/s|m/s"),
-              "/kinematics/qdd": ("qdd", "rad/s^2|m/s^2"),
-              "/kinematics/residual_velocity": ("residual_velocity", "m/s"),
-              "/kinematics/residual_acceleration": ("residual_acceleration", "m/s^2"),
-              "/kinematics/rates_success": ("success", "1"),
-              "/kinematics/rates_solve_time_s": ("solve_time_s", "s")}
-POSE_PATH = "/kinematics/tool_pose"
+# dataset → field of the IKTrack / RateHistory
+IK_FIELDS = {rs.KIN_Q: "q", rs.KIN_RESIDUAL: "residual", rs.KIN_ITERATIONS: "iterations",
+             rs.KIN_SUCCESS: "success", rs.KIN_SOLVE_TIME: "solve_time_s",
+             rs.KIN_MESSAGES: "messages"}
+RATE_FIELDS = {rs.KIN_QD: "qd", rs.KIN_QDD: "qdd", rs.KIN_RESIDUAL_VELOCITY: "residual_velocity",
+               rs.KIN_RESIDUAL_ACCELERATION: "residual_acceleration",
+               rs.KIN_RATES_SUCCESS: "success", rs.KIN_RATES_SOLVE_TIME: "solve_time_s"}
 
 
-def _add_fields(data: ResultData, result: object, paths: dict[str, tuple[str, str]]) -> None:
-    for path, (field_name, units) in paths.items():
-        value = getattr(result, field_name)
-        data.add(path, np.array(value, dtype=object) if isinstance(value, list) else value, units)
+def _add_fields(data: ResultData, result: object, fields: dict[rs.Dataset, str]) -> None:
+    for ds, field_name in fields.items():
+        data.add(ds, getattr(result, field_name))
 
 
 def _failure_summary(what: str, failed: np.ndarray, total: int, messages: list[str],
@@ -104,7 +92,7 @@ def run_kinematics(plan: Plan, ctx: RunContext, data: ResultData) -> None:
                    stop_on_failure=opts.stop_on_failure, progress=cb, multistart=opts.multistart,
                    data=plan.ik_data)
     ctx.ik = ik
-    _add_fields(data, ik, IK_PATHS)
+    _add_fields(data, ik, IK_FIELDS)
     failed = np.flatnonzero(~np.asarray(ik.success))
     if failed.size:
         ctx.failures["kinematics"] = int(failed.size)
@@ -121,7 +109,7 @@ def run_kinematics(plan: Plan, ctx: RunContext, data: ResultData) -> None:
             rates = rate_analysis(robot, plan.rates, samples, ik.q, plan.rate_options,
                                   progress=cb)
         ctx.rates = rates
-        _add_fields(data, rates, RATE_PATHS)
+        _add_fields(data, rates, RATE_FIELDS)
         bad = np.flatnonzero(~np.asarray(rates.success))
         if bad.size:
             ctx.failures["rates"] = int(bad.size)
@@ -133,7 +121,7 @@ def run_kinematics(plan: Plan, ctx: RunContext, data: ResultData) -> None:
         ctx.notes["rates"] = "rates not computed: position IK failed at some samples"
     d = kinematics.make_data(robot)
     poses = np.array([kinematics.tool_pose(robot, d, q) for q in ik.q])
-    data.add(POSE_PATH, poses, "m (4x4 homogeneous)")
+    data.add(rs.KIN_TOOL_POSE, poses)
     ctx.tool_pose = poses
 
 
@@ -155,7 +143,7 @@ def _rates_failed(plan: Plan, ctx: RunContext) -> str | None:
         return "joint rates were not computed (position IK failed at some samples)"
     if "rates" in ctx.failures:
         return (f"the rate solve failed at {ctx.failures['rates']} samples; the loads would be "
-                "wrong (see /kinematics/rates_success)")
+                f"wrong (see {rs.KIN_RATES_SUCCESS.path})")
     return None
 
 
@@ -170,24 +158,15 @@ def reference_configurations(plan: Plan, ctx: RunContext) -> np.ndarray:
     return q
 
 
-FE_PATHS = ("/fe/nodes", "/fe/elements", "/fe/free_dofs", "/fe/K", "/fe/M")
-
-
 def _store_reference_fe(plan: Plan, ctx: RunContext, data: ResultData) -> None:
     from .fe.assembly import assemble
 
     fe = assemble(plan.structure, reference_configurations(plan, ctx)[0])
-    data.add("/fe/nodes", fe.nodes, "m")
-    data.add("/fe/elements", fe.elements, "1 (node indices)")
-    data.add("/fe/free_dofs", fe.free_dofs, "1 (global DOF indices)")
-    data.add_sparse("/fe/K", fe.K, "N/m, N, N*m (per DOF pair)")
-    data.add_sparse("/fe/M", fe.M, "kg, kg*m, kg*m^2 (per DOF pair)")
-    data.set_attrs("/fe", n_free_dofs=int(fe.K.shape[0]), structure=plan.structure.name)
+    for ds, value in ((rs.FE_NODES, fe.nodes), (rs.FE_ELEMENTS, fe.elements),
+                      (rs.FE_FREE_DOFS, fe.free_dofs), (rs.FE_K, fe.K), (rs.FE_M, fe.M)):
+        data.add(ds, value)
+    data.set_attrs(rs.FE, n_free_dofs=int(fe.K.shape[0]), structure=plan.structure.name)
     ctx.fe_reference = fe
-
-
-MODAL_PATHS = ("/modal/frequencies_hz", "/modal/tip", "/modal/q", "/modal/modes")
-MODAL_OPTIONAL = ("/modal/compliance", "/modal/node_modes", "/modal/frf", "/modal/frf_hz")
 
 
 def run_modal(plan: Plan, ctx: RunContext, data: ResultData) -> None:
@@ -216,19 +195,14 @@ def run_modal(plan: Plan, ctx: RunContext, data: ResultData) -> None:
         ctx.notes["modal"] = (f"{bad.size} of {len(configs)} configurations have non-finite or "
                               f"zero frequencies (first: {bad[:5].tolist()}); a mechanism or an "
                               "unsupported structure")
-    data.add("/modal/frequencies_hz", res.frequencies_hz, "Hz")
-    data.add("/modal/tip", res.tip, "m")
-    data.add("/modal/q", configs, "rad|m")
-    for path, value, units in (
-            ("/modal/compliance", res.compliance, "m/N (0-2), rad/(N*m) (3-5), mixed m/(N*m)"),
-            ("/modal/modes", res.modes, "m/sqrt(kg) (0-2), rad/sqrt(kg) (3-5)"),
-            ("/modal/node_modes", res.node_modes, "m/sqrt(kg) (0-2), rad/sqrt(kg) (3-5)"),
-            ("/modal/frf", res.frf, "m/N (0-2), rad/(N*m) (3-5), mixed m/(N*m)"),
-            ("/modal/frf_hz", res.frf_hz, "Hz")):
+    for ds, value in ((rs.MODAL_FREQUENCIES, res.frequencies_hz), (rs.MODAL_TIP, res.tip),
+                      (rs.MODAL_Q, configs), (rs.MODAL_COMPLIANCE, res.compliance),
+                      (rs.MODAL_MODES, res.modes), (rs.MODAL_NODE_MODES, res.node_modes),
+                      (rs.MODAL_FRF, res.frf), (rs.MODAL_FRF_HZ, res.frf_hz)):
         if value is not None:
-            data.add(path, value, units)
+            data.add(ds, value)
     if res.frf is not None:
-        data.set_attrs("/modal/frf", damping_ratio=res.damping_ratio)
+        data.set_attrs(rs.MODAL_FRF.path, damping_ratio=res.damping_ratio)
 
 
 def run_reduction(plan: Plan, ctx: RunContext, data: ResultData) -> None:
@@ -244,9 +218,9 @@ def run_reduction(plan: Plan, ctx: RunContext, data: ResultData) -> None:
         k = min(n_modes, red.K.shape[0])
         f, _ = natural_frequencies(red.K, red.M, n_modes=k, method="dense")
         freqs.append(np.pad(f, (0, n_modes - f.size), constant_values=np.nan))
-    base = f"/reduction/{plan.reductions.name}"
-    data.add(f"{base}/n_retained", np.array(plan.reductions.sizes), "1")
-    data.add(f"{base}/frequencies_hz", np.array(freqs), "Hz (NaN where the model has fewer modes: coordinates, or motions with mass)")
+    method = plan.reductions.name
+    data.add(rs.REDUCTION_N_RETAINED.at(method), np.array(plan.reductions.sizes))
+    data.add(rs.REDUCTION_FREQUENCIES.at(method), np.array(freqs))
 
 
 def _joint_motion_at(plan: Plan, ctx: RunContext,
@@ -273,9 +247,6 @@ def _warm_up_linsolver(solver) -> None:
     fact = solver.factorize(a)
     fact.solve(np.ones(3))
     solver.refactorize(fact, a).solve(np.ones(3))
-
-
-TRANSIENT_PATHS = ("/transient/t", "/transient/tip_displacement", "/transient/q")
 
 
 def transient_times(plan: Plan) -> np.ndarray:
@@ -308,25 +279,15 @@ def run_transient(plan: Plan, ctx: RunContext, data: ResultData) -> None:
     if bad.size:
         ctx.failures["transient"] = int(bad.size)
         ctx.notes["transient"] = f"non-finite tip displacement from step {bad[0]} on"
-    data.add("/transient/t", res.t, "s")
-    data.add("/transient/tip_displacement", res.tip_displacement, "m")
-    data.add("/transient/q", q, "rad|m")
-    data.set_attrs("/transient", dt=opts.dt, n_steps=len(t) - 1, beta=opts.beta,
+    data.add(rs.TRANSIENT_T, res.t)
+    data.add(rs.TRANSIENT_TIP, res.tip_displacement)
+    data.add(rs.TRANSIENT_Q, q)
+    data.set_attrs(rs.TRANSIENT, dt=opts.dt, n_steps=len(t) - 1, beta=opts.beta,
                    gamma=opts.gamma)
 
 
-CONSTRAINED_PATHS = {"/constrained/t": ("t", "s"),
-                     "/constrained/tip_displacement": ("tip_displacement", "m"),
-                     "/constrained/free_tip_displacement": ("free_tip_displacement", "m"),
-                     "/constrained/residual_norm": ("residual_norm", "N (1-norm of A1 u - b)"),
-                     "/constrained/reaction": ("reaction", "N (mean contact force per row)"),
-                     "/constrained/reaction_tip": ("reaction_tip", "N"),
-                     "/constrained/active": ("active", "1"),
-                     "/constrained/primal_residual": ("primal_residual", "1 (relative)"),
-                     "/constrained/dual_residual": ("dual_residual", "1 (relative)"),
-                     "/constrained/gap": ("gap", "1 (relative)"),
-                     "/constrained/polished": ("polished", "1"),
-                     "/constrained/status": ("status", "")}
+#: constrained dataset → field of the ConstrainedResult (same name)
+CONSTRAINED_FIELDS = {ds: ds.name for ds in rs.DATASETS if ds.written_by == "constrained"}
 
 
 def run_constrained(plan: Plan, ctx: RunContext, data: ResultData) -> None:
@@ -346,10 +307,10 @@ def run_constrained(plan: Plan, ctx: RunContext, data: ResultData) -> None:
                                     damping=opts.damping, update_matrices=opts.update_matrices,
                                     gravity=opts.gravity, inertia=opts.inertia,
                                     load_fit_degree=opts.load_fit_degree, initial=opts.initial)
-    _add_fields(data, res, CONSTRAINED_PATHS)
-    data.set_attrs("/constrained/active", labels=list(res.labels[:res.active.shape[1]]))
-    data.set_attrs("/constrained/reaction", labels=list(res.labels))
-    data.set_attrs("/constrained", method=copts.method, lp_method=copts.lp_method)
+    _add_fields(data, res, CONSTRAINED_FIELDS)
+    data.set_attrs(rs.CON_ACTIVE.path, labels=list(res.labels[:res.active.shape[1]]))
+    data.set_attrs(rs.CON_REACTION.path, labels=list(res.labels))
+    data.set_attrs(rs.CONSTRAINED, method=copts.method, lp_method=copts.lp_method)
     bad = sorted({k for k, s in enumerate(res.status) if s not in ("initial", "free", "optimal")}
                  | set(np.flatnonzero(~np.all(np.isfinite(res.tip_displacement), axis=1))))
     if bad:
@@ -360,6 +321,10 @@ def run_constrained(plan: Plan, ctx: RunContext, data: ResultData) -> None:
                                     f"certificate (first: step {k}, {res.status[k]}"
                                     + (f": {cert.detail}" if cert is not None and cert.detail
                                        else "") + ")")
+
+
+#: the reference FE model the modal stage writes, or the reduction stage when modal did not run
+_FE_REFERENCE = tuple(ds.path for ds in rs.DATASETS if ds.group == rs.FE)
 
 
 def _reduction_chosen(facts: StageFacts) -> bool:
@@ -373,27 +338,27 @@ def _never(facts: StageFacts) -> bool:
 #: every stage, in pipeline order (the one list the plan, runner, help and docs read)
 STAGES: dict[str, Stage] = check_stage_list((
     Stage("task", run_task, "the task's samples (positions, times, velocities)",
-          writes=(*TASK_PATHS, "/task/velocity", "/task/acceleration"),
-          may_write=("/task/rotation", "/task/labels")),
+          writes=rs.written_by("task", False), may_write=rs.written_by("task", True)),
     Stage("kinematics", run_kinematics, "position IK along the task, then joint rates of timed "
-          "tasks", needs=("task",), plugins=("ik", "rates"), writes=(*IK_PATHS, POSE_PATH),
-          may_write=tuple(RATE_PATHS)),
+          "tasks", needs=("task",), plugins=("ik", "rates"), writes=rs.written_by("kinematics", False),
+          may_write=rs.written_by("kinematics", True)),
     Stage("modal", run_modal, "natural frequencies, tool compliance and mode shapes at the "
           "task's configurations", needs=("kinematics",), requires=("structure",),
-          options=(ModalOptions,), writes=(*FE_PATHS, *MODAL_PATHS), may_write=MODAL_OPTIONAL,
+          options=(ModalOptions,), writes=rs.written_by("modal", False),
+          may_write=rs.written_by("modal", True),
           blocked=_ik_failed),
     Stage("reduction", run_reduction, "frequencies of reduced FE models (reduction=NAME)",
           needs=("kinematics",), requires=("structure",), by_default=_reduction_chosen,
           options=(ModalOptions,), plugins=("reduction",),
-          writes=("/reduction/*/n_retained", "/reduction/*/frequencies_hz"), may_write=FE_PATHS,
+          writes=rs.written_by("reduction"), may_write=_FE_REFERENCE,
           blocked=_ik_failed),
     Stage("transient", run_transient, "Newmark response to gravity and inertia loads along "
           "the task", needs=("kinematics",), requires=("structure", "timed_task"),
-          options=(TransientOptions,), plugins=("linsolver",), writes=TRANSIENT_PATHS,
+          options=(TransientOptions,), plugins=("linsolver",), writes=rs.written_by("transient"),
           blocked=_rates_failed),
     Stage("constrained", run_constrained, "the Newmark response with added linear constraints "
           "(contacts); only when asked for", needs=("kinematics",),
           requires=("structure", "timed_task"), by_default=_never,
           options=(TransientOptions, ConstrainedOptions), plugins=("linsolver",),
-          writes=tuple(CONSTRAINED_PATHS), blocked=_rates_failed),
+          writes=rs.written_by("constrained"), blocked=_rates_failed),
 ))

@@ -96,7 +96,7 @@ def test_an_earlier_run_is_kept_under_one_free_number(tmp_path):
 
 def _tiny_result() -> hdf5.ResultData:
     data = hdf5.ResultData()
-    data.add("/task/position", np.zeros((50, 3)), "m")
+    data.add("/task/position", np.zeros((50, 3)))
     return data
 
 

@@ -10,16 +10,18 @@ import pytest
 import scipy.sparse as sp
 from mcap.reader import make_reader
 
+from flexarm.pipeline.store import result_schema as rs
 from flexarm.pipeline.store.hdf5 import ResultData, read_csr, write_result
 from flexarm.pipeline.store.mcap_writer import rotation_to_quaternion, write_mcap
+from flexarm.pipeline.store.units import unit_strings
 
 
 def test_hdf5_roundtrip_units_and_attrs(tmp_path):
     data = ResultData()
-    data.add("/kinematics/q", np.arange(6.0).reshape(3, 2), "rad")
-    data.add("/robot/joint_types", np.array(["R", "P"], dtype=object), "")
+    data.add(rs.KIN_Q, np.arange(6.0).reshape(3, 2))
+    data.add(rs.ROBOT_JOINT_TYPES, ["R", "R"])
     k = sp.random(5, 5, density=0.4, random_state=0, format="csr")
-    data.add_sparse("/fe/K", k, "N/m")
+    data.add(rs.FE_K, k)
     data.set_attrs("/robot", name="r", n_joints=2)
     data.set_attrs("/timing", kinematics_s=0.5)
     path = write_result(tmp_path, data, "complete", root_attrs={"config_yaml": "a: 1"})
@@ -29,7 +31,8 @@ def test_hdf5_roundtrip_units_and_attrs(tmp_path):
         assert f.attrs["status"] == "complete" and f.attrs["config_yaml"] == "a: 1"
         assert f["/kinematics/q"].attrs["units"] == "rad"
         np.testing.assert_array_equal(f["/kinematics/q"][()], np.arange(6.0).reshape(3, 2))
-        assert [s.decode() for s in f["/robot/joint_types"][()]] == ["R", "P"]
+        assert [s.decode() for s in f["/robot/joint_types"][()]] == ["R", "R"]
+        assert unit_strings(f["/fe/K/data"].attrs["units"]) == ["N/m", "N", "N*m"]
         assert (read_csr(f["/fe/K"]) != k).nnz == 0
         assert f["/robot"].attrs["n_joints"] == 2
         assert f["/timing"].attrs["kinematics_s"] == 0.5
@@ -42,10 +45,25 @@ def test_hdf5_roundtrip_units_and_attrs(tmp_path):
 
 def test_hdf5_write_failure_leaves_no_file(tmp_path):
     data = ResultData()
-    data.add("/x", np.array([object()], dtype=object), "1")  # not storable
+    data.add(rs.KIN_MESSAGES, np.array([object()], dtype=object))  # not storable
     with pytest.raises(Exception):
         write_result(tmp_path, data, "complete")
     assert list(tmp_path.iterdir()) == []
+
+
+def test_only_declared_datasets_of_the_declared_shape_are_added():
+    data = ResultData()
+    with pytest.raises(KeyError, match="not a declared result dataset"):
+        data.add("/kinematics/nothing", np.zeros(3))
+    with pytest.raises(ValueError, match="declared float with dims"):
+        data.add(rs.KIN_Q, np.zeros(3))
+    with pytest.raises(ValueError, match="declared bool"):
+        data.add(rs.KIN_SUCCESS, np.zeros(3))
+    with pytest.raises(ValueError, match="fill the path"):
+        data.add(rs.REDUCTION_N_RETAINED, np.array([3]))
+    data.add(rs.REDUCTION_N_RETAINED.at("cms"), np.array([3]))
+    data.add("/reduction/guyan/frequencies_hz", np.ones((1, 2)))
+    assert set(data.datasets) == {"/reduction/cms/n_retained", "/reduction/guyan/frequencies_hz"}
 
 
 def test_quaternion_of_known_rotations():

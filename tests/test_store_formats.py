@@ -123,17 +123,31 @@ def test_provenance_next_to_timings(results):
         assert "modal_s" in timing
 
 
-@pytest.mark.parametrize("units, shape, types, expected", [
-    ("rad|m (per joint type)", (5, 3), ["R", "P", "R"], {"units": ["rad", "m", "rad"], "units_axis": "joint"}),
-    ("rad/s|m/s", (5, 2), ["R", "R"], {"units": "rad/s"}),
-    ("m/s (rows 0-2), rad/s (rows 3-5)", (5, 6), None,
+@pytest.mark.parametrize("units, shape, types, axis, expected", [
+    ("rad|m", (5, 3), ["R", "P", "R"], "", {"units": ["rad", "m", "rad"], "units_axis": "joint"}),
+    ("rad/s|m/s", (5, 2), ["R", "R"], "", {"units": "rad/s"}),
+    ("m/s (rows 0-2), rad/s (rows 3-5)", (5, 6), None, "",
      {"units": ["m/s"] * 3 + ["rad/s"] * 3, "units_axis": "twist"}),
-    ("Hz (NaN where fewer coordinates than modes)", (2, 6), None,
-     {"units": "Hz", "description": "NaN where fewer coordinates than modes"}),
-    ("m/s^2", (4,), None, {"units": "m/s^2"}),
+    ("m/s (rows 0-2), rad/s (rows 3-5)", (5, 3), None, "", {"units": "m/s"}),
+    ("rad,m,m,rad", (6, 4), None, "dh_param", {"units": ["rad", "m", "m", "rad"],
+                                               "units_axis": "dh_param"}),
+    ("m/s^2", (4,), None, "", {"units": "m/s^2"}),
 ])
-def test_unit_translation(units, shape, types, expected):
-    assert unit_attrs(units, shape, types) == expected
+def test_unit_translation(units, shape, types, axis, expected):
+    assert unit_attrs(units, shape, types, axis) == expected
+
+
+def test_every_declared_unit_parses():
+    """Each declaration's unit spec gives units pint parses, for its own number of axes."""
+    from flexarm.pipeline.store.result_schema import DATASETS
+
+    for ds in DATASETS:
+        shape = tuple(6 if d in ("axis|twist", "response", "load", "component") else 4
+                      if d == "dh_param" else 3 for d in ds.dims)
+        attrs = unit_attrs(ds.units, shape, None, ds.units_axis)
+        for u in unit_strings(attrs["units"]):
+            if u:
+                UREG.parse_units(u)
 
 
 def _frames(n_samples, rng):

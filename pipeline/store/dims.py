@@ -3,11 +3,10 @@ named dims and coordinates::
 
     xarray.open_dataset("result.h5", group="kinematics", engine="h5netcdf")
 
-Each group gets its own coordinate datasets (HDF5 dimension scales): ``sample`` (task sample
-index), ``time`` (transient step times, s), ``joint`` (joint names), ``axis`` (x, y, z), ``twist``
-(vx … wz), ``mode`` (1 …), ``config`` (modal configuration index), ``dof`` (free DOF index),
-``node``, ``element``, ``row``/``col`` (4×4 or 3×3 matrices), ``dh_param``, ``constraint``;
-``n_retained`` is its own coordinate. A dataset the rules below do not know gets generic ``<name>_dim<i>`` dims.
+Each dataset's dims are those of its declaration (:mod:`.result_schema`); each group gets its
+own coordinate datasets (HDF5 dimension scales) named by :data:`~.result_schema.DIMS`. A
+dimension whose size differs from the group's existing coordinate of that name, or a dataset
+not declared, gets generic ``<name>_dim<i>`` dims.
 """
 
 from __future__ import annotations
@@ -17,56 +16,33 @@ from collections.abc import Callable
 import h5py
 import numpy as np
 
+from .result_schema import (CON_T, CON_TIME, DIMS, KIN_TIME, KINEMATICS, ROBOT_JOINT_NAMES, TASK,
+                            TASK_T, TRANSIENT_T, TRANSIENT_TIME, lookup)
+
 _STR = h5py.string_dtype()
-
-# (group, dataset) → dims of each axis; "*" matches any dataset of the group
-_RULES: dict[tuple[str, str], tuple[str, ...]] = {
-    ("robot", "dh"): ("joint", "dh_param"),
-    ("robot", "*"): ("joint",),
-    ("task", "rotation"): ("sample", "row", "col"),
-    ("task", "*"): ("sample", "axis"),
-    ("kinematics", "tool_pose"): ("sample", "row", "col"),
-    ("kinematics", "*"): ("sample", "joint"),
-    ("modal", "frequencies_hz"): ("config", "mode"),
-    ("modal", "tip"): ("config", "axis"),
-    ("modal", "q"): ("config", "joint"),
-    ("modal", "compliance"): ("config", "response", "load"),
-    ("modal", "modes"): ("config", "mode", "component"),
-    ("modal", "node_modes"): ("config", "mode", "node", "component"),
-    ("modal", "frf"): ("config", "frf_hz", "response", "load"),
-    ("transient", "t"): ("time",),
-    ("transient", "tip_displacement"): ("time", "axis"),
-    ("transient", "q"): ("time", "joint"),
-    ("constrained", "t"): ("time",),
-    ("constrained", "active"): ("time", "constraint"),
-    ("constrained", "*"): ("time", "axis"),
-    ("fe", "nodes"): ("node", "axis"),
-    ("fe", "elements"): ("element", "end"),
-    ("fe", "free_dofs"): ("dof",),
-    ("reduction", "frequencies_hz"): ("n_retained", "mode"),
-}
-_SCALES = {"sample", "time", "joint", "axis", "twist", "mode", "config", "dof", "node", "element",
-           "end", "row", "col", "dh_param", "n_retained", "constraint", "frf_hz", "response", "load", "component"}
-_TIMED = ("transient", "constrained")  # groups whose ``t`` is copied to a ``time`` coordinate
+#: step times copied to a ``time`` coordinate of their group
+_TIMED = ((TRANSIENT_T, TRANSIENT_TIME), (CON_T, CON_TIME))
+#: group → the dataset named in the ``coordinates`` attribute of its other datasets
+_COORDINATES = {TASK: TASK_T.name, KINEMATICS: KIN_TIME.name}
 
 
-def _dims_of(path: str, shape: tuple[int, ...]) -> tuple[str, ...]:
-    parts = path.strip("/").split("/")
-    group, name = parts[0], parts[-1]
-    if parts[-2:-1] and parts[-2] in ("K", "M") and group == "fe":       # CSR members
-        return (f"{parts[-2]}_{'ptr' if name == 'indptr' else 'nnz'}",)
-    dims = _RULES.get((group, name)) or _RULES.get((group, "*"), ())
-    dims = tuple(dims[: len(shape)])
-    if group in ("task", "kinematics") and len(shape) == 2 and shape[1] == 6 and dims[1:] == ("axis",):
-        dims = (dims[0], "twist")
-    if len(dims) < len(shape):
-        dims = dims + tuple(f"{name}_dim{i}" for i in range(len(dims), len(shape)))
-    return dims
+def _dims_of(path: str, shape: tuple[int, ...], f: h5py.File) -> tuple[str, ...]:
+    parent, name = path.rsplit("/", 1)
+    if parent in f and f[parent].attrs.get("format") == "csr":       # CSR members
+        return (f"{parent.rsplit('/', 1)[1]}_{'ptr' if name == 'indptr' else 'nnz'}",)
+    try:
+        declared = lookup(path).dims
+    except KeyError:
+        declared = ()
+    dims = tuple(("twist" if size == 6 else "axis") if d == "axis|twist" else d
+                 for d, size in zip(declared, shape))
+    return dims + tuple(f"{name}_dim{i}" for i in range(len(dims), len(shape)))
 
 
 def _coordinate(dim: str, size: int, f: h5py.File) -> np.ndarray:
-    if dim == "joint" and "/robot/joint_names" in f and len(f["/robot/joint_names"]) == size:
-        return np.array(f["/robot/joint_names"][()], dtype=_STR)
+    names = ROBOT_JOINT_NAMES.path
+    if dim == "joint" and names in f and len(f[names]) == size:
+        return np.array(f[names][()], dtype=_STR)
     if dim == "axis" and size == 3:
         return np.array(["x", "y", "z"], dtype=_STR)
     if dim == "twist" and size == 6:
@@ -98,29 +74,29 @@ def attach_dimensions(f: h5py.File) -> None:
     """Give every dataset of ``f`` named dimensions (creating the coordinate datasets)."""
     datasets: list[h5py.Dataset] = []
     f.visititems(lambda _, o: datasets.append(o) if isinstance(o, h5py.Dataset) else None)
-    for group in _TIMED:
-        if f"/{group}/t" in f and "time" not in f[group]:
-            f[group].create_dataset("time", data=f[f"/{group}/t"][()]).attrs["units"] = "s"
+    for t, time in _TIMED:
+        if t.path in f and time.name not in f[time.group]:
+            f[time.group].create_dataset(time.name, data=f[t.path][()]).attrs["units"] = time.units
     for ds in datasets:
         if ds.is_scale or ds.shape in ((), None):
             continue
         name = ds.name.rsplit("/", 1)[-1]
-        if name in _SCALES and ds.ndim == 1:
+        if name in DIMS and ds.ndim == 1:
             continue
-        dims = _dims_of(ds.name, ds.shape)
+        dims = _dims_of(ds.name, ds.shape, f)
         for axis, (dim, size) in enumerate(zip(dims, ds.shape)):
             scale = _scale(ds.parent, dim, size, lambda d=dim, s=size: _coordinate(d, s, f))
             if scale is None:
                 scale = _scale(ds.parent, f"{name}_dim{axis}", size, lambda s=size: np.arange(s))
             ds.dims[axis].attach_scale(scale)
-    if "/kinematics/sample" in f and "/task/t" in f and "time" not in f["/kinematics"] \
-            and f["/task/t"].shape == f["/kinematics/sample"].shape:
-        t = f["/kinematics"].create_dataset("time", data=f["/task/t"][()])
-        t.attrs["units"] = "s"
-        t.dims[0].attach_scale(f["/kinematics/sample"])
-    for group in ("task", "kinematics"):
-        if f"/{group}/sample" in f:
-            coord = "t" if group == "task" else "time"
+    sample = f"{KINEMATICS}/sample"
+    if sample in f and TASK_T.path in f and KIN_TIME.name not in f[KINEMATICS] \
+            and f[TASK_T.path].shape == f[sample].shape:
+        t = f[KINEMATICS].create_dataset(KIN_TIME.name, data=f[TASK_T.path][()])
+        t.attrs["units"] = KIN_TIME.units
+        t.dims[0].attach_scale(f[sample])
+    for group, coord in _COORDINATES.items():
+        if f"{group}/sample" in f:
             for ds in f[group].values():
                 if isinstance(ds, h5py.Dataset) and not ds.is_scale and ds.ndim >= 1 \
                         and ds.name.rsplit("/", 1)[-1] != coord and coord in f[group]:

@@ -1,8 +1,9 @@
 """The HDF5 result file (``result.h5``) of one run.
 
-Layout and attribute names are a contract (docs/results.md). Values are SI; every
-dataset carries a ``units`` attribute that pint and UDUNITS parse (:mod:`.units`), and named
-dimensions with coordinates (:mod:`.dims`), so ``xarray.open_dataset(path, group=…,
+Layout and attribute names are a contract (docs/results.md): every dataset is declared in
+:mod:`.result_schema`, and only declared datasets are written. Values are SI; every
+dataset carries a ``units`` attribute that pint and UDUNITS parse (:mod:`.units`, from its
+declaration), and named dimensions with coordinates (:mod:`.dims`), so ``xarray.open_dataset(path, group=…,
 engine="h5netcdf")`` and pandas read it directly. Root attributes add the provenance
 (:mod:`.provenance`): ``git_dirty``, ``overrides``, ``fingerprint``, and ``machine`` (also on
 ``/timing``, beside the seconds). The file is written to a temporary name in the run directory and
@@ -28,6 +29,7 @@ import scipy.sparse as sp
 from ..machine import machine
 from .dims import attach_dimensions
 from .provenance import fingerprint, source_state
+from .result_schema import DTYPE_KINDS, ROBOT_JOINT_TYPES, ROOT, TIMING, Dataset, lookup
 from .space import check_free_space
 from .units import unit_attrs
 
@@ -39,22 +41,34 @@ class ResultData:
     """Everything a run stores, collected in memory by the runner (plain data).
 
     Attributes:
-        datasets: HDF5 path → (array, units).
-        sparse: HDF5 group path → (CSR matrix, units); stored as data/indices/indptr + shape.
+        datasets: HDF5 path → (array, declaration).
+        sparse: HDF5 group path → (CSR matrix, declaration); stored as data/indices/indptr + shape.
         attrs: HDF5 path (``/`` = root) → {attribute: value}.
     """
 
-    datasets: dict[str, tuple[np.ndarray, str]] = field(default_factory=dict)
-    sparse: dict[str, tuple[sp.csr_matrix, str]] = field(default_factory=dict)
+    datasets: dict[str, tuple[np.ndarray, Dataset]] = field(default_factory=dict)
+    sparse: dict[str, tuple[sp.csr_matrix, Dataset]] = field(default_factory=dict)
     attrs: dict[str, dict[str, Any]] = field(default_factory=dict)
 
-    def add(self, path: str, value: Any, units: str) -> None:
-        """Add a dataset at ``path`` with its ``units`` ("1" for dimensionless, "" for none)."""
-        self.datasets[path] = (np.asarray(value), units)
+    def add(self, dataset: Dataset | str, value: Any) -> None:
+        """Add ``value`` as the declared ``dataset`` (a declaration or its path; a list of
+        strings for a ``str`` one, a sparse matrix for a ``csr`` one).
 
-    def add_sparse(self, path: str, matrix: Any, units: str) -> None:
-        """Add a sparse matrix as a CSR group at ``path``."""
-        self.sparse[path] = (sp.csr_matrix(matrix), units)
+        Raises:
+            KeyError: an undeclared path. ValueError: a ``{method}`` left unfilled, or a value
+                whose number of axes or dtype kind differs from the declaration (a bug).
+        """
+        ds = dataset if isinstance(dataset, Dataset) else lookup(dataset)
+        if "{" in ds.path:
+            raise ValueError(f"{ds.path}: fill the path first (Dataset.at)")
+        if ds.dtype == "csr":
+            self.sparse[ds.path] = (sp.csr_matrix(value), ds)
+            return
+        arr = np.array(value, dtype=object) if isinstance(value, list) else np.asarray(value)
+        if arr.ndim != len(ds.dims) or arr.dtype.kind not in DTYPE_KINDS[ds.dtype]:
+            raise ValueError(f"{ds.path}: declared {ds.dtype} with dims {ds.dims}, got "
+                             f"{arr.dtype} of shape {arr.shape} (pipeline/store/result_schema.py)")
+        self.datasets[ds.path] = (arr, ds)
 
     def set_attrs(self, path: str, **values: Any) -> None:
         """Set attributes of the group/dataset at ``path`` (created if needed)."""
@@ -70,14 +84,18 @@ def _attr_value(value: Any) -> Any:
     return value
 
 
-def _set_units(node: h5py.HLObject, units: str, joint_types: list[str] | None) -> None:
-    for k, v in unit_attrs(units, node.shape if isinstance(node, h5py.Dataset) else (),
-                           joint_types).items():
+def _set_units(node: h5py.HLObject, ds: Dataset, joint_types: list[str] | None) -> None:
+    """The ``units`` (``units_axis``) attributes of ``ds``'s declaration, and its note."""
+    shape = node.shape if isinstance(node, h5py.Dataset) else ()
+    attrs = unit_attrs(ds.units, shape, joint_types, ds.units_axis)
+    if ds.note:
+        attrs["description"] = ds.note
+    for k, v in attrs.items():
         node.attrs[k] = np.array(v, dtype=h5py.string_dtype()) if isinstance(v, list) else v
 
 
 def _joint_types(data: ResultData) -> list[str] | None:
-    entry = data.datasets.get("/robot/joint_types")
+    entry = data.datasets.get(ROBOT_JOINT_TYPES.path)
     return None if entry is None else [str(t) for t in entry[0].tolist()]
 
 
@@ -101,7 +119,8 @@ def result_size(data: ResultData, attrs: Mapping[str, Any]) -> int:
     """Estimated size of the result file of ``data`` (bytes; arrays plus attributes plus
     :data:`_OVERHEAD`)."""
     arrays = sum(a.nbytes for a, _ in data.datasets.values())
-    arrays += sum(m.data.nbytes + m.indices.nbytes + m.indptr.nbytes for m, _ in data.sparse.values())
+    arrays += sum(m.data.nbytes + m.indices.nbytes + m.indptr.nbytes
+                  for m, _ in data.sparse.values())
     text = sum(len(str(v)) for v in attrs.values())
     text += sum(len(str(v)) for values in data.attrs.values() for v in values.values())
     return int(1.1 * (arrays + text)) + _OVERHEAD
@@ -110,20 +129,20 @@ def result_size(data: ResultData, attrs: Mapping[str, Any]) -> int:
 def _fill(f: h5py.File, data: ResultData, root: Mapping[str, Any], status: str,
           error: str) -> None:
     types = _joint_types(data)
-    for path, (arr, units) in data.datasets.items():
+    for path, (arr, ds) in data.datasets.items():
         if arr.dtype.kind in "UO":
             arr = arr.astype(h5py.string_dtype())
-        _set_units(f.create_dataset(path, data=arr), units, types)
-    for path, (mat, units) in data.sparse.items():
+        _set_units(f.create_dataset(path, data=arr), ds, types)
+    for path, (mat, ds) in data.sparse.items():
         g = f.require_group(path)
-        _set_units(g.create_dataset("data", data=mat.data), units, types)
+        _set_units(g.create_dataset("data", data=mat.data), ds, types)
         g.create_dataset("indices", data=mat.indices).attrs["units"] = "1"
         g.create_dataset("indptr", data=mat.indptr).attrs["units"] = "1"
         g.attrs["shape"] = mat.shape
         g.attrs["format"] = "csr"
-        _set_units(g, units, types)
+        _set_units(g, ds, types)
     for path, values in data.attrs.items():
-        node = f if path == "/" else f.require_group(path) if path not in f else f[path]
+        node = f if path == ROOT else f.require_group(path) if path not in f else f[path]
         for k, v in values.items():
             node.attrs[k] = _attr_value(v)
     for k, v in root.items():
@@ -177,7 +196,7 @@ def write_result(run_dir: Path, data: ResultData, status: str, error: str = "",
     run_dir = Path(run_dir)
     final = run_dir / RESULT_NAME
     root = {**provenance_attrs(run_dir, root_attrs or {}), **(root_attrs or {})}
-    timing = data.attrs.get("/timing")
+    timing = data.attrs.get(TIMING)
     if timing is not None:
         m = root["machine"]
         timing.update({"machine_cpu": m["cpu"], "machine_cores": m["cores"]})

@@ -1,14 +1,12 @@
-"""Unit attributes that pint and UDUNITS parse.
+"""Unit attributes that pint and UDUNITS parse, from the unit spec of a dataset's declaration
+(:mod:`.result_schema`).
 
 Every dataset of ``result.h5`` has a ``units`` attribute. It is either one unit string
 (``"rad"``, ``"m/s^2"``, ``"Hz"``, ``"1"`` for dimensionless numbers, ``""`` for text) or, when
 the columns of the dataset differ (a Stanford arm's q mixes rad and m), an array with one unit per
 column along the last axis, named by the ``units_axis`` attribute (a 6×6 array, ``units_axis =
-"response,load"``, for the tool compliance and receptance). Free text that used to follow a
-unit ("Hz (NaN where …)") moves to a ``description`` attribute.
-
-Stages may still hand the store the older combined strings ("rad|m (per joint type)",
-"m/s (rows 0-2), rad/s (rows 3-5)"); :func:`unit_attrs` translates them, so callers need not change.
+"response,load"``, for the tool compliance and receptance). :func:`unit_attrs` turns a spec
+("rad|m", "m/s (rows 0-2), rad/s (rows 3-5)", "rad,m,m,rad", …) into those attributes.
 """
 
 from __future__ import annotations
@@ -22,9 +20,6 @@ import numpy as np
 # "<revolute unit>|<prismatic unit>": one column per joint, chosen by the joint type
 _JOINT_TYPED = re.compile(r"^\s*(?P<r>[^|()]+?)\s*\|\s*(?P<p>[^|()]+?)\s*(\(per joint type\))?\s*$")
 _ROWS = re.compile(r"^\s*(?P<lin>\S+) \(rows 0-2\), (?P<ang>\S+) \(rows 3-5\)\s*$")
-_NOTE = re.compile(r"^\s*(?P<unit>[^()]*?)\s*\((?P<note>.*)\)\s*$")
-#: the axis names of per-column unit lists the store knows (by the legacy string's meaning)
-_LIST_AXES = {"alpha, a, d, theta": "dh_param", "per DOF pair": "dof_pair"}
 
 
 def joint_units(unit_r: str, unit_p: str, joint_types: Sequence[str]) -> list[str]:
@@ -60,13 +55,15 @@ def _blocks(units: str, shape: tuple[int, ...]) -> dict[str, Any] | None:
     return _collapse([lin] * 3 + [ang] * 3, "component")
 
 
-def unit_attrs(units: str, shape: tuple[int, ...], joint_types: Sequence[str] | None) -> dict[str, Any]:
-    """The attributes (``units`` and, where needed, ``units_axis``/``description``) of a dataset.
+def unit_attrs(units: str, shape: tuple[int, ...], joint_types: Sequence[str] | None,
+               units_axis: str = "") -> dict[str, Any]:
+    """The attributes (``units`` and, where needed, ``units_axis``) of a dataset.
 
     Args:
-        units: the unit string the stage gave (new or legacy form).
+        units: the declaration's unit spec (module docstring of :mod:`.result_schema`).
         shape: the dataset's shape (the last axis is the column axis of per-column units).
         joint_types: the robot's joint types ("R"/"P"), for joint-typed units; None if unknown.
+        units_axis: the axis of a per-column list ``"a,b,…"``.
     """
     m = _JOINT_TYPED.match(units)
     if m:
@@ -78,15 +75,12 @@ def unit_attrs(units: str, shape: tuple[int, ...], joint_types: Sequence[str] | 
         return blocks
     m = _ROWS.match(units)
     if m:
+        if shape and shape[-1] == 3:     # a 3-D task: translation only
+            return {"units": m["lin"]}
         return _collapse([m["lin"]] * 3 + [m["ang"]] * 3, "twist")
-    out: dict[str, Any] = {}
-    m = _NOTE.match(units)
-    if m:
-        units, note = m["unit"], m["note"]
-        if "," in units and note in _LIST_AXES:
-            return {"units": [u.strip() for u in units.split(",")], "units_axis": _LIST_AXES[note]}
-        out["description"] = note
-    return {"units": units.strip(), **out}
+    if units_axis and "," in units:
+        return {"units": [u.strip() for u in units.split(",")], "units_axis": units_axis}
+    return {"units": units.strip()}
 
 
 def unit_strings(value: Any) -> list[str]:
