@@ -243,3 +243,26 @@ def test_pipeline_run_mcap_has_the_link_frame_tree(results):
             T = T @ rel
         assert len(msgs[k].transforms) == n + 2 and msgs[k].transforms[-1].child_frame_id == "tool"
         np.testing.assert_allclose(T, tool[k], atol=1e-9)
+
+
+@pytest.mark.parametrize("which", ["stanford", "t3r3_modal", "t3r3_transient"])
+def test_every_dataset_is_declared_with_its_dims(results, which):
+    """Each dataset of a real run is declared in the schema, with the dims xarray reads."""
+    from flexarm.pipeline.store.result_schema import DIMS, lookup
+
+    checked = 0
+    with h5py.File(results[which]) as f:
+        datasets = []
+        f.visititems(lambda n, o: datasets.append(o) if isinstance(o, h5py.Dataset) else None)
+        for ds in datasets:
+            name = ds.name.rsplit("/", 1)[1]
+            if ds.is_scale or (name in DIMS and ds.ndim == 1) or ds.parent.attrs.get("format") \
+                    == "csr" or name.endswith(tuple(f"_dim{i}" for i in range(4))):
+                continue
+            declared = lookup(ds.name)
+            dims = tuple(d[0].name.rsplit("/", 1)[1] if len(d) else "" for d in ds.dims)
+            want = tuple(("twist" if n == 6 else "axis") if d == "axis|twist" else d
+                         for d, n in zip(declared.dims, ds.shape))
+            assert dims == want or ds.name == "/constrained/reaction", (ds.name, dims, want)
+            checked += 1
+    assert checked >= 10

@@ -262,14 +262,23 @@ def written_by(stage: str, optional: bool | None = None) -> tuple[str, ...]:
                  and (optional is None or d.optional == optional))
 
 
+def _cell(text: str) -> str:
+    return text.replace("|", "\\|")
+
+
 def markdown_table() -> str:
-    """docs/results.md's table of every dataset (path, dtype, dims, units, description)."""
-    rows = ["| path | dtype | dims | units | description |", "| --- | --- | --- | --- | --- |"]
+    """docs/results.md's table of every dataset (path, dtype, dims, units, stage, description)."""
+    rows = ["| path | dtype | dims | units | written by | description |",
+            "| --- | --- | --- | --- | --- | --- |"]
     for d in DATASETS:
-        units = f"`{d.units}`" if d.units else "(text)"
+        units = f"`{_cell(d.units)}`" if d.units else "(text)"
         if d.units_axis:
             units += f" per `{d.units_axis}`"
         extra = " (some runs)" if d.optional else ""
-        rows.append(f"| `{d.path}` | {d.dtype} | ({', '.join(d.dims)}) | {units} | "
-                    f"{d.description}{extra}; `{d.written_by}` |")
+        rows.append(f"| `{d.path}` | {d.dtype} | {_cell(', '.join(d.dims))} | {units} | "
+                    f"{d.written_by} | {d.description}{extra} |")
     return "\n".join(rows) + "\n"
+
+
+if __name__ == "__main__":
+    print(markdown_table(), end="")
