@@ -22,11 +22,12 @@ import h5py
 import numpy as np
 
 from ..errors import FlexarmError
+from ..store import result_schema as rs
 from .csvout import write_columns
 from .runs import Job, make_job, run_status
 
 _DERIV = {"joint_position": 0, "joint_velocity": 1, "joint_acceleration": 2}
-_KEY = ("q", "qd", "qdd")
+_KEY = (rs.KIN_Q, rs.KIN_QD, rs.KIN_QDD)
 _DOTS = ("", "\u0307", "\u0308")  # combining dot above / diaeresis: θ̇, θ̈
 _SUFFIX = ("", "/s", "/s^2")
 
@@ -77,9 +78,9 @@ def joint_symbol(joint_type: str, j: int, order: int) -> tuple[str, str, float]:
 
 def _joint_curves(f: h5py.File, rep: dict[str, Any], label: str) -> list[Curve]:
     order = _DERIV[rep["quantity"]]
-    values = f[f"/kinematics/{_KEY[order]}"][()]
-    types = [s.decode() for s in f["/robot/joint_types"][()]]
-    t = f["/task/t"][()]
+    values = f[_KEY[order].path][()]
+    types = [s.decode() for s in f[rs.ROBOT_JOINT_TYPES.path][()]]
+    t = f[rs.TASK_T.path][()]
     out = []
     for j in rep["joints"]:
         sym, unit, scale = joint_symbol(types[j - 1], j, order)
@@ -106,14 +107,14 @@ def weld_times(t: np.ndarray, position: np.ndarray, intervals: int) -> np.ndarra
 
 
 def _ee_curves(f: h5py.File, rep: dict[str, Any], cfg: dict[str, Any]) -> list[Curve]:
-    t, p = f["/task/t"][()], f["/task/position"][()]
+    t, p = f[rs.TASK_T.path][()], f[rs.TASK_POSITION.path][()]
     intervals = int(cfg.get("task", {}).get("intervals_per_side", 10))
     first = 1 + intervals * (int(cfg.get("task", {}).get("sides", [1])[0]) - 1)
     tw = weld_times(t, p, intervals)
     if rep["quantity"] == "ee_speed":
-        y, header = np.linalg.norm(f["/task/velocity"][()][:, :3], axis=1), "speed (m/s)"
+        y, header = np.linalg.norm(f[rs.TASK_VELOCITY.path][()][:, :3], axis=1), "speed (m/s)"
     else:
-        y = along_path(p, f["/task/acceleration"][()][:, :3])
+        y = along_path(p, f[rs.TASK_ACCELERATION.path][()][:, :3])
         header = "acceleration along the path (m/s^2)"
     return [Curve(header.split(" (")[0], t, y, "t (s)", header, tw,
                   [str(first + j) for j in range(intervals + 1)])]
@@ -121,9 +122,9 @@ def _ee_curves(f: h5py.File, rep: dict[str, Any], cfg: dict[str, Any]) -> list[C
 
 def _tip_curves(f: h5py.File, rep: dict[str, Any], label: str) -> list[Curve]:
     axis = "xyz".index(rep["axis"])
-    dt = float(f["/transient"].attrs.get("dt", np.nan))
+    dt = float(f[rs.TRANSIENT].attrs.get("dt", np.nan))
     text = label or f"Δt = {dt:.4g} s"
-    return [Curve(text, f["/transient/t"][()], f["/transient/tip_displacement"][()][:, axis] * 1e3,
+    return [Curve(text, f[rs.TRANSIENT_T.path][()], f[rs.TRANSIENT_TIP.path][()][:, axis] * 1e3,
                   f"t {text} (s)", f"{rep['axis'].upper()} {text} (mm)")]
 
 

@@ -11,6 +11,7 @@ import h5py
 import numpy as np
 
 from ..fe.maps import stiffness_summary
+from ..store import result_schema as rs
 from .csvout import write_columns
 from .runs import Job, make_job
 
@@ -24,7 +25,7 @@ def map_jobs(name: str, rep: dict[str, Any]) -> list[Job]:
 def _grid(path: Path) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """x (nx,), z (nz,) m and f1 (nz, nx) Hz of a grid run (NaN where a point failed)."""
     with h5py.File(path) as f:
-        tip, f1 = f["/modal/tip"][()], f["/modal/frequencies_hz"][()][:, 0]
+        tip, f1 = f[rs.MODAL_TIP.path][()], f[rs.MODAL_FREQUENCIES.path][()][:, 0]
     xs, zs = np.unique(tip[:, 0].round(9)), np.unique(tip[:, 2].round(9))
     grid = np.full((zs.size, xs.size), np.nan)
     grid[np.searchsorted(zs, tip[:, 2].round(9)), np.searchsorted(xs, tip[:, 0].round(9))] = f1
@@ -34,10 +35,10 @@ def _grid(path: Path) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
 def _side(path: Path) -> dict[str, np.ndarray]:
     """Along the side: sample time (s), f1 (Hz), weakest and Z stiffness (N/m)."""
     with h5py.File(path) as f:
-        t = f["/task/t"][()]
-        ok = f["/kinematics/success"][()].astype(bool)
-        figures = stiffness_summary(f["/modal/compliance"][()])
-        f1 = f["/modal/frequencies_hz"][()][:, 0]
+        t = f[rs.TASK_T.path][()]
+        ok = f[rs.KIN_SUCCESS.path][()].astype(bool)
+        figures = stiffness_summary(f[rs.MODAL_COMPLIANCE.path][()])
+        f1 = f[rs.MODAL_FREQUENCIES.path][()][:, 0]
     return {"t": t[ok], "f1": f1, "k_min": figures["k_min"], "k_z": figures["k_z"]}
 
 

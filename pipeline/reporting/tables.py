@@ -29,6 +29,7 @@ import h5py
 import numpy as np
 
 from ..errors import FlexarmError
+from ..store import result_schema as rs
 from .peer_share import backend_times
 from .runs import USABLE, Job, make_job, run_status, timings
 
@@ -80,7 +81,7 @@ def _metric(job: Job, out: Path, metric: str) -> tuple[list[float], str]:
     missing = [t for t in runs if metric not in t]
     if missing:
         known = sorted(k for k in missing[0] if k.endswith("_s"))
-        raise FlexarmError(f"report.metric={metric!r}: not a /timing attribute of {job.result(out)}; "
+        raise FlexarmError(f"report.metric={metric!r}: not a {rs.TIMING} attribute of {job.result(out)}; "
                            f"known: {', '.join(known)}.")
     return [float(t[metric]) for t in runs], status
 
@@ -162,9 +163,9 @@ def _ours(name: str, rep: dict[str, Any], out: Path) -> tuple[np.ndarray, dict[s
                 raise FlexarmError(f"experiment {name}: the {method} run {job.run_dir(out)} is "
                                    f"{status} ({str(f.attrs.get('error', ''))[:200]}): a frequency "
                                    "table needs complete runs.")
-            full = f["/modal/frequencies_hz"][()][0]
-            sizes = f[f"/reduction/{method}/n_retained"][()]
-            freqs = f[f"/reduction/{method}/frequencies_hz"][()]
+            full = f[rs.MODAL_FREQUENCIES.path][()][0]
+            sizes = f[rs.REDUCTION_N_RETAINED.at(method).path][()]
+            freqs = f[rs.REDUCTION_FREQUENCIES.at(method).path][()]
         reduced[method] = {int(k): v for k, v in zip(sizes, freqs)}
     return full, reduced
 
