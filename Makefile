@@ -78,7 +78,8 @@ tables: install
 figures: install
 	$(BIN)/python -m flexarm.pipeline.report figures $(ARGS)
 
-report: tables figures
+report: install   # both in one invocation: one planning pass, one run process
+	$(BIN)/python -m flexarm.pipeline.report all $(ARGS)
 
 # numba's compiled kernels (__pycache__/*.nbi, *.nbc) stay: `make clean-numba` drops them
 clean:

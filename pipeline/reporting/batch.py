@@ -7,7 +7,9 @@ computation executed again in this process (:func:`run_spec`): only their ``/tim
 attributes are kept, in the side-car ``report_run.json`` (``timing``: one dict per execution,
 the first is the stored result's), after checking that every repeat gave the stored numbers.
 
-SPEC is a JSON file: a list of ``{"overrides", "run_dir", "repeats", "fingerprint"}``; OUTCOMES
+SPEC is a JSON file: a list of ``{"overrides", "config", "run_dir", "repeats", "fingerprint"}``
+(``config``: the composed config of ``overrides``, which the repeats run without composing
+again; the first execution composes ``overrides`` for its ``.hydra/`` record); OUTCOMES
 (the second argument) gets one JSON line per run: ``{"run_dir", "error"}`` (``error`` null when
 the run is usable).
 """
@@ -39,12 +41,13 @@ def _timing(result: Path) -> dict[str, float]:
                 if np.issubdtype(np.asarray(v).dtype, np.number)}
 
 
-def _run_once(overrides: list[str], run_dir: Path) -> dict[str, float]:
-    """Run ``overrides`` into ``run_dir``; its ``/timing``. Raises FlexarmError unless usable."""
+def _run_once(config: list[str] | dict[str, Any], run_dir: Path) -> dict[str, float]:
+    """Run ``config`` (overrides, or a composed config) into ``run_dir`` (:func:`flexarm.run`);
+    its ``/timing``. Raises FlexarmError unless the result is usable."""
     import flexarm
 
     try:
-        flexarm.run(overrides, run_dir)
+        flexarm.run(config, run_dir)
     except FlexarmError as exc:
         result = run_dir / RESULT_NAME
         if not result.is_file():
@@ -88,7 +91,7 @@ def run_spec(spec: dict[str, Any]) -> None:
     timing = [_run_once(overrides, run_dir)]
     for i in range(1, n):
         with tempfile.TemporaryDirectory(dir=run_dir, prefix=".repeat-") as tmp:
-            timing.append(_run_once(overrides, Path(tmp)))
+            timing.append(_run_once(spec.get("config") or overrides, Path(tmp)))
             changed = differing_numbers(run_dir / RESULT_NAME, Path(tmp) / RESULT_NAME)
         if changed:
             raise FlexarmError(f"run {' '.join(overrides)}: execution {i + 1} of {n} gave other "

@@ -34,7 +34,7 @@ import h5py
 
 from .. import __version__
 from ..errors import ConfigError, FlexarmError
-from ..registry import CONFIG_DIR
+from ..compose import compose_config
 from ..store.hdf5 import RESULT_NAME
 from ..store.provenance import source_state
 from .batch import SIDE_CAR, USABLE, run_specs
@@ -42,42 +42,21 @@ from .batch import SIDE_CAR, USABLE, run_specs
 log = logging.getLogger("flexarm.report")
 
 
-def compose_config(overrides: Sequence[str]) -> dict[str, Any]:
-    """The resolved plain config (with ``_choices``) of ``overrides``, as the CLI would build it.
+def compose_checked(overrides: Sequence[str]) -> dict[str, Any]:
+    """The resolved plain config (with ``_choices``) of ``overrides``, as the CLI builds it
+    (:func:`pipeline.compose.compose_config`); each distinct ``overrides`` is composed once per
+    process (a Hydra composition costs 1–2 s on a loaded 2-core machine, and a report asks for
+    the same ones while planning and rendering).
 
     Raises:
-        hydra.errors.HydraException, omegaconf.errors.OmegaConfBaseException: Hydra refused the
-            overrides (see :func:`compose_checked` for a ConfigError instead).
+        ConfigError: Hydra or the config guard refused the overrides.
     """
-    from hydra import compose, initialize_config_dir
-    from omegaconf import OmegaConf
-
-    with initialize_config_dir(config_dir=str(CONFIG_DIR), version_base="1.3"):
-        cfg = compose("config", overrides=list(overrides), return_hydra_config=True)
-        choices = {k: v for k, v in cfg.hydra.runtime.choices.items() if not k.startswith("hydra")}
-        body = OmegaConf.masked_copy(cfg, [k for k in cfg if k != "hydra"])
-        plain = OmegaConf.to_container(body, resolve=True)
-    plain["_choices"] = choices
-    return plain
-
-
-def compose_checked(overrides: Sequence[str]) -> dict[str, Any]:
-    """:func:`compose_config`, with Hydra's refusal as a one-line :class:`ConfigError`; each
-    distinct ``overrides`` is composed once per process (a Hydra composition costs 1–2 s on a
-    loaded 2-core machine, and a report asks for the same ones while planning and rendering)."""
     return copy.deepcopy(_compose_once(tuple(overrides)))
 
 
 @functools.lru_cache(maxsize=None)
 def _compose_once(overrides: tuple[str, ...]) -> dict[str, Any]:
-    from hydra.errors import HydraException
-    from omegaconf.errors import OmegaConfBaseException
-
-    try:
-        return compose_config(overrides)
-    except (HydraException, OmegaConfBaseException) as exc:
-        first = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
-        raise ConfigError(f"config {' '.join(overrides)}: {first}") from None
+    return compose_config(overrides)
 
 
 @dataclass(frozen=True)
@@ -204,7 +183,7 @@ def run_jobs(jobs: Sequence[Job], out: Path, force: bool = False,
     """Run every stale job of ``jobs`` once (by key) into ``out/runs/<key>/``, all in one child
     process (``in_process``: in this one); returns key → error of the runs that failed."""
     stale = stale_jobs(jobs, out, force)
-    specs = [{"overrides": list(j.overrides), "run_dir": str(j.run_dir(out)),
+    specs = [{"overrides": list(j.overrides), "config": j.cfg, "run_dir": str(j.run_dir(out)),
               "repeats": j.repeats, "fingerprint": j.fingerprint} for j in stale]
     by_dir = {s["run_dir"]: j.key for s, j in zip(specs, stale)}
     if not specs:
@@ -213,7 +192,7 @@ def run_jobs(jobs: Sequence[Job], out: Path, force: bool = False,
         return {by_dir[d]: e for d, e in run_specs(specs).items()}
     with tempfile.TemporaryDirectory(prefix="flexarm-report-") as tmp:
         spec_file, outcome_file = Path(tmp) / "spec.json", Path(tmp) / "outcomes.jsonl"
-        spec_file.write_text(json.dumps(specs))
+        spec_file.write_text(json.dumps(specs, default=str))
         res = _run_child([sys.executable, "-m", "flexarm.pipeline.reporting.batch",
                           str(spec_file), str(outcome_file)])
         outcomes = {}
