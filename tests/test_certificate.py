@@ -176,3 +176,29 @@ def test_badly_scaled_lp_right_answer_passes_wrong_answers_fail():
     r4 = highs(form)
     assert check(form, r4.x, r4.ineqlin.marginals, r4.eqlin.marginals).passed
     assert certify_lp(lp, r4.x).passed and abs(r4.fun - r.fun) <= 1e-9 * abs(r.fun)
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_compiled_and_numpy_measures_agree(seed):
+    """check_optimal's two implementations (the compiled dense kernel for small problems,
+    vectorised numpy for sparse/large ones) give the same measures and verdicts — on HiGHS's
+    answers, perturbed ones, wrong-sign duals, a badly scaled LP, sparse and dense input."""
+    lp = random_lp(seed) if seed < 5 else stiff_l1_lp()
+    r = highs(lp)
+    rng = np.random.default_rng(seed)
+    trials = [(r.x, r.ineqlin.marginals, r.eqlin.marginals),
+              (r.x + 1e-5 * rng.normal(size=r.x.size), r.ineqlin.marginals,
+               r.eqlin.marginals * (1 + 0.1 * rng.normal(size=r.eqlin.marginals.size))),
+              (r.x, -r.ineqlin.marginals + 0.01, r.eqlin.marginals),
+              (np.full(r.x.size, np.nan), r.ineqlin.marginals, r.eqlin.marginals),
+              (r.x, np.full(r.ineqlin.marginals.size, np.inf), r.eqlin.marginals)]
+    for x, yu, ye in trials:
+        got = [check_optimal(lp.c, x, A_ub, lp.b_ub, A_eq, lp.b_eq, lp.lb, lp.ub, yu, ye,
+                             float(lp.c @ x), compiled=comp)
+               for comp in (True, False) for A_ub, A_eq in ((lp.A_ub, lp.A_eq),
+                                                            (lp.A_ub.toarray(), lp.A_eq.toarray()))]
+        for c in got[1:]:
+            assert c.passed == got[0].passed and c.detail == got[0].detail
+            np.testing.assert_allclose([c.primal_residual, c.dual_residual, c.gap],
+                                       [got[0].primal_residual, got[0].dual_residual,
+                                        got[0].gap], rtol=1e-9, atol=1e-15)

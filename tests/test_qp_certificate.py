@@ -125,7 +125,7 @@ def test_compiled_kkt_measures_equal_the_certificate_module():
             y_ub, y_eq = stacked_duals(lt, 2, lb, ub)
             g = H @ xt + f
             ref = cert.check_optimal(g, xt, A, b, Aeq, beq, lb, ub, y_ub, y_eq,
-                                     0.5 * xt @ H @ xt + f @ xt)
+                                     0.5 * xt @ H @ xt + f @ xt, compiled=False)   # numpy
             got = kkt_residuals(H, f, A, b, Aeq, beq, lb, ub, xt, lt)
             np.testing.assert_allclose(got, (ref.primal_residual, ref.dual_residual, ref.gap),
                                        rtol=1e-9, atol=1e-13)   # summation order

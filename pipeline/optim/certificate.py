@@ -120,28 +120,34 @@ def _sign_split(d: np.ndarray, lb: np.ndarray, ub: np.ndarray) -> tuple[np.ndarr
     return np.where(has_lo, dp, 0.0), np.where(has_hi, dm, 0.0), wrong
 
 
-def check_optimal(g, x, A_ub, b_ub, A_eq, b_eq, lb, ub, y_ub, y_eq, objective: float,
-                  tol=TOL) -> Certificate:
-    """Check the KKT conditions of x with duals (y_ub, y_eq) on the original problem.
+#: problems with at most this many matrix entries (rows × columns) are checked densely by the
+#: compiled kernel :func:`.qp_certificate.kkt_measures` (same formulas, no Python per entry)
+DENSE_MAX = 40_000
 
-    Args:
-        g: (n,) objective gradient at x (c for an LP, H x + c for a QP).
-        x: (n,) the answer. A_ub (p, n), A_eq (q, n): dense or sparse; b_ub, b_eq, lb, ub as
-            in the module docstring. y_ub (p,) ≤ 0, y_eq (q,): the duals (None = zeros).
-        objective: the objective value at x (scales the gap).
-    """
-    g = np.asarray(g, dtype=float)
-    x = np.asarray(x, dtype=float)
-    p = 0 if A_ub is None else A_ub.shape[0]
-    q = 0 if A_eq is None else A_eq.shape[0]
-    y_ub, y_eq = _dense(y_ub, p), _dense(y_eq, q)
+
+def _dense_rows(A, n: int) -> np.ndarray:
+    if A is None:
+        return np.zeros((0, n))
+    return np.ascontiguousarray(A.toarray() if sp.issparse(A) else A, dtype=float)
+
+
+def _measures_compiled(g, x, A_ub, b_ub, A_eq, b_eq, lb, ub, y_ub, y_eq, objective):
+    from .qp_certificate import kkt_measures   # it imports TOL from here
+
+    n = x.size
+    return kkt_measures(g, float(objective), _dense_rows(A_ub, n), np.asarray(b_ub, float),
+                        _dense_rows(A_eq, n), np.asarray(b_eq, float), np.asarray(lb, float),
+                        np.asarray(ub, float), x, -y_ub, -y_eq)
+
+
+def _measures_numpy(g, x, A_ub, b_ub, A_eq, b_eq, lb, ub, y_ub, y_eq, objective):
+    """(primal, dual, gap) of :func:`check_optimal` by vectorised numpy (dense or sparse)."""
+    p, q = y_ub.size, y_eq.size
     if not np.isfinite(x).all():
-        return Certificate("optimal", False, float("inf"), float("inf"), float("inf"),
-                           "non-finite x")
+        return float("inf"), float("inf"), float("inf")
     primal, slack = _primal(A_ub, b_ub, A_eq, b_eq, lb, ub, x)
     if not (np.isfinite(y_ub).all() and np.isfinite(y_eq).all() and np.isfinite(g).all()):
-        return Certificate("optimal", False, primal, float("inf"), float("inf"),
-                           "non-finite duals or gradient")
+        return primal, float("inf"), float("inf")
     d = g.copy()
     size = 1.0 + np.abs(g)            # 1 + |g_j| + (|A|ᵀ|y|)_j
     wrong_sign = np.zeros_like(g)     # (|A_ub|ᵀ y_ub⁺)_j
@@ -160,12 +166,43 @@ def check_optimal(g, x, A_ub, b_ub, A_eq, b_eq, lb, ub, y_ub, y_eq, objective: f
     with np.errstate(invalid="ignore"):
         comp += float(np.sum(np.where(dp > 0, dp * np.abs(x - lb), 0.0)))
         comp += float(np.sum(np.where(dm > 0, dm * np.abs(ub - x), 0.0)))
-    gap = comp / (1.0 + abs(objective))
-    fails = [name for name, v, t in (("primal", primal, tol["primal"]), ("dual", dual, tol["dual"]),
-                                     ("gap", gap, tol["gap"])) if not v <= t]
-    detail = ", ".join(f"{n} residual {v:.2e} > {tol[n]:.0e}" for n, v in
-                       zip(("primal", "dual", "gap"), (primal, dual, gap)) if n in fails)
-    return Certificate("optimal", not fails, primal, dual, gap, detail)
+    return primal, dual, comp / (1.0 + abs(objective))
+
+
+def check_optimal(g, x, A_ub, b_ub, A_eq, b_eq, lb, ub, y_ub, y_eq, objective: float,
+                  tol=TOL, compiled: bool | None = None) -> Certificate:
+    """Check the KKT conditions of x with duals (y_ub, y_eq) on the original problem.
+
+    Args:
+        g: (n,) objective gradient at x (c for an LP, H x + c for a QP).
+        x: (n,) the answer. A_ub (p, n), A_eq (q, n): dense or sparse; b_ub, b_eq, lb, ub as
+            in the module docstring. y_ub (p,) ≤ 0, y_eq (q,): the duals (None = zeros).
+        objective: the objective value at x (scales the gap).
+        compiled: measure with the compiled dense kernel (True) or numpy (False); None: the
+            kernel when the matrices hold at most :data:`DENSE_MAX` entries (same numbers to
+            round-off; the kernel saves ~0.5 ms of Python on a tiny LP).
+    """
+    g = np.asarray(g, dtype=float)
+    x = np.asarray(x, dtype=float)
+    p = 0 if A_ub is None else A_ub.shape[0]
+    q = 0 if A_eq is None else A_eq.shape[0]
+    y_ub, y_eq = _dense(y_ub, p), _dense(y_eq, q)
+    if compiled is None:
+        compiled = (p + q) * x.size <= DENSE_MAX
+    measure = _measures_compiled if compiled else _measures_numpy
+    primal, dual, gap = measure(g, x, A_ub, b_ub if p else np.zeros(0), A_eq,
+                                b_eq if q else np.zeros(0), lb, ub, y_ub, y_eq, objective)
+    ok = primal <= tol["primal"] and dual <= tol["dual"] and gap <= tol["gap"]
+    if ok:
+        return Certificate("optimal", True, primal, dual, gap)
+    if not np.isfinite(x).all():
+        detail = "non-finite x"
+    elif not np.isfinite(dual):
+        detail = "non-finite duals or gradient"
+    else:
+        detail = ", ".join(f"{n} residual {v:.2e} > {tol[n]:.0e}" for n, v in
+                           zip(("primal", "dual", "gap"), (primal, dual, gap)) if not v <= tol[n])
+    return Certificate("optimal", False, float(primal), float(dual), float(gap), detail)
 
 
 def check_infeasible(A_ub, b_ub, A_eq, b_eq, lb, ub, y_ub, y_eq, tol=TOL) -> Certificate:

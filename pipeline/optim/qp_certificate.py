@@ -43,19 +43,35 @@ def kkt_residuals(H, f, A_ub, b_ub, A_eq, b_eq, lb, ub, x, lam):
     """
     n = x.shape[0]
     q = A_eq.shape[0]
-    p = A_ub.shape[0]
     nb = 0
     for j in range(n):
         nb += (ub[j] < np.inf) + (lb[j] > -np.inf)
-    off = q + nb
+    g = f.copy()
+    obj = 0.0
+    for j in range(H.shape[0]):
+        t = 0.0
+        for k in range(n):
+            t += H[j, k] * x[k]
+        g[j] += t
+        obj += 0.5 * x[j] * t
+    for j in range(n):
+        obj += f[j] * x[j]
+    return kkt_measures(g, obj, A_ub, b_ub, A_eq, b_eq, lb, ub, x, lam[q + nb:], lam[:q])
+
+
+@njit(cache=True)
+def kkt_measures(g, objective, A_ub, b_ub, A_eq, b_eq, lb, ub, x, lam_ub, lam_eq):
+    """The measures of :func:`.certificate.check_optimal` (same arguments, dense) with the
+    multipliers in the core's sign: lam_ub = −y_ub (p,), lam_eq = −y_eq (q,)."""
+    n = x.shape[0]
+    q = A_eq.shape[0]
+    p = A_ub.shape[0]
     primal = 0.0
     comp = 0.0
     finite = True      # the multipliers
-    finite_x = True
     for j in range(n):
-        finite_x = finite_x and np.isfinite(x[j])
-    if not finite_x:
-        return np.inf, np.inf, np.inf
+        if not np.isfinite(x[j]):
+            return np.inf, np.inf, np.inf
     # rows: violations relative to 1 + (|A||x|)_i + |b_i|, complementarity |y_ub|·|slack|
     for i in range(q):
         s = -b_eq[i]
@@ -64,9 +80,9 @@ def kkt_residuals(H, f, A_ub, b_ub, A_eq, b_eq, lb, ub, x, lam):
             s += A_eq[i, j] * x[j]
             size += abs(A_eq[i, j] * x[j])
         primal = max(primal, abs(s) / size)
-        finite = finite and np.isfinite(lam[i])
+        finite = finite and np.isfinite(lam_eq[i])
     for i in range(p):
-        li = lam[off + i]
+        li = lam_ub[i]
         s = -b_ub[i]
         size = 1.0 + abs(b_ub[i])
         for j in range(n):
@@ -75,25 +91,20 @@ def kkt_residuals(H, f, A_ub, b_ub, A_eq, b_eq, lb, ub, x, lam):
         primal = max(primal, s / size)
         comp += max(li, 0.0) * abs(s)
         finite = finite and np.isfinite(li)
-    # columns: g = H x + f, the reduced gradient d = g + A_eqᵀλ_eq + A_ubᵀλ_ub carried by the
-    # bounds, relative to 1 + |g_j| + (|A|ᵀ|λ|)_j; wrong-sign λ_ub < 0 count by (|A_ub|ᵀλ⁻)_j
+    # columns: the reduced gradient d = g + A_eqᵀλ_eq + A_ubᵀλ_ub carried by the bounds,
+    # relative to 1 + |g_j| + (|A|ᵀ|λ|)_j; wrong-sign λ_ub < 0 count by (|A_ub|ᵀλ⁻)_j
     dual = 0.0
-    obj = 0.0
     for j in range(n):
         xj = x[j]
-        t = 0.0
-        for k in range(H.shape[0]):
-            t += H[j, k] * x[k]
-        g = t + f[j]
-        obj += xj * (0.5 * t + f[j])
-        dj = g
-        size = 1.0 + abs(g)
+        dj = g[j]
+        finite = finite and np.isfinite(dj)
+        size = 1.0 + abs(dj)
         wrong = 0.0
         for i in range(q):
-            dj += lam[i] * A_eq[i, j]
-            size += abs(lam[i] * A_eq[i, j])
+            dj += lam_eq[i] * A_eq[i, j]
+            size += abs(lam_eq[i] * A_eq[i, j])
         for i in range(p):
-            li = lam[off + i]
+            li = lam_ub[i]
             dj += li * A_ub[i, j]
             size += abs(li * A_ub[i, j])
             if li < 0.0:
@@ -115,7 +126,7 @@ def kkt_residuals(H, f, A_ub, b_ub, A_eq, b_eq, lb, ub, x, lam):
         dual = max(dual, wrong / size)
     if not (finite and np.isfinite(dual)):
         return primal, np.inf, np.inf
-    return primal, dual, comp / (1.0 + abs(obj))
+    return primal, dual, comp / (1.0 + abs(objective))
 
 
 @njit(cache=True)
