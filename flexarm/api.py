@@ -8,7 +8,10 @@ script and a ``flexarm …`` command describe the same run::
     track = flexarm.solve_ik("puma560", "stepped_shaft")          # IKTrack: q (N, 6) rad, …
     path = flexarm.run(["robot=puma560", "task=stepped_shaft"], "out/puma")   # result.h5
     with flexarm.open_result(path) as res:
-        q = res["/kinematics/q"]
+        q = res[RESULTS.KIN_Q]                      # or its path string, docs/results.md
+
+Datasets are named by their declarations in :data:`RESULTS`
+(:mod:`flexarm.pipeline.store.result_schema`: path, dims, units, description of each).
 
 Errors are the CLI's: :class:`ConfigError` for a bad name, key or value (nothing is written),
 :class:`StageError` when a stage fails (``result.h5`` then has ``status=failed``).
@@ -22,6 +25,9 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+
+from flexarm.pipeline.store import result_schema as RESULTS  # noqa: N812 (a namespace of constants)
+from flexarm.pipeline.store.result_schema import Dataset
 
 
 def compose(overrides: Sequence[str] = ()) -> dict[str, Any]:
@@ -135,9 +141,11 @@ def _log_into(path: Path):
 
 
 class Result:
-    """A ``result.h5`` opened read-only: ``res["/kinematics/q"]`` is a numpy array (SI units;
-    ``res.units(path)`` says which), ``res.status``, ``res.error``, ``res.config`` (the run's
-    config as a dict), ``res.paths()`` every dataset. Use as a context manager or ``close()``."""
+    """A ``result.h5`` opened read-only: ``res[RESULTS.KIN_Q]`` (a declaration of
+    :data:`RESULTS`, or its path) is a numpy array (SI units; ``res.units(key)`` says which,
+    ``res.declaration(key)`` gives dims and description), ``res.status``, ``res.error``,
+    ``res.config`` (the run's config as a dict), ``res.paths()`` every dataset. Use as a context
+    manager or ``close()``."""
 
     def __init__(self, path: str | Path) -> None:
         import h5py
@@ -151,14 +159,23 @@ class Result:
                               "or its result.h5).")
         self._file = h5py.File(self.path, "r")
 
-    def __getitem__(self, key: str) -> np.ndarray:
-        return self._file[key][()]
+    def __getitem__(self, key: str | Dataset) -> np.ndarray:
+        return self._file[_path(key)][()]
 
-    def __contains__(self, key: str) -> bool:
-        return key in self._file
+    def __contains__(self, key: str | Dataset) -> bool:
+        return _path(key) in self._file
 
-    def units(self, key: str) -> str:
-        return str(self._file[key].attrs.get("units", ""))
+    def units(self, key: str | Dataset) -> str:
+        """The ``units`` attribute of a dataset (a list's text when it is per column)."""
+        return str(self._file[_path(key)].attrs.get("units", ""))
+
+    def declaration(self, key: str | Dataset) -> Dataset:
+        """The schema's declaration of a dataset (dims, units, description).
+
+        Raises:
+            KeyError: the path is not a declared result dataset.
+        """
+        return RESULTS.lookup(_path(key))
 
     def paths(self) -> list[str]:
         import h5py
@@ -194,6 +211,10 @@ class Result:
 
     def __exit__(self, *exc: object) -> None:
         self.close()
+
+
+def _path(key: str | Dataset) -> str:
+    return key.path if isinstance(key, Dataset) else key
 
 
 def open_result(path: str | Path) -> Result:

@@ -31,6 +31,7 @@ import pandas as pd
 import xarray as xr
 import yaml
 
+from .store import result_schema as rs
 from .store.hdf5 import RESULT_NAME
 from .sweep import JOB_STATUS
 
@@ -82,6 +83,7 @@ def job_record_row(record: Path) -> dict[str, Any]:
 
 
 def _group(path: Path, group: str) -> xr.Dataset | None:
+    """The group ``group`` (a schema group path, ``/`` = root) as an xarray Dataset, or None."""
     try:
         return xr.open_dataset(path, group=group, engine="h5netcdf", phony_dims="sort")
     except (OSError, KeyError, ValueError):
@@ -94,7 +96,7 @@ def _text(value: Any) -> str:
 
 def key_figures(path: Path) -> dict[str, Any]:
     """The key figures of one result file as a flat dict (SI units in the column names)."""
-    root = _group(path, "/")
+    root = _group(path, rs.ROOT)
     attrs = root.attrs if root is not None else {}
     choices = json.loads(_text(attrs.get("choices", "{}")))
     overrides = json.loads(_text(attrs.get("overrides", "[]"))) or _hydra_overrides(path.parent)
@@ -105,27 +107,29 @@ def key_figures(path: Path) -> dict[str, Any]:
         "ik": choices.get("ik", ""), "rates": choices.get("rates", ""),
         "linsolver": choices.get("linsolver", ""), "reduction": choices.get("reduction", ""),
     }
-    robot = _group(path, "robot")
+    robot = _group(path, rs.ROBOT)
     if robot is not None:
         row["robot"] = _text(robot.attrs.get("name", row["robot"]))
-    task = _group(path, "task")
-    row["samples"] = int(task.sizes.get("sample", 0)) if task is not None else 0
-    kin = _group(path, "kinematics")
-    if kin is not None and "success" in kin:
-        row["ik_success_%"] = round(100.0 * float(kin["success"].mean()), 2)
-        row["ik_max_residual_m"] = float(kin["residual"].max())
-        row["ik_median_time_s"] = float(kin["solve_time_s"].median())
-        if "rates_solve_time_s" in kin:
-            row["rates_median_time_s"] = float(kin["rates_solve_time_s"].median())
-    modal = _group(path, "modal")
-    if modal is not None and "frequencies_hz" in modal and modal["frequencies_hz"].size:
-        first = modal["frequencies_hz"].values[0]
+    task = _group(path, rs.TASK)
+    row["samples"] = int(task.sizes.get(rs.TASK_T.dims[0], 0)) if task is not None else 0
+    kin = _group(path, rs.KINEMATICS)
+    if kin is not None and rs.KIN_SUCCESS.name in kin:
+        row["ik_success_%"] = round(100.0 * float(kin[rs.KIN_SUCCESS.name].mean()), 2)
+        row["ik_max_residual_m"] = float(kin[rs.KIN_RESIDUAL.name].max())
+        row["ik_median_time_s"] = float(kin[rs.KIN_SOLVE_TIME.name].median())
+        if rs.KIN_RATES_SOLVE_TIME.name in kin:
+            row["rates_median_time_s"] = float(kin[rs.KIN_RATES_SOLVE_TIME.name].median())
+    modal = _group(path, rs.MODAL)
+    freqs = rs.MODAL_FREQUENCIES.name
+    if modal is not None and freqs in modal and modal[freqs].size:
+        first = modal[freqs].values[0]
         for k in range(min(6, first.size)):
             row[f"f{k + 1}_hz"] = float(first[k])
-    tr = _group(path, "transient")
-    if tr is not None and "tip_displacement" in tr and tr["tip_displacement"].size:
-        row["max_tip_disp_m"] = float(np.max(np.linalg.norm(tr["tip_displacement"].values, axis=1)))
-    timing = _group(path, "timing")
+    tr = _group(path, rs.TRANSIENT)
+    tip = rs.TRANSIENT_TIP.name
+    if tr is not None and tip in tr and tr[tip].size:
+        row["max_tip_disp_m"] = float(np.max(np.linalg.norm(tr[tip].values, axis=1)))
+    timing = _group(path, rs.TIMING)
     if timing is not None:
         for k, v in timing.attrs.items():
             if k.endswith("_s") and not k.startswith(("ik_", "rates_")):

@@ -32,3 +32,10 @@ def test_api_run_folder_matches_the_cli_run_folder(tmp_path):
     assert {"result.h5", "result.mcap", ".hydra/overrides.yaml", "flexarm.log"} <= _contents(cli_dir)
     assert _contents(api_dir) == _contents(cli_dir)
     assert yaml.safe_load((api_dir / ".hydra" / "overrides.yaml").read_text())[:len(JOB)] == JOB
+    with flexarm.open_result(api_dir) as res:   # datasets named by their declarations
+        q = res[flexarm.api.RESULTS.KIN_Q]
+        assert q.shape == (1, 6) and (res["/kinematics/q"] == q).all()
+        assert res.declaration("/kinematics/q").dims == ("sample", "joint")
+        assert res.units(flexarm.api.RESULTS.KIN_RESIDUAL) == "m"
+        assert all(res.declaration(p) for p in res.paths()
+                   if p.rsplit("/", 1)[1] not in flexarm.api.RESULTS.DIMS)
