@@ -149,7 +149,8 @@ def test_frequency_table_has_study_values_errors_and_cms_note(tmp_path):
     assert "24.564" in text and "360.420" in text           # the study's values
     # every difference from the study beyond 1 %, both directions, explained or flagged
     assert "Ours vs the study beyond 1 % (cms)" in text and "Explained: our Craig–Bampton" in text
-    assert "Ours vs the study beyond 1 % (guyan)" in text and "UNEXPLAINED" in text
+    assert "Ours vs the study beyond 1 % (guyan)" in text and "Explained: with 10 masters" in text
+    assert "Our variants: full = the T3R3 beam FE model" in text
     assert "f5 with 10: 271.47 vs 238.94 Hz" in text        # ours above the study's
     assert "as transcribed in configs/experiment/table_3_8.yaml" in text
     frame = pd.read_csv(tmp_path / "table_3_8.csv")
@@ -158,6 +159,19 @@ def test_frequency_table_has_study_values_errors_and_cms_note(tmp_path):
     np.testing.assert_allclose(row["ours error vs full (%)"], 100 * (row["ours (Hz)"] - full) / full)
     # Rayleigh quotient bound: a reduced model's frequencies lie at or above the full model's
     assert (frame[frame["model"] != "full"]["ours error vs full (%)"] > -1e-6).all()
+
+
+def test_difference_notes_both_directions_and_unexplained_ones():
+    from flexarm.pipeline.reporting.tables import difference_notes, differences
+
+    full, study_full = np.array([10.0, 20.0]), np.array([10.05, 19.0])
+    diffs = differences(full, {"guyan": {8: np.array([10.5, 20.0])}}, study_full,
+                        {"guyan": {8: np.array([10.0, 25.0])}})
+    assert diffs == {"full": ["f2: 20.00 vs 19.00 Hz (+5.26 %)"],
+                     "guyan": ["f1 with 8: 10.50 vs 10.00 Hz (+5.00 %)",
+                               "f2 with 8: 20.00 vs 25.00 Hz (-20.00 %)"]}
+    notes = difference_notes(diffs, {"guyan": "a tie"})
+    assert notes[0].endswith("UNEXPLAINED (no cause identified yet).") and "Explained: a tie" in notes[1]
 
 
 def test_timing_table_cells_are_single_numbers_with_spread(tmp_path):

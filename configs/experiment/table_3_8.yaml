@@ -27,4 +27,5 @@ report:
       10: [24.56, 25.45, 66.68, 70.64, 232.22, 258.08]
       15: [24.56, 25.45, 66.99, 72.67, 239.29, 258.2]
   explanations:         # why ours differs from the study beyond 1 % (per method); none = unexplained
+    guyan: "with 10 masters the 10th is a five-way tie: the DOF ranked 10–14 have the same K_ii/M_ii (5.011e8 1/s² at this pose) and our ranking keeps the lowest DOF index; the tied DOF ranked 13 instead gives f5 = 238.81 Hz against the study's 238.94 (tests/test_report_guyan_ties.py), so the study broke the tie otherwise (ranked 11 at Table 3.6's pose, 13 at Table 3.8's: an order among equal ratios that round-off can decide). With 8 and 15 masters no tie is split and ours agree with the study's to 0.3 %."
     cms: "our Craig–Bampton reduction (docs/method.md §8.2) chooses its interface DOF and fixed-interface modes itself; the study does not list its choice, and with the same count of coordinates a different choice gives different upper modes."
