@@ -42,6 +42,7 @@ from .store.hdf5 import RESULT_NAME, ResultData, mark_status, write_result
 from .store.lock import LOCK_NAME, run_lock
 from .store.mcap_writer import MCAP_NAME, write_mcap
 from .store.provenance import JobRecord, source_state, write_record
+from .store.result_schema import TIMING
 from .store.space import check_free_space
 
 log = logging.getLogger("flexarm")
@@ -223,7 +224,7 @@ def _run_locked(plan: Plan, cfg: Mapping[str, Any], run_dir: Path,
     root = _root_attrs(cfg, plan, record)
 
     def checkpoint(data: ResultData, status: str, error: str = "") -> Path:
-        data.set_attrs("/timing", **_timing_attrs(ctx))
+        data.set_attrs(TIMING, **_timing_attrs(ctx))
         attrs = {**root, "failed_samples": json.dumps(ctx.failures),
                  "notes": json.dumps(ctx.notes), "stages_done": json.dumps(list(ctx.timing))}
         return write_result(run_dir, data, status, error=error, root_attrs=attrs)

@@ -17,6 +17,7 @@ from typing import Iterator
 import h5py
 import numpy as np
 
+from ..store import result_schema as rs
 from .runs import Job
 
 
@@ -58,7 +59,7 @@ def backend_times(job: Job, out: Path) -> tuple[float, float]:
 
     plan = make_plan(job.cfg)
     with h5py.File(job.result(out), "r") as f:
-        q = f["/kinematics/q"][()]
+        q = f[rs.KIN_Q.path][()]
     warm = min(len(q), 8)
     rate_analysis(plan.robot, plan.rates, plan.samples.head(warm), q[:warm], plan.rate_options)
     solver, per_solve = plan.rates, []

@@ -13,6 +13,8 @@ import h5py
 import numpy as np
 import scipy.sparse.linalg as spla
 
+from ..store import result_schema as rs
+
 
 def static_tip_deflection(cfg: dict[str, Any], result: h5py.File) -> tuple[np.ndarray, np.ndarray]:
     """Times (N,) s and static tip deflections (N, 3) m at the task samples of a stored run.
@@ -29,8 +31,8 @@ def static_tip_deflection(cfg: dict[str, Any], result: h5py.File) -> tuple[np.nd
     robot = robot_from_config(cfg["robot"])
     model = fe_model(structure_from_config(cfg["structure"], robot))
     opts = cfg.get("transient", {})
-    t = result["/task/t"][()]
-    q, qd, qdd = (result[f"/kinematics/{k}"][()] for k in ("q", "qd", "qdd"))
+    t = result[rs.TASK_T.path][()]
+    q, qd, qdd = (result[d.path][()] for d in (rs.KIN_Q, rs.KIN_QD, rs.KIN_QDD))
     tip = np.zeros((len(t), 3))
     free = model.tip_dofs >= 0
     for k in range(len(t)):
