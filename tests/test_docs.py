@@ -213,8 +213,15 @@ def run_command(s: Snippet, cwd: Path) -> Outcome:
 
 
 def _run_block(snips: list[Snippet], cwd: Path) -> dict[str, Outcome]:
-    """The commands of one block, in order (a later one may read what an earlier one wrote)."""
-    return {s.id: run_command(s, cwd) for s in snips}
+    """The commands of one block, in order (a later one may read what an earlier one wrote); a
+    command that cannot be run (timeout, missing placeholder) is its own failure only."""
+    out = {}
+    for s in snips:
+        try:
+            out[s.id] = run_command(s, cwd)
+        except (AssertionError, OSError, subprocess.SubprocessError) as exc:
+            out[s.id] = Outcome(None, None, f"{type(exc).__name__}: {exc}")
+    return out
 
 
 @pytest.fixture(scope="session")
