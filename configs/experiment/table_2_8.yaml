@@ -15,10 +15,10 @@ report:
   columns: {group: robot, values: [t3r3]}
   peers:
     - {label: "qp (qpsolvers DAQP)", overrides: [rates=qp, rates.backend=daqp], backend_share: true}
-    - {label: "qp (qpsolvers HiGHS)", overrides: [rates=qp, rates.backend=highs]}
+    - {label: "qp (qpsolvers HiGHS)", overrides: [rates=qp, rates.backend=highs], backend_share: true}
   reference_s:
     complex: [2.8]
     simplex: [0.015]
     qp: [0.018]
-  variants: "Our variants: complex = Box's method (rates=complex); simplex = min ‖J q̇ − Ẋ‖₁ as an LP with the project's two-phase simplex (rates=simplex); qp = min ‖J q̇ − Ẋ‖² by proximal rounds (+ ε‖q̇ − q̇ₖ‖², ε = 1e-6·trace(JᵀJ)/n) under the rate and position-limit bounds with the project's dual active-set (Goldfarb–Idnani) QP (rates=qp, backend active_set; the study used Wolfe's method — rates.backend=wolfe is only an alias of the same active-set solver); sla, lsm: the project's own (no study value). Peer rows (qpsolvers DAQP / HiGHS): the median is flexarm's whole qp plugin around the backend — proximal rounds (each one backend solve), an active-set polish of each round and the KKT certificate — not the backend alone; for DAQP the two rows below it split that time into DAQP's calls alone and flexarm's wrapper."
+  variants: "Our variants: complex = Box's method (rates=complex); simplex = min ‖J q̇ − Ẋ‖₁ as an LP with the project's two-phase simplex (rates=simplex); qp = min ‖J q̇ − Ẋ‖² by proximal rounds (+ ε‖q̇ − q̇ₖ‖², ε = 1e-6·trace(JᵀJ)/n) under the rate and position-limit bounds with the project's dual active-set (Goldfarb–Idnani) QP (rates=qp, backend active_set; the study used Wolfe's method — rates.backend=wolfe is only an alias of the same active-set solver); sla, lsm: the project's own (no study value). Peer rows (qpsolvers DAQP / HiGHS): the median is flexarm's whole qp plugin around the backend — proximal rounds (each one backend solve), an active-set polish of each round and the KKT certificate — not the backend alone; the rows below them split that time into the backend's calls alone and flexarm's wrapper."
   note: "Our time per sample covers two solves (the velocity and the acceleration problem); the study's is one velocity solution. The complex row is Box's method (rates=complex), derivative free, stopped at a residual of 1e-7 (1 + |b|)."

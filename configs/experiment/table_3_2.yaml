@@ -23,3 +23,4 @@ report:
     ldlt: [13.84]
     qr: [19.41]
     cholesky: [15.25]
+  variants: "Our variants: skyline_ldlt = LDLᵀ in skyline (profile) storage (the study's fastest), ldlt = LDLᵀ on full storage, qr = Householder QR, cholesky = Cholesky, each the project's own kernel (plugins/linsolver); peer scipy_lapack = SciPy's wrapper of SuperLU (sparse) / LAPACK (dense), plugins/linsolver/scipy_lapack.py. `transient_s` is the whole transient stage — 23 Newmark steps of 0.01495 s, each re-assembling M(q), K(q) and the loads, then factorising A₁ and solving — so every row holds the same assembly work and differs only by the solver; the study's times are its whole forced-response runs."
