@@ -252,6 +252,7 @@ def test_figure_captions_never_call_our_run_the_study():
         assert not any(s["label"].lower().startswith("study") for s in rep.get("series") or []), name
         text = caption(name, rep)
         assert f"the study printed its {rep['ref']}" in text and "Every curve is flexarm's" in text
+        assert f"(its list of figures: \"{rep['robot']}, {rep['task']}: " in text
 
 
 def test_runs_are_hydra_runs_reused_while_fresh_and_rerun_when_stale(tmp_path, monkeypatch):

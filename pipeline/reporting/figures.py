@@ -150,17 +150,19 @@ def figure_curves(name: str, rep: dict[str, Any], out: Path) -> list[Curve]:
 
                 t, tip = static_tip_deflection(job.cfg, f)
                 axis = "xyz".index(rep["axis"])
-                curves.append(Curve("static K⁻¹F", t, tip[:, axis] * 1e3, "t static (s)",
-                                    f"{rep['axis'].upper()} static K^-1 F (mm)"))
+                curves.append(Curve("flexarm, quasi-static K(q)⁻¹F", t, tip[:, axis] * 1e3,
+                                    "t static (s)", f"{rep['axis'].upper()} flexarm static K^-1 F (mm)"))
     return curves
 
 
 def study_note(rep: dict[str, Any]) -> str:
     """What the study has for this figure: a printed curve, no numbers (its text's numbers, when
     the experiment lists them in ``report.study_text``)."""
-    text = (f"Every curve is flexarm's: the study printed its {rep['ref']} "
-            f"(\"{rep.get('study_caption', rep['title'])}\", its list of figures) as a curve "
-            "without tabulated values, so it is compared by eye, not number by number.")
+    listed = rep.get("study_caption") or \
+        f"{rep['robot']}, {rep['task']}: {rep['title'].rsplit(':', 1)[-1].strip()}"
+    text = (f"Every curve is flexarm's: the study printed its {rep['ref']} (its list of figures: "
+            f"\"{listed}\") as a curve without tabulated values, so it is compared by eye, not "
+            "number by number.")
     if rep.get("study_text"):
         text += f" The study's text gives: {rep['study_text']}."
     return text
