@@ -8,17 +8,22 @@ beside the sources is not read). Cases:
 - the default job (T3R3 on the plate task, every stage) on an *empty* cache, then warm;
 - the default job after ``python -m flexarm.pipeline.warmup`` (``make install``'s step: two
   processes) on an empty cache: the warm-up's wall time, then the job's;
-- a first run of each other built-in robot kind / IK and rate plugin *after the default job*
-  (a copy of the cache the cold default run filled): only the kernels that config adds compile.
+- a first run of each other built-in robot kind and IK / rate plugin, each on an *empty* cache
+  (``--start empty``, the default: what a fresh install pays for that config) or after the
+  default job (``--start default``: a copy of the cache the cold default run filled, so only
+  the kernels that config adds compile).
 
 Baselines measured in the same run: a process that only imports the libraries a run loads
 (numpy, scipy, numba, pinocchio, hydra, h5py), and ``python -c "import roboticstoolbox"`` when
 the bench extra installed it. The compile count and time of each run come from its own
-"compiled N numba kernels in T s" line. Goal (issue 20): default job's first run ≤ 30 s and
-any other config's ≤ 60 s on 2 cores.
+"compiled N numba kernels in T s" line; CPU seconds (user + system of the process) are the
+figure to compare on a busy machine (a compile is single-threaded, so an idle machine's wall
+time is close to them). Goal (issue 20): default job's first run ≤ 30 s and any other config's
+≤ 60 s on 2 cores; the table's verdict column compares CPU seconds with the goal.
 
-Usage: ``python -m benchmarks.bench_startup [--quick] [--cases default,urdf,...]``
-(quick: one run per case, the plugin cases on the kinematics stages only).
+Usage: ``python -m benchmarks.bench_startup [--quick] [--start empty|default]
+[--cases default,urdf,...]`` (quick: one run per case, the plugin cases on the kinematics
+stages only).
 """
 
 from __future__ import annotations
@@ -41,8 +46,8 @@ ROOT = Path(__file__).resolve().parents[1]
 IMPORTS = "import numpy, scipy, numba, pinocchio, hydra, h5py"
 COMPILED = re.compile(r"compiled (\d+) numba kernels in (\d+) s")
 
-#: first runs after the default job: name → overrides
-AFTER_DEFAULT: dict[str, tuple[str, ...]] = {
+#: first runs of other configs: name → overrides
+OTHER_CONFIGS: dict[str, tuple[str, ...]] = {
     "urdf": ("robot=urdf",),
     "puma560 stepped_shaft": ("robot=puma560", "task=stepped_shaft"),
     "ik.restarts=0": ("ik.restarts=0",),
@@ -51,6 +56,7 @@ AFTER_DEFAULT: dict[str, tuple[str, ...]] = {
     "ik=complex": ("ik=complex",),
     **{f"rates={r}": (f"rates={r}",) for r in ("sla", "simplex", "karmarkar", "lsm", "complex")},
 }
+GOAL_DEFAULT_S, GOAL_OTHER_S = 30.0, 60.0
 
 
 def _env(cache: Path) -> dict[str, str]:
@@ -101,19 +107,25 @@ def _rtb_import(tmp: Path, repeats: int) -> float | None:
                                    tmp / "nb-rtb", tmp)[0] for _ in range(repeats))
 
 
+def _verdict(cpu_s: float, goal_s: float) -> str:
+    return f"≤ {goal_s:.0f} s: {'met' if cpu_s <= goal_s else 'missed'}"
+
+
 def main(argv: list[str] | None = None) -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--quick", action="store_true", help="one run per case")
+    ap.add_argument("--start", choices=("empty", "default"), default="empty",
+                    help="cache of the other configs' first runs: empty, or the default job's")
     ap.add_argument("--cases", default="",
-                    help="comma-separated subset of: default, warmup, " + ", ".join(AFTER_DEFAULT))
+                    help="comma-separated subset of: default, warmup, " + ", ".join(OTHER_CONFIGS))
     args = ap.parse_args(argv)
     quick = args.quick
-    wanted = set(filter(None, args.cases.split(","))) or {"default", "warmup", *AFTER_DEFAULT}
-    unknown = wanted - {"default", "warmup", *AFTER_DEFAULT}
+    wanted = set(filter(None, args.cases.split(","))) or {"default", "warmup", *OTHER_CONFIGS}
+    unknown = wanted - {"default", "warmup", *OTHER_CONFIGS}
     if unknown:
         ap.error(f"unknown case(s) {sorted(unknown)}")
     n_cold, n_warm, n_floor = (1, 2, 3) if quick else (2, 3, 5)
-    rows, results = [], {"quick": quick}
+    rows, results = [], {"quick": quick, "start": args.start}
 
     def add(row: list[str]) -> None:
         rows.append(row)
@@ -127,30 +139,30 @@ def main(argv: list[str] | None = None) -> None:
         results["imports_s"] = floor
         rtb = _rtb_import(tmp, n_floor)
         add(["python -c 'import roboticstoolbox'",
-                     "not installed" if rtb is None else f"{rtb:.1f} s",
-                     "" if rtb is None else _cpu(n_floor), "", ""])
+             "not installed" if rtb is None else f"{rtb:.1f} s",
+             "" if rtb is None else _cpu(n_floor), "", ""])
         results["rtb_import_s"] = rtb
         # the default job on an empty cache; its cache is the start of the other cases
-        cold, counts, comp = [], [], []
+        cold, counts, comp, cpu = [], [], [], []
         for i in range(n_cold):
             seconds, err, _ = timed(job(tmp, f"cold{i}"), tmp / f"nb-cold{i}", tmp)
             assert "compiling numba kernels" in err, "the cold run gave no notice"
             cold.append(seconds)
+            cpu.append(CPU_S[-1])
             k, s = compiled(err)
             counts.append(k)
             comp.append(s)
         base = tmp / "nb-cold0"
-        add(["default job, empty cache", f"{statistics.median(cold):.0f} s",
-                     _cpu(n_cold), "≤ 30 s",
-                     f"{statistics.median(counts):.0f} kernels, {statistics.median(comp):.0f} s"])
-        results.update(cold_s=cold, kernels_compiled=counts, compile_s=comp)
+        add(["default job, empty cache", f"{statistics.median(cold):.0f} s", _cpu(n_cold),
+             _verdict(statistics.median(cpu), GOAL_DEFAULT_S),
+             f"{statistics.median(counts):.0f} kernels, {statistics.median(comp):.0f} s"])
+        results.update(cold_s=cold, cold_cpu_s=cpu, kernels_compiled=counts, compile_s=comp)
         warm = []
         for i in range(n_warm):
             seconds, err, _ = timed(job(tmp, f"warm{i}"), base, tmp)
             assert "compiling" not in err, "a warm run compiled kernels"
             warm.append(seconds)
-        add(["default job, warm", f"{statistics.median(warm):.1f} s", _cpu(n_warm), "",
-                     ""])
+        add(["default job, warm", f"{statistics.median(warm):.1f} s", _cpu(n_warm), "", ""])
         results["warm_s"] = warm
         if "warmup" in wanted:
             cache = tmp / "nb-warmup"
@@ -158,25 +170,27 @@ def main(argv: list[str] | None = None) -> None:
                          cache, tmp)[0]
             add(["warm-up (2 processes), empty cache", f"{t_up:.0f} s", _cpu(), "", ""])
             seconds, err, _ = timed(job(tmp, "after-warmup"), cache, tmp)
-            add(["default job after the warm-up", f"{seconds:.1f} s", _cpu(), "≤ 30 s",
-                         "{} kernels, {:.0f} s".format(*compiled(err))])
+            add(["default job after the warm-up", f"{seconds:.1f} s", _cpu(),
+                 _verdict(CPU_S[-1], GOAL_DEFAULT_S), "{} kernels, {:.0f} s".format(*compiled(err))])
             results.update(warmup_s=t_up, after_warmup_s=seconds)
-        for case, overrides in AFTER_DEFAULT.items():
+        after = "after the default job" if args.start == "default" else "on an empty cache"
+        for case, overrides in OTHER_CONFIGS.items():
             if case not in wanted:
                 continue
             cache = tmp / f"nb-{len(results)}"
-            shutil.copytree(base, cache)
+            if args.start == "default":
+                shutil.copytree(base, cache)
             extra = ("stages=[task,kinematics]",) if quick and case.startswith(("ik", "rates")) else ()
             seconds, err, code = timed(job(tmp, f"case{len(results)}", *overrides, *extra),
                                        cache, tmp, check=False)
             k, s = compiled(err)
             status = "" if code in (0, 3) else f" (exit {code})"
-            add([f"first {' '.join(overrides + extra)} after the default job",
-                         f"{seconds:.0f} s{status}", _cpu(), "≤ 60 s", f"{k} kernels, {s:.0f} s"])
+            add([f"first {' '.join(overrides + extra)} {after}", f"{seconds:.0f} s{status}",
+                 _cpu(), _verdict(CPU_S[-1], GOAL_OTHER_S), f"{k} kernels, {s:.0f} s"])
             results[case] = {"wall_s": seconds, "cpu_s": CPU_S[-1], "kernels": k,
                              "compile_s": s, "exit": code}
-    print_table("First runs of `flexarm` (fresh NUMBA_CACHE_DIR; medians)",
-                ["process", "wall", "CPU", "goal", "compiled"], rows)
+    print_table(f"First runs of `flexarm` (fresh NUMBA_CACHE_DIR; medians; other configs "
+                f"{after})", ["process", "wall", "CPU", "goal (CPU)", "compiled"], rows)
     results["cpu_s"] = CPU_S
     path = write_results("startup", results)
     print(f"written {path}")
