@@ -2,7 +2,8 @@
 
 A and B are two run folders (each holding ``result.h5``), two ``result.h5`` files, or two trees
 of run folders (every ``result.h5`` below A is paired with the one at the same relative path
-below B). Every dataset and every attribute of each file is compared; for each dataset the
+below B; ``--by-overrides``: the run of B with the same overrides, up to those that do not
+change what is computed, e.g. ``+report.repeat=k``). Every dataset and every attribute of each file is compared; for each dataset the
 script prints ``identical`` or the maximum absolute and relative difference (relative to
 ``max(|a|, |b|)`` elementwise), a shape/dtype change, or that it exists on one side only.
 
@@ -89,12 +90,25 @@ def _scale_names(node: h5py.HLObject, name: str) -> Any:
     return sorted((node.file[r[0]].name, int(r[1])) for r in refs)
 
 
-def _attrs(node: h5py.HLObject) -> dict[str, Any]:
+def _neutral_config(text: Any) -> str:
+    """``config_yaml`` without the keys :data:`NEUTRAL_OVERRIDE` names (report.repeat, progress)."""
+    import yaml
+
+    cfg = yaml.safe_load(text.decode() if isinstance(text, bytes) else str(text)) or {}
+    cfg.pop("progress", None)
+    if isinstance(cfg.get("report"), dict):
+        cfg["report"].pop("repeat", None)
+    return yaml.safe_dump(cfg, sort_keys=True)
+
+
+def _attrs(node: h5py.HLObject, by_overrides: bool = False) -> dict[str, Any]:
     out: dict[str, Any] = {}
     for k in node.attrs:
-        if k in IGNORED_ATTRS:
+        if k in IGNORED_ATTRS or (by_overrides and k == "overrides"):
             continue
         out[k] = _scale_names(node, k) if k in _REFERENCE_ATTRS else node.attrs[k]
+        if by_overrides and k == "config_yaml":
+            out[k] = _neutral_config(out[k])
     return out
 
 
@@ -104,8 +118,9 @@ def _nodes(f: h5py.File) -> dict[str, h5py.HLObject]:
     return nodes
 
 
-def compare_files(a_path: Path, b_path: Path) -> list[Difference]:
-    """Every dataset and attribute difference between two result files (ignored ones skipped)."""
+def compare_files(a_path: Path, b_path: Path, by_overrides: bool = False) -> list[Difference]:
+    """Every dataset and attribute difference between two result files (ignored ones skipped;
+    ``by_overrides``: also the ``overrides`` attribute and the neutral keys of ``config_yaml``)."""
     out: list[Difference] = []
     with h5py.File(a_path, "r") as fa, h5py.File(b_path, "r") as fb:
         na, nb = _nodes(fa), _nodes(fb)
@@ -121,7 +136,7 @@ def compare_files(a_path: Path, b_path: Path) -> list[Difference]:
                 continue
             if isinstance(a, h5py.Dataset):
                 out.append(compare_values(path, a[()], b[()]))
-            aa, ab = _attrs(a), _attrs(b)
+            aa, ab = _attrs(a, by_overrides), _attrs(b, by_overrides)
             for key in sorted(set(aa) | set(ab)):
                 where = f"{path}@{key}"
                 if key not in aa or key not in ab:
@@ -145,6 +160,38 @@ def pair_files(a: Path, b: Path) -> list[tuple[str, Path | None, Path | None]]:
     return [(key, fa.get(key), fb.get(key)) for key in sorted(set(fa) | set(fb))]
 
 
+#: overrides that do not change what a run computes (left out of the ``--by-overrides`` key)
+NEUTRAL_OVERRIDE = re.compile(r"^\+?(report\.repeat|progress|hydra\.[\w.]+)=")
+
+
+def overrides_key(path: Path) -> str:
+    """The run's overrides (root attribute), sorted, without :data:`NEUTRAL_OVERRIDE` ones."""
+    import json
+
+    with h5py.File(path, "r") as f:
+        raw = f.attrs.get("overrides", "[]")
+    items = json.loads(raw.decode() if isinstance(raw, bytes) else str(raw))
+    return " ".join(sorted(o for o in items if not NEUTRAL_OVERRIDE.match(o)))
+
+
+def pair_by_overrides(a: Path, b: Path) -> list[tuple[str, Path | None, Path | None]]:
+    """Like :func:`pair_files`, but runs are matched by :func:`overrides_key`; several runs of A
+    with one key (repeats) are each compared with B's first run of that key."""
+    def files(root: Path) -> dict[str, list[Path]]:
+        out: dict[str, list[Path]] = {}
+        for p in ([root] if root.is_file() else sorted(root.rglob(RESULT_NAME))):
+            out.setdefault(overrides_key(p), []).append(p)
+        return out
+
+    fa, fb = files(a), files(b)
+    pairs: list[tuple[str, Path | None, Path | None]] = []
+    for key in sorted(set(fa) | set(fb)):
+        first_b = fb.get(key, [None])[0]
+        for pa in fa.get(key, [None]):
+            pairs.append((f"[{key}] {pa.parent.name if pa else ''}", pa, first_b))
+    return pairs
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("a", type=Path, help="baseline run folder, result.h5 or tree of run folders")
@@ -152,6 +199,8 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--all", action="store_true",
                         help="print identical datasets and attributes too (default: differences "
                              "and one line per identical file)")
+    parser.add_argument("--by-overrides", action="store_true",
+                        help="pair runs of two trees by their overrides (not their folder names)")
     parser.add_argument("--ignored", action="store_true", help="list what is not compared and exit")
     args = parser.parse_args(argv)
     if args.ignored:
@@ -161,7 +210,7 @@ def main(argv: list[str] | None = None) -> int:
         if not p.exists():
             print(f"{p}: no such file or directory", file=sys.stderr)
             return 2
-    pairs = pair_files(args.a, args.b)
+    pairs = (pair_by_overrides if args.by_overrides else pair_files)(args.a, args.b)
     if not pairs:
         print(f"no {RESULT_NAME} under {args.a} or {args.b}", file=sys.stderr)
         return 2
@@ -170,7 +219,7 @@ def main(argv: list[str] | None = None) -> int:
         if fa is None or fb is None:
             print(f"{key}: result.h5 only in {'A' if fa else 'B'}")
             continue
-        diffs = compare_files(fa, fb)
+        diffs = compare_files(fa, fb, args.by_overrides)
         shown = diffs if args.all else [d for d in diffs if not d.identical]
         n_same += not any(not d.identical for d in diffs)
         print(f"{key}: {'identical' if not any(not d.identical for d in diffs) else 'DIFFERS'} "

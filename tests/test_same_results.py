@@ -50,3 +50,16 @@ def test_missing_run_and_shape_change(tmp_path: Path, capsys) -> None:
     out = capsys.readouterr().out
     assert "r2: result.h5 only in B" in out and "shape (3,) vs (4,)" in out
     assert a.exists()
+
+
+def test_runs_paired_by_overrides(tmp_path: Path, capsys) -> None:
+    q = np.arange(3.0)
+    for side, name, over in (("a", "k1", '["x=1", "+report.repeat=0"]'),
+                             ("a", "k2", '["x=1", "+report.repeat=1"]'),
+                             ("b", "z9", '["x=1", "progress=false"]')):
+        path = _write(tmp_path / side / name / "result.h5", q, 1.0)
+        with h5py.File(path, "r+") as f:
+            f.attrs["overrides"] = over
+    assert main(["--by-overrides", str(tmp_path / "a"), str(tmp_path / "b")]) == 0
+    assert "2/2 result files identical" in capsys.readouterr().out
+    assert main([str(tmp_path / "a"), str(tmp_path / "b")]) == 1   # by folder: nothing pairs
