@@ -3,8 +3,8 @@
 A and B are two run folders (each holding ``result.h5``), two ``result.h5`` files, or two trees
 of run folders (every ``result.h5`` below A is paired with the one at the same relative path
 below B; ``--by-overrides``: the run of B with the same overrides, up to those that do not
-change what is computed, e.g. ``+report.repeat=k``). Every dataset and every attribute of each file is compared; for each dataset the
-script prints ``identical`` or the maximum absolute and relative difference (relative to
+change what is computed, e.g. ``+report.repeat=k``). Every dataset and every attribute of each
+file is compared; for each dataset the script prints ``identical`` or the maximum absolute and relative difference (relative to
 ``max(|a|, |b|)`` elementwise), a shape/dtype change, or that it exists on one side only.
 
 Not compared, because they change from one run to the next by design (listed by ``--ignored``):
