@@ -21,6 +21,8 @@ def test_docs_table_is_the_schema():
     for path in ("/constrained/reaction", "/constrained/gap", "/constrained/status"):
         assert f"`{path}`" in table
     assert "`lcp`" in text
+    dims = text[text.index("Dimensions ("):]
+    assert all(f"`{d}`" in dims for d in rs.DIMS), [d for d in rs.DIMS if f"`{d}`" not in dims]
 
 
 def test_declarations_are_consistent():
