@@ -1,8 +1,9 @@
 """The plugin protocols of flexarm (one small typed interface per plugin kind).
 
 A plugin is a class selected by a Hydra config group (``ik``, ``rates``, ``linsolver``,
-``reduction``) and built with ``hydra.utils.instantiate`` from its YAML (``_target_`` plus the
-constructor's keyword arguments). Constructors only store their parameters; the work happens in
+``reduction``) and built by the registry (:func:`pipeline.registry.instantiate_plugin`) from its
+YAML (``_target_`` plus the constructor's keyword arguments; ``hydra.utils.instantiate`` builds
+the same object). Constructors only store their parameters; the work happens in
 the protocol method. Plugins never import the runner or the result store.
 
 Each kind has a required method (its Protocol) and *optional abilities* declared, with their
@@ -13,8 +14,9 @@ the defaults mixed in by the registry, so no caller ever probes a plugin with ``
 
 Adding a plugin (checklist): one module ``plugins/<kind>/<name>.py`` with one class, and
 ``configs/<kind>/<name>.yaml`` with ``_target_: flexarm.plugins.<kind>.<name>.<Class>`` and its
-keyword arguments. The conformance suite of the kind (``tests/test_conformance_*.py``) picks the
-new config up by itself. Third-party packages instead register an entry point in the group
+keyword arguments. The conformance suite of the kind (``tests/test_conformance_*.py``,
+``tests/test_linsolver_conformance.py``, ``tests/test_reduction_conformance.py``) and its
+benchmark pick the new config up by themselves. Third-party packages instead register an entry point in the group
 ``flexarm.plugins`` named ``<kind>.<name>`` (see :mod:`pipeline.registry`). A config's
 ``_target_`` may only name a registered class of its kind.
 """

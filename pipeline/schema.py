@@ -8,7 +8,9 @@ are checked against their type (``bool`` is not an ``int``, an ``int`` is accept
 what is accepted, so the CLI can print it as a user mistake (exit 2).
 
 Supported field types: ``bool``, ``int``, ``float``, ``str``, ``Literal[...]``, ``X | None``,
-``tuple[X, ...]`` / ``list[X]``, nested schema dataclasses and ``Any`` (passed through).
+``tuple[X, ...]`` / ``list[X]``, ``dict[str, X]`` (named entries, e.g. ``link_masses``), nested
+schema dataclasses and ``Any`` (passed through). Ranges sit beside each field
+(``field(metadata=at_least(1))``); a range on a tuple or dict field applies to every entry.
 
 Example::
 
@@ -24,6 +26,7 @@ from __future__ import annotations
 
 import dataclasses
 import difflib
+import math
 import types
 import typing
 from collections.abc import Iterable, Mapping
@@ -34,14 +37,14 @@ from .errors import ConfigError
 T = TypeVar("T")
 
 
-def at_least(low: float) -> dict[str, Any]:
-    """Field metadata: value ≥ ``low``."""
-    return {"min": low}
+def at_least(low: float, finite: bool = False) -> dict[str, Any]:
+    """Field metadata: value ≥ ``low`` (and not ∞ when ``finite``)."""
+    return {"min": low, "finite": finite}
 
 
-def greater_than(low: float) -> dict[str, Any]:
-    """Field metadata: value > ``low``."""
-    return {"min": low, "exclusive": True}
+def greater_than(low: float, finite: bool = False) -> dict[str, Any]:
+    """Field metadata: value > ``low`` (and not ∞ when ``finite``)."""
+    return {"min": low, "exclusive": True, "finite": finite}
 
 
 def between(low: float, high: float) -> dict[str, Any]:
@@ -50,12 +53,14 @@ def between(low: float, high: float) -> dict[str, Any]:
 
 
 def range_text(meta: Mapping[str, Any]) -> str:
-    """The accepted range of field metadata in words (``"≥ 1"``, ``"> 0"``, ``"in [0, 9]"``)."""
+    """The accepted range of field metadata in words (``"≥ 1"``, ``"> 0"``, ``"in [0, 9]"``,
+    ``"finite and > 0"``)."""
     low, high = meta.get("min"), meta.get("max")
     if low is not None and high is not None:
         return f"in [{low}, {high}]"
+    finite = "finite and " if meta.get("finite") else ""
     if low is not None:
-        return f"{'>' if meta.get('exclusive') else '≥'} {low}"
+        return f"{finite}{'>' if meta.get('exclusive') else '≥'} {low}"
     return f"≤ {high}" if high is not None else "any value"
 
 
@@ -65,14 +70,26 @@ def did_you_mean(key: str, accepted: Iterable[str]) -> str:
     return f" (did you mean {close[0]!r}?)" if close else ""
 
 
-def check_keys(node: Mapping[str, Any], accepted: Iterable[str], where: str) -> None:
-    """Refuse keys of ``node`` not in ``accepted`` (keys starting with ``_`` are Hydra's)."""
+def check_keys(node: Any, accepted: Iterable[str], where: str,
+               refused: Mapping[str, str] | None = None) -> None:
+    """Refuse keys of the mapping ``node`` not in ``accepted`` (keys starting with ``_`` are
+    Hydra's), naming the closest accepted key; a key of ``refused`` (key → why) that is not
+    accepted is refused with its reason instead (e.g. a key other programs know). A ``node``
+    that is not a mapping is left to the caller's own type check.
+
+    Raises:
+        ConfigError: ``<where>.<key>: unknown key (did you mean 'x'?); accepted keys: …``.
+    """
+    if not isinstance(node, Mapping):
+        return
     accepted = sorted(set(accepted))
+    prefix = f"{where}." if where else ""
     for key in node:
         if str(key).startswith("_") or key in accepted:
             continue
-        raise ConfigError(f"{where + '.' if where else ''}{key}: unknown key"
-                          f"{did_you_mean(key, accepted)}; accepted "
+        if refused and key in refused:
+            raise ConfigError(f"{prefix}{key}: not supported; {refused[key]}.")
+        raise ConfigError(f"{prefix}{key}: unknown key{did_you_mean(key, accepted)}; accepted "
                           f"keys: {', '.join(accepted)}.")
 
 
@@ -84,10 +101,12 @@ def _describe(tp: Any) -> str:
         return " or ".join("null" if a is type(None) else _describe(a) for a in typing.get_args(tp))
     if origin in (tuple, list):
         return f"a list of {_describe(typing.get_args(tp)[0])}"
+    if origin is dict:
+        return f"a mapping name: {_describe(typing.get_args(tp)[1])}"
     if dataclasses.is_dataclass(tp):
         return f"a mapping with keys {', '.join(f.name for f in dataclasses.fields(tp))}"
-    return {bool: "true or false", int: "an integer", float: "a number", str: "a string"}.get(
-        tp, getattr(tp, "__name__", str(tp)))
+    return {bool: "true or false", int: "an integer", float: "a number", str: "a string",
+            Any: "any value"}.get(tp, getattr(tp, "__name__", str(tp)))
 
 
 def _bad(where: str, value: Any, tp: Any) -> ConfigError:
@@ -123,6 +142,11 @@ def _value(tp: Any, value: Any, where: str) -> Any:
             raise _bad(where, value, tp)
         item = typing.get_args(tp)[0]
         return tuple(_value(item, v, f"{where}[{k}]") for k, v in enumerate(value))
+    if origin is dict:
+        if not isinstance(value, Mapping):
+            raise _bad(where, value, tp)
+        item = typing.get_args(tp)[1]
+        return {str(k): _value(item, v, f"{where}.{k}") for k, v in value.items()}
     if dataclasses.is_dataclass(tp):
         return parse(tp, value, where)
     if tp is bool:
@@ -165,11 +189,19 @@ def check_range(value: Any, meta: Mapping[str, Any], where: str) -> None:
         for k, v in enumerate(value):
             check_range(v, meta, f"{where}[{k}]")
         return
+    if isinstance(value, dict):
+        for k, v in value.items():
+            check_range(v, meta, f"{where}.{k}")
+        return
     if value is None or isinstance(value, bool) or not isinstance(value, (int, float)):
         return
     low, high = meta.get("min"), meta.get("max")
-    below = low is not None and (value < low or (meta.get("exclusive", False) and value == low))
-    if below or (high is not None and value > high):
+    if low is None and high is None:
+        return
+    below = low is not None and not (value > low if meta.get("exclusive") else value >= low)
+    above = (high is not None and not value <= high) or (
+        meta.get("finite", False) and not math.isfinite(value))
+    if below or above:   # NaN is outside every range
         raise ConfigError(f"{where}: must be {range_text(meta)}, got {value!r}.")
 
 

@@ -231,7 +231,8 @@ def test_beam_mass_split_keeps_each_links_inertia():
     res = transient_stage(robot, s, np.arange(3) * 0.01, Q, 0 * Q, 0 * Q, SciPySolver(),
                           initial="static")
     assert np.all(np.isfinite(res.tip_displacement))
-    with pytest.raises(ConfigError, match="beam_mass: use split or added"):
+    with pytest.raises(ConfigError, match=r"structure.beam_mass: unknown value 'auto'; "
+                                          r"accepted: \['split', 'added'\]"):
         _generated(robot, beam_mass="auto")
 
 
@@ -352,3 +353,24 @@ def test_structure_generated_composes_for_every_robot(robot_name):
         res = modal_stage(robot, s, random_q(robot, np.random.default_rng(0))[None], n_modes=3)
         assert np.all(res.frequencies_hz > 0) and np.all(np.linalg.eigvalsh(res.compliance[0]) > 0)
     assert res.n_dof == n                     # rigid links: exactly the joint coordinates
+
+
+@pytest.mark.parametrize("keys, message", [
+    ({"payload": {"offset": [0, 0, 0.1]}}, "structure.payload.mass: required key missing"),
+    ({"payload": {"mass": 2.0, "ofset": [0, 0, 0]}},
+     "structure.payload.ofset: unknown key (did you mean 'offset'?)"),
+    ({"link_masses": {"link2": {"mass": 3.0, "cm": [0, 0, 0]}}},
+     "structure.link_masses.link2.cm: unknown key (did you mean 'com'?)"),
+    ({"link_masses": {"link9": {"mass": 3.0}}}, "structure.link_masses.link9: name a moving link"),
+    ({"motor_masses": [1.0, -2.0, None, None, None, None]},
+     "structure.motor_masses[1]: must be finite and ≥ 0.0, got -2.0."),
+    ({"motor_masses": [1.0, 2.0]}, "structure.motor_masses: expected 6 masses"),
+    ({"rigid_links": "yes"}, "structure.rigid_links: expected true or false, got 'yes'."),
+    ({"links": {"default": {"n_elements": 0}}}, "structure.links.link0.n_elements: must be ≥ 1"),
+    ({"refine": 0}, "structure.refine: must be ≥ 1, got 0."),
+])
+def test_generated_config_mistakes_name_the_key(robots, keys, message):
+    """The generated structure's keys are parsed by the schema (pipeline/schema.py)."""
+    with pytest.raises(ConfigError) as err:
+        _generated(robots["t3r3"], **keys)
+    assert str(err.value).startswith(message), str(err.value)

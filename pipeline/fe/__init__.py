@@ -11,7 +11,7 @@ Modules (one job each):
   :mod:`~pipeline.fe.generated` — ``kind: generated`` (the link skeleton of any DH/URDF robot);
 - :mod:`~pipeline.fe.coupling` — joint springs, prismatic joints and rigid links as exact
   multi-point constraints (K = TᵀKT + diag(k));
-- :mod:`~pipeline.fe.schema` — strict keys ("did you mean"); :mod:`~pipeline.fe.check` —
+- strict keys ("did you mean"): :func:`pipeline.schema.check_keys`; :mod:`~pipeline.fe.check` —
   :func:`check_structure` (supports, connectivity, coincident nodes, mechanisms);
 - :mod:`~pipeline.fe.assembly` — :class:`FEModel` / :func:`assemble` → :class:`FEMatrices`;
 - :mod:`~pipeline.fe.loads` — gravity and inertia loads through point Jacobians;

@@ -71,27 +71,21 @@ from __future__ import annotations
 
 import logging
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass, field, replace
-from typing import Any
+from dataclasses import dataclass, field, fields, replace
+from typing import Any, Literal
 
 import numpy as np
 
 from ..errors import ConfigError
 from ..robot import kinematics as kin
 from ..robot.model import RobotModel
+from ..schema import at_least, check_keys, greater_than, parse
 from ..validate import as_float_array, as_positive
 from .coupling import CouplingSpec
 from .link_inertia import about_origin, beam_inertias, split_inertial
 from .robot_structure import robot_structure_from_config
-from .schema import check_keys
-from .structure import Structure, inertia_tensor, node_point, positive_int
+from .structure import UNSUPPORTED_KEYS, Structure, inertia_tensor, node_point, positive_int
 
-GENERATED_KEYS = ("name", "kind", "materials", "sections", "links", "joint_stiffness",
-                  "stated_joint_stiffness",
-                  "joint_stiffness_other", "rigid_links", "inertials", "link_masses",
-                  "motor_masses", "payload", "beam_mass", "reference_point", "supports",
-                  "refine", "nodes", "members", "masses", "tip", "presets")
-LINK_KEYS = ("section", "material", "n_elements", "element_length")
 log = logging.getLogger("flexarm")
 _MERGE_TOL = 1e-9
 _PRIORITY = ("base", "tool")
@@ -102,9 +96,77 @@ _DEFAULTS = {"materials": {"steel": {"E": 2.0e11, "rho": 7800.0, "nu": 0.3}},
              "beam_mass": "split", "supports": {"base": "all"}, "refine": 1}
 
 
+@dataclass(frozen=True)
+class LinkMesh:
+    """Section, material and mesh of a link's beams (``links.link<i>`` over ``links.default``):
+    ``n_elements`` per straight segment, else segments of at most ``element_length`` m."""
+
+    section: str = "default"
+    material: str = "steel"
+    n_elements: int | None = field(default=None, metadata=at_least(1))
+    element_length: float | None = field(default=None, metadata=greater_than(0.0, finite=True))
+
+
+@dataclass(frozen=True)
+class LinkMass:
+    """A link's mass (kg), centre ``com`` (m) and ``inertia`` about it (kg·m², 3 principal
+    values or 3×3), in the link's frame."""
+
+    mass: float = field(metadata=at_least(0.0, finite=True))
+    com: Any = (0.0, 0.0, 0.0)
+    inertia: Any = (0.0, 0.0, 0.0)
+
+
+@dataclass(frozen=True)
+class Payload:
+    """A payload in the tool frame: mass (kg), centre ``offset`` (m), ``inertia`` about it."""
+
+    mass: float = field(metadata=greater_than(0.0, finite=True))
+    offset: Any = (0.0, 0.0, 0.0)
+    inertia: Any = (0.0, 0.0, 0.0)
+
+
+@dataclass(frozen=True)
+class GeneratedSpec:
+    """The effective ``kind: generated`` config (see the module docstring), checked once.
+
+    Vectors, tensors and the per-joint lists are checked against the robot where they are read
+    (their sizes depend on it); ``materials``, ``sections``, extra ``nodes``, ``members`` and
+    ``masses`` by the ``kind: robot`` builder they are handed to.
+    """
+
+    name: str | None = None
+    kind: str = "generated"
+    materials: dict[str, Any] = field(default_factory=dict)
+    sections: dict[str, Any] = field(default_factory=dict)
+    links: dict[str, dict[str, Any]] = field(default_factory=dict)
+    joint_stiffness: Any = None             # [k1 … kn] (N·m/rad, N/m; null = rigid) | stated
+    stated_joint_stiffness: Any = None
+    joint_stiffness_other: Any = None       # per joint null or [tx, ty, tz, rx, ry, rz]
+    rigid_links: bool = False
+    inertials: Literal["auto", "none"] = "auto"
+    link_masses: dict[str, LinkMass] = field(default_factory=dict)
+    motor_masses: tuple[float | None, ...] | None = field(default=None,
+                                                          metadata=at_least(0.0, finite=True))
+    payload: Payload | None = None
+    beam_mass: Literal["split", "added"] = "split"
+    reference_point: Any = None             # world point (m); null: per member, in its link
+    supports: dict[str, Any] = field(default_factory=dict)
+    refine: int = field(default=1, metadata=at_least(1))
+    nodes: dict[str, Any] = field(default_factory=dict)
+    members: tuple[Any, ...] = ()
+    masses: tuple[Any, ...] = ()
+    tip: str | None = None
+    presets: Any = None
+
+
+#: the keys of a generated structure (top level and each preset)
+GENERATED_KEYS = tuple(f.name for f in fields(GeneratedSpec))
+
+
 def effective_config(cfg: Mapping, robot_name: str) -> dict[str, Any]:
     """Merge built-in defaults ← ``presets.default`` ← ``presets.<robot>`` ← non-null keys."""
-    check_keys(cfg, GENERATED_KEYS, "structure")
+    check_keys(cfg, GENERATED_KEYS, "structure", UNSUPPORTED_KEYS)
     presets = cfg.get("presets") or {}
     if not isinstance(presets, Mapping):
         raise ConfigError("structure.presets: expected a mapping robot name: {keys}.")
@@ -116,7 +178,7 @@ def effective_config(cfg: Mapping, robot_name: str) -> dict[str, Any]:
         where = ("structure.presets.default", f"structure.presets.{robot_name}", "structure")[n]
         if not isinstance(layer, Mapping):
             raise ConfigError(f"{where}: expected a mapping of structure keys, got {layer!r}.")
-        check_keys(layer, GENERATED_KEYS, where)
+        check_keys(layer, GENERATED_KEYS, where, UNSUPPORTED_KEYS)
         for k, v in layer.items():
             if k in ("materials", "sections", "links", "link_masses") and \
                     not isinstance(v, Mapping):
@@ -290,28 +352,19 @@ def _resolve(name: str, aliases: Mapping[str, str]) -> str:
     return name
 
 
-def _link_spec(eff: Mapping, i: int, n: int) -> dict[str, Any]:
+def _link_spec(spec: GeneratedSpec, i: int, n: int) -> LinkMesh:
     """Section, material and mesh of link i (``links.link<i>`` over ``links.default``)."""
-    links = eff.get("links") or {}
-    if not isinstance(links, Mapping):
-        raise ConfigError(f"structure.links: expected default|link<i>: {{section, material, "
-                          f"n_elements|element_length}}, got {links!r}.")
-    check_keys(links, ["default", *(f"link{k}" for k in range(n + 1))], "structure.links")
-    for name in ("default", f"link{i}"):
-        if not isinstance(links.get(name) or {}, Mapping):
-            raise ConfigError(f"structure.links.{name}: expected {{section, material, "
-                              f"n_elements|element_length}}, got {links[name]!r}.")
-    spec = {**_DEFAULT_LINK, **(links.get("default") or {}), **(links.get(f"link{i}") or {})}
-    check_keys(spec, LINK_KEYS, f"structure.links.link{i}")
-    return spec
+    check_keys(spec.links, ["default", *(f"link{k}" for k in range(n + 1))], "structure.links")
+    merged = {**_DEFAULT_LINK, **spec.links.get("default", {}), **spec.links.get(f"link{i}", {})}
+    return parse(LinkMesh, merged, f"structure.links.link{i}")
 
 
-def _n_elements(spec: Mapping, length: float, key: str) -> int:
+def _n_elements(mesh: LinkMesh, length: float, key: str) -> int:
     """Elements of a segment of ``length`` m: ``n_elements``, else length / ``element_length``
     rounded up (counted, not meshed: the mesh size is checked before any node is made)."""
-    if spec.get("n_elements") is not None:
-        return positive_int(spec["n_elements"], f"{key}.n_elements")
-    h = as_positive(spec.get("element_length"), f"{key}.element_length")
+    if mesh.n_elements is not None:
+        return mesh.n_elements
+    h = as_positive(mesh.element_length, f"{key}.element_length")
     count = length / h
     if not count < 1e15:
         raise ConfigError(f"{key}.element_length: {h!r} m gives {count:.3g} elements on a "
@@ -319,13 +372,11 @@ def _n_elements(spec: Mapping, length: float, key: str) -> int:
     return max(1, int(np.ceil(count - 1e-9)))
 
 
-def _inertials(robot: RobotModel, eff: Mapping) -> list[tuple[int, float, np.ndarray, np.ndarray]]:
+def _inertials(robot: RobotModel, spec: GeneratedSpec
+               ) -> list[tuple[int, float, np.ndarray, np.ndarray]]:
     """(link, mass kg, centre (3,) and inertia about it (3, 3), in the link's frame)."""
     out = []
-    mode = eff.get("inertials", "auto")
-    if mode not in ("auto", "none"):
-        raise ConfigError(f"structure.inertials: use auto or none, got {mode!r}.")
-    if mode == "auto":
+    if spec.inertials == "auto":
         model = robot.pin_model
         for i in range(1, robot.n + 1):
             Y = model.inertias[i]
@@ -334,22 +385,13 @@ def _inertials(robot: RobotModel, eff: Mapping) -> list[tuple[int, float, np.nda
             P = model.frames[robot.link_frame_ids[i]].placement   # link frame in joint frame
             R, t = P.rotation, P.translation
             out.append((i, float(Y.mass), R.T @ (Y.lever - t), R.T @ Y.inertia @ R))
-    link_masses = eff.get("link_masses") or {}
-    if not isinstance(link_masses, Mapping):
-        raise ConfigError(f"structure.link_masses: expected link<i>: {{mass, com, inertia}}, got "
-                          f"{link_masses!r}.")
-    for name, spec in link_masses.items():
+    links = {f"link{i}": i for i in range(1, robot.n + 1)}
+    for name, m in spec.link_masses.items():
         key = f"structure.link_masses.{name}"
-        if not isinstance(spec, Mapping):
-            raise ConfigError(f"{key}: expected {{mass, com, inertia}} (kg, m, kg·m²), got "
-                              f"{spec!r}.")
-        if not str(name).startswith("link") or not str(name)[4:].isdigit() or \
-                not 1 <= int(str(name)[4:]) <= robot.n:
+        if name not in links:
             raise ConfigError(f"{key}: name a moving link link1…link{robot.n}.")
-        check_keys(spec, ("mass", "com", "inertia"), key)
-        out.append((int(str(name)[4:]), float(as_float_array(spec.get("mass"), f"{key}.mass", ())),
-                    node_point(spec.get("com", [0, 0, 0]), f"{key}.com"),
-                    inertia_tensor(spec.get("inertia", [0, 0, 0]), f"{key}.inertia")))
+        out.append((links[name], m.mass, node_point(m.com, f"{key}.com"),
+                    inertia_tensor(m.inertia, f"{key}.inertia")))
     return out
 
 
@@ -362,20 +404,18 @@ def generated_structure_from_config(cfg: Mapping, robot: RobotModel,
         ConfigError: unknown keys, bad values (naming the key); ModelError: an inconsistent
         model (e.g. no flexible element and no joint spring).
     """
-    eff = effective_config(cfg, robot.name)
+    spec = parse(GeneratedSpec, effective_config(cfg, robot.name), "structure")
     n = robot.n
     sk = skeleton(robot)
-    k_raw = eff.get("joint_stiffness")
+    k_raw = spec.joint_stiffness
     if k_raw == "stated":
-        k_raw = eff.get("stated_joint_stiffness")
+        k_raw = spec.stated_joint_stiffness
         if k_raw is None:
             raise ConfigError(f"structure.joint_stiffness=stated: robot {robot.name!r} has no "
                               "stated_joint_stiffness in its preset; give [k1, …, kn].")
     k_axis = _per_joint(k_raw, n, "joint_stiffness")
-    k_other = _per_joint(eff.get("joint_stiffness_other"), n, "joint_stiffness_other", 6)
-    rigid_links = eff.get("rigid_links", False)
-    if not isinstance(rigid_links, bool):
-        raise ConfigError(f"structure.rigid_links: expected true or false, got {rigid_links!r}.")
+    k_other = _per_joint(spec.joint_stiffness_other, n, "joint_stiffness_other", 6)
+    rigid_links = spec.rigid_links
     scale = max(1.0, max(np.linalg.norm(p) for line in sk.links for _, p in line))
     # joints that stay one shared node: rigid revolute joints
     shared = [not sk.prismatic[i] and k_axis[i] is None and k_other[i] is None for i in range(n)]
@@ -396,17 +436,17 @@ def generated_structure_from_config(cfg: Mapping, robot: RobotModel,
             if name not in nodes:
                 nodes[name] = {"link": i, "point": p.tolist()}
     members, couplings = [], []
-    P_world = eff.get("reference_point")
+    P_world = spec.reference_point
     if not rigid_links:
         for i, line in enumerate(lines):
-            spec = _link_spec(eff, i, n)
+            mesh = _link_spec(spec, i, n)
             for k in range(len(line) - 1):
                 (a, pa), (b, pb) = line[k], line[k + 1]
                 L = float(np.linalg.norm(pb - pa))
                 d = (pb - pa) / L
                 m = {"name": f"link{i}_{k + 1}", "from": a, "to": b, "link": i,
-                     "section": spec["section"], "material": spec["material"],
-                     "n_elements": _n_elements(spec, L, f"structure.links.link{i}")}
+                     "section": mesh.section, "material": mesh.material,
+                     "n_elements": _n_elements(mesh, L, f"structure.links.link{i}")}
                 if P_world is None:
                     m["ref_point"] = (pa + np.eye(3)[int(np.argmin(np.abs(d)))]).tolist()
                 members.append(m)
@@ -424,25 +464,20 @@ def generated_structure_from_config(cfg: Mapping, robot: RobotModel,
         dirs, ks = _joint_directions(sk.axes[i], bool(sk.prismatic[i]), k_axis[i], k_other[i])
         slave, master = lines[i + 1][0][0], _resolve(sk.proximal[i], aliases)
         couplings.append(CouplingSpec(slave, master, i + 1, dirs, ks, f"joint{i + 1}"))
-    inertials = _inertials(robot, eff)
-    beam_mass = eff.get("beam_mass", "split")
-    if beam_mass not in ("split", "added"):
-        raise ConfigError(f"structure.beam_mass: use split or added, got {beam_mass!r}.")
-    masses = _lumped_masses(robot, eff, lines, aliases, sk, inertials)
-    if rigid_links and not masses and not eff.get("masses"):
+    inertials = _inertials(robot, spec)
+    masses = _lumped_masses(robot, spec, lines, aliases, sk, inertials)
+    if rigid_links and not masses and not spec.masses:
         raise ConfigError(f"structure.rigid_links=true: robot {robot.name!r} has no masses "
                           "(massless rigid links); give its inertials (URDF), "
                           "structure.link_masses, motor_masses or a payload.")
-    extra_nodes = eff.get("nodes") or {}
-    if not isinstance(extra_nodes, Mapping):
-        raise ConfigError("structure.nodes: expected name: {link, point}.")
-    clash = sorted(set(map(str, extra_nodes)) & (set(nodes) | set(aliases)))
+    extra_nodes = spec.nodes
+    clash = sorted(set(extra_nodes) & (set(nodes) | set(aliases)))
     if clash:
         raise ConfigError(f"structure.nodes: {clash} are generated node names; choose others.")
-    nodes.update({str(k): v for k, v in extra_nodes.items()})
+    nodes.update(extra_nodes)
     if rigid_links:                     # extra nodes follow their link's first node rigidly
-        for name, spec in extra_nodes.items():
-            link = spec.get("link") if isinstance(spec, Mapping) else None
+        for name, node in extra_nodes.items():
+            link = node.get("link") if isinstance(node, Mapping) else None
             if not isinstance(link, int) or not 0 <= link <= n:
                 raise ConfigError(f"structure.nodes.{name}.link: an integer 0…{n}, got {link!r}.")
             couplings.append(CouplingSpec(str(name), lines[link][0][0], link, np.zeros((0, 6)),
@@ -451,42 +486,35 @@ def generated_structure_from_config(cfg: Mapping, robot: RobotModel,
     def ref(name: Any) -> Any:
         return _resolve(str(name), aliases)
 
-    for key in ("members", "masses"):
-        if not isinstance(eff.get(key) or [], list):
-            raise ConfigError(f"structure.{key}: expected a list of {key} in the kind: robot "
-                              f"format, got {eff[key]!r}.")
     extra_members = []
-    for k, m in enumerate([] if rigid_links else eff.get("members") or []):
+    for k, m in enumerate(() if rigid_links else spec.members):
         if not isinstance(m, Mapping):
             raise ConfigError(f"structure.members[{k}]: expected a mapping, got {m!r}.")
         extra_members.append({**m, **{e: ref(m[e]) for e in ("from", "to") if e in m}})
     extra_masses = []
-    for k, m in enumerate(eff.get("masses") or []):
+    for k, m in enumerate(spec.masses):
         if not isinstance(m, Mapping):
             raise ConfigError(f"structure.masses[{k}]: expected a mapping, got {m!r}.")
         extra_masses.append({**m, "node": ref(m.get("node"))})
-    supports = eff.get("supports") or {}
-    if not isinstance(supports, Mapping):
-        raise ConfigError("structure.supports: expected node: all | pinned | [dofs].")
-    out = {"name": str(eff.get("name") or f"generated_{robot.name}"), "kind": "robot",
-           "materials": eff.get("materials"), "sections": eff.get("sections"), "nodes": nodes,
+    out = {"name": spec.name or f"generated_{robot.name}", "kind": "robot",
+           "materials": spec.materials, "sections": spec.sections, "nodes": nodes,
            "members": members + extra_members, "masses": masses + extra_masses,
-           "supports": {ref(k): v for k, v in supports.items()},
-           "tip": ref(eff.get("tip") or "tool"), "refine": eff.get("refine", 1)}
+           "supports": {ref(k): v for k, v in spec.supports.items()},
+           "tip": ref(spec.tip or "tool"), "refine": spec.refine}
     if P_world is not None:
         out["reference_point"] = P_world
     if not out["members"] and not any(c.stiffness.size for c in couplings):
         raise ConfigError("structure: rigid_links=true with rigid joints leaves nothing "
                           "flexible; give structure.joint_stiffness=[k1, …, kn] (N·m/rad, N/m).")
     structure = robot_structure_from_config(out, robot, tuple(couplings), max_dofs)
-    if beam_mass == "added" or rigid_links or not inertials:
+    if spec.beam_mass == "added" or rigid_links or not inertials:
         return structure
     # the inertials' links share their mass with their beams (pipeline.fe.link_inertia)
     link_of = {m["name"]: m["link"] for m in members}
     element_links = np.array([link_of.get(structure.member_names[k], -1)
                               for k in structure.element_member], dtype=int)
     beams = beam_inertias(structure, element_links)
-    materials = dict(eff.get("materials") or {})
+    materials = dict(spec.materials)
     shared, scales = [], {}
     for link, mass, com, inertia in inertials:
         if link not in beams or mass <= 0.0:
@@ -507,7 +535,7 @@ def generated_structure_from_config(cfg: Mapping, robot: RobotModel,
             materials[name] = {**base, "rho": float(base["rho"]) * scale}
             m["material"] = name
     out["materials"] = materials
-    out["masses"] = _lumped_masses(robot, eff, lines, aliases, sk, shared) + extra_masses
+    out["masses"] = _lumped_masses(robot, spec, lines, aliases, sk, shared) + extra_masses
     return robot_structure_from_config(out, robot, tuple(couplings))
 
 
@@ -518,7 +546,7 @@ def _nearest(lines: Sequence[Sequence[tuple[str, np.ndarray]]], link: int,
     return name, point - p
 
 
-def _lumped_masses(robot: RobotModel, eff: Mapping, lines, aliases, sk: Skeleton,
+def _lumped_masses(robot: RobotModel, spec: GeneratedSpec, lines, aliases, sk: Skeleton,
                    inertials: Sequence[tuple]) -> list[dict]:
     """Masses of the inertials (from :func:`_inertials`), motors and payload as ``kind: robot``
     mass entries."""
@@ -527,25 +555,20 @@ def _lumped_masses(robot: RobotModel, eff: Mapping, lines, aliases, sk: Skeleton
         node, offset = _nearest(lines, link, com)
         out.append({"node": node, "mass": mass, "offset": offset.tolist(),
                     "inertia": inertia.tolist(), "link": link})
-    motors = eff.get("motor_masses")
+    motors = spec.motor_masses
     if motors is not None:
-        if not isinstance(motors, Sequence) or len(motors) != robot.n:
+        if len(motors) != robot.n:
             raise ConfigError(f"structure.motor_masses: expected {robot.n} masses (kg, null = "
-                              f"none), got {motors!r}.")
+                              f"none), got {list(motors)!r}.")
         for i, m in enumerate(motors):
-            if m is not None and float(m) != 0.0:
-                node = _resolve(sk.proximal[i], aliases)
-                out.append({"node": node, "mass": as_positive(m, f"structure.motor_masses[{i}]")})
-    payload = eff.get("payload")
+            if m:
+                out.append({"node": _resolve(sk.proximal[i], aliases), "mass": m})
+    payload = spec.payload
     if payload is not None:
-        if not isinstance(payload, Mapping):
-            raise ConfigError(f"structure.payload: expected {{mass, offset, inertia}} in the tool "
-                              f"frame (kg, m, kg·m²), got {payload!r}.")
-        check_keys(payload, ("mass", "offset", "inertia"), "structure.payload")
         R, t = robot.tool[:3, :3], robot.tool[:3, 3]
-        offset = node_point(payload.get("offset", [0, 0, 0]), "structure.payload.offset")
-        I = inertia_tensor(payload.get("inertia", [0, 0, 0]), "structure.payload.inertia")
+        offset = node_point(payload.offset, "structure.payload.offset")
+        I = inertia_tensor(payload.inertia, "structure.payload.inertia")
         node, off = _nearest(lines, robot.n, t + R @ offset)
-        out.append({"node": node, "mass": as_positive(payload.get("mass"), "structure.payload.mass"),
-                    "offset": off.tolist(), "inertia": (R @ I @ R.T).tolist(), "link": robot.n})
+        out.append({"node": node, "mass": payload.mass, "offset": off.tolist(),
+                    "inertia": (R @ I @ R.T).tolist(), "link": robot.n})
     return out

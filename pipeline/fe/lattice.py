@@ -44,15 +44,16 @@ Element lengths stay of the order of the section, whatever n_bays.
 from __future__ import annotations
 
 from collections.abc import Mapping
+from dataclasses import asdict, dataclass, field
 from typing import Any
 
 import numpy as np
 
 from ..errors import ConfigError
+from ..schema import at_least, check_keys, parse
 from ..validate import as_positive
-from .schema import check_keys
-from .structure import (Structure, check_mesh_size, frame_structure_from_config, positive_int,
-                        refine_factor)
+from .structure import (UNSUPPORTED_KEYS, Structure, check_mesh_size, frame_structure_from_config,
+                        positive_int, refine_factor)
 
 LATTICE_KEYS = ("name", "kind", "n_bays", "bay_length", "width", "cells", "root", "refine",
                 "materials", "sections", "members", "tip_mass")
@@ -65,7 +66,17 @@ def _positive_int(cfg: Mapping, key: str, default: int | None = None) -> int:
     return positive_int(cfg.get(key, default), f"structure.{key}")
 
 
+@dataclass(frozen=True)
+class Family:
+    """The beams of one member family: section and material names, elements per member."""
+
+    section: str
+    material: str
+    n_elements: int = field(default=1, metadata=at_least(1))
+
+
 def _families(cfg: Mapping) -> dict[str, dict[str, Any]]:
+    """family → {section, material, n_elements} of ``structure.members`` (kind: lattice)."""
     raw = cfg.get("members")
     if not isinstance(raw, Mapping):
         raise ConfigError("structure.members (kind: lattice): give a mapping family: {section, "
@@ -78,16 +89,8 @@ def _families(cfg: Mapping) -> dict[str, dict[str, Any]]:
         raise ConfigError(f"structure.members (kind: lattice): unknown families {unknown}, "
                           f"missing {missing}; the families are {list(FAMILIES)} "
                           "(section_diagonal optional).")
-    out = {}
-    for fam, spec in raw.items():
-        if not isinstance(spec, Mapping) or "section" not in spec or "material" not in spec:
-            raise ConfigError(f"structure.members.{fam}: expected {{section, material[, "
-                              f"n_elements]}}, got {spec!r}.")
-        check_keys(spec, ("section", "material", "n_elements"), f"structure.members.{fam}")
-        out[str(fam)] = {"section": spec["section"], "material": spec["material"],
-                         "n_elements": positive_int(spec.get("n_elements", 1),
-                                                    f"structure.members.{fam}.n_elements")}
-    return out
+    return {str(fam): asdict(parse(Family, spec, f"structure.members.{fam}"))
+            for fam, spec in raw.items()}
 
 
 def lattice_nodes(n_bays: int, cells: int, families: Mapping[str, Mapping[str, Any]],
@@ -168,7 +171,7 @@ def lattice_frame_config(cfg: Mapping, max_dofs: int | None = None) -> dict[str,
 def lattice_structure_from_config(cfg: Mapping, max_dofs: int | None = None) -> Structure:
     """Build the :class:`Structure` of a ``kind: lattice`` config (see the module docstring);
     a boom above ``max_dofs`` DOF is refused before it is expanded."""
-    check_keys(cfg, LATTICE_KEYS, "structure")
+    check_keys(cfg, LATTICE_KEYS, "structure", UNSUPPORTED_KEYS)
     return frame_structure_from_config(lattice_frame_config(cfg, max_dofs), max_dofs)
 
 

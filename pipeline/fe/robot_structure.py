@@ -21,9 +21,9 @@ import numpy as np
 from ..errors import ConfigError, ModelError
 from ..robot import kinematics as kin
 from ..robot.model import RobotModel
+from ..schema import check_keys
 from .coupling import CouplingSpec, resolve_couplings
-from .schema import check_keys
-from .structure import (FRAME_KEYS, Structure, _mapping, check_connected,
+from .structure import (FRAME_KEYS, UNSUPPORTED_KEYS, Structure, _mapping, check_connected,
                         check_lengths, check_references, element_properties, mesh_members,
                         node_point,
                         parse_masses, parse_materials, parse_members, parse_sections,
@@ -91,7 +91,7 @@ def robot_structure_from_config(cfg: Mapping, robot: RobotModel,
     member list may be empty (rigid links: every node follows a master node). A mesh above
     ``max_dofs`` DOF is refused before it is built.
     """
-    check_keys(cfg, FRAME_KEYS, "structure")
+    check_keys(cfg, FRAME_KEYS, "structure", UNSUPPORTED_KEYS)
     named, links, points = _parse_nodes(cfg, robot)
     materials = parse_materials(cfg.get("materials")) if cfg.get("materials") else {}
     sections = parse_sections(cfg.get("sections")) if cfg.get("sections") else {}

@@ -22,7 +22,7 @@ import numpy as np
 
 from ..errors import ConfigError
 from ..validate import as_float_array, as_positive
-from .schema import check_keys
+from ..schema import check_keys
 
 
 @dataclass(frozen=True)

@@ -1,4 +1,5 @@
-"""Checked reading of task config values (shared by the task builders).
+"""Checked reading of task config values (shared by the task builders; their keys are checked
+by :func:`pipeline.schema.check_keys`).
 
 Every function raises :class:`~pipeline.errors.ConfigError` with a one-paragraph message naming
 the ``task.<key>`` at fault and how to fix it. Config units: m and s; orientations are given as
@@ -8,7 +9,7 @@ the ``task.<key>`` at fault and how to fix it. Config units: m and s; orientatio
 from __future__ import annotations
 
 import math
-from collections.abc import Iterable, Mapping
+from collections.abc import Mapping
 from typing import Any
 
 import numpy as np
@@ -34,18 +35,6 @@ def plain(value: Any) -> Any:
         except OmegaConfBaseException:  # an interpolation that cannot resolve, e.g. a robot without workpieces
             return OmegaConf.to_container(value, resolve=False)
     return value
-
-
-def check_keys(cfg: Mapping[str, Any], allowed: Iterable[str]) -> None:
-    """Reject keys a task does not know (typos); keys starting with ``_`` are ignored."""
-    allowed = set(allowed) | {"name"}
-    unknown = sorted(k for k in cfg if not str(k).startswith("_") and k not in allowed)
-    if unknown:
-        raise ConfigError(
-            f"task.{unknown[0]}: unknown key for task {cfg.get('name')!r} (unknown: "
-            f"{', '.join(map(str, unknown))}). Known keys: {', '.join(sorted(allowed))}; "
-            f"check the spelling or remove it."
-        )
 
 
 def required(cfg: Mapping[str, Any], key: str) -> Any:

@@ -20,8 +20,9 @@ from typing import Any
 import numpy as np
 
 from ..errors import ConfigError
+from ..schema import check_keys
 from ..validate import as_float_array
-from .config_values import (check_keys, durations_value, optional_rotation, points_value,
+from .config_values import (durations_value, optional_rotation, points_value,
                             required, rotation_value, timing_value)
 from .path import straight_path
 from .samples import TaskSamples
@@ -45,7 +46,7 @@ def _at_rest(name: str, position: np.ndarray, rotation: np.ndarray | None,
 
 def pose_task(cfg: Mapping[str, Any], workpieces: Mapping[str, Any] | None = None) -> TaskSamples:
     """The single-pose task (``workpieces`` unused)."""
-    check_keys(cfg, POSE_KEYS)
+    check_keys(cfg, (*POSE_KEYS, "name"), "task")
     position = as_float_array(required(cfg, "position"), "task.position", (3,))
     return _at_rest("pose", position[None], optional_rotation(cfg), ("pose",))
 
@@ -62,7 +63,7 @@ def _axis(cfg: Mapping[str, Any], key: str) -> np.ndarray:
 
 def grid_task(cfg: Mapping[str, Any], workpieces: Mapping[str, Any] | None = None) -> TaskSamples:
     """The grid-of-positions task (``workpieces`` unused)."""
-    check_keys(cfg, GRID_KEYS)
+    check_keys(cfg, (*GRID_KEYS, "name"), "task")
     axes = [_axis(cfg, key) for key in ("x", "y", "z")]
     mesh = np.meshgrid(*axes, indexing="ij")
     position = np.stack([m.ravel() for m in mesh], axis=1)
@@ -94,7 +95,7 @@ def _waypoint_rotations(cfg: Mapping[str, Any], n_points: int) -> np.ndarray | N
 def waypoints_task(cfg: Mapping[str, Any],
                    workpieces: Mapping[str, Any] | None = None) -> TaskSamples:
     """The waypoints task (``workpieces`` unused)."""
-    check_keys(cfg, WAYPOINT_KEYS)
+    check_keys(cfg, (*WAYPOINT_KEYS, "name"), "task")
     points = points_value(required(cfg, "points"), "points", min_count=2)
     durations = durations_value(cfg, len(points) - 1)
     law, dt = timing_value(cfg, durations)

@@ -24,8 +24,9 @@ from typing import Any
 import numpy as np
 
 from ..errors import ConfigError
+from ..schema import check_keys
 from ..validate import as_float_array
-from .config_values import (check_keys, optional_rotation, placement_value, positive, required,
+from .config_values import (optional_rotation, placement_value, positive, required,
                             timing_value, unit_vector)
 from .path import straight_path
 from .samples import TaskSamples
@@ -92,7 +93,7 @@ def _sides_value(value: Any) -> list[int]:
 
 def plate_task(cfg: Mapping[str, Any], workpieces: Mapping[str, Any] | None) -> TaskSamples:
     """Samples of the plate task ``cfg`` (keys :data:`KEYS`); see the module docstring."""
-    check_keys(cfg, KEYS)
+    check_keys(cfg, (*KEYS, "name"), "task")
     side_length = positive(cfg.get("side_length", 0.4572), "task.side_length")
     m = cfg.get("intervals_per_side", 10)
     if not isinstance(m, int) or isinstance(m, bool) or m < 1:

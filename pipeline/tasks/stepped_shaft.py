@@ -14,8 +14,9 @@ from typing import Any
 
 import numpy as np
 
+from ..schema import check_keys
 from ..validate import as_float_array
-from .config_values import (check_keys, durations_value, optional_rotation, placement_value,
+from .config_values import (durations_value, optional_rotation, placement_value,
                             positive, timing_value)
 from .path import straight_path
 from .samples import TaskSamples
@@ -53,7 +54,7 @@ def stepped_shaft_task(cfg: Mapping[str, Any],
                        workpieces: Mapping[str, Any] | None) -> TaskSamples:
     """Samples of the stepped-shaft task ``cfg`` (keys :data:`KEYS`; ``durations`` per segment
     overrides ``duration``)."""
-    check_keys(cfg, KEYS)
+    check_keys(cfg, (*KEYS, "name"), "task")
     points = shaft_points(placement_value(cfg, workpieces, "stepped_shaft", {}))
     durations = durations_value(cfg, len(points) - 1)
     law, dt = timing_value(cfg, durations)
