@@ -372,6 +372,24 @@ def _n_elements(mesh: LinkMesh, length: float, key: str) -> int:
     return max(1, int(np.ceil(count - 1e-9)))
 
 
+def _link_members(line: Sequence[tuple[str, np.ndarray]], i: int, mesh: LinkMesh,
+                  own_ref_points: bool) -> list[dict[str, Any]]:
+    """The ``kind: robot`` members of link i's polyline ``line`` (one per straight segment);
+    with ``own_ref_points`` each member's section axes come from a point fixed in its link (its
+    start plus the link axis least aligned with it)."""
+    out = []
+    for k in range(len(line) - 1):
+        (a, pa), (b, pb) = line[k], line[k + 1]
+        L = float(np.linalg.norm(pb - pa))
+        m = {"name": f"link{i}_{k + 1}", "from": a, "to": b, "link": i,
+             "section": mesh.section, "material": mesh.material,
+             "n_elements": _n_elements(mesh, L, f"structure.links.link{i}")}
+        if own_ref_points:
+            m["ref_point"] = (pa + np.eye(3)[int(np.argmin(np.abs((pb - pa) / L)))]).tolist()
+        out.append(m)
+    return out
+
+
 def _inertials(robot: RobotModel, spec: GeneratedSpec
                ) -> list[tuple[int, float, np.ndarray, np.ndarray]]:
     """(link, mass kg, centre (3,) and inertia about it (3, 3), in the link's frame)."""
@@ -435,21 +453,12 @@ def generated_structure_from_config(cfg: Mapping, robot: RobotModel,
         for name, p in line:
             if name not in nodes:
                 nodes[name] = {"link": i, "point": p.tolist()}
-    members, couplings = [], []
+    members: list[dict[str, Any]] = []
+    couplings: list[CouplingSpec] = []
     P_world = spec.reference_point
     if not rigid_links:
-        for i, line in enumerate(lines):
-            mesh = _link_spec(spec, i, n)
-            for k in range(len(line) - 1):
-                (a, pa), (b, pb) = line[k], line[k + 1]
-                L = float(np.linalg.norm(pb - pa))
-                d = (pb - pa) / L
-                m = {"name": f"link{i}_{k + 1}", "from": a, "to": b, "link": i,
-                     "section": mesh.section, "material": mesh.material,
-                     "n_elements": _n_elements(mesh, L, f"structure.links.link{i}")}
-                if P_world is None:
-                    m["ref_point"] = (pa + np.eye(3)[int(np.argmin(np.abs(d)))]).tolist()
-                members.append(m)
+        members = [m for i, line in enumerate(lines)
+                   for m in _link_members(line, i, _link_spec(spec, i, n), P_world is None)]
     else:
         for i, line in enumerate(lines):
             master = line[0][0]
@@ -509,12 +518,22 @@ def generated_structure_from_config(cfg: Mapping, robot: RobotModel,
     structure = robot_structure_from_config(out, robot, tuple(couplings), max_dofs)
     if spec.beam_mass == "added" or rigid_links or not inertials:
         return structure
-    # the inertials' links share their mass with their beams (pipeline.fe.link_inertia)
+    shared, materials = _share_with_beams(structure, spec.materials, members, inertials)
+    out["materials"] = materials
+    out["masses"] = _lumped_masses(robot, spec, lines, aliases, sk, shared) + extra_masses
+    return robot_structure_from_config(out, robot, tuple(couplings))
+
+
+def _share_with_beams(structure: Structure, materials: Mapping[str, Any], members: list[dict],
+                      inertials: Sequence[tuple]) -> tuple[list[tuple], dict[str, Any]]:
+    """The inertials' links share their mass with their beams (:mod:`pipeline.fe.link_inertia`):
+    (the lumped rest of each inertial, the materials with a scaled density per shared link);
+    ``members`` get the scaled materials' names."""
     link_of = {m["name"]: m["link"] for m in members}
     element_links = np.array([link_of.get(structure.member_names[k], -1)
                               for k in structure.element_member], dtype=int)
     beams = beam_inertias(structure, element_links)
-    materials = dict(spec.materials)
+    materials = dict(materials)
     shared, scales = [], {}
     for link, mass, com, inertia in inertials:
         if link not in beams or mass <= 0.0:
@@ -534,9 +553,7 @@ def generated_structure_from_config(cfg: Mapping, robot: RobotModel,
             base = materials[m["material"]]
             materials[name] = {**base, "rho": float(base["rho"]) * scale}
             m["material"] = name
-    out["materials"] = materials
-    out["masses"] = _lumped_masses(robot, spec, lines, aliases, sk, shared) + extra_masses
-    return robot_structure_from_config(out, robot, tuple(couplings))
+    return shared, materials
 
 
 def _nearest(lines: Sequence[Sequence[tuple[str, np.ndarray]]], link: int,
