@@ -6,7 +6,13 @@ Two measurements, both medians:
    alone against the compiled rate solve that contains it (``least_squares_qp``) and the whole
    ``rates=qp`` plugin solve, on the velocity and acceleration problems of
    :mod:`benchmarks.bench_rates`'s arms.
-2. With ``--baseline DIR`` (a checkout of the commit before the certificate, e.g.
+2. In one process: the Python certificate (:func:`pipeline.optim.certificate.certify_lp_status`,
+   what ``lp.linprog`` and ``simplex.linprog`` run on every answer) on the robot-sized rate LPs
+   (:func:`pipeline.rates.least_absolute.least_absolute_arrays` of the same problems, CSR as
+   ``lp.linprog`` passes them) against the ``lp.linprog(method="simplex")`` solve that contains
+   it, and on the SLA iteration LPs of :mod:`benchmarks.bench_simplex` against
+   ``simplex.linprog``.
+3. With ``--baseline DIR`` (a checkout of the commit before the certificate, e.g.
    ``git archive <commit> | tar -x -C DIR``): the plugin solve timed in child processes of this
    tree and of DIR, ``--pairs`` times in alternating order; the ratio of their medians is the end-to-end
    cost (it includes the certified status logic, not only the kernel).
@@ -110,6 +116,57 @@ def in_process(repeats: int, min_time: float) -> tuple[list[list[str]], dict]:
     return rows, fig
 
 
+def python_certificate(repeats: int, min_time: float) -> tuple[list[list[str]], dict]:
+    """The Python certificate vs the LP solve containing it, per rate case and SLA LP (table
+    rows, figures; medians in the same run)."""
+    from benchmarks._util import fmt_time, median_time
+    from benchmarks.bench_rates import CASES, _robot, problems
+    from benchmarks.bench_simplex import sla_like_lp
+    from flexarm.pipeline.optim import simplex
+    from flexarm.pipeline.optim.certificate import certify_lp_status
+    from flexarm.pipeline.optim.lp import linprog
+    from flexarm.pipeline.optim.standard_form import lp_arrays
+    from flexarm.pipeline.rates.arrays import problem_arrays
+    from flexarm.pipeline.rates.least_absolute import least_absolute_arrays
+
+    lps = {}
+    for case, rcfg, dim, q_deg in CASES:
+        _, pv, pa, _ = problems(_robot(rcfg), dim, q_deg)
+        for kind, p in (("vel", pv), ("acc", pa)):
+            c, A_ub, b_ub, A_eq, b_eq, lb, ub = least_absolute_arrays(*problem_arrays(p), 1e-6)
+            kw = dict(c=c, A_ub=A_ub if A_ub.shape[0] else None,
+                      b_ub=b_ub if A_ub.shape[0] else None, A_eq=A_eq, b_eq=b_eq,
+                      bounds=np.column_stack([lb, ub]))
+            lps[f"rate LP {case} {kind}"] = ("lp.linprog", kw)
+    for name, args in (("SLA puma pose", sla_like_lp(6, 6, 0, 1)),
+                       ("SLA cesar7 pose+10 ineq", sla_like_lp(7, 6, 10, 3))):
+        c, A_ub, b_ub, A_eq, b_eq, lb, ub = args
+        lps[name] = ("simplex.linprog", dict(c=c, A_ub=A_ub if len(b_ub) else None,
+                                             b_ub=b_ub if len(b_ub) else None, A_eq=A_eq,
+                                             b_eq=b_eq, bounds=np.column_stack([lb, ub])))
+    rows, fig = [], {}
+    for name, (entry, kw) in lps.items():
+        if entry == "lp.linprog":
+            def solve(kw=kw):
+                return linprog(**kw, method="simplex")
+        else:
+            def solve(kw=kw):
+                return simplex.linprog(kw["c"], kw["A_ub"], kw["b_ub"], kw["A_eq"], kw["b_eq"],
+                                       kw["bounds"][:, 0], kw["bounds"][:, 1])
+        res = solve()
+        arrays = lp_arrays(**kw)
+        t_cert = median_time(lambda: certify_lp_status("optimal", arrays, res.x, res.y_ub,
+                                                       res.y_eq), repeats, min_time=min_time)
+        t_solve = median_time(solve, repeats, min_time=min_time)
+        fig[name] = {"entry": entry, "status": res.status_name, "certificate_s": t_cert,
+                     "solve_s": t_solve, "share": t_cert / t_solve,
+                     "size": [int(arrays.b_ub.size + arrays.b_eq.size), int(arrays.c.size)]}
+        rows.append([name, "×".join(map(str, fig[name]["size"])), res.status_name,
+                     fmt_time(t_cert), f"{entry} {fmt_time(t_solve)}",
+                     f"{100 * t_cert / t_solve:.1f} %"])
+    return rows, fig
+
+
 def child_times(tree: Path, repeats: int, min_time: float) -> dict:
     env = dict(os.environ, PYTHONPATH=str(tree))
     done = subprocess.run([sys.executable, "-c", CHILD, str(tree), str(repeats), str(min_time)],
@@ -134,6 +191,11 @@ def main(argv: list[str] | None = None) -> None:
                 ["case", "rows", "kkt check", "least_squares_qp", "rates=qp solve",
                  "share of compiled", "share of plugin"], rows)
     results = {"in_process": fig}
+    py_rows, py_fig = python_certificate(repeats, min_time)
+    print_table("Python certificate (certify_lp_status) vs the LP solve containing it (medians, "
+                "same run)", ["LP", "rows×cols", "status", "certificate", "solve", "share"],
+                py_rows)
+    results["python_certificate"] = py_fig
     if args.baseline:
         runs = {"new": [], "old": []}
         trees = {"new": ROOT, "old": args.baseline.resolve()}

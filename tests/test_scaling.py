@@ -63,6 +63,19 @@ def test_well_scaled_matrix_is_left_alone():
     assert scale_lp(lp)[0] is lp
 
 
+def test_a_tiny_entry_is_no_reason_to_scale():
+    """A Jacobian-like matrix with one round-off entry (1e-17): rows and columns balanced, so
+    no scaling (geometric means would chase the entry with factors up to 2^25); a badly scaled
+    one gets factors within 2^±20."""
+    rng = np.random.default_rng(5)
+    A = rng.uniform(0.1, 1.0, (6, 12))
+    A[2, 3] = 1e-17
+    assert scale_factors(sp.csr_matrix(A)).identity
+    A[0] *= 1e12
+    sc = scale_factors(sp.csr_matrix(A))
+    assert not sc.identity and np.abs(np.log2(np.r_[sc.row, sc.col])).max() <= 20
+
+
 def highs(lp):
     r = so.linprog(lp.c, lp.A_ub, lp.b_ub, lp.A_eq if lp.b_eq.size else None,
                    lp.b_eq if lp.b_eq.size else None, list(zip(lp.lb, lp.ub)), method="highs")

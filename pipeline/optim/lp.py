@@ -127,7 +127,13 @@ def _simplex(lp: LPArrays, max_iter: int | None = None) -> _Answer:
 
 def _karmarkar(lp: LPArrays, **options) -> _Answer:
     sf = to_standard(lp)
-    r = karmarkar(sf.c, sf.A, sf.b, **options)
+
+    def on_lp(z: np.ndarray, v: np.ndarray) -> Certificate:
+        """The stopping test on ``lp``'s rows: on the standard form, the split parts z⁺, z⁻ of a
+        free variable can grow together and swell the rows' sizes |A||z|."""
+        return certify_lp_status("optimal", lp, sf.recover(z), *sf.duals(v))
+
+    r = karmarkar(sf.c, sf.A, sf.b, **{"certify": on_lp, **options})
     extra = {"karmarkar_gap": r.gap, "stop_reason": r.stop_reason, "polished": r.polished,
              "restarts": r.restarts, "sigma": r.sigma}
     y = getattr(r, "y", None)   # the standard form's row duals (when karmarkar gives them)
