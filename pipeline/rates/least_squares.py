@@ -59,7 +59,8 @@ def least_squares_qp(J, b, lower, upper, A_ub, b_ub, x_ref, eps_rel, max_outer, 
     H, f, eps = normal_equations(J, b, eps_rel)
     A_eq = np.zeros((0, n))
     status, x, _, it, primal, dual, gap, polished = qp_solve_certified(
-        H, f, A_ub, b_ub, A_eq, np.zeros(0), lower, upper, eps, max_outer, 0, tol, x_ref)
+        H, f, A_ub, b_ub, A_eq, np.zeros(0), lower, upper, eps, max_outer, np.int64(0), tol,
+        x_ref)   # max_iter an int64 value: a literal 0 would compile a second copy
     for i in range(n):   # the active set meets bounds to ``tol``; return them exactly
         x[i] = min(max(x[i], lower[i]), upper[i])
     return (status, x, it, residual_and_violation(J, b, lower, upper, A_ub, b_ub, x),
