@@ -1,14 +1,18 @@
-"""Karmarkar benchmark: the iteration table of issue 18 on every NETLIB LP of tests/data/netlib.
+"""Karmarkar benchmark: the iteration table of issue 18 on every NETLIB LP of tests/data/netlib of
+up to 500 rows.
 
 Run: ``.venv/bin/python -m benchmarks.bench_karmarkar [--quick]``.
 
-Per problem: rows and columns (as read, and of the standard form Karmarkar's method sees),
-long-step iterations, status and whether the vertex polish finished it, relative error to the
-published optimum, the certificate's measured residuals, and the median wall time of
-``linprog(method="karmarkar")`` beside ``linprog(method="highs", solver="ipm")`` on the same
-arguments (both with their conversions), measured in the same run; goals: ≤ 80 iterations,
-Karmarkar / HiGHS IPM ≤ 10× up to 500 rows. Figures go to runs/bench/karmarkar.json. BLAS runs
-single-threaded (the machine is shared).
+Per problem: rows (as read), long-step iterations, status of ``linprog(method="karmarkar")``
+(presolve, standard form, certificate on the LP as read) and whether the vertex polish finished
+it, relative error to the target optimum (benchmarks/_netlib.py TARGET), the certificate's worst
+measure relative to its tolerance, and the median wall time of ``linprog(method="karmarkar")``
+(block QR projections, the default) and with ``factorization="cholesky"`` (normal equations,
+its status and iterations too) beside ``linprog(method="highs", solver="ipm")`` on the same
+arguments (all with their conversions and certificates), measured in the same run, in the same
+process; goals: ≤ 80 iterations, Karmarkar / HiGHS IPM ≤ 10× up
+to 500 rows. The last line gives the median and the worst ratio. Figures go to
+runs/bench/karmarkar.json. BLAS runs single-threaded (the machine is shared).
 """
 
 from __future__ import annotations
@@ -22,11 +26,10 @@ import time  # noqa: E402
 import numpy as np  # noqa: E402
 
 from benchmarks._cli import bench_settings  # noqa: E402
-from benchmarks._netlib import DATA, PUBLISHED  # noqa: E402
+from benchmarks._netlib import DATA, ROWS, TARGET  # noqa: E402
 from benchmarks._util import fmt_time, print_table, write_results  # noqa: E402
 from flexarm.pipeline.optim import linprog, read_lp  # noqa: E402
-from flexarm.pipeline.optim.karmarkar import STATUS_NAMES, karmarkar  # noqa: E402
-from flexarm.pipeline.optim.standard_form import lp_arrays, to_standard  # noqa: E402
+from flexarm.pipeline.optim.karmarkar import TOL  # noqa: E402
 
 QUICK = ["afiro", "sc50b", "kb2", "adlittle"]
 
@@ -43,42 +46,61 @@ def _median_s(fn, repeats: int) -> float:
 def problem(name: str, repeats: int) -> dict:
     """One row of the table (see the module docstring)."""
     kw, offset = read_lp(DATA / f"{name}.mps")
-    lp = lp_arrays(**kw)
-    sf = to_standard(lp)
-    r = karmarkar(sf.c, sf.A, sf.b)                  # the algorithm itself, for its counts
-    fun = float(lp.c @ sf.recover(r.x)) + offset
-    cert = r.certificate
+    r = linprog(**kw, method="karmarkar")
+    worst = max(r.primal_residual / TOL["primal"], r.dual_residual / TOL["dual"],
+                r.gap / TOL["gap"])
     own = _median_s(lambda: linprog(**kw, method="karmarkar"), repeats)
+    chol = linprog(**kw, method="karmarkar", factorization="cholesky")
+    own_chol = _median_s(lambda: linprog(**kw, method="karmarkar", factorization="cholesky"),
+                         repeats)
     ipm = _median_s(lambda: linprog(**kw, method="highs", solver="ipm"), repeats)
-    return {"rows": lp.A_ub.shape[0] + lp.A_eq.shape[0], "cols": lp.c.size,
-            "std_rows": sf.A.shape[0], "std_cols": sf.A.shape[1], "iterations": r.iterations,
-            "status": STATUS_NAMES[r.status], "polished": r.polished,
-            "relerr": abs(fun - PUBLISHED[name]) / abs(PUBLISHED[name]),
-            "primal_residual": cert.primal_residual if cert else float("nan"),
-            "dual_residual": cert.dual_residual if cert else float("nan"),
-            "gap": cert.gap if cert else float("nan"),
-            "karmarkar_s": own, "highs_ipm_s": ipm, "ratio": own / ipm}
+    return {"rows": ROWS[name], "cols": int(np.size(kw["c"])), "iterations": r.iterations,
+            "status": r.status_name, "polished": bool(r.extra.get("polished")),
+            "relerr": abs(r.fun + offset - TARGET[name]) / abs(TARGET[name]),
+            "primal_residual": r.primal_residual, "dual_residual": r.dual_residual,
+            "gap": r.gap, "worst_over_tol": worst,
+            "karmarkar_s": own, "highs_ipm_s": ipm, "ratio": own / ipm,
+            "cholesky_status": chol.status_name, "cholesky_iterations": chol.iterations,
+            "cholesky_s": own_chol, "cholesky_ratio": own_chol / ipm}
 
 
 def main(argv: list[str] | None = None) -> None:
     quick, repeats, _ = bench_settings(__doc__, argv)
-    names = QUICK if quick else sorted(PUBLISHED)
+    names = QUICK if quick else sorted((n for n in ROWS if ROWS[n] <= 500), key=ROWS.get)
     results, rows = {}, []
     for name in names:
-        res = problem(name, min(repeats, 5))
+        res = problem(name, min(repeats, 3))
         results[name] = res
-        rows.append([name, res["rows"], res["std_rows"], res["iterations"], res["status"]
+        rows.append([name, res["rows"], res["iterations"], res["status"]
                      + (" (polished)" if res["polished"] else ""), f"{res['relerr']:.0e}",
-                     f"{max(res['primal_residual'], res['dual_residual'], res['gap']):.0e}",
-                     fmt_time(res["karmarkar_s"]), fmt_time(res["highs_ipm_s"]),
-                     f"{res['ratio']:.1f}×"])
-    rows.sort(key=lambda r: r[1])
+                     f"{res['worst_over_tol']:.0e}", fmt_time(res["karmarkar_s"]),
+                     fmt_time(res["highs_ipm_s"]), f"{res['ratio']:.1f}×",
+                     f"{res['cholesky_status']} {res['cholesky_iterations']}",
+                     fmt_time(res["cholesky_s"]), f"{res['cholesky_ratio']:.1f}×"])
     print_table("NETLIB: Karmarkar (long steps α=0.99) vs HiGHS IPM, median wall time of "
                 "linprog (goals: ≤ 80 iterations, ≤ 10× up to 500 rows)",
-                ["problem", "rows", "std rows", "iterations", "status", "rel.err",
-                 "worst cert.", "Karmarkar", "HiGHS IPM", "ratio"], rows)
+                ["problem", "rows", "iterations", "status", "rel.err", "cert/tol",
+                 "Karmarkar", "HiGHS IPM", "ratio", "cholesky: status it", "time", "ratio"],
+                rows)
+    ratios = np.array([r["ratio"] for r in results.values()])
+    chol = np.array([r["cholesky_ratio"] for r in results.values()])
+    its = [r["iterations"] for r in results.values()]
+    optimal = sum(r["status"] == "optimal" for r in results.values())
+    worst = max(results, key=lambda k: results[k]["ratio"])
+    summary = {"problems": len(results), "optimal": optimal, "max_iterations": max(its),
+               "median_ratio": float(np.median(ratios)), "worst_ratio": float(ratios.max()),
+               "worst_problem": worst, "within_10x": int(np.sum(ratios <= 10.0)),
+               "cholesky_optimal": sum(r["cholesky_status"] == "optimal"
+                                       for r in results.values()),
+               "cholesky_median_ratio": float(np.median(chol)),
+               "cholesky_worst_ratio": float(chol.max())}
+    print(f"\n{optimal}/{len(results)} certified optimal, ≤ {max(its)} iterations; ratio to "
+          f"HiGHS IPM: median {summary['median_ratio']:.1f}×, worst {summary['worst_ratio']:.1f}× "
+          f"({worst}), {summary['within_10x']} within 10×; factorization='cholesky': "
+          f"{summary['cholesky_optimal']} optimal, ratio median "
+          f"{summary['cholesky_median_ratio']:.1f}×, worst {summary['cholesky_worst_ratio']:.1f}×")
     path = write_results("karmarkar", {"openblas_threads": os.environ.get("OPENBLAS_NUM_THREADS"),
-                                       "problems": results})
+                                       "summary": summary, "problems": results})
     print(f"\nwrote {path}")
 
 

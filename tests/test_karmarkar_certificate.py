@@ -9,8 +9,11 @@ import pytest
 import scipy.optimize as so
 import scipy.sparse as sp
 
-from flexarm.pipeline.optim.certificate import Certificate, check_infeasible, check_optimal
-from flexarm.pipeline.optim.karmarkar import INFEASIBLE, OPTIMAL, karmarkar, negated_pairs
+from flexarm.pipeline.optim import linprog
+from flexarm.pipeline.optim.certificate import (Certificate, check_infeasible, check_optimal,
+                                                check_unbounded)
+from flexarm.pipeline.optim.karmarkar import (INFEASIBLE, NUMERICAL, OPTIMAL, UNBOUNDED,
+                                              karmarkar, negated_pairs)
 from flexarm.pipeline.optim.purify import complementary_duals, project_primal
 from flexarm.pipeline.optim.standard_form import lp_arrays, to_standard
 
@@ -133,3 +136,73 @@ def test_negated_pairs_are_the_free_variables_parts():
     free = np.flatnonzero(sf.neg >= 0)
     assert sorted(zip(j.tolist(), l.tolist())) == sorted(zip(sf.col[free].tolist(),
                                                              sf.neg[free].tolist()))
+
+
+def _highs_status(c, A_ub=None, b_ub=None, A_eq=None, b_eq=None, bounds=(0, None)) -> int:
+    return so.linprog(c, A_ub, b_ub, A_eq, b_eq, bounds, method="highs").status
+
+
+# (name, c, A_ub, b_ub, A_eq, b_eq, bounds): LPs without a feasible point
+INFEASIBLE_LPS = [
+    ("contradicting rows", [1.0, 1.0, 0.0], None, None, [[1.0, 1.0, 0.0], [1.0, 1.0, 0.0]],
+     [1.0, 2.0], (0, None)),
+    ("negative sum", [1.0, 2.0], None, None, [[1.0, 1.0]], [-1.0], (0, None)),
+    ("cycle of equalities", [1.0, 2.0, 3.0], None, None,
+     [[1.0, 1.0, 1.0], [1.0, -1.0, 0.0], [0.0, 1.0, -1.0], [1.0, 0.0, -1.0]],
+     [1.0, 0.0, 0.0, 0.5], (0, None)),
+    ("box against a row", [1.0, -1.0], [[-1.0, -1.0]], [-3.0], None, None, [(0, 1), (0, 1)]),
+    ("free variables", [0.0, 1.0], [[1.0, 1.0], [-1.0, -1.0]], [1.0, -2.0], None, None,
+     [(None, None), (None, None)]),
+]
+
+
+@pytest.mark.parametrize("case", INFEASIBLE_LPS, ids=[c[0] for c in INFEASIBLE_LPS])
+def test_infeasible_only_with_a_checked_farkas_ray(case):
+    """HiGHS says infeasible; Karmarkar (without presolve, so the method itself decides) says
+    so too, and its ray passes check_infeasible on the LP as posed."""
+    _, c, A_ub, b_ub, A_eq, b_eq, bounds = case
+    assert _highs_status(c, A_ub, b_ub, A_eq, b_eq, bounds) == 2
+    r = linprog(c, A_ub, b_ub, A_eq, b_eq, bounds, method="karmarkar", presolve=False)
+    assert r.status == INFEASIBLE and r.crossover == "", (r.message, r.stop_reason)
+    lp = lp_arrays(c, A_ub, b_ub, A_eq, b_eq, bounds)
+    ray = check_infeasible(lp.A_ub, lp.b_ub, lp.A_eq, lp.b_eq, lp.lb, lp.ub, r.y_ub, r.y_eq)
+    assert ray.passed, ray.detail
+
+
+def test_unbounded_only_with_a_checked_ray():
+    """min −x₁ with x₁ = x₂ ≥ 0 and x₃ = 1: HiGHS says unbounded; Karmarkar returns a feasible
+    point and a ray that check_unbounded accepts."""
+    c, A, b = np.array([-1.0, 0.0, 0.0]), np.array([[1.0, -1.0, 0.0], [0.0, 0.0, 1.0]]), \
+        np.array([0.0, 1.0])
+    assert _highs_status(c, A_eq=A, b_eq=b) == 3
+    r = karmarkar(c, A, b)
+    assert r.status == UNBOUNDED, r.stop_reason
+    n = c.size
+    cert = check_unbounded(c, None, r.x, r.ray, None, None, A, b, np.zeros(n),
+                           np.full(n, np.inf))
+    assert cert.passed, cert.detail
+
+
+def test_no_ray_sought_is_numerical():
+    """Without the auxiliary LPs an infeasibility claim has no proof: NUMERICAL, not INFEASIBLE."""
+    r = karmarkar(np.ones(2), np.array([[1.0, 1.0]]), np.array([-1.0]), rays=False)
+    assert r.status == NUMERICAL and "no ray" in r.stop_reason
+
+
+def test_netlib_cut_below_its_optimum_is_infeasible():
+    """afiro with the row cᵀx ≤ optimum − 1 (no point is that cheap): HiGHS and Karmarkar agree
+    it is infeasible, Karmarkar's own ray (no simplex crossover) checked on the rows as posed."""
+    from benchmarks._netlib import DATA, PUBLISHED
+    from flexarm.pipeline.optim import read_lp
+
+    kw, offset = read_lp(DATA / "afiro.mps")
+    lp = lp_arrays(**kw)
+    cut = PUBLISHED["afiro"] - offset - 1.0
+    A_ub = sp.vstack([lp.A_ub, sp.csr_matrix(lp.c)]).tocsr()
+    b_ub = np.append(lp.b_ub, cut)
+    bounds = np.column_stack([lp.lb, lp.ub])
+    assert _highs_status(lp.c, A_ub, b_ub, lp.A_eq, lp.b_eq, bounds) == 2
+    r = linprog(lp.c, A_ub, b_ub, lp.A_eq, lp.b_eq, bounds, method="karmarkar")
+    assert r.status == INFEASIBLE and r.crossover == "", (r.message, r.stop_reason)
+    ray = check_infeasible(A_ub, b_ub, lp.A_eq, lp.b_eq, lp.lb, lp.ub, r.y_ub, r.y_eq)
+    assert ray.passed, ray.detail

@@ -14,8 +14,15 @@ by max|c|.
 
 Each iteration (D = diag(w), centre e/N after the projective transformation y ↦ D⁻¹y/eᵀD⁻¹y):
 the projection of D(c̃ − z e) onto the null space of [ÃD; eᵀ] is the residual of the least-
-squares problem min ‖DÃᵀu − D(c̃ − z e)‖ (Eqs. 3.60–3.63), solved by Householder QR block by
-block (:mod:`.bordered_ls`; never the normal equations), minus its mean. The step goes from the
+squares problem min ‖DÃᵀu − D(c̃ − z e)‖ (Eqs. 3.60–3.63), minus its mean. It is solved by
+Householder QR block by block (:mod:`.bordered_ls`, the default ``factorization="qr"``), or by a Cholesky factorisation of the normal equations
+Ã D² Ãᵀ u = Ã D² (c̃ − z e) (``"cholesky"``, :mod:`.normal_equations`: box rows eliminated,
+dense columns by Woodbury, regularised pivots, iterative refinement), with QR for an iterate
+where the refined projection misses the null space by more than ``_ACCURACY`` (relative), for
+the last iterates (gap below ``_QR_GAP``) and for the multipliers the certificate is tried with:
+the normal equations determine u only up to the condition of Ã D² Ãᵀ, which the dual
+certificate sees. (Measured on NETLIB: the Cholesky path is faster on problems with many
+bounds, but certifies fewer of them; see benchmarks/bench_karmarkar.py.) The step goes from the
 centre along the negative projection p:
 
 - ``step="classical"``: α·r·p/‖p‖ with r = 1/√(N(N−1)) (α = ¼ Karmarkar's, 0.15 the study's
@@ -50,7 +57,10 @@ returned as ``numerical_error`` with its measured residuals (``certificate``).
 
 Infeasible: the bound rises above every point without the artificial, also after σ and M grow
 ×100 (``restarts``); unbounded: the σ row keeps binding while the objective keeps falling as σ
-grows. Neither comes with a ray from this module (:func:`.lp.linprog` checks its statuses).
+grows. Either claim is returned only with a ray that passes its check
+(:mod:`.karmarkar_rays`: the certified duals of a phase-1 LP give the Farkas ray, the certified
+optimum of min cᵀd over A d = 0, Σd ≤ 1, d ≥ 0 the primal ray); without one the status is
+NUMERICAL.
 """
 
 from __future__ import annotations
@@ -64,12 +74,18 @@ from scipy.sparse.linalg import lsqr
 
 from ..errors import ConfigError
 from .bordered_ls import BorderedLS, block_groups
+from .normal_equations import NormalProjector, NormalStructure
 from .certificate import TOL, Certificate, check_optimal
-from .purify import complementary_duals, project_primal, support_duals, zero_set
+from .purify import (complementary_duals, nearest_support_duals, project_primal, support_duals,
+                     zero_set)
 
 OPTIMAL, ITERATION_LIMIT, INFEASIBLE, UNBOUNDED, NUMERICAL = 0, 1, 2, 3, 4
 STATUS_NAMES = ("optimal", "iteration_limit", "infeasible", "unbounded", "numerical_error")
 STEPS = ("long", "classical")
+FACTORIZATIONS = ("cholesky", "qr")
+_ACCURACY = 1e-10   # relative accuracy of a normal-equations projection before QR takes over
+_BVLS_SIZE = 100_000  # m·n up to which purification tries the complementary (BVLS) duals
+_QR_GAP = 1e-3      # normal equations: the last iterations (relative gap below this) by QR
 _STALL = 3          # steps after the gap test passed while the certificate still fails
 
 #: certify(x (n,), y (m,)) → Certificate of a standard-form point and its row duals
@@ -95,6 +111,8 @@ class KarmarkarResult:
         stop_reason: why it stopped, in words; polished: x is the polished vertex (and its
             certificate passed).
         restarts: how often σ or M were enlarged; sigma: the last σ.
+        ray: (n,) the checked primal ray when UNBOUNDED (else None); when INFEASIBLE, y is the
+            checked Farkas ray (Aᵀy ≤ 0, bᵀy > 0) and ``certificate`` its check.
     """
 
     x: np.ndarray
@@ -108,6 +126,7 @@ class KarmarkarResult:
     polished: bool
     restarts: int
     sigma: float
+    ray: np.ndarray | None = None
 
     @property
     def primal_residual(self) -> float:
@@ -154,9 +173,10 @@ class _Canonical:
     """Karmarkar's canonical form of a scaled standard-form LP for one σ and M."""
 
     def __init__(self, A: sp.csr_matrix, b: np.ndarray, c: np.ndarray, sigma: float,
-                 big_m: float, groups) -> None:
+                 big_m: float, structure: NormalStructure | list) -> None:
         m, n = A.shape
-        self.A, self.n, self.m, self.sigma, self.groups = A, n, m, sigma, groups
+        self.A, self.n, self.m, self.sigma, self.structure = A, n, m, sigma, structure
+        self.groups: list | None = None
         self.AT = A.T.tocsr()
         self.scale = max(1.0, float(abs(A).max()) if A.nnz else 1.0, float(np.abs(b).max(initial=0)))
         self.beta = b * n / sigma
@@ -203,8 +223,20 @@ class _Canonical:
             self.beta = self.beta + r1 / yd
             self.eta += r2 / yd
 
-    def projector(self, w: np.ndarray) -> BorderedLS:
-        """The least-squares factorisation of DÃᵀ at w."""
+    def projector(self, w: np.ndarray) -> NormalProjector | BorderedLS:
+        """The least-squares factorisation of DÃᵀ at w (normal equations, or the block QR when
+        the structure is :func:`.bordered_ls.block_groups`' list)."""
+        if isinstance(self.structure, NormalStructure):
+            return NormalProjector(self.structure, self.beta, self.rho, self.eta,
+                                   self.rho_sigma, w)
+        return self.qr_projector(w)
+
+    def qr_projector(self, w: np.ndarray) -> BorderedLS:
+        """The block Householder QR of DÃᵀ at w (:mod:`.bordered_ls`): the fallback when the
+        normal equations lose accuracy (its blocks computed on first use)."""
+        if self.groups is None:
+            self.groups = (self.structure if isinstance(self.structure, list)
+                           else block_groups(self.A))
         n = self.n
         M_db = np.vstack([np.zeros(self.m), -w[n + 1] * self.beta, -w[n + 2] * self.rho])
         m_dc = np.array([w[n], -self.eta * w[n + 1], -self.rho_sigma * w[n + 2]])
@@ -260,11 +292,14 @@ class _Checked:
 
     @property
     def badness(self) -> float:
-        """The largest measure relative to its tolerance (≤ 1 when passed)."""
-        c = self.certificate
-        worst = max(c.primal_residual / TOL["primal"], c.dual_residual / TOL["dual"],
-                    c.gap / TOL["gap"])
-        return worst if np.isfinite(worst) else np.inf
+        return badness(self.certificate)
+
+
+def badness(c: Certificate) -> float:
+    """The largest measure of a certificate relative to its tolerance (≤ 1 when passed)."""
+    worst = max(c.primal_residual / TOL["primal"], c.dual_residual / TOL["dual"],
+                c.gap / TOL["gap"])
+    return worst if np.isfinite(worst) else np.inf
 
 
 def negated_pairs(A: sp.csr_matrix, c: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -302,12 +337,14 @@ def _cancel_pairs(xs: np.ndarray, pairs: tuple[np.ndarray, np.ndarray]) -> np.nd
 
 def _check_point(certify: Certify, scaling: _Scaling, As: sp.csr_matrix, bs: np.ndarray,
                  cn: np.ndarray, xs: np.ndarray, u: np.ndarray,
-                 pairs: tuple[np.ndarray, np.ndarray]) -> _Checked:
-    """Certify the iterate (scaled xs (n,), multipliers u (m,); the free variables' two parts
-    ``pairs`` reduced to their difference) as it is and, when that fails,
-    purified (:mod:`.purify`): x projected back onto A x = b on the guessed optimal face (or
-    as it is), with the multipliers u, the support's least-squares duals or those of the
-    complementary active set; the first candidate that passes, else the least bad."""
+                 pairs: tuple[np.ndarray, np.ndarray], u_alt: np.ndarray | None = None
+                 ) -> _Checked:
+    """Certify the iterate (scaled xs (n,), multipliers u (m,) or the alternative u_alt; the
+    free variables' two parts ``pairs`` reduced to their difference) as it is and, when that
+    fails, purified (:mod:`.purify`): x projected back onto A x = b on the guessed optimal face
+    (or as it is), with the better multipliers, the support's duals nearest them, the support's
+    least-squares duals or those of the complementary active set; the first candidate that
+    passes, else the least bad."""
     def checked(x: np.ndarray, v: np.ndarray) -> _Checked:
         return _Checked(scaling.x(x), scaling.y(v), certify(scaling.x(x), scaling.y(v)))
 
@@ -315,12 +352,22 @@ def _check_point(certify: Certify, scaling: _Scaling, As: sp.csr_matrix, bs: np.
     best = checked(xs, u)
     if best.certificate.passed:
         return best
+    if u_alt is not None:
+        alt = checked(xs, u_alt)
+        if alt.badness < best.badness:
+            best, u = alt, u_alt
+    if best.certificate.passed:
+        return best
     zero = zero_set(xs, cn - As.T @ u)
     face = np.where(zero, 0.0, xs)
-    # cheapest first; None: computed when first needed
+    # cheapest first; None: computed when first needed (the bounded least squares of the
+    # complementary duals is a dense BVLS: only on problems up to _BVLS_SIZE = m·n)
     duals: list = [u, None, None]
-    makers = [None, lambda: support_duals(As, cn, face),
-              lambda: complementary_duals(As, bs, cn, face)]
+    makers: list = [None, lambda: nearest_support_duals(As, cn, face, u),
+                    lambda: support_duals(As, cn, face)]
+    if As.shape[0] * As.shape[1] <= _BVLS_SIZE:
+        duals.append(None)
+        makers.append(lambda: complementary_duals(As, bs, cn, face))
     for start in (face, xs):      # on the guessed optimal face, or as is
         xp = project_primal(As, bs, start)
         for k in range(len(duals)):
@@ -364,8 +411,11 @@ def _iterate(can: _Canonical, alpha: float, step: str, tol: float, max_iter: int
         return _Outcome(w, u_z, it, gap, reason, converged, best)
 
     for it in range(1, max_iter + 1):
-        ls = can.projector(w)
+        ls = can.qr_projector(w) if gap <= _QR_GAP else can.projector(w)
         u, r = ls.solve(np.column_stack([w * can.cost, w]))
+        if getattr(ls, "accuracy", 0.0) > _ACCURACY:     # normal equations not accurate here
+            ls = can.qr_projector(w)
+            u, r = ls.solve(np.column_stack([w * can.cost, w]))
         rc, re = r[:, 0], r[:, 1]
         # dual slacks computed from the multipliers themselves (any u gives a valid bound)
         a = can.cost - can.times_transpose(u[:, 0])
@@ -380,7 +430,13 @@ def _iterate(can: _Canonical, alpha: float, step: str, tol: float, max_iter: int
         stalled = step == "long" and abs(obj - obj_prev) <= tol * abs(obj)
         obj_prev = obj
         if (gap <= tol or stalled) and w[-1] <= tol * 1e-2 / (can.n + 1):
-            cand = check(w, u_z)
+            # the multipliers again by QR (the normal equations' u is exact only up to the
+            # condition of Ã D² Ãᵀ in the directions the projection does not see), at the bound
+            # z and at the objective (when z lags, those at the objective are nearer the duals)
+            uq = can.qr_projector(w).solve(np.column_stack([w * can.cost, w]))[0] \
+                if isinstance(ls, NormalProjector) else u
+            u_z = uq[:m, 0] - z * uq[:m, 1] if np.isfinite(z) else uq[:m, 0]
+            cand = check(w, u_z, uq[:m, 0] - obj * uq[:m, 1])
             if best is None or cand.badness < best.badness:
                 best = cand
             if cand.certificate.passed:
@@ -485,7 +541,8 @@ def standard_certify(c: np.ndarray, A, b: np.ndarray) -> Certify:
 def karmarkar(c, A, b, alpha: float = 0.99, step: str = "long", sigma: float | None = None,
               big_m: float | None = None, tol: float = 1e-9, max_iter: int = 500,
               scale: bool = True, polish: bool = True, restarts: int = 4,
-              certify: Certify | None = None) -> KarmarkarResult:
+              certify: Certify | None = None,
+              factorization: str = "qr", rays: bool = True) -> KarmarkarResult:
     """Solve min cᵀx s.t. A x = b, x ≥ 0 by Karmarkar's projective method.
 
     Args:
@@ -502,6 +559,13 @@ def karmarkar(c, A, b, alpha: float = 0.99, step: str = "long", sigma: float | N
         certify: ``certify(x (n,), y (m,)) → Certificate`` deciding OPTIMAL (default
             :func:`standard_certify`; :func:`.lp.linprog` passes the check on the user's
             problem).
+        factorization: ``"qr"`` (block Householder QR, :mod:`.bordered_ls`; the default: the
+            one certified on the whole corpus) or ``"cholesky"`` (normal equations,
+            :mod:`.normal_equations`, faster on large problems, with QR for the iterates where
+            it loses accuracy and for the last ones, relative gap below ``_QR_GAP``).
+        rays: prove INFEASIBLE / UNBOUNDED by a checked ray from an auxiliary LP
+            (:mod:`.karmarkar_rays`); without one (or with ``rays=False``) the status is
+            NUMERICAL.
     """
     _check(alpha, step)
     A = sp.csr_matrix(A, dtype=float)
@@ -535,14 +599,17 @@ def karmarkar(c, A, b, alpha: float = 0.99, step: str = "long", sigma: float | N
             raise ConfigError(f"karmarkar sigma must be > 0 (a plausible bound on Σx), got "
                               f"{sigma}.")
     weight = 1e4 * n if big_m is None else float(big_m)
-    groups = block_groups(As)
+    if factorization not in FACTORIZATIONS:
+        raise ConfigError(f"karmarkar factorization must be one of {list(FACTORIZATIONS)}, got "
+                          f"{factorization!r}.")
+    structure = NormalStructure(As) if factorization == "cholesky" else block_groups(As)
     pairs = negated_pairs(As, cn)       # equal scales: |entries| of both columns agree
     total_it, attempt, prev_fun = 0, 0, None
     while True:
-        can = _Canonical(As, bs, cn, sigma, weight, groups)
+        can = _Canonical(As, bs, cn, sigma, weight, structure)
 
-        def check(w: np.ndarray, u: np.ndarray, can=can) -> _Checked:
-            return _check_point(certify, scaling, As, bs, cn, can.x_of(w), u, pairs)
+        def check(w: np.ndarray, u: np.ndarray, u_alt: np.ndarray, can=can) -> _Checked:
+            return _check_point(certify, scaling, As, bs, cn, can.x_of(w), u, pairs, u_alt)
 
         res = _iterate(can, alpha, step, tol, max_iter, sigma / n, check)
         total_it += res.iterations
@@ -585,13 +652,53 @@ def karmarkar(c, A, b, alpha: float = 0.99, step: str = "long", sigma: float | N
         vertex = _polish(As, A, b, c, xs)
         if vertex is not None:
             v_cert = certify(*vertex)
-            no_worse = c @ vertex[0] <= c @ x + max(tol, 1e-9) * (1.0 + abs(c @ x))
+            # a vertex is kept when no worse in cost or more accurate (the interior point may be
+            # below the optimum by its infeasibility)
+            no_worse = c @ vertex[0] <= c @ x + max(tol, 1e-9) * (1.0 + abs(c @ x)) \
+                or cert is None or badness(v_cert) < badness(cert)
             if v_cert.passed and (no_worse or status != OPTIMAL):
                 (x, y), cert, polished, status = vertex, v_cert, True, OPTIMAL
                 reason += ", polished to a certified vertex"
+    ray = None
+    options = dict(alpha=alpha, step=step, tol=tol, max_iter=max_iter, scale=scale,
+                   factorization=factorization)
+    if status in (INFEASIBLE, UNBOUNDED):
+        status, reason, x, y, cert, ray = _prove(status, reason, c, A, b, x, y, cert, rays,
+                                                 options)
+    elif status != OPTIMAL and rays:
+        # stopped without a certified point: infeasible if phase 1 proves it
+        proved = _prove(INFEASIBLE, reason, c, A, b, x, y, cert, rays, options)
+        if proved[0] == INFEASIBLE:
+            status, reason, x, y, cert, ray = proved
     if status == NUMERICAL and cert is not None and not cert.passed \
             and "certificate fails" not in reason:
         reason += f" (not certified: {cert.detail})"
     return KarmarkarResult(x=x, y=y, fun=float(c @ x), status=status, iterations=total_it,
                            gap=float(res.gap), certificate=cert, stop_reason=reason,
-                           polished=polished, restarts=attempt, sigma=sigma)
+                           polished=polished, restarts=attempt, sigma=sigma, ray=ray)
+
+
+def _prove(status: int, reason: str, c: np.ndarray, A: sp.csr_matrix, b: np.ndarray,
+           x: np.ndarray, y: np.ndarray, cert: Certificate | None, rays: bool, options: dict):
+    """(status, reason, x, y, certificate, primal ray) of an INFEASIBLE or UNBOUNDED claim:
+    kept only with a ray that passes its check (:mod:`.karmarkar_rays`), else NUMERICAL."""
+    from .karmarkar_rays import farkas_ray, primal_ray
+    from .purify import project_primal
+
+    if not rays:
+        return NUMERICAL, reason + " (no ray sought)", x, y, cert, None
+
+    def solve(c1, A1, b1):
+        return karmarkar(c1, A1, b1, rays=False, **options)
+
+    if status == INFEASIBLE:
+        ray_y, check = farkas_ray(A, b, solve)
+        if check is not None and check.passed:
+            return INFEASIBLE, reason + ", Farkas ray checked", x, ray_y, check, None
+    else:
+        x_feas = project_primal(A, b, np.maximum(x, 0.0))
+        d, check = primal_ray(c, A, b, x_feas, solve)
+        if check is not None and check.passed:
+            return UNBOUNDED, reason + ", ray checked", x_feas, y, check, d
+    why = "no certified ray" if check is None else f"ray fails ({check.detail})"
+    return NUMERICAL, f"{reason}, but {why}", x, y, cert, None

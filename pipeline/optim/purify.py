@@ -9,10 +9,10 @@ least-squares weights vanish). Two corrections make such a point checkable:
   (the unweighted step on the support when that reaches the rows better);
 - :func:`zero_set`: the columns whose x_j is below their reduced-cost estimate are taken as
   zero (strict complementarity); set to 0 and projected, the point lies on the guessed face;
-- :func:`support_duals`, :func:`complementary_duals`: row duals with reduced costs 0 on the
-  support (least squares; then also ≥ 0 off it, the bounded least squares of
-  :func:`.certificate.recover_duals` on that active set) — exact when the guess of the
-  support is right.
+- :func:`nearest_support_duals`, :func:`support_duals`, :func:`complementary_duals`: row duals
+  with reduced costs 0 on the support (the nearest to the method's estimate, the least-squares
+  ones; then also ≥ 0 off it, the bounded least squares of :func:`.certificate.recover_duals`
+  on that active set) — exact when the guess of the support is right.
 
 Both work best on an equilibrated problem (rows and columns of A near 1, max|c| = 1).
 """
@@ -93,6 +93,16 @@ def complementary_duals(A: sp.csr_matrix, b: np.ndarray, c: np.ndarray,
     _, y = recover_duals(c, x, None, None, A, b, np.zeros(n), np.full(n, np.inf),
                          active_tol=0.0)
     return y
+
+
+def nearest_support_duals(A: sp.csr_matrix, c: np.ndarray, x: np.ndarray,
+                          u: np.ndarray) -> np.ndarray:
+    """The row duals y (m,) nearest the estimate u (m,) with reduced costs 0 on the support
+    S = {x_j > 0} (in the least-squares sense): y = u + the minimum-norm Δ of
+    A_Sᵀ Δ = c_S − A_Sᵀ u. On a degenerate vertex (|S| < m) the minimum-norm y of
+    :func:`support_duals` may violate c − Aᵀy ≥ 0 off S where the interior method's u, near the
+    centre of the dual face, does not; this keeps u's free part."""
+    return u + support_duals(A, c - A.T @ u, x)
 
 
 def support_duals(A: sp.csr_matrix, c: np.ndarray, x: np.ndarray) -> np.ndarray:
