@@ -238,6 +238,9 @@ def test_experiments_needing_the_same_computation_share_one_run():
     keys = {make_job([f"experiment={n}"]).key for n in ("fig_2_10", "fig_2_11", "fig_2_12")}
     assert len(keys) == 1
     assert make_job(["experiment=fig_2_10", "task.dt=0.0177"]).key not in keys
+    # a figure and a timing table of the same computation share it too (the table's repeats are
+    # timed executions of that one run, docs/report.md)
+    assert make_job(["experiment=table_2_8", "rates=qp", "robot=t3r3"], repeats=3).key in keys
     shared = [j.key for j in jobs_of("fig_3_4", report_node("fig_3_4"))]
     assert shared == [j.key for j in jobs_of("fig_3_6", report_node("fig_3_6"))] and len(set(shared)) == 2
 
