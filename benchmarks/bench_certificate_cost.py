@@ -10,8 +10,8 @@ Two measurements, both medians:
    what ``lp.linprog`` and ``simplex.linprog`` run on every answer) on the robot-sized rate LPs
    (:func:`pipeline.rates.least_absolute.least_absolute_arrays` of the same problems, CSR as
    ``lp.linprog`` passes them) against the ``lp.linprog(method="simplex")`` solve that contains
-   it, and on the SLA iteration LPs of :mod:`benchmarks.bench_simplex` against
-   ``simplex.linprog``.
+   it, and on the SLA iteration LPs of :mod:`benchmarks.bench_simplex` (dense rows, as
+   ``simplex.linprog`` passes them) against ``simplex.linprog``.
 3. With ``--baseline DIR`` (a checkout of the commit before the certificate, e.g.
    ``git archive <commit> | tar -x -C DIR``): the plugin solve timed in child processes of this
    tree and of DIR, ``--pairs`` times in alternating order; the ratio of their medians is the end-to-end
@@ -125,7 +125,7 @@ def python_certificate(repeats: int, min_time: float) -> tuple[list[list[str]], 
     from flexarm.pipeline.optim import simplex
     from flexarm.pipeline.optim.certificate import certify_lp_status
     from flexarm.pipeline.optim.lp import linprog
-    from flexarm.pipeline.optim.standard_form import lp_arrays
+    from flexarm.pipeline.optim.standard_form import LPArrays, lp_arrays
     from flexarm.pipeline.rates.arrays import problem_arrays
     from flexarm.pipeline.rates.least_absolute import least_absolute_arrays
 
@@ -154,7 +154,10 @@ def python_certificate(repeats: int, min_time: float) -> tuple[list[list[str]], 
                 return simplex.linprog(kw["c"], kw["A_ub"], kw["b_ub"], kw["A_eq"], kw["b_eq"],
                                        kw["bounds"][:, 0], kw["bounds"][:, 1])
         res = solve()
-        arrays = lp_arrays(**kw)
+        arrays = lp_arrays(**kw)            # CSR rows, as lp.linprog certifies them
+        if entry == "simplex.linprog":      # dense rows, as simplex.linprog does
+            arrays = LPArrays(arrays.c, arrays.A_ub.toarray(), arrays.b_ub,
+                              arrays.A_eq.toarray(), arrays.b_eq, arrays.lb, arrays.ub)
         t_cert = median_time(lambda: certify_lp_status("optimal", arrays, res.x, res.y_ub,
                                                        res.y_eq), repeats, min_time=min_time)
         t_solve = median_time(solve, repeats, min_time=min_time)

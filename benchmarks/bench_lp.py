@@ -7,8 +7,9 @@ Run: ``.venv/bin/python -m benchmarks.bench_lp [--quick]``.
    median seconds of ``linprog`` over repeats and iterations, the study's VAX-8800 seconds
    beside; ratios own simplex / HiGHS simplex and Karmarkar / HiGHS IPM (goals: ≤ 10×; Karmarkar
    long steps ≤ 60 iterations).
-2. NETLIB (tests/data/netlib): Karmarkar's iterations (long steps and α = ¼) and times against
-   HiGHS IPM, and its relative error to the published optimum.
+2. NETLIB (tests/data/netlib): every method (own simplex scaled and unscaled, Karmarkar with
+   long steps and α = ¼, HiGHS IPM): certified status, the repair that certified it, the
+   measured residuals, iterations, time and the relative error to the target optimum.
 
 Figures go to runs/bench/lp.json. BLAS runs single-threaded (the machine is shared).
 """
@@ -19,12 +20,12 @@ import os
 
 os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 
-import json  # noqa: E402
 from pathlib import Path  # noqa: E402
 
 import numpy as np  # noqa: E402
 
 from benchmarks._cli import bench_settings  # noqa: E402
+from benchmarks._netlib import TARGET  # noqa: E402
 from benchmarks._util import fmt_time, print_table, write_results  # noqa: E402
 from flexarm.pipeline.optim import linprog, read_lp  # noqa: E402
 from flexarm.pipeline.report_lp import experiment_report, measure  # noqa: E402
@@ -58,30 +59,41 @@ def table_3_5(quick: bool, repeats: int) -> dict:
     return {"records": records, "ratios": ratios}
 
 
+METHODS = [("simplex", "simplex", {}), ("simplex unscaled", "simplex", {"scale": False}),
+           ("karmarkar", "karmarkar", {}), ("karmarkar α=1/4", "karmarkar", QUARTER),
+           ("HiGHS IPM", "highs", {"solver": "ipm"})]
+
+
 def netlib(quick: bool, repeats: int) -> dict:
-    ref = json.loads((NETLIB / "highs_verify.json").read_text())
+    """Every method of ``linprog`` on the REQUIRED NETLIB problems: median time, iterations,
+    the certified status (``optimal`` only with a passing certificate on the problem as read),
+    the repair that certified it (``polished``/``crossover``), the measured residuals and the
+    relative error to the target optimum (benchmarks/_netlib.py)."""
     names = REQUIRED[:3] if quick else REQUIRED
     out, rows = {}, []
     for name in names:
         kw, offset = read_lp(NETLIB / f"{name}.mps")
         res = {}
-        for label, method, opts in [("karmarkar", "karmarkar", {}),
-                                    ("karmarkar α=1/4", "karmarkar", QUARTER),
-                                    ("HiGHS IPM", "highs", {"solver": "ipm"})]:
+        for label, method, opts in METHODS:
             runs = [linprog(**kw, method=method, **opts) for _ in range(1 if "1/4" in label
                                                                         else repeats)]
             r = runs[-1]
             res[label] = {"s": float(np.median([x.time_s for x in runs])),
                           "iterations": r.iterations, "status": r.status_name,
-                          "relerr": abs(r.fun + offset - ref[name]["ref"]) / abs(ref[name]["ref"])}
+                          "repair": r.polished or r.crossover,
+                          "primal_residual": r.primal_residual,
+                          "dual_residual": r.dual_residual, "gap": r.gap,
+                          "relerr": abs(r.fun + offset - TARGET[name]) / abs(TARGET[name])}
+            rows.append([name, label, r.status_name, res[label]["repair"], r.iterations,
+                         f"{res[label]['relerr']:.0e}",
+                         f"{max(r.primal_residual, r.dual_residual, r.gap):.0e}",
+                         fmt_time(res[label]["s"])])
+        for label in res:
+            res[label]["ratio_to_highs_ipm"] = res[label]["s"] / res["HiGHS IPM"]["s"]
         out[name] = res
-        k, q, h = res["karmarkar"], res["karmarkar α=1/4"], res["HiGHS IPM"]
-        rows.append([name, k["iterations"], f"{k['relerr']:.0e}", fmt_time(k["s"]),
-                     q["iterations"], q["status"], h["iterations"], fmt_time(h["s"]),
-                     f"{k['s'] / h['s']:.1f}×"])
-    print_table("NETLIB: Karmarkar (long steps, α=1/4) vs HiGHS IPM",
-                ["problem", "K it", "K rel.err", "K time", "K¼ it", "K¼ status", "IPM it",
-                 "IPM time", "K / IPM"], rows)
+    print_table("NETLIB: every linprog method, certified status (median time)",
+                ["problem", "method", "status", "repair", "iterations", "rel.err",
+                 "max residual", "time"], rows)
     return out
 
 
