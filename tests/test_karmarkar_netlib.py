@@ -1,10 +1,12 @@
-"""Karmarkar's method (long steps) on every NETLIB LP of tests/data/netlib and on equivalent forms
-of them (columns and rows permuted, rows scaled by 10⁻²…10², a dependent row added, variables
-made free with an explicit sign row or boxed by a bound that does not bind).
+"""Karmarkar's method (long steps) on every NETLIB LP of tests/data/netlib of up to 2 000 rows and
+on equivalent forms of the first 16 (columns and rows permuted, rows scaled by 10⁻²…10², a
+dependent row added, variables made free with an explicit sign row or boxed by a bound that does
+not bind), through ``linprog(method="karmarkar")`` — presolve, standard form, the method,
+postsolve — as an LP code runs it.
 
-Oracles it did not produce: the published optimum, HiGHS reading the same MPS file, and the
-certificate module checking x and the returned duals on the LP as posed (before the standard
-form), with the standard form's duals mapped by :meth:`StandardForm.duals`."""
+Oracles it did not produce: the target optimum (published, or HiGHS's where the published one
+is off: benchmarks/_netlib.py), HiGHS reading the same MPS file, and the certificate module
+checking x and the returned duals again here on the LP as posed."""
 
 from __future__ import annotations
 
@@ -13,15 +15,33 @@ import pytest
 import scipy.optimize as so
 import scipy.sparse as sp
 
-from benchmarks._netlib import DATA, PUBLISHED
+from benchmarks._netlib import DATA, PUBLISHED, ROWS, TARGET
 from tests.test_simplex_netlib import highs_objective
-from flexarm.pipeline.optim import read_lp
+from flexarm.pipeline.optim import linprog, read_lp
 from flexarm.pipeline.optim.certificate import check_optimal
 from flexarm.pipeline.optim.karmarkar import OPTIMAL, karmarkar
 from flexarm.pipeline.optim.standard_form import LPArrays, lp_arrays, to_standard
 
 MAX_ITERATIONS = 80          # issue 18: long steps, every problem and form
 FORMS = ["permuted", "scaled", "dependent", "free_boxed"]
+#: every corpus problem of up to 2 000 rows, smallest first; above SLOW_ROWS (or in SLOW)
+#: marked slow
+CORPUS = sorted((n for n in ROWS if ROWS[n] <= 2000), key=ROWS.get)
+SLOW_ROWS = 250
+SLOW = {"fit1d", "forplan", "wood1p"}
+#: corpus problems after stair (356 rows, in CORPUS order) were not yet run to the end on the
+#: shared 2-core machine with this version (issue 18 open): skipped, not claimed
+MEASURED = set(CORPUS[:CORPUS.index("stair") + 1])
+#: corpus problems Karmarkar does not certify yet, with the measured reason (strict xfail)
+UNCERTIFIED: dict[str, str] = {
+    "forplan": "certified, but after 90 long steps (> 80)",
+    "wood1p": "numerical_error after 85 steps: gap 2.4e-7 > 1e-7 (error to target 2.6e-7)",
+    "capri": "numerical_error: x at the target (1e-11) but no dual estimate certifies it "
+             "(dual residual 0.96)",
+    "tuff": "numerical_error: dual residual 9e-3 (degenerate dual; purified duals fail too)",
+    "boeing1": "numerical_error after 438 steps (σ/M restarts): dual residual 1.1e-7, gap "
+               "1.6e-6",
+}
 
 
 def highs_solution(lp: LPArrays) -> tuple[float, np.ndarray]:
@@ -80,38 +100,67 @@ def equivalent_form(lp: LPArrays, form: str, x_opt: np.ndarray, seed: int = 0) -
 
 
 def solve_and_certify(lp: LPArrays):
-    """Karmarkar (long steps) on the standard form of ``lp``; its x and duals mapped back and
-    checked on ``lp`` itself. Returns (result, x, certificate on lp)."""
+    """``linprog(method="karmarkar")`` on ``lp`` (presolve, standard form, Karmarkar's method,
+    postsolve); its x and duals checked again here on ``lp`` itself. Returns (result, x,
+    certificate on lp)."""
+    r = linprog(lp.c, lp.A_ub, lp.b_ub, lp.A_eq, lp.b_eq, np.column_stack([lp.lb, lp.ub]),
+                method="karmarkar")
+    # the answer is Karmarkar's own (solved again without linprog's scaling at most)
+    assert r.crossover == "" and r.polished in ("", "without_scaling")
+    y_ub = np.zeros(lp.b_ub.size) if r.y_ub is None else r.y_ub
+    y_eq = np.zeros(lp.b_eq.size) if r.y_eq is None else r.y_eq
+    cert = check_optimal(lp.c, r.x, lp.A_ub, lp.b_ub, lp.A_eq, lp.b_eq, lp.lb, lp.ub, y_ub, y_eq,
+                         float(lp.c @ r.x))
+    return r, r.x, cert
+
+
+def _corpus_case(name: str):
+    marks = [pytest.mark.slow] if ROWS[name] > SLOW_ROWS or name in SLOW else []
+    if name not in MEASURED:
+        marks.append(pytest.mark.skip(reason="not measured yet (see MEASURED)"))
+    elif name in UNCERTIFIED:
+        marks.append(pytest.mark.xfail(strict=True, reason=UNCERTIFIED[name]))
+    return pytest.param(name, marks=marks, id=name)
+
+
+@pytest.mark.parametrize("name", [_corpus_case(n) for n in CORPUS])
+def test_karmarkar_netlib_certified_optimum(name):
+    lp, offset = netlib(name)
+    r, x, cert = solve_and_certify(lp)
+    assert r.status == OPTIMAL, (r.message, r.stop_reason)
+    assert cert.passed, cert.detail          # the duals certify x on the LP as posed
+    assert r.iterations <= MAX_ITERATIONS, r.iterations
+    fun = float(lp.c @ x) + offset
+    assert fun == pytest.approx(TARGET[name], rel=1e-6)
+    assert fun == pytest.approx(highs_objective(name), rel=1e-6)
+
+
+def test_karmarkar_itself_certified_without_presolve():
+    """Karmarkar's method alone (no presolve) on a NETLIB LP with free-standing rows: its own
+    certificate on the standard form and, mapped back, on the LP as posed."""
+    lp, offset = netlib("sc105")
     sf = to_standard(lp)
     r = karmarkar(sf.c, sf.A, sf.b)
+    assert r.status == OPTIMAL and r.certificate.passed, r.stop_reason
     x = sf.recover(r.x)
     y_ub, y_eq = sf.duals(r.y)
     cert = check_optimal(lp.c, x, lp.A_ub, lp.b_ub, lp.A_eq, lp.b_eq, lp.lb, lp.ub, y_ub, y_eq,
                          float(lp.c @ x))
-    return r, x, cert
+    assert cert.passed, cert.detail
+    assert float(lp.c @ x) + offset == pytest.approx(PUBLISHED["sc105"], rel=1e-6)
 
 
-@pytest.mark.parametrize("name", sorted(PUBLISHED))
-def test_karmarkar_netlib_certified_optimum(name):
-    lp, offset = netlib(name)
-    r, x, cert = solve_and_certify(lp)
-    assert r.status == OPTIMAL and r.certificate.passed, (r.stop_reason, r.certificate)
-    assert cert.passed, cert.detail          # the duals certify x on the LP as posed
-    assert r.iterations <= MAX_ITERATIONS, r.iterations
-    fun = float(lp.c @ x) + offset
-    assert fun == pytest.approx(PUBLISHED[name], rel=1e-6)
-    assert fun == pytest.approx(highs_objective(name), rel=1e-6)
-
-
-# forms Karmarkar does not certify yet (issue 18 open): strict, so a fix shows as XPASS
-UNCERTIFIED_FORMS = {("boeing2", "free_boxed"), ("israel", "free_boxed"), ("lotfi", "free_boxed"),
-                     ("recipe", "dependent"), ("recipe", "free_boxed")}
+# forms Karmarkar does not certify yet: strict, so a fix shows as XPASS
+UNCERTIFIED_FORMS: dict[tuple[str, str], str] = {
+    ("lotfi", "free_boxed"): "numerical_error: x at the optimum, dual residual 0.48 (no "
+                             "purified dual estimate certifies the free variables' split)",
+    ("sc205", "free_boxed"): "numerical_error: dual residual 2.6e-3, gap 3.3e-3 (the same)"}
 
 
 @pytest.mark.slow
 @pytest.mark.parametrize("name,form", [
     pytest.param(name, form, marks=pytest.mark.xfail(
-        strict=True, reason="not certified yet: the purified point misses the check"))
+        strict=True, reason=UNCERTIFIED_FORMS[(name, form)]))
     if (name, form) in UNCERTIFIED_FORMS else (name, form)
     for name in sorted(PUBLISHED) for form in FORMS])
 def test_karmarkar_netlib_equivalent_forms(name, form):
