@@ -13,7 +13,11 @@ Run: ``.venv/bin/python -m benchmarks.bench_ik [--quick]``. Side by side in one 
 3. cold-start full-pose IK (issue 11) on ur5, ur10, panda and a KUKA iiwa 14 (rtb-data URDF):
    random reachable targets from random starts inside the limits, ``ik=sla`` as configured
    (restarts) against rtb ``ik_LM`` with its restarts (success, median, p95, ratio), and warm
-   tracking of five smooth paths from the previous solution (see benchmarks/_ik_global.py).
+   tracking of five smooth paths from the previous solution (see benchmarks/_ik_global.py);
+4. warm IK against rtb's C++ ``ets.ik_LM`` on a prebuilt ETS (issue 23, benchmarks/_ik_warm.py):
+   tracking per point on the seed tasks (T3R3 plate, PUMA-560 and Stanford stepped shaft), each
+   point from its previous solution, and warm full-pose solves (seed = solution + N(0, 0.1 rad))
+   on ur3, ur5, ur10, panda, iiwa, xarm7 and z1; interleaved rounds, medians.
 
 Figures go to runs/bench/ik.json (medians, ratios against rtb ik_LM (C++) and sla, machine facts).
 """
@@ -29,7 +33,9 @@ import pinocchio as pin
 import yaml
 
 from benchmarks._cli import bench_settings
-from benchmarks._ik_global import cold_start, urdf_arms, warm_tracking
+from benchmarks._ik_global import cold_start, configured_sla, urdf_arms, warm_tracking
+from benchmarks._ik_warm import (TRACKING_TASKS, WARM_ARMS, tracking_vs_rtb, warm_arm,
+                                 warm_solves)
 from benchmarks._util import fmt_time, machine, print_table, write_results
 from flexarm.pipeline.ik.chain import chain_arrays
 from flexarm.pipeline.ik.so3 import so3_log
@@ -210,6 +216,41 @@ def tracking(name: str, complex_points: int) -> dict:
     return out
 
 
+def _vs_rtb_rows(table: dict, methods: tuple[str, ...]) -> list[list]:
+    """Table rows of section 4: CPU and wall µs, iterations, success, CPU ratio to ik_LM."""
+    rows = []
+    for key, res in table.items():
+        base = res["rtb_ik_LM_cpp"]["cpu_us"]
+        for m in methods:
+            v = res[m]
+            rows.append([key, m, res["n"], f"{v['cpu_us']:.1f}", f"{v['wall_us']:.1f}",
+                         f"{v.get('iterations', float('nan')):.2f}",
+                         f"{100 * v['success']:.1f}%" if "success" in v else "",
+                         f"{v['cpu_us'] / base:.2f}"])
+    return rows
+
+
+def warm_vs_rtb(results: dict, quick: bool, rng) -> None:
+    """Section 4: tracking per point and warm full-pose solves against ets.ik_LM (issue 23)."""
+    sla = configured_sla()
+    repeats = 3 if quick else 7
+    header = ["case", "method", "n", "CPU µs", "wall µs", "iters", "success", "× rtb (CPU)"]
+    results["tracking_vs_rtb"] = {f"{name}/{task}": tracking_vs_rtb(name, task, sla, repeats)
+                                  for name, task in TRACKING_TASKS}
+    print_table("Tracking per point, each from its previous solution (position only)", header,
+                _vs_rtb_rows(results["tracking_vs_rtb"],
+                             ("sla_prepared", "sla_track", "rtb_ik_LM_cpp")))
+    results["warm_full_pose"] = {}
+    for name in WARM_ARMS:
+        robot = warm_arm(name)
+        if robot is not None:
+            results["warm_full_pose"][name] = warm_solves(
+                robot, rtb_chain(robot).ets(), sla, 50 if quick else 200, rng, repeats)
+    print_table("Warm full-pose solves per solve, seed = solution + N(0, 0.1 rad) (tol 1e-10)",
+                header, _vs_rtb_rows(results["warm_full_pose"],
+                                     ("sla_prepared", "sla_batch", "rtb_ik_LM_cpp")))
+
+
 def main() -> None:
     quick, _, _ = bench_settings(__doc__.splitlines()[0])
     count = 100 if quick else 2000
@@ -270,6 +311,7 @@ def main() -> None:
     print_table("Warm tracking of smooth paths from the previous solution (per point, all paths)",
                 ["robot", "method", "points", "success", "median/point", "× rtb ik_LM",
                  "worst path ×"], rows)
+    warm_vs_rtb(results, quick, rng)
     results["machine"] = machine()
     print("\nwritten", write_results("ik", results))
 

@@ -77,6 +77,7 @@ def test_compiled_ik_functions_are_cached_on_disk(robots):
     # the compiled entry points (their callees are linked into them and cached with them)
     # (the loops they call, e.g. sla_solve_dh, are linked into them; from a warm cache their own
     # dispatchers have no overloads in this process); simplex.linprog's entry is
-    # simplex_solve_full (simplex_solve is called from compiled code only)
-    assert {"sla_entry_dh", "sla_entry_chain", "track_entry_dh", "track_entry_chain",
-            "simplex_solve_full"} <= checked
+    # simplex_solve_full (simplex_solve is called from compiled code only); every solve but the
+    # decoupled one runs through track_entry (sla_entry_*, when a process compiled it, is
+    # checked by the loop above like every other dispatcher)
+    assert {"track_entry_dh", "track_entry_chain", "simplex_solve_full"} <= checked

@@ -144,3 +144,14 @@ def test_dh_arrays_belong_to_the_model(robots):
     q = np.linspace(-0.5, 0.5, robot.n)
     shift = dh_frames(*dh_arrays(moved), q)[-1][:3, 3] - dh_frames(*arrays, q)[-1][:3, 3]
     np.testing.assert_allclose(shift, base[:3, 3] - robot.base[:3, 3], atol=1e-12)
+
+
+@pytest.mark.parametrize("name", BUILTIN_ROBOTS)
+def test_position_joints_found_from_the_jacobian_match_the_configs(robots, name):
+    """IKData.position_joints (numerical, from the last frame origin's Jacobian) against the
+    arm-joint count written by hand in each robot config."""
+    from flexarm.pipeline.ik.data import ik_data
+
+    from .conftest import robot_config
+
+    assert ik_data(robots[name]).position_joints() == robot_config(name)["position_joints"]

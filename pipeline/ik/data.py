@@ -14,6 +14,7 @@ from typing import NamedTuple
 
 import numpy as np
 
+from ..robot import kinematics
 from ..robot.dh_numba import dh_arrays
 from ..robot.model import RobotModel
 from .chain import ChainArrays, chain_arrays
@@ -54,13 +55,25 @@ class IKData:
         return self.dh is not None or self.chain is not None
 
     def position_joints(self) -> int:
-        """Number k of leading joints that place the last link frame's origin (see
-        :func:`pipeline.ik.problem.position_joints`), computed on first use."""
+        """Number k of leading joints that place the last link frame's origin (the wrist centre
+        of a spherical wrist): the origin does not move with joints k+1…n. Found from the
+        origin's Jacobian (:func:`pipeline.robot.kinematics.point_jacobian`) at a few
+        configurations inside the limits (n when no such k < n exists); computed on first use."""
         if self._position_joints is None:
-            from .problem import find_position_joints
-
-            self._position_joints = find_position_joints(self)
+            self._position_joints = _position_joints(self.robot)
         return self._position_joints
+
+
+def _position_joints(robot: RobotModel) -> int:
+    """See :meth:`IKData.position_joints`."""
+    rng = np.random.default_rng(0)
+    lo, hi = np.maximum(robot.lower, -np.pi), np.minimum(robot.upper, np.pi)
+    kin = kinematics.make_data(robot)
+    moves = np.zeros(robot.n, bool)
+    for _ in range(5):
+        J = kinematics.point_jacobian(robot, kin, rng.uniform(lo, hi), robot.n, np.zeros(3))
+        moves |= np.linalg.norm(J[:3], axis=0) > 1e-9
+    return int(np.max(np.flatnonzero(moves))) + 1 if moves.any() else robot.n
 
 
 def ik_data(robot: RobotModel) -> IKData:

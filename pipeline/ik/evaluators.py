@@ -160,21 +160,22 @@ lm_phase_chain, global_solve_chain = _bind_global(chain_evaluate, sla_solve_chai
 
 def track(flat, positions, rotations, q_start, q_prev, lower, upper, period, active, weights,
           rows, opts, gopts, first, count):
-    """The restart loop along a sequence of targets in one compiled call (tracking; one
-    target: a single cold-start search).
+    """The restart loop over a sequence of targets in one compiled call: tracking (each target
+    from the last converged solution), a batch of independent solves, or one solve.
 
     ``search`` (the restart loop of :mod:`pipeline.ik.global_search`) and ``unpack`` are
     globals of the function: use a copy bound to one evaluator (:func:`track_entry_dh`,
-    :func:`track_entry_chain`). One compiled entry serves both the single search and the
-    tracked sequence: every entry numba compiles re-optimises the whole restart loop linked
-    into it, so a second one would double the first run's compile time.
+    :func:`track_entry_chain`). One compiled entry serves every case: every entry numba
+    compiles re-optimises the whole restart loop linked into it, so a second one would double
+    the first run's compile time.
 
     Args:
         flat: :meth:`EvalParams.flat` of the first target (its kinematics, tool, rows and
             constraints are used for every target; its own target is not).
         positions: (N, 3), rotations: (N, 3, 3) targets.
-        q_start, q_prev: (n,) start and movement reference of the first target; each later
-            target starts from (and refers to) the last converged solution.
+        q_start, q_prev: (S, n) starts (clipped into the limits) and movement references.
+            S = 1: tracking — the first target from row 0, each later target from (and referring to) the last converged
+            solution; S = N: independent solves, target k from row k.
         period: (n,) 2π for revolute, 0 for prismatic joints.
         opts, gopts: options of the SLA and restart loops; ``first``, ``count``: the starts
             tried per target (``0, 1`` = the local solve only, with ``gopts[FAR]`` = inf).
@@ -185,16 +186,20 @@ def track(flat, positions, rotations, q_start, q_prev, lower, upper, period, act
     """
     params = unpack(flat)
     N = positions.shape[0]
-    n = q_start.shape[0]
+    n = q_start.shape[1]
+    chained = q_start.shape[0] == 1
     Q = np.empty((N, n))
     status = np.empty(N, np.int64)
     iters = np.empty(N, np.int64)
     theta = np.empty(N)
     viol = np.empty(N)
     start = np.empty(N, np.int64)
-    qs = q_start.copy()
-    qp = q_prev.copy()
+    qs = np.minimum(np.maximum(q_start[0], lower), upper)  # starts inside the limits
+    qp = q_prev[0].copy()
     for k in range(N):
+        if not chained:
+            qs = np.minimum(np.maximum(q_start[k], lower), upper)
+            qp = q_prev[k].copy()
         pk = EvalParams(params.kin, params.tool, np.ascontiguousarray(positions[k]),
                         np.ascontiguousarray(rotations[k]), rows, params.cons)
         q, st, it, th, vi, r = search(pk, qs, qp, lower, upper, period, active, weights, rows,
@@ -205,7 +210,7 @@ def track(flat, positions, rotations, q_start, q_prev, lower, upper, period, act
         theta[k] = th
         viol[k] = vi
         start[k] = r
-        if st == 0:
+        if chained and st == 0:
             qs = q.copy()
             qp = q.copy()
     return Q, status, iters, theta, viol, start
@@ -258,8 +263,8 @@ def _search_through(track_entry):
     def search_entry(flat, q_start, q_prev, lower, upper, period, active, weights, rows, opts,
                      gopts, first, count):
         Q, status, iters, theta, viol, start = track_entry(
-            flat, flat[5][None], flat[6][None], q_start, q_prev, lower, upper, period, active,
-            weights, rows, opts, gopts, first, count)
+            flat, flat[5][None], flat[6][None], q_start[None], q_prev[None], lower, upper,
+            period, active, weights, rows, opts, gopts, first, count)
         return (Q[0], int(status[0]), int(iters[0]), float(theta[0]), float(viol[0]),
                 int(start[0]))
 

@@ -275,14 +275,20 @@ def global_loop(params, q_start, q_prev, lower, upper, period, active, weights, 
         # some twenty iterations) are left to the LM fallbacks
         local = opts.copy()
         local[MAX_PERTURB] = min(opts[MAX_PERTURB], gopts[FINISH_PERTURB])
+    JF = np.zeros((1, n))  # J at the caller's start, evaluated only when a fold escape needs it
     for r in range(first, first + count):
         if r == 0:
             start[:] = q_start
         else:
             halton_start(r, lower, upper, seed, start)
-        F, JF, C, _, ceq = evaluate(params, start)
         lm_starts = 1
-        if r == 0 and task_norm(F, rows) + violation(C, ceq) < far:
+        near = False
+        if r == 0:  # far = inf: every caller's start is near, no evaluation needed to know it
+            near = far == np.inf
+            if not near:
+                F, JF, C, _, ceq = evaluate(params, start)
+                near = task_norm(F, rows) + violation(C, ceq) < far
+        if near:
             # a near start (tracking: the previous solution): the plain local solve first
             q, status, it, theta, viol, _ = sla_solve(params, start, q_prev, lower, upper, active,
                                                       weights, rows, local)
@@ -298,6 +304,7 @@ def global_loop(params, q_start, q_prev, lower, upper, period, active, weights, 
             # failed (typically beyond a singular fold of the previous solution's branch): LM
             # from the start itself and from both sides of it along J's worst-conditioned
             # direction (where the other branch of the fold lies), before the far restarts
+            JF = evaluate(params, start)[1]
             lm_starts = 1 + 2 * FOLD_SIZES.shape[0]
         for c in range(lm_starts):
             lm_from = start if c == 0 else fold_escape(start, JF, lower, upper, active,

@@ -98,26 +98,6 @@ def make_problem(robot: RobotModel, target: PoseTarget, q_start: np.ndarray,
                      q_prev=prev, notes=notes, data=data)
 
 
-def find_position_joints(data: IKData) -> int:
-    """Number k of leading joints that place the last link frame's origin (the wrist centre of
-    a spherical wrist): the origin does not move with joints k+1…n. Found numerically from the
-    Jacobian at a few configurations inside the limits (n when no such k < n exists); use
-    :meth:`IKData.position_joints` (computed once per robot)."""
-    robot = data.robot
-    rng = np.random.default_rng(0)
-    lo, hi = np.maximum(robot.lower, -np.pi), np.minimum(robot.upper, np.pi)
-    moves = np.zeros(robot.n, bool)
-    tool = np.eye(4)
-    for _ in range(5):
-        q = rng.uniform(lo, hi)
-        prob = IKProblem(robot, np.zeros(3), np.eye(3), 1, empty_constraints(robot.n), q, q,
-                         data=data)
-        evaluate, params, _ = prob.evaluator(tool=tool)
-        _, J, *_ = evaluate(params, q)
-        moves |= np.linalg.norm(J, axis=0) > 1e-9
-    return int(np.max(np.flatnonzero(moves))) + 1 if moves.any() else robot.n
-
-
 def wrist_targets(problem: IKProblem) -> tuple[np.ndarray, np.ndarray]:
     """Target position (3,) of the last link frame's origin and target rotation (3, 3) of the
     last link frame, from the tool target and the tool offset."""

@@ -8,7 +8,11 @@ with the two-phase simplex the LP (variables Δq = x⁺ − x⁻ of the active j
     s.t. J_F Δq = −F,  J_h Δq = −h,  J_g Δq ≤ −g      (linearised task and extra constraints)
          max(q^L − q*, −Δ) ≤ Δq ≤ min(q^U − q*, Δ)   (joint limits and move limits)
 
-and, when that LP is infeasible (the Newton step does not fit the move limits, or a joint limit
+Without extra constraints, an iteration whose Newton step — the optimum of the quadratic
+counterpart min ½‖q* + Δq − q⁰‖²_W s.t. J_F Δq = −F (:func:`newton_step`) — fits the limits and
+move limits takes it instead of the LP (quadratic convergence for a square task; no line search
+needed), and stops when the task is met and that step is below ``step_tol``. When the LP is
+infeasible (the Newton step does not fit the move limits, or a joint limit
 blocks it), the elastic LP min ‖F + J_F Δq‖₁ + 10·(violations) (+ a tie-break on ‖Δq‖₁) over the
 same box.
 Steps are accepted by a filter: the task residual θ = max(‖F_pos‖, ‖F_rot‖) plus the constraint
@@ -372,6 +376,62 @@ def min_norm_correction(F, JF, active, damping=0.0):
     return out
 
 
+@njit(cache=True)
+def newton_step(e, weights, F, JF, dlo, dhi, active):
+    """The step of the equality-constrained QP  min ½‖e + Δq‖²_W  s.t.  F + J_F Δq = 0  over the
+    active joints (e = q* − q⁰, W = diag(weights)):
+
+        Δq = −e + W⁻¹J_Fᵀ (J_F W⁻¹ J_Fᵀ)⁻¹ (J_F e − F),
+
+    the Newton step −J_F⁻¹F of a square task and the Gauss–Newton (SQP) step of the
+    minimum-movement problem of a redundant one, refined once. It is the optimum of the SLA LP's
+    quadratic counterpart whenever no bound of the box dlo ≤ Δq ≤ dhi (joint and move limits)
+    binds, so the loop takes it instead of the LP then (no extra constraints).
+
+    Returns:
+        (ok, Δq (n,)); ok is false when a weight of an active joint is not positive, when
+        J_F W⁻¹ J_Fᵀ is (nearly) singular or when Δq leaves the box (the LP decides then).
+    """
+    n = JF.shape[1]
+    m = F.shape[0]
+    k = active.shape[0]
+    d = np.zeros(n)
+    if k < m:
+        return False, d
+    scale = np.empty(k)  # W^(-1/2) of the active joints
+    for a in range(k):
+        w = weights[active[a]]
+        if not w > 0.0:
+            return False, d
+        scale[a] = 1.0 / np.sqrt(w)
+    Js = _active_columns(JF, active)
+    for a in range(k):
+        for i in range(m):
+            Js[i, a] *= scale[a]
+    L, ratio = _gram_cholesky(Js, 0.0)
+    if ratio < 1e-12:
+        return False, d
+    b = -F.copy()  # J e − F, with J e = Js (W^(1/2) e)
+    for i in range(m):
+        for a in range(k):
+            b[i] += JF[i, active[a]] * e[active[a]]
+    u = _row_space_step(Js, L, b)  # u = W^(1/2) (Δq + e)
+    for a in range(k):
+        u[a] = u[a] * scale[a] - e[active[a]]  # Δq
+    r = F.copy()  # refinement: the residual of the linearised task, removed in the W-norm
+    for i in range(m):
+        for a in range(k):
+            r[i] += JF[i, active[a]] * u[a]
+    c = _row_space_step(Js, L, r)
+    for a in range(k):
+        j = active[a]
+        v = u[a] - c[a] * scale[a]
+        if not dlo[j] <= v <= dhi[j]:
+            return False, np.zeros(n)
+        d[j] = v
+    return True, d
+
+
 NOT_APPLICABLE = -1
 
 
@@ -512,15 +572,23 @@ def sla_loop(params, q_start, q_prev, lower, upper, active, weights, rows, opts)
         for j in range(n):
             dlo[j] = max(lower[j] - q[j], -delta)
             dhi[j] = min(upper[j] - q[j], delta)
-        grad = 2.0 * weights * e
-        status, d, s = sla_lp_step(grad, F, JF, C, JC, ceq, dlo, dhi, active)
+        newton = False
+        if C.shape[0] == 0:  # no extra constraints: the Newton step when no bound binds
+            newton, d = newton_step(e, weights, F, JF, dlo, dhi, active)
+        if newton:
+            if feasible and np.max(np.abs(d)) < step_tol:
+                # the task is met and the minimum-movement step is below its tolerance
+                return q, CONVERGED, it, theta, viol, perturbs
+            status, s = OPTIMAL, 1.0
+        else:
+            status, d, s = sla_lp_step(2.0 * weights * e, F, JF, C, JC, ceq, dlo, dhi, active)
         if status != OPTIMAL:
             delta *= 0.25
             if delta < delta_min:
                 return q, CONSTRAINTS, it, theta, viol, perturbs
             continue
         full = s >= 1.0 - 1e-9
-        if full and redundant:
+        if full and redundant and not newton:
             # exact line search of U2 on the null-space part of the step only: the task part
             # (the minimum-norm Newton step) is always taken in full
             d_task = min_norm_correction(F, JF, active, 0.0)

@@ -26,6 +26,7 @@ from flexarm.pipeline.ik.plugin_base import IKPlugin
 from flexarm.pipeline.ik.problem import IKProblem, finish, inside_limits, make_result, wrist_targets
 from flexarm.pipeline.ik.data import IKData
 from flexarm.pipeline.ik.global_search import FAR, global_options
+from flexarm.pipeline.ik.prepared import PreparedIK
 from flexarm.pipeline.ik.sla_core import CONVERGED, MAX_ITER, STALLED, sla_options
 from flexarm.pipeline.protocols import IKResult, PoseTarget
 from flexarm.pipeline.robot.model import RobotModel
@@ -170,57 +171,72 @@ class SLA(IKPlugin):
         previous solution of a tracked task, and a failed local solve is followed by LM from
         it before the restarts (the solution nearest the previous one)."""
         problem = self.problem(robot, target, q_start, q_previous, data)
-        n = robot.n
         if self.decoupled:
             return self.with_restarts(
                 lambda start: self._decoupled(self.problem(robot, target, start, problem.q_prev,
                                                            problem.data)),
                 robot, self._decoupled(problem))
-        if int(self.restarts) > 0:
-            (q, status, _, theta, viol, start), it_total, tried = self._search(
-                problem, local_first or tracking, tracking)
-            notes = list(problem.notes)
-            if status != CONVERGED:
-                notes.append(f"best of {tried} start(s) inside the limits "
-                             f"(the start and {tried - 1} restart(s))")
-            elif start > 0:
-                notes.append(f"solved from restart {start}")
-        else:
-            # all joints on the real task: the loop's own final residual is the check
-            q, status, it_total, theta, viol, _ = self._run(problem, problem.q_start,
-                                                            self._joint_arrays(n)[0])
-            notes = problem.notes
+        # one compiled entry for every start (the local solve alone when restarts = 0): the
+        # same round-off as tracking's batch
+        (q, status, _, theta, viol, start), it_total, tried = self._search(
+            problem, local_first or tracking, tracking)
+        notes = list(problem.notes)
+        if int(self.restarts) > 0 and status != CONVERGED:
+            notes.append(f"best of {tried} start(s) inside the limits "
+                         f"(the start and {tried - 1} restart(s))")
+        elif int(self.restarts) > 0 and start > 0:
+            notes.append(f"solved from restart {start}")
         inside = inside_limits(q, robot.lower, robot.upper, 1e-12)
         return make_result(q, theta, viol, inside, it_total, status == CONVERGED,
                            _STATUS_TEXT[int(status)], float(self.tol), notes)
+
+    def prepare(self, robot: RobotModel, data: IKData | None = None, pose: bool = True,
+                local_first: bool = False, tracking: bool = False) -> PreparedIK:
+        """The compiled solve of ``robot`` with this plugin's options for targets given later
+        (:class:`~pipeline.ik.prepared.PreparedIK`: one compiled call per target or batch).
+
+        ``pose``: the targets' rotations are used (with ``orientation``), else position only;
+        ``local_first`` and ``tracking`` as in :meth:`solve`. Raises ValueError where there is
+        no compiled path: the decoupled solution, Python constraint hooks, chains the compiled
+        kinematics cannot express.
+        """
+        cs = self.constraint_set(robot)
+        if self.decoupled or (cs is not None and cs.hooks):
+            raise ValueError("sla.prepare: the decoupled solution and Python constraint hooks "
+                             "have no compiled path; use solve()")
+        target = PoseTarget(np.zeros(3), np.eye(3) if pose else None)
+        problem = self.problem(robot, target, np.clip(np.zeros(robot.n), robot.lower, robot.upper),
+                               None, data)
+        kern, params = problem.kernels()
+        if kern.track_entry is None:
+            raise ValueError(f"sla.prepare: no compiled kinematics for robot {robot.name!r}; "
+                             "use solve()")
+        joints, w = self._joint_arrays(robot.n)
+        return PreparedIK(kern.track_entry, kern.pack(params), robot.lower, robot.upper,
+                          problem.data.period, joints, w, params.rows, self._options(),
+                          self._global_options(local_first, tracking), int(self.restarts) + 1)
 
     def solve_sequence(self, robot: RobotModel, samples: TaskSamples, start: int,
                        q_seed: np.ndarray, data: IKData | None = None) -> list[IKResult] | None:
         """Samples ``start``… of a task in one compiled call (each from the last converged
         solution, the first from ``q_seed``; with ``restarts`` > 0 a failing sample is
-        restarted as in :meth:`solve` with ``tracking``, without the time budget), or None when this solver/robot
-        needs the per-sample path (Python hooks, the decoupled solution, chains the compiled
-        kinematics cannot express)."""
-        cs = self.constraint_set(robot)
-        if self.decoupled or (cs is not None and cs.hooks):
+        restarted as in :meth:`solve` with ``tracking``, without the time budget), or None
+        when this solver/robot needs the per-sample path (Python hooks, the decoupled
+        solution, chains the compiled kinematics cannot express)."""
+        try:
+            prepared = self.prepare(robot, data, samples.rotation is not None, local_first=True,
+                                    tracking=True)
+        except ValueError:
             return None
-        first = start
-        problem = self.problem(robot, samples.target(first), q_seed, None, data)
-        kern, params = problem.kernels()
-        if kern.track_entry is None:
-            return None
-        N = len(samples) - first
-        rot = samples.rotation[first:] if samples.rotation is not None and params.rows == 3 \
-            else np.broadcast_to(np.eye(3), (N, 3, 3))
-        joints, w = self._joint_arrays(robot.n)
-        Q, status, iters, theta, viol, _ = kern.track_entry(
-            kern.pack(params), np.ascontiguousarray(samples.position[first:]), np.ascontiguousarray(rot),
-            problem.q_start, problem.q_start, robot.lower, robot.upper, problem.data.period,
-            joints, w, params.rows, self._options(), self._global_options(True, tracking=True),
-            0, int(self.restarts) + 1)
+        N = len(samples) - start
+        rot = samples.rotation[start:] if prepared.rows == 3 else \
+            np.broadcast_to(np.eye(3), (N, 3, 3))
+        q0 = np.clip(np.asarray(q_seed, float).reshape(robot.n), robot.lower, robot.upper)
+        Q, _, theta, viol, iters, status = prepared.track(samples.position[start:], rot, q0)
         tol = float(self.tol)
         inside = np.all((Q >= robot.lower - 1e-12) & (Q <= robot.upper + 1e-12), axis=1)
         # plain Python scalars: no NumPy scalar conversions per sample
         return [make_result(q, th, vi, ins, it, st == CONVERGED, _STATUS_TEXT[st], tol)
-                for q, th, vi, ins, it, st in zip(Q, theta.tolist(), viol.tolist(), inside.tolist(),
-                                                  iters.tolist(), status.tolist())]
+                for q, th, vi, ins, it, st in zip(Q, theta.tolist(), viol.tolist(),
+                                                  inside.tolist(), iters.tolist(),
+                                                  status.tolist())]
