@@ -17,12 +17,11 @@ dozen rows every step is a few hundred flops (explicit H⁻¹, small Cholesky of
 rounds of iterative refinement of the final KKT system (residuals with H itself) remove the
 round-off that the explicit inverse brings for ill-conditioned H.
 
-For more unknowns the same driver (:func:`gi_solve`, ``factored``) keeps instead the
-factorization J = L⁻ᵀQ of Goldfarb & Idnani (JᵀHJ = I, JᵀN = [R; 0]), updated by a Householder
-reflection when a row joins and Givens rotations when one leaves — O(n²) per step — and reuses
-its working set between proximal rounds; :func:`qp_solve` chooses the core by size. One driver
-for both cores also means one compiled copy of the add/drop loop. No kernel calls BLAS or
-LAPACK, so the iterates do not depend on the BLAS thread count.
+For more unknowns :func:`gi_solve_factored` keeps instead the factorization J = L⁻ᵀQ of
+Goldfarb & Idnani (JᵀHJ = I, JᵀN = [R; 0]), updated by a Householder reflection when a row joins
+and Givens rotations when one leaves — O(n²) per step — and reuses its working set between
+proximal rounds; :func:`qp_solve` chooses the core by size. No kernel calls BLAS or LAPACK, so
+the iterates do not depend on the BLAS thread count.
 
 H must be positive definite for the core. :func:`solve_qp` also accepts positive
 *semi*-definite H with proximal-point outer iterations (min f(x) + ρ/2‖x − x_k‖², x_k ← x), which
@@ -50,14 +49,12 @@ STATUS_NAMES = ("optimal", "iteration_limit", "infeasible", "not_convex", "unbou
                 "numerical")
 
 _TOL_DEP = 1e-12   # n_pᵀz below this fraction of n_pᵀH⁻¹n_p: n_p depends on the working set
-_FACTORED_N = 10   # unknowns above which qp_solve uses the factored core (Givens updates)
+_FACTORED_N = 10   # unknowns above which qp_solve uses gi_solve_factored (Givens updates)
 _FACTORED_ROWS = 6  # … or, with proximal rounds, rows per unknown above which it does
 
-# Compile time: numba compiles every @njit callee on its own and then re-optimises its code inside
-# each caller, so the helpers with one call site are inlined at numba IR level
-# (inline="always"), and integer starts are np.int64 values, not literals: a literal 0 or -1
-# (typed Literal[int] while numba infers a loop) compiles a second copy of every callee it
-# reaches.
+# Compile time: integer starts and constant arguments are np.int64 values, not literals — a
+# literal 0 or -1 (typed Literal[int], also while numba infers a loop) compiles a second copy of
+# every callee it reaches (_kkt_point, refine_kkt, cholesky_leading, _drop_from_factor, …).
 
 
 # --------------------------------------------------------------------------- small dense kernels
@@ -102,6 +99,14 @@ def spd_inverse(H, Hinv):
 
 
 # --------------------------------------------------------------------------- the dual active set
+@njit(cache=True)
+def make_workspace(n, mc):
+    """Scratch arrays of :func:`gi_solve` for n unknowns and mc rows (allocate once, reuse)."""
+    return (np.empty(mc), np.empty(n, dtype=np.int64), np.zeros(n + 1), np.empty((n, n)),
+            np.empty((n, n)), np.empty(n), np.empty(n), np.zeros(mc, dtype=np.bool_),
+            np.zeros(n))
+
+
 @njit(cache=True)
 def _working_set_system(Hinv, C, active, k, HiN, S, no_tol):
     """HiN ← H⁻¹N and S ← chol(NᵀH⁻¹N) of the working set N = C[active[:k]]ᵀ.
@@ -234,8 +239,134 @@ def _write_ray(lam, active, k, r, cand, sign):
         lam[active[a]] = -sign * r[a]
 
 
+@njit(cache=True)
+def gi_solve(H, Hinv, f, C, d, n_eq, x, lam, max_iter, tol, work):
+    """Goldfarb–Idnani dual active-set core.
+
+    Args:
+        H: (n, n) the positive-definite Hessian (for the final refinement).
+        Hinv: (n, n) its inverse.
+        f: (n,) linear term.
+        C: (mc, n) constraint rows; rows 0…n_eq−1 are equalities ``C x = d``, the rest ``C x ≤ d``.
+        d: (mc,) right-hand sides.
+        n_eq: number of leading equality rows.
+        x: (n,) output: the solution (the last iterate if not optimal).
+        lam: (mc,) output: multipliers (≥ 0 for inequalities; 0 for inactive rows); on
+            INFEASIBLE the Farkas ray of :func:`_write_ray` instead.
+        max_iter: limit on added/dropped rows (≤ 0: automatic, 10·(mc + n) + 50).
+        tol: feasibility tolerance, relative to 1 + |d_i| and the row norm.
+        work: scratch arrays from :func:`make_workspace` (n, mc).
+
+    Returns:
+        (status, iterations): status OPTIMAL, ITERATION_LIMIT or INFEASIBLE.
+    """
+    n = Hinv.shape[0]
+    mc = C.shape[0]
+    if max_iter <= 0:
+        max_iter = 10 * (mc + n) + 50
+    scale, active, u, HiN, S, z, r, is_active, no_tol = work
+    # x = −H⁻¹ f
+    for i in range(n):
+        s = 0.0
+        for j in range(n):
+            s -= Hinv[i, j] * f[j]
+        x[i] = s
+    lam[:] = 0.0
+    is_active[:] = False
+    for i in range(mc):
+        nrm = 0.0
+        for j in range(n):
+            nrm = max(nrm, abs(C[i, j]))
+        scale[i] = tol * max(1.0, abs(d[i])) * max(1.0, nrm)
+    k = np.int64(0)
+    it = 0
+    status = OPTIMAL
+    p = 0
+    while True:
+        # ---- choose the row to add: equalities first (in order), then the most violated
+        if p < n_eq:   # (with k == n the row is dependent: skipped if consistent, else a ray)
+            cand = p
+            p += 1
+        else:
+            cand = np.int64(-1)
+            worst = 0.0
+            for i in range(n_eq, mc):
+                if is_active[i]:
+                    continue
+                s = 0.0
+                for j in range(n):
+                    s += C[i, j] * x[j]
+                v = (s - d[i]) / (scale[i] / tol)
+                if s - d[i] > scale[i] and v > worst:
+                    worst = v
+                    cand = i
+            if cand < 0:
+                status = OPTIMAL
+                break
+        is_eq = cand < n_eq
+        u_p = 0.0
+        # ---- add cand, dropping working rows until it becomes active
+        while True:
+            it += 1
+            if it > max_iter:
+                status = ITERATION_LIMIT
+                break
+            npHnp = 0.0
+            for i in range(n):
+                s = 0.0
+                for j in range(n):
+                    s += Hinv[i, j] * C[cand, j]
+                z[i] = s
+                npHnp += s * C[cand, i]
+            # HiN, S = chol(NᵀH⁻¹N), r = S⁻¹ NᵀH⁻¹n_p, z = H⁻¹n_p − HiN r
+            _working_set_system(Hinv, C, active, k, HiN, S, no_tol)
+            r[:k] = 0.0
+            _schur_step(C, active, k, HiN, S, z, r)
+            zn = 0.0
+            viol = -d[cand]
+            for j in range(n):
+                zn += z[j] * C[cand, j]
+                viol += C[cand, j] * x[j]
+            # dual step limit: an active inequality multiplier reaching zero
+            sign = 1.0
+            if is_eq and viol < 0.0:
+                sign = -1.0   # an equality may need the opposite direction
+            t1, drop = _dual_step_limit(active, k, n_eq, r, u, sign)
+            dependent = k == n or zn <= _TOL_DEP * npHnp
+            t2 = np.inf
+            if dependent:
+                if is_eq and abs(viol) <= scale[cand]:
+                    break   # a redundant equality: skip it
+                if drop < 0:
+                    status = INFEASIBLE
+                    _write_ray(lam, active, k, r, cand, sign)
+                    break
+                t = t1
+            else:
+                t2 = abs(viol) / zn
+                t = min(t1, t2)
+            _take_step(x, z, u, r, k, sign * t)
+            u_p += sign * t
+            if not dependent and t2 <= t1:
+                active[k] = cand
+                u[k] = u_p
+                is_active[cand] = True
+                k += 1
+                break
+            # partial step: drop the blocking row and retry cand
+            k = _drop_working_row(active, u, is_active, drop, k)
+        if status != OPTIMAL:
+            break
+    if status == OPTIMAL:
+        refine_kkt(H, Hinv, f, C, d, active, k, x, u, HiN, S, no_tol, np.int64(2))
+    if status != INFEASIBLE:
+        for a in range(k):
+            lam[active[a]] = u[a]
+    return status, it
+
+
 # --------------------------------------------------------------------------- medium size: J = L⁻ᵀQ
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def _csr(C):
     """Compressed rows of a dense (mc, n) matrix: (start (mc+1,), col (nnz,), value (nnz,))."""
     mc, n = C.shape
@@ -247,7 +378,7 @@ def _csr(C):
     start = np.zeros(mc + 1, dtype=np.int64)
     col = np.empty(nnz, dtype=np.int64)
     val = np.empty(nnz)
-    k = 0
+    k = np.int64(0)
     for i in range(mc):
         for j in range(n):
             if C[i, j] != 0.0:
@@ -294,7 +425,7 @@ def profile_cholesky(L):
     return True
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def _inverse_factor(H, JT):
     """JT ← L⁻¹ with H = L Lᵀ (so that J = L⁻ᵀ and J Jᵀ = H⁻¹); False if H is not PD."""
     n = H.shape[0]
@@ -319,7 +450,7 @@ def _inverse_factor(H, JT):
     return True
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def _jt_times_row(JT, start, col, val, p, dv):
     """dv ← Jᵀ c_p for the sparse constraint row p (J = JTᵀ)."""
     n = JT.shape[0]
@@ -330,7 +461,7 @@ def _jt_times_row(JT, start, col, val, p, dv):
         dv[i] = s
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def _givens(a, b):
     """(c, s, h) with [c s; −s c]·(a, b) = (h, 0)."""
     if b == 0.0:
@@ -339,7 +470,7 @@ def _givens(a, b):
     return a / h, b / h, h
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def _rotate_rows(M, i, c, s, first):
     """Rows i, i+1 of M ← [c s; −s c]·(rows i, i+1), from column ``first`` on."""
     for t in range(first, M.shape[1]):
@@ -349,7 +480,7 @@ def _rotate_rows(M, i, c, s, first):
         M[i + 1, t] = -s * a + c * b
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def _add_to_factor(JT, R, k, dv, z):
     """Append the row whose Jᵀn_p is ``dv`` to the working set of size k.
 
@@ -414,7 +545,7 @@ def _solve_upper(R, k, y):
         y[i] = s / R[i, i]
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def _solve_upper_transposed(R, k, y):
     """y[:k] ← R⁻ᵀ y[:k]."""
     for i in range(k):
@@ -424,7 +555,7 @@ def _solve_upper_transposed(R, k, y):
         y[i] = s / R[i, i]
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def _kkt_solve(JT, R, k, g1, g2, dx, du):
     """Solve H dx + N du = g1, Nᵀdx = g2 (g2 (≥k,)) with J Jᵀ = H⁻¹, JᵀN = [R; 0].
 
@@ -517,129 +648,30 @@ def _restart_working_set(H, JT, R, f, C, d, n_eq, active, k, x, u, is_active):
         k -= 1
 
 
-# --------------------------------------------------------------------------- the driver (both cores)
 @njit(cache=True)
-def make_workspace(n, mc):
-    """State of :func:`gi_solve` for n unknowns and mc rows (allocate once, reuse): (F, T, HiN,
-    active, u, is_active, scale, size, z, r, dv, no_tol).
-
-    F (n, n) is H⁻¹ (explicit core) or Jᵀ = L⁻¹Q (factored core); T (n, n) the Cholesky factor
-    of NᵀH⁻¹N or the triangle R (JᵀN = [R; 0]); HiN (n, n) = H⁻¹N (explicit core); active (n,)
-    the working rows, u (n + 1,) their multipliers, is_active (mc,), scale (mc,) the rows'
-    feasibility tolerances, size (1,) the working-set size; z, r, dv, no_tol scratch (n / n + 1).
-    Keep it between calls with the same H and rows to reuse H's factorization (``warm``).
-    """
-    return (np.empty((n, n)), np.zeros((n, n)), np.empty((n, n)), np.empty(n, dtype=np.int64),
-            np.zeros(n + 1), np.zeros(mc, dtype=np.bool_), np.empty(mc),
-            np.zeros(1, dtype=np.int64), np.empty(n), np.zeros(n + 1), np.empty(n),
-            np.zeros(n))
+def make_factored_workspace(n, mc):
+    """State of :func:`gi_solve_factored` for n unknowns and mc rows: (JT, R, active, u,
+    is_active, scale, size) — keep it between calls with the same H and rows to warm-start."""
+    return (np.empty((n, n)), np.zeros((n, n)), np.empty(n, dtype=np.int64), np.zeros(n + 1),
+            np.zeros(mc, dtype=np.bool_), np.empty(mc), np.zeros(1, dtype=np.int64))
 
 
 @njit(cache=True)
-def _row_excess(C, cstart, ccol, cval, d, i, x, sparse, d_first):
-    """c_iᵀx − d_i, over the nonzeros of row i (``sparse``: the compressed rows) or all of it;
-    ``d_first``: summed from −d_i, else d_i subtracted from the sum (the order each core used)."""
-    s = -d[i] if d_first else 0.0
-    if sparse:
-        for q in range(cstart[i], cstart[i + 1]):
-            s += cval[q] * x[ccol[q]]
-    else:
-        for j in range(x.shape[0]):
-            s += C[i, j] * x[j]
-    return s if d_first else s - d[i]
+def gi_solve_factored(H, f, C, d, n_eq, x, lam, max_iter, tol, state, warm):
+    """Goldfarb–Idnani dual active set with the factorization J = L⁻ᵀQ, JᵀN = [R; 0].
 
-
-@njit(cache=True, inline="always")
-def _unconstrained_minimum(F, f, x, dv, factored):
-    """x ← −H⁻¹f from F = H⁻¹ (explicit core) or F = Jᵀ (H⁻¹ = J Jᵀ; ``dv`` (n,) scratch)."""
-    n = F.shape[0]
-    if factored:
-        for i in range(n):
-            s = 0.0
-            for j in range(n):
-                s += F[i, j] * f[j]
-            dv[i] = s
-        x[:] = 0.0
-        for i in range(n):
-            for j in range(n):
-                x[j] -= dv[i] * F[i, j]
-    else:
-        for i in range(n):
-            s = 0.0
-            for j in range(n):
-                s -= F[i, j] * f[j]
-            x[i] = s
-
-
-@njit(cache=True, inline="always")
-def _direction(F, T, HiN, C, cstart, ccol, cval, active, k, cand, z, r, dv, no_tol, factored):
-    """The step of adding row ``cand``: z ← H⁻¹n_p − H⁻¹N r (primal direction), r[:k] ← the
-    working multipliers' change; returns (n_pᵀH⁻¹n_p, zᵀn_p).
-
-    Explicit core: rebuilds H⁻¹N and chol(NᵀH⁻¹N) (HiN, T) and solves the Schur system.
-    Factored core: dv ← Jᵀn_p, r = R⁻¹dv[:k], z = J[:, k:]dv[k:].
-    """
-    n = F.shape[0]
-    npHnp = 0.0
-    zn = 0.0
-    if factored:
-        _jt_times_row(F, cstart, ccol, cval, cand, dv)
-        for i in range(n):
-            npHnp += dv[i] * dv[i]
-            r[i] = dv[i]
-            if i >= k:
-                zn += dv[i] * dv[i]
-        z[:] = 0.0
-        for i in range(k, n):
-            di = dv[i]
-            if di != 0.0:
-                for j in range(n):
-                    z[j] += di * F[i, j]
-        _solve_upper(T, k, r)
-    else:
-        for i in range(n):
-            s = 0.0
-            for j in range(n):
-                s += F[i, j] * C[cand, j]
-            z[i] = s
-            npHnp += s * C[cand, i]
-        _working_set_system(F, C, active, k, HiN, T, no_tol)
-        r[:k] = 0.0
-        _schur_step(C, active, k, HiN, T, z, r)
-        for j in range(n):
-            zn += z[j] * C[cand, j]
-    return npHnp, zn
-
-
-@njit(cache=True)
-def gi_solve(H, f, C, d, n_eq, x, lam, max_iter, tol, work, factored, warm):
-    """Goldfarb–Idnani dual active set, with an explicit H⁻¹ or the factorization J = L⁻ᵀQ.
-
-    One driver, two ways to solve the working set's KKT systems:
-
-    - explicit (``factored`` False; robot-sized QPs): H⁻¹ and, per step, the Cholesky factor of
-      NᵀH⁻¹N rebuilt (a few hundred flops for n ≤ 10);
-    - factored (medium sizes): JᵀHJ = I, JᵀN = [R; 0], updated by a Householder reflection when
-      a row joins and Givens rotations when one leaves — O(n²) per step — and, with ``warm``,
-      restarted from the previous call's working set.
+    The variant of :func:`gi_solve` for medium sizes: each added or dropped row updates J and
+    the triangle R by Givens rotations (O(n²) instead of rebuilding NᵀH⁻¹N), constraint rows are
+    used through their nonzeros, and the working set of a previous call can be reused.
 
     Args:
-        H: (n, n) the positive-definite Hessian.
-        f: (n,) linear term.
-        C: (mc, n) constraint rows; rows 0…n_eq−1 are equalities ``C x = d``, the rest ``C x ≤ d``.
-        d: (mc,) right-hand sides.
-        n_eq: number of leading equality rows.
-        x: (n,) output: the solution (the last iterate if not optimal).
-        lam: (mc,) output: multipliers (≥ 0 for inequalities; 0 for inactive rows); on
-            INFEASIBLE the Farkas ray of :func:`_write_ray` instead.
-        max_iter: limit on added/dropped rows (≤ 0: automatic, 10·(mc + n) + 50).
-        tol: feasibility tolerance, relative to 1 + |d_i| and the row norm.
-        work: from :func:`make_workspace` (n, mc).
-        factored: which core (keep it the same for every call on one ``work``).
-        warm: ``work`` holds the factorization of this H from a previous call on the same H,
-            C, d (only f changed); the factored core also starts from that call's working set
-            after dropping rows whose multipliers turn negative. False: factor H and start from
-            the unconstrained minimum.
+        H, f, C, d, n_eq, x, lam, max_iter, tol: as for :func:`gi_solve` (H positive definite).
+        state: from :func:`make_factored_workspace`; on entry with ``warm`` it holds the
+            factorization of H (JT) and of the working set of the previous call on the same H,
+            C, d; on return it holds this call's.
+        warm: reuse ``state`` (only f changed): start from the KKT point of the previous working
+            set after dropping rows whose multipliers turn negative. False: factor H and start
+            from the unconstrained minimum.
 
     Returns:
         (status, iterations): OPTIMAL, ITERATION_LIMIT, INFEASIBLE or NOT_CONVEX (H not PD).
@@ -648,30 +680,37 @@ def gi_solve(H, f, C, d, n_eq, x, lam, max_iter, tol, work, factored, warm):
     mc = C.shape[0]
     if max_iter <= 0:
         max_iter = 10 * (mc + n) + 50
-    F, T, HiN, active, u, is_active, scale, size, z, r, dv, no_tol = work
-    if factored:   # the factored core uses the rows through their nonzeros
-        cstart, ccol, cval = _csr(C)
-    else:          # (not used by the explicit core: placeholders of the same types)
-        cstart, ccol, cval = active, active, z
+    JT, R, active, u, is_active, scale, size = state
+    cstart, ccol, cval = _csr(C)
+    dv = np.empty(n)
+    z = np.empty(n)
+    r = np.empty(n + 1)
     it = 0
     if not warm:
-        if not (_inverse_factor(H, F) if factored else spd_inverse(H, F)):
+        if not _inverse_factor(H, JT):
             return NOT_CONVEX, 0
         for i in range(mc):
             nrm = 0.0
-            for j in range(n):
-                nrm = max(nrm, abs(C[i, j]))
+            for q in range(cstart[i], cstart[i + 1]):
+                nrm = max(nrm, abs(cval[q]))
             scale[i] = tol * max(1.0, abs(d[i])) * max(1.0, nrm)
-    if warm and factored:
-        k, drops = _restart_working_set(H, F, T, f, C, d, n_eq, active, size[0], x, u,
+        is_active[:] = False
+        k = np.int64(0)
+        for i in range(n):   # x = −H⁻¹f = −J Jᵀ f
+            s = 0.0
+            for j in range(n):
+                s += JT[i, j] * f[j]
+            dv[i] = s
+        x[:] = 0.0
+        for i in range(n):
+            for j in range(n):
+                x[j] -= dv[i] * JT[i, j]
+        p = 0
+    else:
+        k, drops = _restart_working_set(H, JT, R, f, C, d, n_eq, active, size[0], x, u,
                                         is_active)
         it += drops
         p = n_eq
-    else:
-        is_active[:] = False
-        k = np.int64(0)
-        _unconstrained_minimum(F, f, x, dv, factored)
-        p = 0
     lam[:] = 0.0
     status = OPTIMAL
     restarted = False
@@ -686,7 +725,9 @@ def gi_solve(H, f, C, d, n_eq, x, lam, max_iter, tol, work, factored, warm):
             for i in range(n_eq, mc):
                 if is_active[i]:
                     continue
-                s = _row_excess(C, cstart, ccol, cval, d, i, x, factored, factored)
+                s = -d[i]
+                for q in range(cstart[i], cstart[i + 1]):
+                    s += cval[q] * x[ccol[q]]
                 v = s / (scale[i] / tol)
                 if s > scale[i] and v > worst:
                     worst = v
@@ -701,22 +742,37 @@ def gi_solve(H, f, C, d, n_eq, x, lam, max_iter, tol, work, factored, warm):
             if it > max_iter:
                 status = ITERATION_LIMIT
                 break
-            npHnp, zn = _direction(F, T, HiN, C, cstart, ccol, cval, active, k, cand, z, r, dv,
-                                   no_tol, factored)
-            viol = _row_excess(C, cstart, ccol, cval, d, cand, x, factored, True)
+            _jt_times_row(JT, cstart, ccol, cval, cand, dv)
+            npHnp = 0.0
+            zn = 0.0
+            for i in range(n):
+                npHnp += dv[i] * dv[i]
+                r[i] = dv[i]
+                if i >= k:
+                    zn += dv[i] * dv[i]
+            z[:] = 0.0
+            for i in range(k, n):
+                di = dv[i]
+                if di != 0.0:
+                    for j in range(n):
+                        z[j] += di * JT[i, j]
+            _solve_upper(R, k, r)   # r = R⁻¹ (Jᵀn_p)[:k]
+            viol = -d[cand]
+            for q in range(cstart[cand], cstart[cand + 1]):
+                viol += cval[q] * x[ccol[q]]
             sign = 1.0
             if is_eq and viol < 0.0:
                 sign = -1.0   # an equality may need the opposite direction
             t1, drop = _dual_step_limit(active, k, n_eq, r, u, sign)
-            dependent = k == n or zn <= _TOL_DEP * npHnp
+            dependent = zn <= _TOL_DEP * npHnp
             t2 = np.inf
             if dependent:
                 if is_eq and abs(viol) <= scale[cand]:
                     break   # a redundant equality: skip it
-                if drop < 0 and factored and not restarted:
+                if drop < 0 and not restarted:
                     # round-off in x can fake a violation: restart cand from the exact KKT
                     # point of the working set before declaring the rows inconsistent
-                    k, drops = _restart_working_set(H, F, T, f, C, d, n_eq, active, k, x, u,
+                    k, drops = _restart_working_set(H, JT, R, f, C, d, n_eq, active, k, x, u,
                                                     is_active)
                     it += drops
                     restarted = True
@@ -734,8 +790,7 @@ def gi_solve(H, f, C, d, n_eq, x, lam, max_iter, tol, work, factored, warm):
             _take_step(x, z, u, r, k, sign * t)
             u_p += sign * t
             if not dependent and t2 <= t1:
-                if factored:
-                    _add_to_factor(F, T, k, dv, z)
+                _add_to_factor(JT, R, k, dv, z)
                 active[k] = cand
                 u[k] = u_p
                 is_active[cand] = True
@@ -743,17 +798,13 @@ def gi_solve(H, f, C, d, n_eq, x, lam, max_iter, tol, work, factored, warm):
                 restarted = False
                 break
             # partial step: drop the blocking row and retry cand
-            if factored:
-                _drop_from_factor(F, T, k, drop)
+            _drop_from_factor(JT, R, k, drop)
             k = _drop_working_row(active, u, is_active, drop, k)
         if status != OPTIMAL:
             break
     size[0] = k
     if status == OPTIMAL:
-        if factored:
-            _kkt_point(H, F, T, f, C, d, active, k, x, u, np.int64(-2))
-        else:
-            refine_kkt(H, F, f, C, d, active, k, x, u, HiN, T, no_tol, np.int64(2))
+        _kkt_point(H, JT, R, f, C, d, active, k, x, u, np.int64(-2))
     if status != INFEASIBLE:
         for a in range(k):
             lam[active[a]] = u[a]
@@ -812,8 +863,8 @@ def qp_solve_certified(H, f, A_ub, b_ub, A_eq, b_eq, lb, ub, prox, max_outer, ma
     x_k ← solution) for PSD H, at most ``max_outer``, until the step (or the error predicted
     from the observed contraction) is below ~1e-14·max(1, |x|);
     ``prox`` = 0 requires H positive definite (one solve, ``x0`` unused).
-    Robot-sized problems use :func:`gi_solve`'s explicit-H⁻¹ core; more than ``_FACTORED_N``
-    unknowns, or proximal rounds over more than ``_FACTORED_ROWS``·n rows, its factored core,
+    Robot-sized problems use :func:`gi_solve` (explicit H⁻¹); more than ``_FACTORED_N`` unknowns,
+    or proximal rounds over more than ``_FACTORED_ROWS``·n rows, use :func:`gi_solve_factored`,
     whose later rounds start from the previous working set.
 
     Status: OPTIMAL only when the KKT certificate of x on (H, f) and the original rows passes
@@ -845,8 +896,12 @@ def qp_solve_certified(H, f, A_ub, b_ub, A_eq, b_eq, lb, ub, prox, max_outer, ma
     # working set carries over between rounds); the explicit inverse for robot-sized QPs
     factored = n > _FACTORED_N or (prox > 0.0 and C.shape[0] > _FACTORED_ROWS * n)
     rounds = max(1, max_outer) if prox > 0.0 else 1
-    status, total, converged = _proximal_rounds(Hr, f, C, d, n_eq, prox, rounds, max_iter, tol,
-                                                x0, x, lam, factored)
+    if factored:
+        status, total, converged = _rounds_factored(Hr, f, C, d, n_eq, prox, rounds, max_iter,
+                                                    tol, x0, x, lam)
+    else:
+        status, total, converged = _rounds_inverse(Hr, f, C, d, n_eq, prox, rounds, max_iter,
+                                                   tol, x0, x, lam)
     primal, dual, gap = kkt_residuals(H, f, A_ub, b_ub, A_eq, b_eq, lb, ub, x, lam)
     if status == INFEASIBLE or status == NOT_CONVEX:
         return status, x, lam, total, primal, np.nan, np.nan, False
@@ -866,17 +921,42 @@ def qp_solve_certified(H, f, A_ub, b_ub, A_eq, b_eq, lb, ub, prox, max_outer, ma
     return status, x, lam, total, primal, dual, gap, polished
 
 
-@njit(cache=True, inline="always")
-def _proximal_rounds(Hr, f, C, d, n_eq, prox, rounds, max_iter, tol, x0, x, lam, factored):
-    """Proximal rounds of :func:`qp_solve_certified` with :func:`gi_solve` (the explicit or the
-    factored core; H's factorization is reused, and the factored core's working set carries
-    over, from round to round).
+@njit(cache=True)
+def _rounds_inverse(Hr, f, C, d, n_eq, prox, rounds, max_iter, tol, x0, x, lam):
+    """Proximal rounds of :func:`qp_solve` with :func:`gi_solve` (each round from scratch).
 
     Returns (status of the last round, iterations, converged): converged is False when the
     rounds ran out before :func:`proximal_converged` (always True without rounds, prox = 0).
     """
     n = Hr.shape[0]
+    Hinv = np.empty((n, n))
+    if not spd_inverse(Hr, Hinv):
+        return NOT_CONVEX, 0, False
     work = make_workspace(n, C.shape[0])
+    fk = f.copy()
+    xk = x0.copy()
+    total = 0
+    last_step = np.inf
+    for _ in range(rounds):
+        for i in range(n):
+            fk[i] = f[i] - prox * xk[i]
+        status, it = gi_solve(Hr, Hinv, fk, C, d, n_eq, x, lam, max_iter, tol, work)
+        total += it
+        if status != OPTIMAL:
+            return status, total, False
+        done, last_step = proximal_converged(x, xk, last_step)
+        if done:
+            return OPTIMAL, total, True
+    return OPTIMAL, total, prox == 0.0
+
+
+@njit(cache=True)
+def _rounds_factored(Hr, f, C, d, n_eq, prox, rounds, max_iter, tol, x0, x, lam):
+    """Proximal rounds of :func:`qp_solve` with :func:`gi_solve_factored`; every round after
+    the first starts from the previous round's working set. Returns as
+    :func:`_rounds_inverse`."""
+    n = Hr.shape[0]
+    state = make_factored_workspace(n, C.shape[0])
     fk = f.copy()
     xk = x0.copy()
     total = 0
@@ -884,8 +964,8 @@ def _proximal_rounds(Hr, f, C, d, n_eq, prox, rounds, max_iter, tol, x0, x, lam,
     for outer in range(rounds):
         for i in range(n):
             fk[i] = f[i] - prox * xk[i]
-        status, it = gi_solve(Hr, fk, C, d, n_eq, x, lam, max_iter, tol, work, factored,
-                              outer > 0)
+        status, it = gi_solve_factored(Hr, fk, C, d, n_eq, x, lam, max_iter, tol, state,
+                                       outer > 0)
         total += it
         if status != OPTIMAL:
             return status, total, False
@@ -949,7 +1029,7 @@ def polish_active_set(H, f, C, d, n_eq, x, z, tol):
     Hinv = np.empty((n, n))
     if not spd_inverse(H, Hinv):
         return False, x, z
-    _, S, HiN, active, u, is_active, scale, _, _, _, _, no_tol = make_workspace(n, mc)
+    scale, active, u, HiN, S, _, _, is_active, no_tol = make_workspace(n, mc)
     h = 0.0
     for i in range(n):
         s = 0.0
