@@ -56,3 +56,11 @@ def test_status_agrees_with_highs_and_is_certified_again(method, case):
         assert res.fun == pytest.approx(ref.fun, rel=1e-8, abs=1e-9)
         if case == "afiro":
             assert res.fun == pytest.approx(TARGET["afiro"], rel=1e-8)
+
+
+@pytest.mark.parametrize("case", ["infeasible", "unbounded"])
+def test_karmarkar_certifies_its_own_ray(case):
+    """Karmarkar's phase-1 Farkas ray and its min cᵀd ray reach the LP's rows: no simplex
+    crossover supplies the certificate."""
+    res = linprog(**CASES[case], method="karmarkar")
+    assert res.status_name == case and res.crossover == "", (res.message, res.crossover)

@@ -138,7 +138,9 @@ def _karmarkar(lp: LPArrays, **options) -> _Answer:
              "restarts": r.restarts, "sigma": r.sigma}
     y = getattr(r, "y", None)   # the standard form's row duals (when karmarkar gives them)
     y_ub, y_eq = sf.duals(y) if y is not None else (None, None)
-    return _Answer(sf.recover(r.x), r.status, r.iterations, y_ub, y_eq, extra=extra)
+    ray = getattr(r, "ray", None)   # a direction: z ↦ x without the shift
+    ray = sf.recover(ray) - sf.shift if r.status == UNBOUNDED and ray is not None else None
+    return _Answer(sf.recover(r.x), r.status, r.iterations, y_ub, y_eq, ray, extra=extra)
 
 
 @functools.cache
