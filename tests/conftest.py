@@ -23,6 +23,8 @@ settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "reproducible"))
 ROOT = Path(__file__).resolve().parents[1]
 CONFIGS = ROOT / "configs"
 BUILTIN_ROBOTS = ("t3r3", "puma560", "stanford", "cesar7", "stanford7")
+#: a subprocess timeout only guards against a hang (a verdict never depends on wall time)
+HANG_GUARD_S = 900
 
 
 def robot_config(name: str) -> dict:

@@ -12,6 +12,7 @@ import numpy as np
 import pytest
 
 from flexarm.pipeline.compare import main as compare_main
+from .conftest import HANG_GUARD_S
 
 BIN = Path(sys.executable).parent
 
@@ -19,7 +20,7 @@ BIN = Path(sys.executable).parent
 def flexarm(tmp_path: Path, *overrides: str, env: dict | None = None) -> subprocess.CompletedProcess:
     """Run ``flexarm`` into ``tmp_path/run`` from ``tmp_path`` (so nothing lands in the repo)."""
     args = [str(BIN / "flexarm"), f"hydra.run.dir={tmp_path / 'run'}", "progress=false", *overrides]
-    return subprocess.run(args, cwd=tmp_path, capture_output=True, text=True, timeout=300,
+    return subprocess.run(args, cwd=tmp_path, capture_output=True, text=True, timeout=HANG_GUARD_S,
                           env={**os.environ, **(env or {})})
 
 

@@ -12,6 +12,7 @@ import yaml
 from flexarm.pipeline.compare import main
 from flexarm.pipeline.reporting.runs import compose_config
 from flexarm.pipeline.runner import run
+from .conftest import HANG_GUARD_S
 
 
 @pytest.fixture(scope="module")
@@ -100,7 +101,7 @@ def test_closed_pipe_is_not_an_error_and_the_files_are_written(sweep_with_refuse
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE)
     proc.stdout.close()            # the reader is gone before anything is printed (`| head -0`)
     err = proc.stderr.read().decode()
-    assert proc.wait(timeout=120) == 0, err
+    assert proc.wait(timeout=HANG_GUARD_S) == 0, err
     assert "Traceback" not in err and "BrokenPipe" not in err
     assert (sweep_with_refused / "comparison.md").is_file()
     assert "refused" in (sweep_with_refused / "comparison.csv").read_text()

@@ -8,6 +8,7 @@ from pathlib import Path
 from flexarm.pipeline.help_text import COMMON_KEYS, DOCS, GROUPS, help_text
 from flexarm.pipeline.registry import CONFIG_DIR
 from flexarm.pipeline.reporting.runs import compose_config
+from .conftest import HANG_GUARD_S
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -51,7 +52,7 @@ def test_flexarm_help_is_ours_and_hydra_help_is_hydras():
 
     def cli(*args: str) -> subprocess.CompletedProcess:
         return subprocess.run([sys.executable, "-m", "flexarm.pipeline.cli", *args],
-                              capture_output=True, text=True, timeout=300)
+                              capture_output=True, text=True, timeout=HANG_GUARD_S)
 
     for flag in ("--help", "-h"):
         res = cli(flag)

@@ -21,6 +21,7 @@ from pathlib import Path
 import h5py
 import numpy as np
 import pytest
+from .conftest import HANG_GUARD_S
 
 ROOT = Path(__file__).resolve().parents[1]
 SOURCES = ("pipeline", "plugins", "configs", "flexarm", "setup.py", "pyproject.toml", "README.md",
@@ -61,17 +62,17 @@ def installed(tmp_path_factory) -> dict[str, Path]:
          else shutil.copy2(source, src / name))
     build = subprocess.run([sys.executable, "-m", "pip", "wheel", str(src), "--no-deps",
                             "--no-build-isolation", "-w", str(tmp / "dist"), "-q"],
-                           capture_output=True, text=True, timeout=300)
+                           capture_output=True, text=True, timeout=HANG_GUARD_S)
     assert build.returncode == 0, build.stderr[-3000:]
     wheel = next((tmp / "dist").glob("flexarm-*.whl"))
     venv = tmp / "venv"
     subprocess.run([sys.executable, "-m", "venv", "--without-pip", str(venv)], check=True,
-                   timeout=120)
+                   timeout=HANG_GUARD_S)
     site = _site_packages(venv)
     env = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "NUMBA_CACHE_DIR")}
     install = subprocess.run([sys.executable, "-m", "pip", "--python", str(venv / "bin" / "python"),
                               "install", "--no-deps", "--no-index", str(wheel), "-q"],
-                             capture_output=True, text=True, timeout=300, env=env)
+                             capture_output=True, text=True, timeout=HANG_GUARD_S, env=env)
     assert install.returncode == 0, install.stderr[-3000:]
     # after the install: pip must not see this venv's editable flexarm
     base = sysconfig.get_paths()["purelib"]  # this venv's packages, minus its editable flexarm
@@ -105,7 +106,7 @@ def test_installed_job_and_api_from_a_temporary_directory(installed):
     before = _files(installed["site"] / "flexarm")
     probe = subprocess.run([py, "-c", "import importlib.util as u, flexarm; "
                             "print(flexarm.__file__, u.find_spec('pipeline'), u.find_spec('plugins'))"],
-                           cwd=work, env=env, capture_output=True, text=True, timeout=120)
+                           cwd=work, env=env, capture_output=True, text=True, timeout=HANG_GUARD_S)
     assert probe.returncode == 0, probe.stderr
     path, spec_pipeline, spec_plugins = probe.stdout.split()
     assert Path(path).is_relative_to(installed["site"]), path

@@ -25,8 +25,8 @@ from flexarm.pipeline.store.lock import LOCK_NAME, process_start, run_lock
 
 from .test_cli import BIN, flexarm
 from .test_trust import _start_slow_transient, _wait_for_checkpoint
+from .conftest import HANG_GUARD_S
 
-HANG_GUARD_S = 900   # only against a hang: verdicts never depend on wall time
 
 
 def _lock_of(folder: Path) -> dict:

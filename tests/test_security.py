@@ -15,6 +15,7 @@ from pathlib import Path
 import pytest
 
 from .test_mistakes import ROOT, run_cases
+from .conftest import HANG_GUARD_S
 
 CANARY_TEXT = "canary: must stay as it is\n"
 SECRET = "s3cr3t-value-of-the-environment"
@@ -241,8 +242,8 @@ def test_the_package_imports_under_one_name_only(name):
     """From the repository root (the folders reachable as top-level names), ``import pipeline``
     is refused with the right name; ``flexarm.<name>`` imports."""
     bad = subprocess.run([sys.executable, "-c", f"import {name}"], cwd=ROOT,
-                         capture_output=True, text=True, timeout=120)
+                         capture_output=True, text=True, timeout=HANG_GUARD_S)
     assert bad.returncode != 0 and f"import it as 'flexarm.{name}'" in bad.stderr, bad.stderr
     good = subprocess.run([sys.executable, "-c", f"import flexarm.{name}"], cwd=ROOT,
-                          capture_output=True, text=True, timeout=120)
+                          capture_output=True, text=True, timeout=HANG_GUARD_S)
     assert good.returncode == 0, good.stderr
