@@ -13,7 +13,9 @@ Run: ``.venv/bin/python -m benchmarks.bench_simplex [--quick]``.
    on the original rows — vs highspy's simplex on the model read once and passed per call
    (``passModel``), timed in alternating rounds (one round for solves over 5 s); the status,
    the objective's relative error against the target optimum (benchmarks/_netlib.py) and the
-   certificate's share of our time. Goal of issue 18: ours within 5× of HiGHS.
+   certificate's share of our time; also the compiled simplex alone (``simplex_solve_full`` on
+   the presolved LP's dense arrays: no presolve, postsolve or certificate, whose cost is not the
+   simplex's). Goal of issue 18: ours within 5× of HiGHS.
 
 Figures go to runs/bench/simplex.json (medians, ratios against HiGHS, machine facts).
 """
@@ -36,7 +38,8 @@ from benchmarks._util import fmt_time, machine, median_time, print_table, write_
 from flexarm.pipeline.optim import linprog as lp_linprog
 from flexarm.pipeline.optim import read_lp
 from flexarm.pipeline.optim.certificate import certify_lp_status
-from flexarm.pipeline.optim.simplex import linprog, simplex_solve
+from flexarm.pipeline.optim.presolve import presolve
+from flexarm.pipeline.optim.simplex import linprog, simplex_solve, simplex_solve_full
 from flexarm.pipeline.optim.standard_form import lp_arrays
 
 
@@ -143,7 +146,9 @@ def netlib(names: list[str], repeats: int) -> dict:
             return h
 
         ref = highs()
+        core_args = _core_arguments(arrays)
         t = paired_median_times({"ours": lambda: lp_linprog(**kw, method="simplex"),
+                                 "core": lambda: simplex_solve_full(*core_args),
                                  "highs": highs}, 1 if first > 5.0 else repeats, min_time=0.02)
         t_cert = median_time(lambda: certify_lp_status("optimal", arrays, res.x, res.y_ub,
                                                        res.y_eq), repeats=repeats) \
@@ -153,6 +158,7 @@ def netlib(names: list[str], repeats: int) -> dict:
         out[name] = {"rows": ROWS[name], "cols": kw["c"].size,
                      "ours_s": t["ours"], "highspy_s": t["highs"],
                      "ratio_ours_over_highs": t["ours"] / t["highs"],
+                     "core_s": t["core"], "ratio_core_over_highs": t["core"] / t["highs"],
                      "certificate_s": t_cert, "iterations": res.iterations,
                      "highs_iterations": ref.getInfo().simplex_iteration_count,
                      "status": res.status_name, "objective": obj, "highs_objective": ref_obj,
@@ -160,6 +166,17 @@ def netlib(names: list[str], repeats: int) -> dict:
                      "rel_diff": abs(obj - ref_obj) / max(1.0, abs(ref_obj)),
                      "rel_error_target": abs(obj - TARGET[name]) / abs(TARGET[name])}
     return out
+
+
+def _core_arguments(arrays) -> tuple:
+    """simplex_solve_full's dense arguments for the presolved LP (the original when presolve
+    reduces it to nothing or finds it infeasible): the compiled simplex alone, without
+    presolve, postsolve and certificate."""
+    ps = presolve(arrays)
+    lp = ps.lp if ps.lp is not None and ps.lp.c.size else arrays
+    return (np.ascontiguousarray(lp.c, dtype=float), lp.A_ub.toarray(), lp.b_ub.astype(float),
+            lp.A_eq.toarray(), lp.b_eq.astype(float), lp.lb.astype(float),
+            lp.ub.astype(float), 0)
 
 
 def main() -> None:
@@ -175,14 +192,21 @@ def main() -> None:
                 ["LP", "ours compiled", "ours linprog", "certificate", "scipy HiGHS", "highspy",
                  "pivots", "HiGHS/ours"], rows)
     rows = [[k, f"{v['rows']}×{v['cols']}", v["status"], fmt_time(v["ours_s"]),
-             fmt_time(v["highspy_s"]), f"{v['ratio_ours_over_highs']:.2f}",
+             fmt_time(v["core_s"]), fmt_time(v["highspy_s"]), f"{v['ratio_ours_over_highs']:.2f}",
+             f"{v['ratio_core_over_highs']:.2f}",
              fmt_time(v["certificate_s"]), f"{v['iterations']}/{v['highs_iterations']}",
              f"{v['rel_error_target']:.1e}", f"{v['rel_diff']:.1e}"]
             for k, v in results["netlib"].items()]
     print_table("NETLIB ≤ 500 rows (ours: linprog simplex with presolve and certificate, vs HiGHS "
                 "simplex on the model passed in; interleaved medians)",
-                ["problem", "rows×cols", "status", "ours", "HiGHS", "ours/HiGHS", "certificate",
+                ["problem", "rows×cols", "status", "ours", "core", "HiGHS", "ours/HiGHS",
+                 "core/HiGHS", "certificate",
                  "pivots ours/HiGHS", "err vs target", "Δ vs HiGHS"], rows)
+    for key in ("ratio_ours_over_highs", "ratio_core_over_highs"):
+        r = [v[key] for v in results["netlib"].values()]
+        results[f"netlib_{key}_median"] = float(np.median(r))
+        results[f"netlib_{key}_max"] = float(np.max(r))
+        print(f"{key}: median {np.median(r):.2f}, worst {np.max(r):.2f}")
     results["machine"] = machine()
     print("\nwritten", write_results("simplex", results))
 

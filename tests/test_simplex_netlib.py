@@ -18,10 +18,12 @@ from tests._netlib_forms import FORMS, equivalent_form
 
 #: problems of up to 500 rows, the size the dense simplex is tested and timed on
 SMALL = sorted((n for n in ROWS if ROWS[n] <= 500), key=ROWS.get)
-#: problems on which the own simplex does not yet return a certified optimum (see the README)
-KNOWN_WEAK = {"scsd1", "tuff", "wood1p"}
+#: problems of 500 to 2 000 rows (slow: each solve takes seconds to minutes)
+MEDIUM = sorted((n for n in ROWS if 500 < ROWS[n] <= 2000), key=ROWS.get)
+#: problems on which the own simplex does not yet return a certified optimum (strict xfails)
+KNOWN_WEAK: dict[str, str] = {}
 #: problems whose single solve takes more than 20 s on the 2-core test machine
-SLOW = {"d6cube", "scsd8", "wood1p"}
+SLOW = {"d6cube"}
 
 
 def highs_objective(name: str) -> float:
@@ -37,7 +39,7 @@ def _cases(names):
     def marks(n):
         m = [pytest.mark.slow] if n in SLOW else []
         if n in KNOWN_WEAK:
-            m.append(pytest.mark.xfail(reason="known weakness, see the module", strict=False))
+            m.append(pytest.mark.xfail(reason=KNOWN_WEAK[n], strict=True))
         return m
 
     return [pytest.param(n, marks=marks(n)) for n in names]
@@ -45,6 +47,16 @@ def _cases(names):
 
 @pytest.mark.parametrize("name", _cases(SMALL))
 def test_netlib_certified_optimum(name):
+    _check_certified_optimum(name)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", _cases(MEDIUM))
+def test_netlib_medium_certified_optimum(name):
+    _check_certified_optimum(name)
+
+
+def _check_certified_optimum(name: str) -> None:
     kw, offset = read_lp(DATA / f"{name}.mps")
     r = linprog(**kw, method="simplex")
     assert r.status_name == "optimal", r.message
@@ -57,10 +69,9 @@ def test_netlib_certified_optimum(name):
     assert r.primal_residual <= 1e-7 and r.dual_residual <= 1e-7 and r.gap <= 1e-7
 
 
-FORM_PROBLEMS = [n for n in SMALL if ROWS[n] <= 250 and n not in KNOWN_WEAK | SLOW]
-#: forms on which the own simplex does not yet return a certified optimum (a false
-#: infeasibility claim that the certificate turns into NUMERICAL)
-WEAK_FORMS = {("scsd6", "permuted"), ("scsd6", "scaled"), ("scsd6", "dependent")}
+FORM_PROBLEMS = [n for n in SMALL if ROWS[n] <= 250 and n not in set(KNOWN_WEAK) | SLOW]
+#: forms on which the own simplex does not yet return a certified optimum
+WEAK_FORMS: set[tuple[str, str]] = set()
 
 
 @pytest.mark.parametrize("form", FORMS)

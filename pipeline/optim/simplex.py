@@ -3,18 +3,26 @@
 Problem: minimise cᵀx subject to A_ub x ≤ b_ub, A_eq x = b_eq, lb ≤ x ≤ ub (lb may be −inf, ub
 +inf). Inequality rows get slack columns s ≥ 0; every variable is handled directly with its bounds
 (bounded-variable simplex: a nonbasic variable sits at a finite bound, or at 0 when free; a move
-that reaches the entering variable's other bound flips it without a basis change). Phase 1
-starts from the slack/artificial basis and minimises the sum of the artificials; phase 2 fixes
-the artificials at 0 (bounds [0, 0]) and minimises cᵀx.
+that reaches the entering variable's other bound flips it without a basis change). Every row has
+an artificial fixed at 0; phase 1 starts from the slack/artificial basis and minimises the sum of
+the bound violations of the basic variables (composite phase 1, which also recovers from basic
+values that round-off or a singular-basis repair pushed outside their bounds); phase 2
+minimises cᵀx and hands back to phase 1 if the basis loses feasibility.
 
-The columns of [A | I | ±I] are kept compressed (nonzeros only). The basis inverse is dense with
-product-form updates (cost m·nnz(B⁻¹a_q)) and rebuilt every ``_REFACTOR`` pivots by a
-sparse-aware Gauss–Jordan (:func:`_refactor`). Reduced costs are updated from the pivot row and
-recomputed before optimality is declared. Pricing is Dantzig's (largest |d_j|) on small LPs
-(rows + columns ≤ ``_DEVEX_SIZE``, the SLA and rate LPs) and Devex (largest d_j²/w_j) on larger
-ones, with a Harris two-pass ratio test; after a run of degenerate pivots the rule switches to
-Bland's (smallest index) until the objective moves again, which prevents cycling. No kernel
-calls BLAS or LAPACK, so the pivot path does not depend on the BLAS thread count.
+The columns of [A | I | ±I] are kept compressed (nonzeros only). The basis is factored by
+:mod:`.basis_lu` (unit columns directly, a dense LU with partial pivoting of the rest) with
+product-form eta updates, refactored every ``_REFACTOR`` updates and whenever the pivot α_r of
+B⁻¹a_q disagrees with the pivot row (B⁻ᵀe_r)ᵀa_q or is small against max|α|; a numerically
+dependent basis column is replaced by the artificial of an uncovered row (rank-safe). Reduced
+costs are updated from the pivot row and recomputed before optimality is declared. Pricing is
+Dantzig's (largest |d_j|) on small LPs (rows + columns ≤ ``_DEVEX_SIZE``, the SLA and rate LPs)
+and Devex (largest d_j²/w_j) on larger ones, with a Harris two-pass ratio test; the larger ones
+are also equilibrated (geometric-mean row and column scaling by powers of 2, :func:`_scale`). Against
+degeneracy, a run of ``_DEGENERATE_SWITCH`` degenerate pivots moves the bounds the basic
+variables sit on outward by a random ~``_SHIFT`` (bound shifting); the shifts are undone at the
+end of a phase and the phase repeated on the true bounds (the last rounds use Bland's rule
+instead). No kernel calls BLAS or LAPACK, so the pivot path does not depend on the BLAS thread
+count.
 
 :func:`simplex_solve_full` is the compiled core (callable from other ``@njit`` code; duals
 y = B⁻ᵀc_B, the phase-1 Farkas ray, the unbounded direction), :func:`simplex_solve` its
@@ -46,7 +54,10 @@ _TOL_ACCURACY = 1e-9  # |α_r − ρᵀa_q| / (1 + |α_r|) above which the facto
 _TOL_SINGULAR = 1e-10  # LU pivot ≤ this × max|column|: the basis column is dependent
 _REFACTOR = 100       # eta updates between factorizations of the basis
 _DEGENERATE_SWITCH = 30  # consecutive degenerate pivots before Bland's rule
-_REPAIRS = 5         # phase-1 restarts after a singular-basis repair left the rows
+_ROUNDS = 8           # phase 1 / phase 2 rounds (after bound shifts, lost feasibility)
+_TOL_INFEAS = 1e-9    # a basic value this far (× (1 + |bound|)) outside a bound is infeasible
+_SHIFT = 1e-7         # bound shift against degeneracy (× (1 + |bound|))
+_SCALE_PASSES = 4     # row/column equilibration passes on LPs above _DEVEX_SIZE
 _DEVEX_SIZE = 60      # rows + columns above which pricing uses Devex weights (else Dantzig)
 
 
@@ -159,24 +170,32 @@ def _basic_values(start, row, val, basis, is_basic, fac, x, b):
 
 
 @njit(cache=True)
-def _lift_artificials(start, val, basis, x, hi, cost1, n_art0, tol):
-    """Make the basic artificials that :func:`_refactor` put in with a value outside their
-    bounds phase-1 variables again: column sign chosen so the value is ≥ 0, upper bound +inf,
-    phase-1 cost 1. Returns True when there was one (phase 1 must run again; the sign change
-    needs a new factorization, which every phase starts with)."""
-    lifted = False
-    for k in range(basis.shape[0]):
-        a = basis[k]
-        if a < n_art0 or (x[a] >= -tol and x[a] <= hi[a] + tol):
-            continue
-        if x[a] < 0.0:
-            val[start[a]] = -val[start[a]]
-            x[a] = -x[a]
-        if x[a] > hi[a] + tol:
-            hi[a] = np.inf
-            cost1[a] = 1.0
-            lifted = True
-    return lifted
+def _infeasibility(v, x, lo, hi, tol):
+    """How far x_v lies outside [lo_v, hi_v] beyond tol·(1 + |bound|) (−: below, +: above, else 0)."""
+    if x[v] < lo[v] - tol * (1.0 + abs(lo[v])):
+        return x[v] - lo[v]
+    if x[v] > hi[v] + tol * (1.0 + abs(hi[v])):
+        return x[v] - hi[v]
+    return 0.0
+
+
+@njit(cache=True)
+def _restore_bounds(lo, hi, lo0, hi0, x, is_basic):
+    """Undo the bound shifts of :func:`_phase` (nonbasic variables at a shifted bound move to the
+    original one). Returns True when a bound had been shifted."""
+    shifted = False
+    for j in range(lo.shape[0]):
+        if lo[j] != lo0[j]:
+            if not is_basic[j] and x[j] == lo[j]:
+                x[j] = lo0[j]
+            lo[j] = lo0[j]
+            shifted = True
+        if hi[j] != hi0[j]:
+            if not is_basic[j] and x[j] == hi[j]:
+                x[j] = hi0[j]
+            hi[j] = hi0[j]
+            shifted = True
+    return shifted
 
 
 @njit(cache=True)
@@ -229,19 +248,32 @@ def _reduced_costs(start, row, val, cost, basis, is_basic, fac, d):
 
 @njit(cache=True)
 def _phase(start, row, val, b, cost, lo, hi, basis, is_basic, fac, x, max_iter, it0, n_art0,
-           devex, work, info):
-    """Run simplex iterations on min costᵀx, A x = b, lo ≤ x ≤ hi from a feasible basis.
+           phase1, shift, devex, work, info):
+    """Run simplex iterations on A x = b from the current basis (factored afresh first).
+
+    ``phase1`` (np.int64 flag) 1: minimise the sum of the bound violations of the basic
+    variables (composite phase 1: each phase-1 cost is −1, 0 or +1 by the side a basic
+    variable violates, recomputed every iteration; a violated bound is the one a basic
+    variable may move to); 0: minimise costᵀx over lo ≤ x ≤ hi — if the basic values violate
+    their bounds (round-off after a refactorization, a repaired singular basis) it returns
+    INFEASIBLE at once, asking for phase 1. ``cost`` (ntot,) holds the phase-1 costs on
+    return from phase 1.
 
     A is given by compressed columns (start, row, val); ``fac`` is the basis factorization
-    (:mod:`.basis_lu`), rebuilt at the start, when the eta file is full, and when an accuracy
-    check fails: the pivot α_r of B⁻¹a_q against the pivot row (B⁻ᵀe_r)ᵀa_q, or a pivot
-    below ``_TOL_PIV_REL``·max|α| (then the iteration is repeated on fresh factors). Reduced
-    costs are updated with the pivot row and recomputed at every refactorization. ``devex``
+    (:mod:`.basis_lu`), rebuilt when the eta file is full and when an accuracy check fails:
+    the pivot α_r of B⁻¹a_q against the pivot row (B⁻ᵀe_r)ᵀa_q, or a pivot below
+    ``_TOL_PIV_SMALL``·max|α| (the iteration is then repeated on fresh factors). ``devex``
     (np.int64 flag): price by d_j²/w_j with Devex reference weights w_j, else by |d_j|
-    (Dantzig). ``work`` = (alpha (m,), rho (m,), d (ntot,), w (ntot,), dense (m,) zeros,
-    erow (m,)) scratch arrays. Returns (status, iterations so far): OPTIMAL, UNBOUNDED or
-    ITERATION_LIMIT. On UNBOUNDED, ``info`` (2,) holds the entering column and its direction
-    (±1) and ``alpha`` its B⁻¹a_q.
+    (Dantzig); the ratio test is Harris's two-pass one. After ``_DEGENERATE_SWITCH``
+    degenerate pivots in a row, ``shift`` (np.int64 flag) 1 moves the bounds that the basic
+    variables sit on outward by a small random amount (bound shifting; the caller undoes it
+    with :func:`_restore_bounds`), 0 switches to Bland's rule until the objective moves.
+    ``work`` = (alpha (m,), rho (m,), d (ntot,), w (ntot,), dense (m,) zeros, erow (m,)).
+
+    Returns (status, iterations so far): OPTIMAL (phase 1: feasible), INFEASIBLE (phase 1:
+    no feasible point found; phase 2: the basis is infeasible), UNBOUNDED or ITERATION_LIMIT.
+    On UNBOUNDED, ``info`` (2,) holds the entering column and its direction (±1) and
+    ``alpha`` its B⁻¹a_q.
     """
     ntot = start.shape[0] - 1
     m = basis.shape[0]
@@ -257,8 +289,25 @@ def _phase(start, row, val, b, cost, lo, hi, basis, is_basic, fac, x, max_iter, 
             return ITERATION_LIMIT, it
         if refactor or not eta_room(fac):
             _refactor(start, row, val, basis, is_basic, fac, x, b, n_art0)
-            _reduced_costs(start, row, val, cost, basis, is_basic, fac, d)
             refactor = False
+            if not phase1:
+                for k in range(m):
+                    if _infeasibility(basis[k], x, lo, hi, 10.0 * _TOL_INFEAS) != 0.0:
+                        return INFEASIBLE, it
+                _reduced_costs(start, row, val, cost, basis, is_basic, fac, d)
+                fresh = True
+        if phase1:
+            cost[:] = 0.0
+            infeasible = False
+            for k in range(m):
+                v = basis[k]
+                e = _infeasibility(v, x, lo, hi, _TOL_INFEAS)
+                if e != 0.0:
+                    cost[v] = 1.0 if e > 0.0 else -1.0
+                    infeasible = True
+            if not infeasible:
+                return OPTIMAL, it
+            _reduced_costs(start, row, val, cost, basis, is_basic, fac, d)
             fresh = True
         # ---- pricing
         enter = -1
@@ -285,14 +334,19 @@ def _phase(start, row, val, b, cost, lo, hi, basis, is_basic, fac, x, max_iter, 
                 enter = j
                 direction = dj
         if enter < 0:
+            if n_updates(fac) > 0:
+                refactor = True   # decide on fresh factors
+                continue
+            if phase1:
+                return INFEASIBLE, it
             if fresh:
                 return OPTIMAL, it
-            # confirm optimality with reduced costs recomputed from y = B⁻ᵀc_B
             _reduced_costs(start, row, val, cost, basis, is_basic, fac, d)
             fresh = True
             continue
         _ftran_column(start, row, val, fac, basis, enter, dense, alpha)
-        # ---- ratio test (Harris two-pass; basic x_k moves by -direction*alpha_k per unit step)
+        # ---- ratio test (Harris two-pass; basic x_k moves by -direction*alpha_k per unit
+        # step between the bounds it may reach: its own, or in phase 1 the one it violates)
         amax = 0.0
         for k in range(m):
             amax = max(amax, abs(alpha[k]))
@@ -300,13 +354,16 @@ def _phase(start, row, val, b, cost, lo, hi, basis, is_basic, fac, x, max_iter, 
         t_max = np.inf
         for k in range(m):
             delta = -direction * alpha[k]
+            if abs(delta) <= tol_piv:
+                continue
             v = basis[k]
-            if delta < -tol_piv and lo[v] > -np.inf:
-                t = (x[v] - lo[v] + _TOL_FEAS) / -delta
+            le, he = _reach(v, x, lo, hi, phase1)
+            if delta < 0.0 and le > -np.inf:
+                t = (x[v] - le + _TOL_FEAS) / -delta
                 if t < t_max:
                     t_max = t
-            elif delta > tol_piv and hi[v] < np.inf:
-                t = (hi[v] - x[v] + _TOL_FEAS) / delta
+            elif delta > 0.0 and he < np.inf:
+                t = (he - x[v] + _TOL_FEAS) / delta
                 if t < t_max:
                     t_max = t
         # distance to the entering variable's other bound (it may sit between its bounds after
@@ -314,25 +371,33 @@ def _phase(start, row, val, b, cost, lo, hi, basis, is_basic, fac, x, max_iter, 
         flip = hi[enter] - x[enter] if direction > 0 else x[enter] - lo[enter]
         leave = -1
         t_step = np.inf
+        land = 0.0
         if t_max < np.inf:
             best_piv = 0.0
             for k in range(m):
                 delta = -direction * alpha[k]
+                if abs(delta) <= tol_piv:
+                    continue
                 v = basis[k]
+                le, he = _reach(v, x, lo, hi, phase1)
                 t = np.inf
-                if delta < -tol_piv and lo[v] > -np.inf:
-                    t = (x[v] - lo[v]) / -delta
-                elif delta > tol_piv and hi[v] < np.inf:
-                    t = (hi[v] - x[v]) / delta
+                if delta < 0.0 and le > -np.inf:
+                    t = (x[v] - le) / -delta
+                    bound = le
+                elif delta > 0.0 and he < np.inf:
+                    t = (he - x[v]) / delta
+                    bound = he
                 if t <= t_max:
                     if bland:
                         if leave < 0 or v < basis[leave]:
                             leave = k
                             t_step = t
+                            land = bound
                     elif abs(delta) > best_piv:
                         best_piv = abs(delta)
                         leave = k
                         t_step = t
+                        land = bound
             if t_step < 0.0:
                 t_step = 0.0
         if flip <= t_step:
@@ -368,17 +433,17 @@ def _phase(start, row, val, b, cost, lo, hi, basis, is_basic, fac, x, max_iter, 
         else:
             degenerate_run += 1
             if degenerate_run > _DEGENERATE_SWITCH:
-                bland = True
+                if shift:
+                    _shift_bounds(basis, x, lo, hi, it)
+                    degenerate_run = 0
+                else:
+                    bland = True
         if leave < 0:
             x[enter] = hi[enter] if direction > 0 else lo[enter]
         else:
             x[enter] += direction * t_step
             v = basis[leave]
-            # the leaving variable lands exactly on the bound it reached
-            if -direction * alpha[leave] < 0.0:
-                x[v] = lo[v]
-            else:
-                x[v] = hi[v]
+            x[v] = land   # the leaving variable lands exactly on the bound it reached
             # ---- reduced costs and Devex weights from the pivot row ρᵀA_N
             theta = d[enter] / piv
             wq = w[enter]
@@ -403,6 +468,33 @@ def _phase(start, row, val, b, cost, lo, hi, basis, is_basic, fac, x, max_iter, 
             update(fac, alpha, leave)
             fresh = False
         it += 1
+
+
+@njit(cache=True)
+def _reach(v, x, lo, hi, phase1):
+    """(lowest, highest) value basic x_v may take in the ratio test: its bounds, or in phase 1
+    for a violated bound the interval from −inf (+inf) up (down) to the bound it violates."""
+    if phase1:
+        e = _infeasibility(v, x, lo, hi, _TOL_INFEAS)
+        if e < 0.0:
+            return -np.inf, lo[v]
+        if e > 0.0:
+            return hi[v], np.inf
+    return lo[v], hi[v]
+
+
+@njit(cache=True)
+def _shift_bounds(basis, x, lo, hi, seed):
+    """Move the bound each degenerate basic variable sits on (within ``_TOL_FEAS``; not a
+    violated one) outward by
+    ``_SHIFT``·(1 + |bound|)·u, u in [1, 2) from a hash of (variable, ``seed``)."""
+    for k in range(basis.shape[0]):
+        v = basis[k]
+        u = 1.0 + ((v * 7919 + seed * 104729) % 1009) / 1009.0
+        if lo[v] > -np.inf and abs(x[v] - lo[v]) <= _TOL_FEAS:
+            lo[v] = min(lo[v], x[v]) - _SHIFT * (1.0 + abs(lo[v])) * u
+        elif hi[v] < np.inf and abs(hi[v] - x[v]) <= _TOL_FEAS:
+            hi[v] = max(hi[v], x[v]) + _SHIFT * (1.0 + abs(hi[v])) * u
 
 
 @njit(cache=True)
@@ -465,85 +557,95 @@ def _two_phase(c, A_ub, b_ub, A_eq, b_eq, lb, ub, max_iter, with_duals):
         r[i] -= s
     basis = np.empty(m, dtype=np.int64)
     is_basic = np.zeros(ntot, dtype=np.bool_)
-    phase1_cost = np.zeros(ntot)
+    need_phase1 = False
     for i in range(m):
+        # artificials are fixed at 0: a basic one with a value is a violated bound (phase 1)
         a = n + p + i
         lo[a] = 0.0
+        hi[a] = 0.0
         if i < p and r[i] >= 0.0:
-            # the slack is a feasible basic variable; its artificial stays fixed at 0
-            basis[i] = n + i
+            basis[i] = n + i   # the slack is a feasible basic variable
             x[n + i] = r[i]
-            hi[a] = 0.0
             A[i, a] = 1.0
         else:
-            sign = 1.0 if r[i] >= 0.0 else -1.0
-            A[i, a] = sign
+            A[i, a] = 1.0 if r[i] >= 0.0 else -1.0
             basis[i] = a
             x[a] = abs(r[i])
-            hi[a] = np.inf
-            phase1_cost[a] = 1.0
+            need_phase1 = need_phase1 or r[i] != 0.0
         is_basic[basis[i]] = True
-    start, row, val = _csc(A)
     devex = np.int64(m + n > _DEVEX_SIZE)
+    col_scale = np.ones(n)
+    row_scale = np.ones(m)
+    if devex:   # the larger LPs: equilibrate the structural block (the small ones stay as posed)
+        _scale(A, n, b, row_scale, col_scale)
+        for j in range(n):
+            lo[j] /= col_scale[j]
+            hi[j] /= col_scale[j]
+            x[j] /= col_scale[j]
+        for i in range(m):   # slack and artificial values follow their rows
+            if i < p:
+                x[n + i] *= row_scale[i]
+            x[n + p + i] *= row_scale[i]
+    start, row, val = _csc(A)
     fac = new_factor(m, _REFACTOR)
     work = (np.empty(m), np.empty(m), np.empty(ntot), np.empty(ntot), np.zeros(m), np.empty(m))
     info = np.zeros(2, dtype=np.int64)
     y = np.zeros(m if with_duals else 0)
     ray = np.zeros(n if with_duals else 0)
     it = 0
-    need_phase1 = False
-    scale = 1.0
-    for i in range(m):
-        scale = max(scale, abs(b[i]))
-        if phase1_cost[n + p + i] != 0.0:
-            need_phase1 = True
     cost = np.zeros(ntot)
-    cost[:n] = c
+    for j in range(n):
+        cost[j] = c[j] * col_scale[j]
+    phase1_cost = np.zeros(ntot)
+    lo0 = lo.copy()
+    hi0 = hi.copy()
     status = OPTIMAL
-    for attempt in range(_REPAIRS + 1):
+    for attempt in range(_ROUNDS):
+        shift = np.int64(attempt < _ROUNDS - 2)   # the last rounds: Bland's rule, no shifts
         if need_phase1:
             status, it = _phase(start, row, val, b, phase1_cost, lo, hi, basis, is_basic, fac,
-                                x, max_iter, it, n + p, devex, work, info)
-            if status == ITERATION_LIMIT:
+                                x, max_iter, it, n + p, np.int64(1), shift, devex, work, info)
+            if _restore_bounds(lo, hi, lo0, hi0, x, is_basic) and status != ITERATION_LIMIT:
+                continue   # phase 1 again on the true bounds (its basis is kept)
+            if status != OPTIMAL:
+                if status == UNBOUNDED:
+                    status = NUMERICAL   # the phase-1 objective is bounded: round-off
                 if with_duals:
                     _row_duals(start, row, val, phase1_cost, basis, fac, y)
-                return ITERATION_LIMIT, x[:n].copy(), _dot(c, x), it, y, ray
-            if attempt < _REPAIRS and _lift_artificials(start, val, basis, x, hi,
-                                                        phase1_cost, n + p, 1e-9 * scale):
-                continue
-            infeas = 0.0
-            for i in range(m):
-                infeas += abs(x[n + p + i])
-            if infeas > 1e-8 * scale:
-                if with_duals:
-                    _row_duals(start, row, val, phase1_cost, basis, fac, y)
-                return INFEASIBLE, x[:n].copy(), _dot(c, x), it, y, ray
-            for i in range(m):
-                a = n + p + i
-                hi[a] = 0.0
-                if not is_basic[a]:
-                    x[a] = 0.0
+                xs = x[:n] * col_scale
+                for i in range(y.shape[0]):
+                    y[i] *= row_scale[i]
+                return status, xs, _dot(c, xs), it, y, ray
         status, it = _phase(start, row, val, b, cost, lo, hi, basis, is_basic, fac, x,
-                            max_iter, it, n + p, devex, work, info)
-        if status == ITERATION_LIMIT or attempt == _REPAIRS or not _lift_artificials(
-                start, val, basis, x, hi, phase1_cost, n + p, 1e-9 * scale):
+                            max_iter, it, n + p, np.int64(0), shift, devex, work, info)
+        shifted = _restore_bounds(lo, hi, lo0, hi0, x, is_basic)
+        need_phase1 = status == INFEASIBLE
+        if status == ITERATION_LIMIT or not (shifted or need_phase1):
             break
-        need_phase1 = True   # a repaired singular basis left the rows: phase 1 again
+    if status == INFEASIBLE:
+        status = NUMERICAL   # phase 2 kept losing feasibility
     if with_duals:
         _row_duals(start, row, val, cost, basis, fac, y)
         if status == UNBOUNDED:
             alpha = work[0]
             if info[0] < n:
                 ray[info[0]] = info[1]
+            amax = 0.0
             for k in range(m):
-                if basis[k] < n:
+                amax = max(amax, abs(alpha[k]))
+            for k in range(m):   # entries the ratio test took as 0 are 0
+                if basis[k] < n and abs(alpha[k]) > max(_TOL_PIV, _TOL_PIV_REL * amax):
                     ray[basis[k]] = -info[1] * alpha[k]
     if it > 0:
         # basic values that satisfy the rows to round-off
         _basic_values(start, row, val, basis, is_basic, fac, x, b)
         if with_duals:
             _refine(start, row, val, basis, is_basic, fac, x, b, cost, y, 2)
-    xs = x[:n].copy()
+    xs = x[:n] * col_scale
+    for i in range(y.shape[0]):
+        y[i] *= row_scale[i]
+    for j in range(ray.shape[0]):
+        ray[j] *= col_scale[j]
     # clip round-off outside the bounds
     for j in range(n):
         if xs[j] < lb[j]:
@@ -551,6 +653,37 @@ def _two_phase(c, A_ub, b_ub, A_eq, b_eq, lb, ub, max_iter, with_duals):
         elif xs[j] > ub[j]:
             xs[j] = ub[j]
     return status, xs, _dot(c, xs), it, y, ray
+
+
+@njit(cache=True)
+def _scale(A, n, b, row_scale, col_scale):
+    """Geometric-mean equilibration of the structural block A[:, :n] (in place, powers of 2):
+    rows and columns alternately divided by sqrt(min·max) of their |nonzeros|, ``_SCALE_PASSES``
+    passes; b follows the rows. The scaled problem is min (Cc)ᵀx', (R A C) x' = R b with
+    x = C x', y = R y' (row_scale = diag R, col_scale = diag C)."""
+    for _ in range(_SCALE_PASSES):
+        _scale_rows(A[:, :n], row_scale)
+        _scale_rows(A[:, :n].T, col_scale)
+    for i in range(A.shape[0]):
+        b[i] *= row_scale[i]
+
+
+@njit(cache=True)
+def _scale_rows(M, scale):
+    """Multiply each row of M (in place) by f = the power of 2 nearest 1/sqrt(min·max of its
+    |nonzeros|); scale (rows,) *= f."""
+    for i in range(M.shape[0]):
+        lo_, hi_ = np.inf, 0.0
+        for j in range(M.shape[1]):
+            a = abs(M[i, j])
+            if a != 0.0:
+                lo_ = min(lo_, a)
+                hi_ = max(hi_, a)
+        if hi_ > 0.0:
+            f = 2.0 ** -np.round(np.log2(np.sqrt(lo_ * hi_)))
+            scale[i] *= f
+            for j in range(M.shape[1]):
+                M[i, j] *= f
 
 
 @njit(cache=True)

@@ -1,0 +1,76 @@
+"""The simplex's basis factorization (pipeline/optim/basis_lu.py) against dense NumPy solves:
+B x = a and Bᵀy = c after a factorization and after eta updates, and the dependent columns of
+a singular basis."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from flexarm.pipeline.optim.basis_lu import btran, factor, ftran, n_updates, new_factor, update
+from flexarm.pipeline.optim.simplex import _csc
+
+
+def _columns(m: int, seed: int) -> np.ndarray:
+    """[A | I | −I] with a sparse random A (m, m)."""
+    rng = np.random.default_rng(seed)
+    A = rng.normal(size=(m, m)) * (rng.random((m, m)) < 0.3)
+    A[np.arange(m), np.arange(m)] += 3.0   # nonsingular structural block
+    return np.hstack([A, np.eye(m), -np.eye(m)])
+
+
+def _check_solves(fac, start, row, val, B, rng):
+    m = B.shape[0]
+    a = rng.normal(size=m)
+    x = np.empty(m)
+    ftran(fac, start, row, val, a, x)
+    assert np.abs(B @ x - a).max() <= 1e-10 * (1 + np.abs(a).max())
+    c = rng.normal(size=m)
+    y = np.empty(m)
+    btran(fac, start, row, val, c.copy(), y)
+    assert np.abs(B.T @ y - c).max() <= 1e-10 * (1 + np.abs(c).max())
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_solves_after_factor_and_updates(seed):
+    m = 15
+    full = _columns(m, seed)
+    start, row, val = _csc(full)
+    rng = np.random.default_rng(100 + seed)
+    # a mixed basis: some structurals, slacks and negative artificials
+    basis = np.array([j if j % 3 else m + j if j % 2 else 2 * m + j for j in range(m)],
+                     dtype=np.int64)
+    fac = new_factor(m, 20)
+    drop_pos, drop_row = np.empty(m, np.int64), np.empty(m, np.int64)
+    assert factor(fac, start, row, val, basis, 1e-10, drop_pos, drop_row) == 0
+    _check_solves(fac, start, row, val, full[:, basis], rng)
+    for k in range(10):   # basis changes: column j enters at its largest |B⁻¹a_j|
+        j = int(rng.integers(3 * m))
+        if j in basis:
+            continue
+        alpha = np.empty(m)
+        ftran(fac, start, row, val, full[:, j].copy(), alpha)
+        r = int(np.argmax(np.abs(alpha)))
+        update(fac, alpha, r)
+        basis[r] = j
+        _check_solves(fac, start, row, val, full[:, basis], rng)
+    assert n_updates(fac) > 0
+
+
+def test_singular_basis_reports_dependent_columns():
+    m = 6
+    full = _columns(m, 7)
+    full[:, 2] = full[:, 0] + 2.0 * full[:, 1]   # column 2 depends on columns 0 and 1
+    start, row, val = _csc(full)
+    basis = np.array([0, 1, 2, m + 3, m + 4, m + 5], dtype=np.int64)
+    fac = new_factor(m, 5)
+    drop_pos, drop_row = np.empty(m, np.int64), np.empty(m, np.int64)
+    d = factor(fac, start, row, val, basis, 1e-10, drop_pos, drop_row)
+    assert d == 1
+    # the dropped position is one of the three dependent columns; the free row is one they span
+    assert basis[drop_pos[0]] in (0, 1, 2)
+    assert drop_row[0] in (0, 1, 2)
+    # replacing it by the unit column of that row gives a nonsingular basis
+    basis[drop_pos[0]] = m + drop_row[0]
+    assert factor(fac, start, row, val, basis, 1e-10, drop_pos, drop_row) == 0
+    _check_solves(fac, start, row, val, full[:, basis], np.random.default_rng(0))
