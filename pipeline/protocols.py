@@ -148,6 +148,16 @@ class RateSolverDefaults(PluginDefaults):
 
     #: the solver honours ``RateProblem.nonlinear`` (e.g. ``rates.speed_limit``)
     handles_nonlinear: ClassVar[bool] = False
+    #: the norm of J x − b it minimises: ``"l2"`` (least squares, then minimum ‖x‖₂ among exact
+    #: solutions) or ``"l1"`` (least absolute residual, then minimum ‖x‖₁)
+    residual_norm: ClassVar[str] = "l2"
+    #: it solves the constrained problem to a KKT point (False: it says success=False where
+    #: bounds or rows bind, e.g. a method that ignores them or a derivative-free search)
+    reaches_kkt_point: ClassVar[bool] = True
+    #: its objective picks one exact solution of a redundant J x = b (the minimum norm one)
+    selects_among_exact: ClassVar[bool] = True
+    #: relative accuracy of its x on a well-conditioned problem (conformance tolerance)
+    accuracy: ClassVar[float] = 1e-8
     #: the problem options of the ``rates`` node (see :class:`~pipeline.rates.plugin_base.RatePlugin`);
     #: empty = every default
     problem_options: Mapping[str, Any] = MappingProxyType({})

@@ -15,6 +15,8 @@ empty bounds raise SolverError naming the problem; the same input gives the same
 
 from __future__ import annotations
 
+import functools
+
 import numpy as np
 import pytest
 import qpsolvers
@@ -33,23 +35,19 @@ NODES = plugin_nodes("rates")
 VARIANTS = {f"qp:{b}": {**NODES["qp"], "backend": b} for b in installed_backends()} \
     if "qp" in NODES else {}
 NAMES = sorted({n for n in NODES if n != "qp"} | set(VARIANTS))
-TOL = 1e-8
-#: Box's complex method is a derivative-free search that stops at a residual of 1e-7
-#: (configs/rates/complex.yaml): its x is as accurate as cond(J) × 1e-7 allows
-TOLERANCES = {"complex": 1e-6}
-#: plugins minimising the L1 norm of the residual (plugins/rates/simplex.py, karmarkar.py); every
-#: other plugin is checked as a least-squares one
-L1_PLUGINS = {"simplex", "karmarkar"}
-#: plugins that do not solve the constrained problem to a KKT point, and say so with
-#: success=False: lsm ignores bounds and rows, complex is a derivative-free search
-NO_KKT_POINT = {"lsm", "complex"}
-#: plugins whose objective does not select among exact solutions of a redundant J x = b: Box's
-#: complex weighs ‖x − x_ref‖² by 1e-12 and stops at the first point within its residual tolerance
-NO_SELECTION = {"complex"}
+
+
+@functools.cache
+def traits(name: str) -> type:
+    """The plugin's class: it declares what the suite checks it against (``residual_norm``,
+    ``reaches_kkt_point``, ``selects_among_exact``, ``accuracy``; pipeline.protocols
+    .RateSolverDefaults), so a copy under a new name is checked as the original."""
+    solver, _ = build_rates(node(name), builtin_robot("puma560"))
+    return type(solver)
 
 
 def tol(name: str) -> float:
-    return TOLERANCES.get(name, TOL)
+    return traits(name).accuracy
 
 
 @pytest.fixture(scope="module")
@@ -102,7 +100,7 @@ def test_square_system_matches_numpy(name, robot):
 
 
 def is_l1(name: str) -> bool:
-    return name.split(":")[0] in L1_PLUGINS
+    return traits(name).residual_norm == "l1"
 
 
 def highs_l1(J, b, A_ub=None, b_ub=None, lower=None, upper=None, minimise_x=False):
@@ -130,7 +128,7 @@ def test_redundant_system_gives_the_solution_its_objective_selects(name, robot):
     res = make(name, robot).solve(RateProblem(J, b, *free(6)))
     assert res.success, res.message
     assert np.linalg.norm(J @ res.x - b) < tol(name)
-    if name in NO_SELECTION:
+    if not traits(name).selects_among_exact:
         return
     if is_l1(name):   # the δ‖x‖₁ term: the exact solution of least L1 norm (HiGHS)
         _, best = highs_l1(J, b, minimise_x=True)
@@ -191,7 +189,7 @@ def test_constrained_answer_is_certified_and_matches_an_oracle(name, rows, robot
     p = constrained_problem(robot, rows)
     res = make(name, robot).solve(p)
     c = objective_certificate(name, p, res.x)
-    if name.split(":")[0] in NO_KKT_POINT:
+    if not traits(name).reaches_kkt_point:
         assert not res.success
         return
     assert c.passed, c.detail

@@ -201,8 +201,10 @@ def test_broken_third_party_plugin_fails_only_the_runs_selecting_it(tmp_path):
 
 
 #: the built-in plugin copied for each kind, and a test of its conformance suite that must run
+#: (the rates copy is an L1 solver: its class's declared traits, not its name, pick the oracle)
 COPIED = {"ik": ("lsm", "test_conformance_ik.py", "test_fk_of_solution_is_the_target"),
-          "rates": ("qp", "test_conformance_rates.py", "test_square_system_matches_numpy"),
+          "rates": ("simplex", "test_conformance_rates.py",
+                    "test_redundant_system_gives_the_solution_its_objective_selects"),
           "linsolver": ("ldlt", "test_linsolver_conformance.py", "test_spec_example_exact"),
           "reduction": ("guyan", "test_reduction_conformance.py",
                         "test_ritz_projection_with_upper_bound_frequencies")}

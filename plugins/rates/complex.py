@@ -33,6 +33,12 @@ class ComplexRateSolver(RatePlugin):
         seed_random: seed of the initial complex (deterministic results).
     """
 
+    reaches_kkt_point = False   # a derivative-free search
+    #: weighs ‖x − x_ref‖² by 1e-12 and stops at the first point within its residual tolerance
+    selects_among_exact = False
+    #: stops at a residual of 1e-7 (residual_tol): x is as accurate as cond(J) × 1e-7 allows
+    accuracy = 1e-6
+
     def __init__(self, residual_tol: float = 1e-7, max_evals: int = 200000, alpha: float = 1.3,
                  movement_weight: float = 1e-12, span: float = 4.0, seed_random: int = 0,
                  **options: Any) -> None:

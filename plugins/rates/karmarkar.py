@@ -36,6 +36,8 @@ class KarmarkarRateSolver(RatePlugin):
         options: the problem options of every rate plugin (:class:`RatePlugin`).
     """
 
+    residual_norm = "l1"
+
     def __init__(self, delta: float = 1e-6, alpha: float = 0.99, step: str = "long",
                  tol: float = 1e-9, max_iter: int = 500, residual_tol: float = 1e-9,
                  **options: Any) -> None:

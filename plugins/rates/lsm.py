@@ -49,6 +49,8 @@ class LSMRateSolver(RatePlugin):
         residual_tol: success needs ‖J x − b‖₂ ≤ residual_tol·(1 + ‖b‖).
     """
 
+    reaches_kkt_point = False   # ignores bounds and rows
+
     def __init__(self, rank_tol: float = 1e-12, residual_tol: float = 1e-9,
                  **options: Any) -> None:
         super().__init__(**options)

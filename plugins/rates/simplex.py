@@ -67,6 +67,8 @@ class SimplexRateSolver(RatePlugin):
         residual_tol: success needs ‖J x − b‖₂ ≤ residual_tol·(1 + ‖b‖).
     """
 
+    residual_norm = "l1"
+
     def __init__(self, delta: float = 1e-6, max_iter: int = 0,
                  residual_tol: float = 1e-9, **options: Any) -> None:
         super().__init__(**options)
