@@ -160,3 +160,18 @@ def check_against_highs(lp):
             assert np.all(A @ x <= b + 1e-8)
         if Aeq_ is not None:
             np.testing.assert_allclose(Aeq @ x, beq, atol=1e-8)
+
+
+def test_an_equilibrated_lp_is_optimal_in_the_units_it_was_posed_in():
+    """Table 3.5's stacked plate LP (1056 variables) is equilibrated inside the simplex; its
+    reduced-cost tolerance must hold for the LP as posed (it ended 'not certified', dual
+    residual 2.4e-6, when the tolerance was applied to the scaled reduced costs)."""
+    from flexarm.pipeline.optim import linprog
+    from flexarm.pipeline.rates.stacked import plate_side_blocks, stacked_velocity_lp
+
+    lp = stacked_velocity_lp(*plate_side_blocks(4))
+    res = linprog(**lp, method="simplex")
+    ref = linprog(**lp, method="highs")
+    assert res.status_name == "optimal", res.message
+    assert max(res.primal_residual, res.dual_residual, res.gap) <= 1e-7
+    assert res.fun == pytest.approx(ref.fun, rel=1e-8)

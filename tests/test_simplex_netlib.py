@@ -50,18 +50,8 @@ def test_netlib_certified_optimum(name):
     _check_certified_optimum(name)
 
 
-#: medium problems not yet solved to completion on the 2-core machine (the other 26 are certified)
-UNVERIFIED = {"pilot", "sctap3", "degen3", "cycle"}
-
-
-def _medium_cases():
-    return [pytest.param(n, marks=[pytest.mark.xfail(reason="not yet run to completion",
-                                                     strict=False)] if n in UNVERIFIED else [])
-            for n in MEDIUM]
-
-
 @pytest.mark.slow
-@pytest.mark.parametrize("name", _medium_cases())
+@pytest.mark.parametrize("name", MEDIUM)
 def test_netlib_medium_certified_optimum(name):
     _check_certified_optimum(name)
 

@@ -248,7 +248,7 @@ def _reduced_costs(start, row, val, cost, basis, is_basic, fac, d):
 
 @njit(cache=True)
 def _phase(start, row, val, b, cost, lo, hi, basis, is_basic, fac, x, max_iter, it0, n_art0,
-           phase1, shift, devex, work, info):
+           phase1, shift, devex, work, info, tol_opt):
     """Run simplex iterations on A x = b from the current basis (factored afresh first).
 
     ``phase1`` (np.int64 flag) 1: minimise the sum of the bound violations of the basic
@@ -269,6 +269,8 @@ def _phase(start, row, val, b, cost, lo, hi, basis, is_basic, fac, x, max_iter, 
     variables sit on outward by a small random amount (bound shifting; the caller undoes it
     with :func:`_restore_bounds`), 0 switches to Bland's rule until the objective moves.
     ``work`` = (alpha (m,), rho (m,), d (ntot,), w (ntot,), dense (m,) zeros, erow (m,)).
+    ``tol_opt`` (ntot,): the reduced-cost tolerance of each column (``_TOL_OPT`` in the units of
+    the LP as posed: an equilibrated column's reduced cost is its original one times its scale).
 
     Returns (status, iterations so far): OPTIMAL (phase 1: feasible), INFEASIBLE (phase 1:
     no feasible point found; phase 2: the basis is infeasible), UNBOUNDED or ITERATION_LIMIT.
@@ -318,9 +320,9 @@ def _phase(start, row, val, b, cost, lo, hi, basis, is_basic, fac, x, max_iter, 
                 continue
             dj_ = d[j]
             dj = 0
-            if dj_ < -_TOL_OPT and not x[j] >= hi[j]:
+            if dj_ < -tol_opt[j] and not x[j] >= hi[j]:
                 dj = 1
-            elif dj_ > _TOL_OPT and not x[j] <= lo[j]:
+            elif dj_ > tol_opt[j] and not x[j] <= lo[j]:
                 dj = -1
             if dj == 0:
                 continue
@@ -586,6 +588,12 @@ def _two_phase(c, A_ub, b_ub, A_eq, b_eq, lb, ub, max_iter, with_duals):
             if i < p:
                 x[n + i] *= row_scale[i]
             x[n + p + i] *= row_scale[i]
+    # reduced costs scale as d'_j = C_j d_j (structurals) and d'_s = d_s / R_i (slack of row i)
+    tol_opt = np.full(ntot, _TOL_OPT)
+    for j in range(n):
+        tol_opt[j] *= min(1.0, col_scale[j])
+    for i in range(p):
+        tol_opt[n + i] *= min(1.0, 1.0 / row_scale[i])
     start, row, val = _csc(A)
     fac = new_factor(m, _REFACTOR)
     work = (np.empty(m), np.empty(m), np.empty(ntot), np.empty(ntot), np.zeros(m), np.empty(m))
@@ -604,7 +612,8 @@ def _two_phase(c, A_ub, b_ub, A_eq, b_eq, lb, ub, max_iter, with_duals):
         shift = np.int64(attempt < _ROUNDS - 2)   # the last rounds: Bland's rule, no shifts
         if need_phase1:
             status, it = _phase(start, row, val, b, phase1_cost, lo, hi, basis, is_basic, fac,
-                                x, max_iter, it, n + p, np.int64(1), shift, devex, work, info)
+                                x, max_iter, it, n + p, np.int64(1), shift, devex, work, info,
+                                tol_opt)
             if _restore_bounds(lo, hi, lo0, hi0, x, is_basic) and status != ITERATION_LIMIT:
                 continue   # phase 1 again on the true bounds (its basis is kept)
             if status != OPTIMAL:
@@ -617,7 +626,7 @@ def _two_phase(c, A_ub, b_ub, A_eq, b_eq, lb, ub, max_iter, with_duals):
                     y[i] *= row_scale[i]
                 return status, xs, _dot(c, xs), it, y, ray
         status, it = _phase(start, row, val, b, cost, lo, hi, basis, is_basic, fac, x,
-                            max_iter, it, n + p, np.int64(0), shift, devex, work, info)
+                            max_iter, it, n + p, np.int64(0), shift, devex, work, info, tol_opt)
         shifted = _restore_bounds(lo, hi, lo0, hi0, x, is_basic)
         need_phase1 = status == INFEASIBLE
         if status == ITERATION_LIMIT or not (shifted or need_phase1):
