@@ -285,3 +285,23 @@ def test_errors(monkeypatch, sparse_min_dofs):
         Guyan(1).reduce(Kf, Mf)                  # one master cannot hold two rigid modes
     with pytest.raises(SolverError, match="supports"):
         Guyan(1).reduce(Kf.toarray(), Mf.toarray())
+
+
+def test_master_ranking_ignores_round_off_in_tied_ratios():
+    """A uniform spring chain: every interior DOF has the same K_ii/M_ii. Perturbed by 1e-13
+    relative (what a pose differing by one ulp gives), the tie must still be broken by index,
+    not by the noise — it decided Table 3.7's Guyan masters (f5 moved by 5.9 Hz)."""
+    from flexarm.pipeline.linalg.condensation import iterative_masters, ratio_ranking
+
+    N = 12
+    K = 2.0 * np.eye(N) - np.eye(N, k=1) - np.eye(N, k=-1)
+    K[-1, -1] = 1.0
+    M = np.eye(N)
+    rng = np.random.default_rng(3)
+    noise = 1.0 + 1e-13 * rng.standard_normal(N)
+    Kp = K * np.sqrt(np.outer(noise, noise))
+    expected = np.r_[N - 1, np.arange(N - 1)]         # the end DOF (ratio 1), then index order
+    np.testing.assert_array_equal(ratio_ranking(K, M), expected)
+    np.testing.assert_array_equal(ratio_ranking(Kp, M), expected)
+    np.testing.assert_array_equal(np.sort(iterative_masters(Kp, M, 4, "test")),
+                                  np.sort(iterative_masters(K, M, 4, "test")))

@@ -68,17 +68,36 @@ def diagonal(A) -> np.ndarray:
     return np.asarray(A.diagonal(), dtype=float).copy()
 
 
-def ratio_ranking(K, M) -> np.ndarray:
-    """DOF indices sorted by K_ii/M_ii ascending (massless DOF last); ties keep index order."""
+#: K_ii/M_ii within this relative distance of each other are a tie: the DOF of a symmetric
+#: structure have equal ratios up to round-off, which must not decide the masters
+TIE_RTOL = 1e-9
+
+
+def _ratios(K, M) -> np.ndarray:
+    """(N,) K_ii/M_ii (inf for a massless DOF)."""
     k, m = diagonal(K), diagonal(M)
     with np.errstate(divide="ignore", invalid="ignore"):
-        ratio = np.where(m > 0, k / m, np.inf)
-    return np.argsort(ratio, kind="stable")
+        return np.where(m > 0, k / m, np.inf)
+
+
+def ratio_ranking(K, M) -> np.ndarray:
+    """DOF indices sorted by K_ii/M_ii ascending (massless DOF last); ratios within ``TIE_RTOL``
+    of the first of their run are tied and keep index order."""
+    ratio = _ratios(K, M)
+    order = np.argsort(ratio, kind="stable")
+    r = ratio[order]
+    group = np.zeros(r.size, dtype=np.int64)
+    lead = 0
+    for i in range(1, r.size):
+        if not r[i] <= r[lead] + TIE_RTOL * abs(r[lead]):   # inf after finite: a new group
+            lead = i
+        group[i] = lead
+    return order[np.lexsort((order, group))]
 
 
 def iterative_masters(K, M, n_keep: int, who: str, max_dofs: int = 3000) -> np.ndarray:
-    """Masters chosen one at a time: condense the DOF with the largest K_ii/M_ii (ties: the
-    highest DOF index, as in the single ranking), update the condensed K and M in place
+    """Masters chosen one at a time: condense the DOF with the largest K_ii/M_ii (ties within
+    ``TIE_RTOL``: the highest DOF index, as in the single ranking), update the condensed K and M in place
     (rank-one Schur updates of the leading block after swapping that DOF last), re-rank,
     repeat until ``n_keep`` remain. Returns the kept DOF (unsorted).
 
@@ -92,10 +111,10 @@ def iterative_masters(K, M, n_keep: int, who: str, max_dofs: int = 3000) -> np.n
     Mc = M.toarray() if sp.issparse(M) else np.array(M, dtype=float)
     keep = np.arange(N)
     for last in range(N - 1, n_keep - 1, -1):
-        k, m = np.diag(Kc)[:last + 1], np.diag(Mc)[:last + 1]
-        with np.errstate(divide="ignore", invalid="ignore"):
-            ratio = np.where(m > 0, k / m, np.inf)
-        ties = np.flatnonzero(ratio == ratio.max())
+        ratio = _ratios(Kc[:last + 1, :last + 1], Mc[:last + 1, :last + 1])
+        top = ratio.max()
+        ties = np.flatnonzero(ratio >= top - TIE_RTOL * abs(top)) if np.isfinite(top) \
+            else np.flatnonzero(ratio == top)
         s = int(ties[np.argmax(keep[ties])])
         if s != last:                                   # move DOF s to position `last`
             for A in (Kc, Mc):
