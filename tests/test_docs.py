@@ -43,7 +43,7 @@ ROOT = Path(__file__).resolve().parents[1]
 DOCS = [ROOT / "README.md", *sorted((ROOT / "docs").glob("*.md"))]
 RUNNABLE_LANGS = ("bash", "python")
 #: files and folders of the checkout a block's directory links to (read-only inputs)
-LINKED = ("tests", "Makefile", "pyproject.toml", "constraints.txt")
+LINKED = ("tests", "benchmarks", "Makefile", "pyproject.toml", "constraints.txt")
 #: the first words of a shell command this test knows how to run
 PROGRAMS = ("flexarm", "flexarm-compare", ".venv/bin/flexarm", ".venv/bin/flexarm-compare",
             ".venv/bin/python", "make")
