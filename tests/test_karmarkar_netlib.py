@@ -41,6 +41,8 @@ UNCERTIFIED: dict[str, str] = {
     "tuff": "numerical_error: dual residual 9e-3 (degenerate dual; purified duals fail too)",
     "boeing1": "numerical_error after 438 steps (σ/M restarts): dual residual 1.1e-7, gap "
                "1.6e-6",
+    "stair": "numerical_error: dual residual 2.8e-5 on a clean clone of main (its worker saw it "
+             "certified; cause not found)",
 }
 
 

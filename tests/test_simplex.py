@@ -162,10 +162,10 @@ def check_against_highs(lp):
             np.testing.assert_allclose(Aeq @ x, beq, atol=1e-8)
 
 
-def test_an_equilibrated_lp_is_optimal_in_the_units_it_was_posed_in():
-    """Table 3.5's stacked plate LP (1056 variables) is equilibrated inside the simplex; its
-    reduced-cost tolerance must hold for the LP as posed (it ended 'not certified', dual
-    residual 2.4e-6, when the tolerance was applied to the scaled reduced costs)."""
+def test_the_stacked_plate_lp_is_certified_optimal():
+    """Table 3.5's stacked plate LP (1056 variables): it ended 'not certified' (dual residual
+    2.4e-6) when the simplex equilibrated it a second time inside and applied its reduced-cost
+    tolerance to the scaled problem (lp.linprog's scaling is the only one now)."""
     from flexarm.pipeline.optim import linprog
     from flexarm.pipeline.rates.stacked import plate_side_blocks, stacked_velocity_lp
 

@@ -16,8 +16,8 @@ B⁻¹a_q disagrees with the pivot row (B⁻ᵀe_r)ᵀa_q or is small against ma
 dependent basis column is replaced by the artificial of an uncovered row (rank-safe). Reduced
 costs are updated from the pivot row and recomputed before optimality is declared. Pricing is
 Dantzig's (largest |d_j|) on small LPs (rows + columns ≤ ``_DEVEX_SIZE``, the SLA and rate LPs)
-and Devex (largest d_j²/w_j) on larger ones, with a Harris two-pass ratio test; the larger ones
-are also equilibrated (geometric-mean row and column scaling by powers of 2, :func:`_scale`). Against
+and Devex (largest d_j²/w_j) on larger ones, with a Harris two-pass ratio test; the LP is solved
+as given (``lp.linprog`` equilibrates it first: :mod:`.scaling`). Against
 degeneracy, a run of ``_DEGENERATE_SWITCH`` degenerate pivots moves the bounds the basic
 variables sit on outward by a random ~``_SHIFT`` (bound shifting); the shifts are undone at the
 end of a phase and the phase repeated on the true bounds (the last rounds use Bland's rule
@@ -57,7 +57,6 @@ _DEGENERATE_SWITCH = 30  # consecutive degenerate pivots before Bland's rule
 _ROUNDS = 8           # phase 1 / phase 2 rounds (after bound shifts, lost feasibility)
 _TOL_INFEAS = 1e-9    # a basic value this far (× (1 + |bound|)) outside a bound is infeasible
 _SHIFT = 1e-7         # bound shift against degeneracy (× (1 + |bound|))
-_SCALE_PASSES = 4     # row/column equilibration passes on LPs above _DEVEX_SIZE
 _DEVEX_SIZE = 60      # rows + columns above which pricing uses Devex weights (else Dantzig)
 
 
@@ -248,7 +247,7 @@ def _reduced_costs(start, row, val, cost, basis, is_basic, fac, d):
 
 @njit(cache=True)
 def _phase(start, row, val, b, cost, lo, hi, basis, is_basic, fac, x, max_iter, it0, n_art0,
-           phase1, shift, devex, work, info, tol_opt):
+           phase1, shift, devex, work, info):
     """Run simplex iterations on A x = b from the current basis (factored afresh first).
 
     ``phase1`` (np.int64 flag) 1: minimise the sum of the bound violations of the basic
@@ -269,8 +268,6 @@ def _phase(start, row, val, b, cost, lo, hi, basis, is_basic, fac, x, max_iter, 
     variables sit on outward by a small random amount (bound shifting; the caller undoes it
     with :func:`_restore_bounds`), 0 switches to Bland's rule until the objective moves.
     ``work`` = (alpha (m,), rho (m,), d (ntot,), w (ntot,), dense (m,) zeros, erow (m,)).
-    ``tol_opt`` (ntot,): the reduced-cost tolerance of each column (``_TOL_OPT`` in the units of
-    the LP as posed: an equilibrated column's reduced cost is its original one times its scale).
 
     Returns (status, iterations so far): OPTIMAL (phase 1: feasible), INFEASIBLE (phase 1:
     no feasible point found; phase 2: the basis is infeasible), UNBOUNDED or ITERATION_LIMIT.
@@ -320,9 +317,9 @@ def _phase(start, row, val, b, cost, lo, hi, basis, is_basic, fac, x, max_iter, 
                 continue
             dj_ = d[j]
             dj = 0
-            if dj_ < -tol_opt[j] and not x[j] >= hi[j]:
+            if dj_ < -_TOL_OPT and not x[j] >= hi[j]:
                 dj = 1
-            elif dj_ > tol_opt[j] and not x[j] <= lo[j]:
+            elif dj_ > _TOL_OPT and not x[j] <= lo[j]:
                 dj = -1
             if dj == 0:
                 continue
@@ -576,24 +573,6 @@ def _two_phase(c, A_ub, b_ub, A_eq, b_eq, lb, ub, max_iter, with_duals):
             need_phase1 = need_phase1 or r[i] != 0.0
         is_basic[basis[i]] = True
     devex = np.int64(m + n > _DEVEX_SIZE)
-    col_scale = np.ones(n)
-    row_scale = np.ones(m)
-    if devex:   # the larger LPs: equilibrate the structural block (the small ones stay as posed)
-        _scale(A, n, b, row_scale, col_scale)
-        for j in range(n):
-            lo[j] /= col_scale[j]
-            hi[j] /= col_scale[j]
-            x[j] /= col_scale[j]
-        for i in range(m):   # slack and artificial values follow their rows
-            if i < p:
-                x[n + i] *= row_scale[i]
-            x[n + p + i] *= row_scale[i]
-    # reduced costs scale as d'_j = C_j d_j (structurals) and d'_s = d_s / R_i (slack of row i)
-    tol_opt = np.full(ntot, _TOL_OPT)
-    for j in range(n):
-        tol_opt[j] *= min(1.0, col_scale[j])
-    for i in range(p):
-        tol_opt[n + i] *= min(1.0, 1.0 / row_scale[i])
     start, row, val = _csc(A)
     fac = new_factor(m, _REFACTOR)
     work = (np.empty(m), np.empty(m), np.empty(ntot), np.empty(ntot), np.zeros(m), np.empty(m))
@@ -602,8 +581,7 @@ def _two_phase(c, A_ub, b_ub, A_eq, b_eq, lb, ub, max_iter, with_duals):
     ray = np.zeros(n if with_duals else 0)
     it = 0
     cost = np.zeros(ntot)
-    for j in range(n):
-        cost[j] = c[j] * col_scale[j]
+    cost[:n] = c
     phase1_cost = np.zeros(ntot)
     lo0 = lo.copy()
     hi0 = hi.copy()
@@ -612,8 +590,7 @@ def _two_phase(c, A_ub, b_ub, A_eq, b_eq, lb, ub, max_iter, with_duals):
         shift = np.int64(attempt < _ROUNDS - 2)   # the last rounds: Bland's rule, no shifts
         if need_phase1:
             status, it = _phase(start, row, val, b, phase1_cost, lo, hi, basis, is_basic, fac,
-                                x, max_iter, it, n + p, np.int64(1), shift, devex, work, info,
-                                tol_opt)
+                                x, max_iter, it, n + p, np.int64(1), shift, devex, work, info)
             if _restore_bounds(lo, hi, lo0, hi0, x, is_basic) and status != ITERATION_LIMIT:
                 continue   # phase 1 again on the true bounds (its basis is kept)
             if status != OPTIMAL:
@@ -621,12 +598,10 @@ def _two_phase(c, A_ub, b_ub, A_eq, b_eq, lb, ub, max_iter, with_duals):
                     status = NUMERICAL   # the phase-1 objective is bounded: round-off
                 if with_duals:
                     _row_duals(start, row, val, phase1_cost, basis, fac, y)
-                xs = x[:n] * col_scale
-                for i in range(y.shape[0]):
-                    y[i] *= row_scale[i]
+                xs = x[:n].copy()
                 return status, xs, _dot(c, xs), it, y, ray
         status, it = _phase(start, row, val, b, cost, lo, hi, basis, is_basic, fac, x,
-                            max_iter, it, n + p, np.int64(0), shift, devex, work, info, tol_opt)
+                            max_iter, it, n + p, np.int64(0), shift, devex, work, info)
         shifted = _restore_bounds(lo, hi, lo0, hi0, x, is_basic)
         need_phase1 = status == INFEASIBLE
         if status == ITERATION_LIMIT or not (shifted or need_phase1):
@@ -650,11 +625,7 @@ def _two_phase(c, A_ub, b_ub, A_eq, b_eq, lb, ub, max_iter, with_duals):
         _basic_values(start, row, val, basis, is_basic, fac, x, b)
         if with_duals:
             _refine(start, row, val, basis, is_basic, fac, x, b, cost, y, 2)
-    xs = x[:n] * col_scale
-    for i in range(y.shape[0]):
-        y[i] *= row_scale[i]
-    for j in range(ray.shape[0]):
-        ray[j] *= col_scale[j]
+    xs = x[:n].copy()
     # clip round-off outside the bounds
     for j in range(n):
         if xs[j] < lb[j]:
@@ -662,37 +633,6 @@ def _two_phase(c, A_ub, b_ub, A_eq, b_eq, lb, ub, max_iter, with_duals):
         elif xs[j] > ub[j]:
             xs[j] = ub[j]
     return status, xs, _dot(c, xs), it, y, ray
-
-
-@njit(cache=True)
-def _scale(A, n, b, row_scale, col_scale):
-    """Geometric-mean equilibration of the structural block A[:, :n] (in place, powers of 2):
-    rows and columns alternately divided by sqrt(min·max) of their |nonzeros|, ``_SCALE_PASSES``
-    passes; b follows the rows. The scaled problem is min (Cc)ᵀx', (R A C) x' = R b with
-    x = C x', y = R y' (row_scale = diag R, col_scale = diag C)."""
-    for _ in range(_SCALE_PASSES):
-        _scale_rows(A[:, :n], row_scale)
-        _scale_rows(A[:, :n].T, col_scale)
-    for i in range(A.shape[0]):
-        b[i] *= row_scale[i]
-
-
-@njit(cache=True)
-def _scale_rows(M, scale):
-    """Multiply each row of M (in place) by f = the power of 2 nearest 1/sqrt(min·max of its
-    |nonzeros|); scale (rows,) *= f."""
-    for i in range(M.shape[0]):
-        lo_, hi_ = np.inf, 0.0
-        for j in range(M.shape[1]):
-            a = abs(M[i, j])
-            if a != 0.0:
-                lo_ = min(lo_, a)
-                hi_ = max(hi_, a)
-        if hi_ > 0.0:
-            f = 2.0 ** -np.round(np.log2(np.sqrt(lo_ * hi_)))
-            scale[i] *= f
-            for j in range(M.shape[1]):
-                M[i, j] *= f
 
 
 @njit(cache=True)
