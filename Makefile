@@ -51,14 +51,18 @@ install: $(WARM_STAMP)
 run: install
 	$(BIN)/flexarm $(ARGS)
 
+# pytest-xdist: one worker process per core (TEST_JOBS=0: no workers, the suite in one process)
+TEST_JOBS ?= auto
+PYTEST := $(BIN)/python -m pytest -n $(TEST_JOBS) --dist loadgroup
+
 test: install
-	$(BIN)/python -m pytest $(ARGS)
+	$(PYTEST) $(ARGS)
 
 test-fast: install
-	$(BIN)/python -m pytest -m "not slow and not bench and not e2e" $(ARGS)
+	$(PYTEST) -m "not slow and not bench and not e2e" $(ARGS)
 
 test-all: install
-	$(BIN)/python -m pytest -m "" $(ARGS)
+	$(PYTEST) -m "" $(ARGS)
 
 bench: $(BENCH_STAMP)
 	@for b in benchmarks/bench_*.py; do \
