@@ -3,6 +3,7 @@
 
 from __future__ import annotations
 
+import fcntl
 import os
 import subprocess
 from pathlib import Path
@@ -74,15 +75,28 @@ def pytest_collection_modifyitems(config, items):
 
 @pytest.fixture(autouse=True)
 def _e2e_share_a_warm_cache(request):
-    """Every ``e2e`` test waits for :func:`warm_numba_cache` (once per session)."""
+    """Every ``e2e`` test waits for :func:`warm_numba_cache` (once per test run)."""
     if request.node.get_closest_marker("e2e") is not None:
         request.getfixturevalue("warm_numba_cache")
 
 
 @pytest.fixture(scope="session")
-def warm_numba_cache():
-    """Compile the default job's kernels once, two processes at a time (a no-op in seconds on a
-    warm cache), so that no CLI test pays the compile inside its own hang guard."""
+def warm_numba_cache(tmp_path_factory):
+    """Compile the default job's kernels once per test run, two processes at a time (a no-op in
+    seconds on a warm cache), so that no CLI test pays the compile inside its own hang guard.
+
+    Under pytest-xdist (``make test`` runs ``-n auto``) every worker asks for this fixture: the
+    first one warms the cache under a file lock in the run's shared temporary folder, the others
+    wait for the lock and reuse its verdict (never two warm-ups writing one cache at once)."""
     from flexarm.pipeline.warmup import warm_up
 
-    assert warm_up() == 0, "the warm-up jobs failed (their stderr is above)"
+    shared = tmp_path_factory.getbasetemp()
+    if os.environ.get("PYTEST_XDIST_WORKER"):
+        shared = shared.parent           # basetemp is <run>/popen-gw<N>: the run's folder
+    done = shared / "numba-warm.failed"
+    with open(shared / "numba-warm.lock", "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        if not done.exists():
+            done.write_text(str(warm_up()))
+        failed = int(done.read_text())
+    assert failed == 0, "the warm-up jobs failed (their stderr is in the first worker's output)"
