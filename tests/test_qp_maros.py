@@ -10,12 +10,9 @@ import qpsolvers
 
 from benchmarks._maros import REFERENCE, load, size
 from flexarm.pipeline.optim.certificate import TOL
-from flexarm.pipeline.optim.qp import NOT_CONVEX, OPTIMAL, solve_qp
-
-#: problems the own QP does not solve, with the status it honestly returns instead (an answer
-#: that is not OPTIMAL); if one of them comes out OPTIMAL its objective is checked like the rest
-UNSOLVED = {"QFORPLAN": "iteration_limit"}
-
+from flexarm.pipeline.optim.certificate import certify_qp
+from flexarm.pipeline.optim.qp import (NOT_CONVEX, OPTIMAL, auto_prox, box_rows, gi_solve_factored,
+                                       make_factored_workspace, solve_qp)
 
 def _case(name: str):
     marks = [pytest.mark.slow] if size(name) > 200 else []
@@ -34,9 +31,6 @@ def test_published_optimum(name):
     if name == "VALUES":   # its P has eigenvalues −1.3e-5: not a convex QP
         assert np.linalg.eigvalsh(0.5 * (P + P.T))[0] < -1e-6
         assert res.status == NOT_CONVEX
-        return
-    if name in UNSOLVED and res.status != OPTIMAL:
-        assert res.status_name == UNSOLVED[name], (res.status_name, res.detail)
         return
     assert res.status == OPTIMAL, (res.status_name, res.detail)
     assert _published(name, res.fun + r), (res.fun + r, REFERENCE[name])
@@ -69,3 +63,21 @@ def test_same_objective_as_qpsolvers(name, solver):
                            A if A.size else None, b if A.size else None, solver=solver, **kw)
     their = 0.5 * x @ P @ x + q @ x
     assert abs(res.fun - their) <= 1e-7 * max(1.0, abs(their))
+
+
+def test_dependent_row_violated_by_round_off_does_not_cycle():
+    """QFORPLAN's first proximal round (H + ρI, ρ = auto_prox): the bound x₆₀ ≥ 0 depends on the
+    working set and its computed violation (3e-9) is the round-off of equalities with rhs 7e6.
+    The core used to drop a row for it and re-add the same rows forever (ITERATION_LIMIT at
+    any max_iter); it now skips such a row, and the round ends at the KKT point of H + ρI."""
+    P, q, r, G, h, A, b, lb, ub = load("QFORPLAN")
+    H = 0.5 * (P + P.T)
+    n = q.shape[0]
+    Hr = H + auto_prox(H) * np.eye(n)
+    C, d, n_eq = box_rows(lb, ub, G, h, A, b)
+    x, lam = np.zeros(n), np.zeros(C.shape[0])
+    status, _ = gi_solve_factored(Hr, q, C, d, n_eq, x, lam, np.int64(0), 1e-10,
+                                  make_factored_workspace(n, C.shape[0]), False)
+    assert status == OPTIMAL
+    cert = certify_qp(Hr, q, x, G, h, A, b, lb, ub)   # duals recovered independently
+    assert cert.passed, cert.detail

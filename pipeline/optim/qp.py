@@ -104,7 +104,7 @@ def make_workspace(n, mc):
     """Scratch arrays of :func:`gi_solve` for n unknowns and mc rows (allocate once, reuse)."""
     return (np.empty(mc), np.empty(n, dtype=np.int64), np.zeros(n + 1), np.empty((n, n)),
             np.empty((n, n)), np.empty(n), np.empty(n), np.zeros(mc, dtype=np.bool_),
-            np.zeros(n))
+            np.zeros(n), np.zeros(mc, dtype=np.bool_))
 
 
 @njit(cache=True)
@@ -208,6 +208,21 @@ def _dual_step_limit(active, k, n_eq, r, u, sign):
 
 
 @njit(cache=True, inline="always")
+def _consistent_dependent(active, k, d, r, viol, scale_p, tol):
+    """True when a candidate row that depends on the working set (n_p = N r) is violated by no
+    more than round-off: its violation is then Σ r_a d_a − d_p, and r's round-off (relative to
+    max|r_a|, of order ``tol``) on working rows with large |d_a| fakes violations of
+    ~tol·max|r_a|·max|d_a| (QFORPLAN: x ≥ 0 "violated" by 3e-9 through equalities of
+    rhs 7e6, which made the core drop and re-add the same rows forever)."""
+    rmax = 0.0
+    dmax = 0.0
+    for a in range(k):
+        rmax = max(rmax, abs(r[a]))
+        dmax = max(dmax, abs(d[active[a]]))
+    return abs(viol) <= scale_p + tol * rmax * dmax
+
+
+@njit(cache=True, inline="always")
 def _take_step(x, z, u, r, k, step):
     """The primal–dual step of the core: x −= step·z, u[:k] −= step·r[:k]."""
     for i in range(x.shape[0]):
@@ -264,7 +279,7 @@ def gi_solve(H, Hinv, f, C, d, n_eq, x, lam, max_iter, tol, work):
     mc = C.shape[0]
     if max_iter <= 0:
         max_iter = 10 * (mc + n) + 50
-    scale, active, u, HiN, S, z, r, is_active, no_tol = work
+    scale, active, u, HiN, S, z, r, is_active, no_tol, skipped = work
     # x = −H⁻¹ f
     for i in range(n):
         s = 0.0
@@ -273,6 +288,8 @@ def gi_solve(H, Hinv, f, C, d, n_eq, x, lam, max_iter, tol, work):
         x[i] = s
     lam[:] = 0.0
     is_active[:] = False
+    skipped[:] = False
+    n_skipped = 0
     for i in range(mc):
         nrm = 0.0
         for j in range(n):
@@ -291,7 +308,7 @@ def gi_solve(H, Hinv, f, C, d, n_eq, x, lam, max_iter, tol, work):
             cand = np.int64(-1)
             worst = 0.0
             for i in range(n_eq, mc):
-                if is_active[i]:
+                if is_active[i] or skipped[i]:
                     continue
                 s = 0.0
                 for j in range(n):
@@ -335,8 +352,11 @@ def gi_solve(H, Hinv, f, C, d, n_eq, x, lam, max_iter, tol, work):
             dependent = k == n or zn <= _TOL_DEP * npHnp
             t2 = np.inf
             if dependent:
-                if is_eq and abs(viol) <= scale[cand]:
-                    break   # a redundant equality: skip it
+                if _consistent_dependent(active, k, d, r, viol, scale[cand], tol):
+                    if not is_eq:   # not a candidate again until a row leaves
+                        skipped[cand] = True
+                        n_skipped += 1
+                    break   # a redundant row: skip it
                 if drop < 0:
                     status = INFEASIBLE
                     _write_ray(lam, active, k, r, cand, sign)
@@ -353,7 +373,11 @@ def gi_solve(H, Hinv, f, C, d, n_eq, x, lam, max_iter, tol, work):
                 is_active[cand] = True
                 k += 1
                 break
-            # partial step: drop the blocking row and retry cand
+            # partial step: drop the blocking row and retry cand (rows skipped as dependent
+            # may be independent of the smaller working set)
+            if n_skipped > 0:
+                skipped[:] = False
+                n_skipped = 0
             k = _drop_working_row(active, u, is_active, drop, k)
         if status != OPTIMAL:
             break
@@ -714,6 +738,8 @@ def gi_solve_factored(H, f, C, d, n_eq, x, lam, max_iter, tol, state, warm):
     lam[:] = 0.0
     status = OPTIMAL
     restarted = False
+    skipped = np.zeros(mc, dtype=np.bool_)   # inequalities found dependent and consistent
+    n_skipped = 0
     while True:
         # ---- choose the row to add: equalities first (in order), then the most violated
         if p < n_eq:   # (with k == n the row is dependent: skipped if consistent, else a ray)
@@ -723,7 +749,7 @@ def gi_solve_factored(H, f, C, d, n_eq, x, lam, max_iter, tol, state, warm):
             cand = np.int64(-1)
             worst = 0.0
             for i in range(n_eq, mc):
-                if is_active[i]:
+                if is_active[i] or skipped[i]:
                     continue
                 s = -d[i]
                 for q in range(cstart[i], cstart[i + 1]):
@@ -767,8 +793,11 @@ def gi_solve_factored(H, f, C, d, n_eq, x, lam, max_iter, tol, state, warm):
             dependent = zn <= _TOL_DEP * npHnp
             t2 = np.inf
             if dependent:
-                if is_eq and abs(viol) <= scale[cand]:
-                    break   # a redundant equality: skip it
+                if _consistent_dependent(active, k, d, r, viol, scale[cand], tol):
+                    if not is_eq:   # not a candidate again until a row leaves
+                        skipped[cand] = True
+                        n_skipped += 1
+                    break   # a redundant row: skip it
                 if drop < 0 and not restarted:
                     # round-off in x can fake a violation: restart cand from the exact KKT
                     # point of the working set before declaring the rows inconsistent
@@ -776,6 +805,8 @@ def gi_solve_factored(H, f, C, d, n_eq, x, lam, max_iter, tol, state, warm):
                                                     is_active)
                     it += drops
                     restarted = True
+                    skipped[:] = False
+                    n_skipped = 0
                     if is_eq:
                         p -= 1
                     break
@@ -797,7 +828,11 @@ def gi_solve_factored(H, f, C, d, n_eq, x, lam, max_iter, tol, state, warm):
                 k += 1
                 restarted = False
                 break
-            # partial step: drop the blocking row and retry cand
+            # partial step: drop the blocking row and retry cand (rows skipped as dependent
+            # may be independent of the smaller working set)
+            if n_skipped > 0:
+                skipped[:] = False
+                n_skipped = 0
             _drop_from_factor(JT, R, k, drop)
             k = _drop_working_row(active, u, is_active, drop, k)
         if status != OPTIMAL:
@@ -1029,7 +1064,7 @@ def polish_active_set(H, f, C, d, n_eq, x, z, tol):
     Hinv = np.empty((n, n))
     if not spd_inverse(H, Hinv):
         return False, x, z
-    scale, active, u, HiN, S, _, _, is_active, no_tol = make_workspace(n, mc)
+    scale, active, u, HiN, S, _, _, is_active, no_tol, _ = make_workspace(n, mc)
     h = 0.0
     for i in range(n):
         s = 0.0
