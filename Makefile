@@ -51,9 +51,11 @@ install: $(WARM_STAMP)
 run: install
 	$(BIN)/flexarm $(ARGS)
 
-# pytest-xdist: one worker process per core (TEST_JOBS=0: no workers, the suite in one process)
+# pytest-xdist: one worker process per core (TEST_JOBS=0: no workers, the suite in one process);
+# a test file's tests stay on one worker, so a module fixture (a built wheel, the documented
+# commands) is made once
 TEST_JOBS ?= auto
-PYTEST := $(BIN)/python -m pytest -n $(TEST_JOBS) --dist loadgroup
+PYTEST := $(BIN)/python -m pytest -n $(TEST_JOBS) --dist loadfile
 
 test: install
 	$(PYTEST) $(ARGS)

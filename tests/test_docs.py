@@ -244,7 +244,6 @@ def outcomes(request, tmp_path_factory):
 
 
 @pytest.mark.slow
-@pytest.mark.xdist_group("docs")   # one worker runs the commands (`outcomes`)
 @pytest.mark.parametrize("snippet", BASH, ids=[s.id for s in BASH])
 def test_documented_command_runs(snippet: Snippet, outcomes) -> None:
     got = outcomes[snippet.id].result()[snippet.id]
@@ -266,7 +265,6 @@ def namespaces() -> dict[str, dict]:
 
 
 @pytest.mark.slow
-@pytest.mark.xdist_group("docs")   # one worker runs the commands (`outcomes`)
 @pytest.mark.parametrize("snippet", PYTHON, ids=[s.id for s in PYTHON])
 def test_documented_python_runs(snippet: Snippet, namespaces, python_dirs, tmp_path_factory,
                                 monkeypatch, outcomes) -> None:
