@@ -32,8 +32,11 @@ from flexarm.pipeline.errors import ConfigError
 from flexarm.pipeline.plan import make_plan
 from flexarm.pipeline.robot.urdf import resolve_urdf
 
+from .conftest import HANG_GUARD_S
+
 ROOT = Path(__file__).resolve().parents[1]
-HANG_S = 30          # one plan check longer than this is a hang (they take 0.01-0.5 s)
+#: one plan check longer than this is a hang (they take 0.01-0.5 s): a guard, never a verdict
+HANG_S = HANG_GUARD_S
 SETTINGS = dict(deadline=None, derandomize=True, database=None,
                 suppress_health_check=list(HealthCheck))
 #: examples per test: 1400 configs + 400 structure files + 300 URDF files = 2100
