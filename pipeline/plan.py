@@ -190,7 +190,8 @@ def _structure(cfg: Mapping[str, Any], robot: RobotModel, max_dofs: int) -> Stru
     if not node:
         return None
     try:
-        return structure_from_config(node, robot, max_dofs)
+        return structure_from_config(node, robot, max_dofs,
+                                     file=f"structure/{chosen}.yaml" if chosen else None)
     except ModelError as exc:
         raise ConfigError(f"structure: {exc}") from None
 
@@ -301,8 +302,9 @@ def _make_plan(cfg: Mapping[str, Any]) -> Plan:
     options = run_options(cfg)
     precheck(cfg, options.limits)
     choices = {str(k): str(v) for k, v in cfg.get("_choices", {}).items()}
-    robot = robot_from_config(cfg["robot"])
-    samples = task_from_config(cfg["task"], cfg["robot"].get("workpieces"))
+    files = {g: f"{g}/{choices[g]}.yaml" for g in ("robot", "task") if g in choices}
+    robot = robot_from_config(cfg["robot"], file=files.get("robot"))
+    samples = task_from_config(cfg["task"], cfg["robot"].get("workpieces"), file=files.get("task"))
     _check_reach(robot, samples)
     structure = _structure(cfg, robot, options.limits.max_free_dofs)
     reduction_name = choices.get("reduction") or "none"

@@ -9,8 +9,16 @@ what is accepted, so the CLI can print it as a user mistake (exit 2).
 
 Supported field types: ``bool``, ``int``, ``float``, ``str``, ``Literal[...]``, ``X | None``,
 ``tuple[X, ...]`` / ``list[X]``, ``dict[str, X]`` (named entries, e.g. ``link_masses``), nested
-schema dataclasses and ``Any`` (passed through). Ranges sit beside each field
-(``field(metadata=at_least(1))``); a range on a tuple or dict field applies to every entry.
+schema dataclasses, numeric arrays of a declared shape (``Annotated[np.ndarray, Shape(3, 3)]``,
+optionally followed by checks ``(array, where) -> array``, e.g. a rotation's orthonormality) and
+``Any`` (passed through). Ranges and units sit beside each field
+(``field(metadata=at_least(1))``, ``greater_than(0.0, unit="m")``); a range on a tuple, dict or
+array field applies to every entry. Checks across fields (limits lower ≤ upper, one value per
+joint) are the schema's ``check(self, where)`` method, called by :func:`parse` after the fields (class
+attributes: ``REFUSED_KEYS`` key → why a known key is refused, ``LABEL_KEY`` the key whose value
+names a list entry in messages);
+:func:`parse_kind` picks the schema of a file by its ``kind`` (or ``name``) key, and
+:func:`config_file` adds the file a mistake is in to its message.
 
 Example::
 
@@ -24,44 +32,102 @@ Example::
 
 from __future__ import annotations
 
+import contextlib
 import dataclasses
 import difflib
+import functools
 import math
 import types
 import typing
-from collections.abc import Iterable, Mapping
-from typing import Any, Literal, TypeVar, Union
+from collections.abc import Callable, Iterable, Iterator, Mapping
+from typing import Annotated, Any, Literal, TypeVar, Union
+
+import numpy as np
 
 from .errors import ConfigError
 
 T = TypeVar("T")
 
 
-def at_least(low: float, finite: bool = False) -> dict[str, Any]:
-    """Field metadata: value ≥ ``low`` (and not ∞ when ``finite``)."""
-    return {"min": low, "finite": finite}
+def _meta(unit: str | None, **meta: Any) -> dict[str, Any]:
+    return {**meta, "unit": unit} if unit else meta
 
 
-def greater_than(low: float, finite: bool = False) -> dict[str, Any]:
-    """Field metadata: value > ``low`` (and not ∞ when ``finite``)."""
-    return {"min": low, "exclusive": True, "finite": finite}
+def at_least(low: float, finite: bool = False, unit: str | None = None) -> dict[str, Any]:
+    """Field metadata: value ≥ ``low`` (and not ∞ when ``finite``), in ``unit``."""
+    return _meta(unit, min=low, finite=finite)
 
 
-def between(low: float, high: float) -> dict[str, Any]:
-    """Field metadata: ``low`` ≤ value ≤ ``high``."""
-    return {"min": low, "max": high}
+def greater_than(low: float, finite: bool = False, unit: str | None = None) -> dict[str, Any]:
+    """Field metadata: value > ``low`` (and not ∞ when ``finite``), in ``unit``."""
+    return _meta(unit, min=low, exclusive=True, finite=finite)
+
+
+def between(low: float, high: float, open_low: bool = False, open_high: bool = False,
+            unit: str | None = None) -> dict[str, Any]:
+    """Field metadata: ``low`` ≤ value ≤ ``high`` (``<`` on an open side), in ``unit``."""
+    return _meta(unit, min=low, max=high, exclusive=open_low, exclusive_max=open_high)
+
+
+def finite(unit: str | None = None) -> dict[str, Any]:
+    """Field metadata: any finite value (no NaN, no ±∞), in ``unit``."""
+    return _meta(unit, finite=True)
+
+
+def expects(describe: Callable[[Mapping[str, Any]], str]) -> dict[str, Any]:
+    """Field metadata: what the field accepts in words, from the fields parsed before it (e.g.
+    ``lambda v: f"{len(v['dh'])} numbers"``), for the message of a value of the wrong type."""
+    return {"expects": describe}
+
+
+def unit(name: str) -> dict[str, Any]:
+    """Field metadata: the value's unit only (e.g. ``"m"``, ``"deg for R joints, m for P"``)."""
+    return {"unit": name}
 
 
 def range_text(meta: Mapping[str, Any]) -> str:
     """The accepted range of field metadata in words (``"≥ 1"``, ``"> 0"``, ``"in [0, 9]"``,
-    ``"finite and > 0"``)."""
+    ``"in (-1, 0.5)"``, ``"finite and > 0"``)."""
     low, high = meta.get("min"), meta.get("max")
     if low is not None and high is not None:
-        return f"in [{low}, {high}]"
-    finite = "finite and " if meta.get("finite") else ""
+        return (f"in {'(' if meta.get('exclusive') else '['}{low}, {high}"
+                f"{')' if meta.get('exclusive_max') else ']'}")
+    finite_ = "finite and " if meta.get("finite") else ""
     if low is not None:
-        return f"{finite}{'>' if meta.get('exclusive') else '≥'} {low}"
-    return f"≤ {high}" if high is not None else "any value"
+        return f"{finite_}{'>' if meta.get('exclusive') else '≥'} {low}"
+    if high is not None:
+        return f"{finite_}{'<' if meta.get('exclusive_max') else '≤'} {high}"
+    return "finite" if meta.get("finite") else "any value"
+
+
+@dataclasses.dataclass(frozen=True)
+class Shape:
+    """Marker of an array field: ``Annotated[np.ndarray, Shape(3, 3)]`` (``None`` = any length);
+    ``layout`` names the entries in messages (e.g. ``"[alpha_deg, a_m, d_m, theta_deg]"``)."""
+
+    dims: tuple[int | None, ...]
+    layout: str = ""
+
+    def __init__(self, *dims: int | None, layout: str = "") -> None:
+        object.__setattr__(self, "dims", dims)
+        object.__setattr__(self, "layout", layout)
+
+    def describe(self) -> str:
+        """``"3 numbers [x, y, z]"``, ``"a 3×3 array of numbers"``, ``"a list of numbers"``."""
+        lay = f" {self.layout}" if self.layout else ""
+        if len(self.dims) == 1:
+            return f"{self.dims[0]} numbers{lay}" if self.dims[0] else f"a list of numbers{lay}"
+        if len(self.dims) == 0:
+            return f"a number{lay}"
+        return f"a {'×'.join('N' if d is None else str(d) for d in self.dims)} array of numbers{lay}"
+
+
+def array(*dims: int | None, layout: str = "",
+          checks: tuple[Callable[[np.ndarray, str], np.ndarray], ...] = ()) -> Any:
+    """The type of a finite float array field of shape ``dims`` (see :class:`Shape`), each of
+    ``checks`` applied after the conversion (a check returns the array, maybe normalised, or
+    raises :class:`ConfigError` naming ``where``)."""
+    return Annotated[np.ndarray, Shape(*dims, layout=layout), *checks]
 
 
 def did_you_mean(key: str, accepted: Iterable[str]) -> str:
@@ -95,14 +161,24 @@ def check_keys(node: Any, accepted: Iterable[str], where: str,
 
 def _describe(tp: Any) -> str:
     origin = typing.get_origin(tp)
+    if origin is Annotated:
+        shape = next((a for a in tp.__metadata__ if isinstance(a, Shape)), None)
+        return shape.describe() if shape else _describe(typing.get_args(tp)[0])
     if origin is Literal:
         return " | ".join(repr(a) for a in typing.get_args(tp))
     if origin in (Union, types.UnionType):
-        return " or ".join("null" if a is type(None) else _describe(a) for a in typing.get_args(tp))
+        args = typing.get_args(tp)
+        text = " or ".join(_describe(a) for a in args if a is not type(None))
+        return f"{text} or null" if type(None) in args else text
     if origin in (tuple, list):
-        return f"a list of {_describe(typing.get_args(tp)[0])}"
+        args = typing.get_args(tp)
+        if len(args) != 2 or args[1] is not Ellipsis:
+            return f"a list of {len(args)} entries ({', '.join(map(_describe, args))})"
+        item = _describe(args[0])
+        return f"a list of ({item})" if " or " in item else f"a list of {item}"
     if origin is dict:
-        return f"a mapping name: {_describe(typing.get_args(tp)[1])}"
+        item = typing.get_args(tp)[1]
+        return "a mapping" if item is Any else f"a mapping name: {_describe(item)}"
     if dataclasses.is_dataclass(tp):
         return f"a mapping with keys {', '.join(f.name for f in dataclasses.fields(tp))}"
     return {bool: "true or false", int: "an integer", float: "a number", str: "a string",
@@ -118,6 +194,8 @@ def _value(tp: Any, value: Any, where: str) -> Any:
     if tp is Any:
         return value
     origin = typing.get_origin(tp)
+    if origin is Annotated:
+        return _annotated(tp, value, where)
     if origin in (Union, types.UnionType):
         args = typing.get_args(tp)
         if value is None and type(None) in args:
@@ -125,12 +203,16 @@ def _value(tp: Any, value: Any, where: str) -> Any:
         options = [a for a in args if a is not type(None)]
         if len(options) == 1:  # X | None: X's own message is the most precise
             return _value(options[0], value, where)
+        errors = []
         for arg in options:
             try:
                 return _value(arg, value, where)
-            except ConfigError:
-                continue
-        raise _bad(where, value, tp)
+            except ConfigError as exc:
+                errors.append((arg, exc))
+        # the message of the option of the value's own kind (a list for a list) says most
+        same_kind = [exc for arg, exc in errors if _is_list_type(arg) == _is_list(value)
+                     and (not _is_simple(arg) or typing.get_origin(arg) is Literal)]
+        raise same_kind[0] if len(same_kind) == 1 else _bad(where, value, tp)
     if origin is Literal:
         choices = typing.get_args(tp)
         if value in choices:
@@ -140,8 +222,14 @@ def _value(tp: Any, value: Any, where: str) -> Any:
     if origin in (tuple, list):
         if isinstance(value, (str, bytes, Mapping)) or not isinstance(value, Iterable):
             raise _bad(where, value, tp)
-        item = typing.get_args(tp)[0]
-        return tuple(_value(item, v, f"{where}[{k}]") for k, v in enumerate(value))
+        args = typing.get_args(tp)
+        if len(args) == 2 and args[1] is Ellipsis:
+            return tuple(_value(args[0], v, _entry(where, k, args[0], v))
+                         for k, v in enumerate(value))
+        value = list(value)
+        if len(value) != len(args):
+            raise _bad(where, value, tp)
+        return tuple(_value(a, v, f"{where}[{k}]") for k, (a, v) in enumerate(zip(args, value)))
     if origin is dict:
         if not isinstance(value, Mapping):
             raise _bad(where, value, tp)
@@ -158,12 +246,81 @@ def _value(tp: Any, value: Any, where: str) -> Any:
     elif tp is float:
         if isinstance(value, (int, float)) and not isinstance(value, bool):
             return float(value)
+        number = _number_text(value)
+        if number is not None:
+            return number
     elif tp is str:
         if isinstance(value, str):
             return value
     elif isinstance(value, tp):
         return value
     raise _bad(where, value, tp)
+
+
+def _number_text(value: Any) -> float | None:
+    """A number written as text (YAML 1.1 reads ``2.0e11`` as a string), else None."""
+    if not isinstance(value, str):
+        return None
+    try:
+        return float(value)
+    except ValueError:
+        return None
+
+
+def _entry(where: str, k: int, tp: Any, value: Any) -> str:
+    """The key path of list entry ``k``: ``where[k]``, with the entry's name when its schema
+    declares ``LABEL_KEY`` (``structure.members[0] (upper_arm)``)."""
+    label = getattr(tp, "LABEL_KEY", None) if dataclasses.is_dataclass(tp) else None
+    if label and isinstance(value, Mapping) and value.get(label) is not None:
+        return f"{where}[{k}] ({value[label]})"
+    return f"{where}[{k}]"
+
+
+def _is_list(value: Any) -> bool:
+    return isinstance(value, Iterable) and not isinstance(value, (str, bytes, Mapping))
+
+
+def _is_list_type(tp: Any) -> bool:
+    """Whether the field type ``tp`` takes a list (a tuple/list or an array of ≥ 1 dimension)."""
+    origin = typing.get_origin(tp)
+    if origin is Annotated:
+        shape = next((a for a in tp.__metadata__ if isinstance(a, Shape)), None)
+        return bool(shape.dims) if shape else _is_list_type(typing.get_args(tp)[0])
+    return origin in (tuple, list)
+
+
+def _annotated(tp: Any, value: Any, where: str) -> Any:
+    """An ``Annotated`` field: a finite float array of its :class:`Shape`, then its checks."""
+    base, *extras = typing.get_args(tp)
+    shape = next((a for a in extras if isinstance(a, Shape)), None)
+    if shape is None:
+        value = _value(base, value, where)
+    else:
+        value = _float_array(value, shape, where)
+    for check in extras:
+        if callable(check) and not isinstance(check, Shape):
+            value = check(value, where)
+    return value
+
+
+def _float_array(value: Any, shape: Shape, where: str) -> np.ndarray:
+    """``value`` as a float array of ``shape`` with finite entries (``bool`` entries refused)."""
+    if value is None or isinstance(value, (str, bytes, Mapping, bool)):
+        raise ConfigError(f"{where}: expected {shape.describe()}, got {value!r}.")
+    try:
+        arr = np.array(value, dtype=float)
+        if any(isinstance(v, bool) for v in np.asarray(value, dtype=object).ravel()):
+            raise ValueError("not a number")
+    except (TypeError, ValueError):
+        raise ConfigError(f"{where}: expected {shape.describe()}, got {value!r} (entries must be "
+                          "plain numbers).") from None
+    if arr.ndim != len(shape.dims) or any(d is not None and d != n
+                                          for d, n in zip(shape.dims, arr.shape)):
+        raise ConfigError(f"{where}: expected {shape.describe()}, got {value!r} (shape "
+                          f"{'×'.join(map(str, arr.shape)) or 'scalar'}).")
+    if not np.all(np.isfinite(arr)):
+        raise ConfigError(f"{where}: NaN or infinite value in {value!r}; give finite numbers.")
+    return arr
 
 
 SIMPLE_TYPES = (bool, int, float, str)
@@ -185,7 +342,9 @@ def checked_value(tp: Any, value: Any, where: str) -> Any:
 def check_range(value: Any, meta: Mapping[str, Any], where: str) -> None:
     """Refuse a number (or each number of a tuple) outside the range of field metadata
     ``meta`` (``min``, ``exclusive``, ``max``); ``None`` and non-numbers pass."""
-    if isinstance(value, tuple):
+    if isinstance(value, np.ndarray):
+        value = value.tolist() if value.ndim else float(value)
+    if isinstance(value, (tuple, list)):
         for k, v in enumerate(value):
             check_range(v, meta, f"{where}[{k}]")
         return
@@ -197,12 +356,20 @@ def check_range(value: Any, meta: Mapping[str, Any], where: str) -> None:
         return
     low, high = meta.get("min"), meta.get("max")
     if low is None and high is None:
+        if meta.get("finite") and not math.isfinite(value):
+            raise ConfigError(f"{where}: NaN or infinite value {value!r}; give a finite number"
+                              f"{_in_unit(meta)}.")
         return
     below = low is not None and not (value > low if meta.get("exclusive") else value >= low)
-    above = (high is not None and not value <= high) or (
+    above = (high is not None and not (value < high if meta.get("exclusive_max")
+                                       else value <= high)) or (
         meta.get("finite", False) and not math.isfinite(value))
     if below or above:   # NaN is outside every range
-        raise ConfigError(f"{where}: must be {range_text(meta)}, got {value!r}.")
+        raise ConfigError(f"{where}: must be {range_text(meta)}{_in_unit(meta)}, got {value!r}.")
+
+
+def _in_unit(meta: Mapping[str, Any]) -> str:
+    return f" ({meta['unit']})" if meta.get("unit") else ""
 
 
 def parse(cls: type[T], node: Mapping[str, Any] | None, where: str) -> T:
@@ -218,20 +385,93 @@ def parse(cls: type[T], node: Mapping[str, Any] | None, where: str) -> T:
     node = {} if node is None else node
     if not isinstance(node, Mapping):
         raise _bad(where, node, cls)
-    fields = {f.name: f for f in dataclasses.fields(cls) if f.init}
+    fields = {f.metadata.get("key", f.name): f for f in dataclasses.fields(cls) if f.init}
     prefix = f"{where}." if where else ""
-    check_keys(node, fields, where)
-    hints = typing.get_type_hints(cls)
+    check_keys(node, fields, where, getattr(cls, "REFUSED_KEYS", None))
+    hints = _hints(cls)
     values = {}
-    for name, f in fields.items():
+    for name, f in fields.items():   # name: the config key (metadata "key", else the field's)
         key = f"{prefix}{name}"
-        if name not in node:
-            if f.default is dataclasses.MISSING and f.default_factory is dataclasses.MISSING:
-                raise ConfigError(f"{key}: required key missing ({_describe(hints[name])}).")
+        required = f.default is dataclasses.MISSING and f.default_factory is dataclasses.MISSING
+        if name not in node or (required and node[name] is None and not _nullable(hints[f.name])):
+            if required:
+                unit_ = f", {f.metadata['unit']}" if f.metadata.get("unit") else ""
+                raise ConfigError(f"{key}: required key missing or null "
+                                  f"({_describe(hints[f.name])}{unit_}); set it in "
+                                  f"the config file or on the command line ({key}=...).")
             continue
-        values[name] = _value(hints[name], node[name], key)
-        check_range(values[name], f.metadata, key)
-    return cls(**values)
+        try:
+            values[f.name] = _value(hints[f.name], node[name], key)
+        except ConfigError as exc:
+            raise _with_range(exc, f, hints[f.name], key, node[name], values) from None
+        check_range(values[f.name], f.metadata, key)
+    out = cls(**values)
+    check = getattr(out, "check", None)
+    if callable(check):
+        check(where)
+    return out
+
+
+def _with_range(exc: ConfigError, f: dataclasses.Field, tp: Any, key: str, value: Any,
+                values: Mapping[str, Any]) -> ConfigError:
+    """The type error ``exc`` of field ``f`` itself (not of an entry) with what the field
+    accepts: its ``expects`` text, or its range (``expected an integer ≥ 1``) and unit."""
+    if not str(exc).startswith(f"{key}: expected"):
+        return exc
+    meta = f.metadata
+    if meta.get("expects"):
+        what = meta["expects"](values)
+    elif _plain_number(tp) and ("min" in meta or "max" in meta):
+        what = f"{_describe(_plain_number(tp))} {range_text(meta)}"
+        what += " or null" if _nullable(tp) else ""
+    else:
+        return exc
+    return ConfigError(f"{key}: expected {what}{_in_unit(meta)}, got {value!r}.")
+
+
+def _plain_number(tp: Any) -> Any:
+    """``int`` or ``float`` when ``tp`` is one of them (or it or None), else None."""
+    args = [a for a in typing.get_args(tp) if a is not type(None)] if _nullable(tp) else [tp]
+    return args[0] if len(args) == 1 and args[0] in (int, float) else None
+
+
+@functools.lru_cache(maxsize=None)
+def _hints(cls: type) -> dict[str, Any]:
+    """The evaluated field types of the schema ``cls`` (once per class: a lattice parses
+    thousands of members)."""
+    return typing.get_type_hints(cls, include_extras=True)
+
+
+def _nullable(tp: Any) -> bool:
+    return typing.get_origin(tp) in (Union, types.UnionType) and type(None) in typing.get_args(tp)
+
+
+def parse_kind(schemas: Mapping[str, type], node: Any, where: str, default: str | None = None,
+               key: str = "kind") -> Any:
+    """The instance of ``schemas[node[key]]`` parsed from ``node`` (``default`` when the key is
+    absent); an unknown kind is refused with the known ones and a "did you mean"."""
+    if not isinstance(node, Mapping):
+        raise ConfigError(f"{where}: expected a mapping with {key}: "
+                          f"{' | '.join(schemas)}, got {node!r}.")
+    kind = node.get(key, default)
+    if kind not in schemas:
+        raise ConfigError(f"{where}.{key}: unknown {key} {kind!r}; accepted: {', '.join(schemas)}"
+                          f"{did_you_mean(kind, schemas)}.")
+    return parse(schemas[kind], node, where)
+
+
+@contextlib.contextmanager
+def config_file(file: str | None, group: str) -> Iterator[None]:
+    """Name ``file`` (e.g. ``"robot/puma560.yaml"``) in every :class:`ConfigError` raised inside
+    about a key of ``group`` (`` [in robot/puma560.yaml]`` after a message starting with
+    ``robot``); ``None`` leaves messages as they are."""
+    try:
+        yield
+    except ConfigError as exc:
+        text = str(exc)
+        if file is None or not text.startswith(group) or f"[in {file}]" in text:
+            raise
+        raise type(exc)(f"{text} [in {file}]") from None
 
 
 def defaults(cls: type) -> dict[str, Any]:

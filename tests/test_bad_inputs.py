@@ -155,7 +155,7 @@ ISSUE_19 = {
     # tracebacks before
     "lower-text": (["robot.lower=abc"], ["robot.lower", "'abc'", "6 numbers"]),
     "member-link-text": (["structure.members.0.link=abc"],
-                         ["structure.members[0] (upper_arm).link", "'abc'", "integer >= 0"]),
+                         ["structure.members[0] (upper_arm).link", "'abc'", "integer ≥ 0"]),
     "hollow-inner-text": (["structure=lattice_boom", "structure.sections.chord.inner=abc"],
                           ["structure.sections.chord.inner", "'abc'"]),
     "hollow-inner-null": (["structure=lattice_boom", "structure.sections.chord.inner=null"],
@@ -178,9 +178,9 @@ ISSUE_19 = {
     "cms-modes-beyond-size": (["reduction=cms", "reduction.n_modes=20"],
                               ["reduction.n_modes=20", "between 0 and 8"]),
     "ik-weights-length": (["ik.weights=[1,2]"], ["ik.weights", "shape 6", "[1, 2]"]),
-    "refine-below-one": (["structure.refine=0.5"], ["structure.refine", "0.5", "integer >= 1"]),
+    "refine-below-one": (["structure.refine=0.5"], ["structure.refine", "0.5", "integer ≥ 1"]),
     # accepted silently before
-    "refine-fraction": (["structure.refine=1.7"], ["structure.refine", "1.7", "integer >= 1"]),
+    "refine-fraction": (["structure.refine=1.7"], ["structure.refine", "1.7", "integer ≥ 1"]),
     "pivot-tol-negative": (["linsolver.pivot_tol=-1"], ["linsolver.pivot_tol", "-1", "[0, 1)"]),
     "rank-tol-one": (["linsolver=qr", "linsolver.rank_tol=1"], ["linsolver.rank_tol", "[0, 1)"]),
     "ik-weights-negative": (["ik.weights=[-1,1,1,1,1,1]"], ["ik.weights", "> 0", "-1"]),
@@ -289,15 +289,15 @@ def test_oversized_mesh_is_refused_before_it_is_built(name):
 
 def test_lattice_node_count_matches_the_built_mesh():
     """lattice_nodes (the pre-build estimate) equals the node count of the built boom."""
-    from flexarm.pipeline.fe.lattice import _families, lattice_nodes, lattice_structure_from_config
+    from flexarm.pipeline.fe.lattice import LatticeSpec, lattice_nodes, lattice_structure_from_config
+    from flexarm.pipeline.schema import parse
 
     cfg = compose_config(["structure=lattice_boom"])["structure"]
     for change in ({"n_bays": 3}, {"n_bays": 2, "cells": 2}, {"n_bays": 2, "refine": 3},
                    {"n_bays": 2, "cells": 3, "refine": 2}):
         c = {**cfg, **change}
         built = lattice_structure_from_config(c)
-        assert lattice_nodes(c["n_bays"], c.get("cells", 1), _families(c),
-                             c.get("refine", 1)) == built.n_nodes, change
+        assert lattice_nodes(parse(LatticeSpec, c, "structure")) == built.n_nodes, change
 
 
 def test_dense_linear_solver_on_a_large_model_is_refused_by_its_memory():

@@ -106,7 +106,7 @@ MISTAKES: dict[str, tuple[list[str], list[str]]] = {
                              ["reduction.n_retained", "-3"]),
     # issue 19 (every case in-process in tests/test_bad_inputs.py; these through the CLI)
     "lower-text": (["robot.lower=abc"], ["robot.lower", "'abc'"]),
-    "refine-fraction": (["structure.refine=1.7"], ["structure.refine", "1.7", "integer >= 1"]),
+    "refine-fraction": (["structure.refine=1.7"], ["structure.refine", "1.7", "integer ≥ 1"]),
     "dt-longer-than-task": (["transient.dt=10"], ["transient.dt=10", "longer than the task"]),
     "lattice-bays": (["structure=lattice_boom", "structure.n_bays=2000000"],
                      ["n_bays=2000000", "limits.max_free_dofs"]),

@@ -13,7 +13,7 @@ GOOD = {"kind": "dh", "dh": [[0, 1.0, 0, 0], [0, 1.0, 0, 0]], "joint_types": ["R
 
 @pytest.mark.parametrize("change, fragment", [
     ({"dh": [[0, 1.0, 0], [0, 1.0, 0, 0]]}, "robot.dh[0]: expected 4 numbers"),
-    ({"dh": [[0, "one", 0, 0], [0, 1.0, 0, 0]]}, "robot.dh: expected numbers"),
+    ({"dh": [[0, "one", 0, 0], [0, 1.0, 0, 0]]}, "robot.dh[0]: expected 4 numbers"),
     ({"dh": []}, "robot.dh: missing"),
     ({"joint_types": ["R"]}, "robot.joint_types: expected 2"),
     ({"joint_types": ["R", "X"]}, "R (revolute) or P (prismatic)"),
@@ -22,7 +22,10 @@ GOOD = {"kind": "dh", "dh": [[0, 1.0, 0, 0], [0, 1.0, 0, 0]], "joint_types": ["R
     ({"upper": [90, float("nan")]}, "NaN or infinite"),
     ({"convention": "craig"}, "robot.convention"),
     ({"kind": "sdf"}, "robot.kind"),
-    ({"max_velocity": [10, -1]}, "rate limits must be > 0"),
+    ({"max_velocity": [10, -1]}, "robot.max_velocity[1]: must be finite and > 0"),
+    ({"lower": "abc"}, "robot.lower: expected 2 numbers (one per joint"),
+    ({"nme": "x"}, "robot.nme: unknown key (did you mean 'name'?)"),
+    ({"joint_names": ["a", "a"]}, "'a' names joints 1 and 2"),
     ({"base": [[2, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]}, "not a rigid transform"),
 ])
 def test_bad_dh_tables(change, fragment):

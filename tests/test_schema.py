@@ -37,12 +37,12 @@ def test_parse_fills_defaults_and_converts():
     ({"cuont": 2}, "s.cuont: unknown key (did you mean 'count'?); accepted keys: count, extra, "
                    "masses, mode."),
     ({"count": 0}, "s.count: must be ≥ 1, got 0."),
-    ({"count": True}, "s.count: expected an integer, got True."),
+    ({"count": True}, "s.count: expected an integer ≥ 1, got True."),
     ({"mode": "splt"}, "s.mode: unknown value 'splt'; accepted: ['split', 'added'] (did you "
                        "mean 'split'?)."),
     ({"masses": [1]}, "s.masses: expected a mapping name: a mapping with keys mass, label, "
                       "got [1]."),
-    ({"masses": {"tip": {}}}, "s.masses.tip.mass: required key missing (a number)."),
+    ({"masses": {"tip": {}}}, "s.masses.tip.mass: required key missing or null (a number)"),
     ({"masses": {"tip": {"mass": math.inf}}}, "s.masses.tip.mass: must be finite and > 0.0, "
                                               "got inf."),
     ({"masses": {"tip": {"mass": 1, "lable": "x"}}}, "s.masses.tip.lable: unknown key (did you "

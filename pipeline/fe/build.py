@@ -19,6 +19,7 @@ from typing import Any
 
 from ..errors import ConfigError
 from ..robot.model import RobotModel
+from ..schema import config_file, did_you_mean
 from .generated import generated_structure_from_config
 from .lattice import lattice_structure_from_config
 from .robot_structure import robot_structure_from_config
@@ -35,7 +36,7 @@ BUILDERS: dict[str, tuple[Callable[[Mapping, Any, int | None], Structure], bool]
 
 
 def structure_from_config(cfg: Mapping, robot: RobotModel | None = None,
-                          max_dofs: int | None = None) -> Structure:
+                          max_dofs: int | None = None, file: str | None = None) -> Structure:
     """Build a :class:`Structure` from a ``structure`` config (``kind: frame`` by default).
 
     Args:
@@ -44,18 +45,21 @@ def structure_from_config(cfg: Mapping, robot: RobotModel | None = None,
         robot: the robot model the nodes follow (``kind: robot`` and ``generated``).
         max_dofs: size budget (``limits.max_free_dofs``): a mesh of more DOF (6 per node,
             estimated from the counts and lengths) is refused before it is built; None = any.
+        file: the file ``cfg`` came from (e.g. ``structure/t3r3.yaml``), named in messages.
+
     Raises:
         ConfigError: malformed values; ModelError: inconsistent structure (unknown node,
         section or material, zero-length element, free node …).
     """
-    if not isinstance(cfg, Mapping):
-        raise ConfigError(f"structure: expected a mapping, got {type(cfg).__name__}.")
-    kind = str(cfg.get("kind", "frame"))
-    if kind not in BUILDERS:
-        raise ConfigError(f"structure.kind: {kind!r} is not 'frame', 'robot', 'lattice' or "
-                          "'generated'.")
-    build, needs_robot = BUILDERS[kind]
-    if needs_robot and robot is None:
-        raise ConfigError(f"structure {cfg.get('name', '')!r} is kind: {kind}; it needs the "
-                          "robot model (pass robot=...), or use a kind: frame structure.")
-    return build(cfg, robot, max_dofs)
+    with config_file(file, "structure"):
+        if not isinstance(cfg, Mapping):
+            raise ConfigError(f"structure: expected a mapping, got {type(cfg).__name__}.")
+        kind = cfg.get("kind", "frame")
+        if kind not in BUILDERS:
+            raise ConfigError(f"structure.kind: unknown kind {kind!r}; accepted: "
+                              f"{', '.join(BUILDERS)}{did_you_mean(kind, BUILDERS)}.")
+        build, needs_robot = BUILDERS[kind]
+        if needs_robot and robot is None:
+            raise ConfigError(f"structure {cfg.get('name', '')!r} is kind: {kind}; it needs the "
+                              "robot model (pass robot=...), or use a kind: frame structure.")
+        return build(cfg, robot, max_dofs)

@@ -80,13 +80,15 @@ from ..errors import ConfigError
 from ..robot import kinematics as kin
 from ..robot.model import RobotModel
 from ..schema import at_least, check_keys, greater_than, parse
-from ..validate import as_float_array, as_positive
 from .coupling import CouplingSpec
 from .link_inertia import about_origin, beam_inertias, split_inertial
 from .robot_structure import robot_structure_from_config
-from .structure import UNSUPPORTED_KEYS, Structure, inertia_tensor, node_point, positive_int
+from .structure import Structure
+from .structure_spec import UNSUPPORTED_KEYS, Coordinates, Inertia, Point3
 
 log = logging.getLogger("flexarm")
+#: unit of a joint spring
+STIFFNESS = "N·m/rad for R joints, N/m for P; translations N/m, rotations N·m/rad"
 _MERGE_TOL = 1e-9
 _PRIORITY = ("base", "tool")
 _DEFAULT_LINK = {"section": "default", "material": "steel", "element_length": 0.25}
@@ -112,18 +114,18 @@ class LinkMass:
     """A link's mass (kg), centre ``com`` (m) and ``inertia`` about it (kg·m², 3 principal
     values or 3×3), in the link's frame."""
 
-    mass: float = field(metadata=at_least(0.0, finite=True))
-    com: Any = (0.0, 0.0, 0.0)
-    inertia: Any = (0.0, 0.0, 0.0)
+    mass: float = field(metadata=at_least(0.0, finite=True, unit="kg"))
+    com: Coordinates = field(default_factory=lambda: np.zeros(3))
+    inertia: Inertia = field(default_factory=lambda: np.zeros((3, 3)))
 
 
 @dataclass(frozen=True)
 class Payload:
     """A payload in the tool frame: mass (kg), centre ``offset`` (m), ``inertia`` about it."""
 
-    mass: float = field(metadata=greater_than(0.0, finite=True))
-    offset: Any = (0.0, 0.0, 0.0)
-    inertia: Any = (0.0, 0.0, 0.0)
+    mass: float = field(metadata=greater_than(0.0, finite=True, unit="kg"))
+    offset: Coordinates = field(default_factory=lambda: np.zeros(3))
+    inertia: Inertia = field(default_factory=lambda: np.zeros((3, 3)))
 
 
 @dataclass(frozen=True)
@@ -140,9 +142,12 @@ class GeneratedSpec:
     materials: dict[str, Any] = field(default_factory=dict)
     sections: dict[str, Any] = field(default_factory=dict)
     links: dict[str, dict[str, Any]] = field(default_factory=dict)
-    joint_stiffness: Any = None             # [k1 … kn] (N·m/rad, N/m; null = rigid) | stated
-    stated_joint_stiffness: Any = None
-    joint_stiffness_other: Any = None       # per joint null or [tx, ty, tz, rx, ry, rz]
+    joint_stiffness: Literal["stated"] | tuple[float | None, ...] | None = field(
+        default=None, metadata=greater_than(0.0, True, STIFFNESS))   # null entries: rigid
+    stated_joint_stiffness: tuple[float | None, ...] | None = field(
+        default=None, metadata=greater_than(0.0, True, STIFFNESS))
+    joint_stiffness_other: tuple[tuple[float | None, ...] | None, ...] | None = field(
+        default=None, metadata=greater_than(0.0, True, STIFFNESS))   # per joint [tx … rz]
     rigid_links: bool = False
     inertials: Literal["auto", "none"] = "auto"
     link_masses: dict[str, LinkMass] = field(default_factory=dict)
@@ -150,7 +155,7 @@ class GeneratedSpec:
                                                           metadata=at_least(0.0, finite=True))
     payload: Payload | None = None
     beam_mass: Literal["split", "added"] = "split"
-    reference_point: Any = None             # world point (m); null: per member, in its link
+    reference_point: Point3 | None = None   # world point (m); null: per member, in its link
     supports: dict[str, Any] = field(default_factory=dict)
     refine: int = field(default=1, metadata=at_least(1))
     nodes: dict[str, Any] = field(default_factory=dict)
@@ -164,37 +169,42 @@ class GeneratedSpec:
 GENERATED_KEYS = tuple(f.name for f in fields(GeneratedSpec))
 
 
+#: keys whose entries are merged by name across the layers (``links`` entries key by key)
+_MERGED = ("materials", "sections", "links", "link_masses")
+
+
+def _layer(node: Any, where: str) -> dict[str, Any]:
+    """The non-null keys of one layer (the top level or a preset), checked by the schema."""
+    if node is None:
+        return {}
+    if not isinstance(node, Mapping):
+        raise ConfigError(f"{where}: expected a mapping of structure keys, got {node!r}.")
+    layer = {k: v for k, v in node.items() if v is not None and k != "presets"}
+    parse(GeneratedSpec, layer, where)
+    return layer
+
+
 def effective_config(cfg: Mapping, robot_name: str) -> dict[str, Any]:
-    """Merge built-in defaults ← ``presets.default`` ← ``presets.<robot>`` ← non-null keys."""
-    check_keys(cfg, GENERATED_KEYS, "structure", UNSUPPORTED_KEYS)
+    """Merge built-in defaults ← ``presets.default`` ← ``presets.<robot>`` ← non-null keys;
+    every layer is checked by the schema (:class:`GeneratedSpec`) under its own key path."""
+    top = _layer(cfg, "structure")
     presets = cfg.get("presets") or {}
     if not isinstance(presets, Mapping):
         raise ConfigError("structure.presets: expected a mapping robot name: {keys}.")
+    own = robot_name if robot_name in presets else robot_name.removesuffix("_robot")
+    layers = [_layer(presets.get("default"), "structure.presets.default"),
+              _layer(presets.get(own), f"structure.presets.{own}"), top]
     out: dict[str, Any] = {k: (dict(v) if isinstance(v, Mapping) else v) for k, v in _DEFAULTS.items()}
-    own = presets.get(robot_name) or presets.get(robot_name.removesuffix("_robot")) or {}
-    layers = [presets.get("default") or {}, own,
-              {k: v for k, v in cfg.items() if k != "presets" and v is not None}]
-    for n, layer in enumerate(layers):
-        where = ("structure.presets.default", f"structure.presets.{robot_name}", "structure")[n]
-        if not isinstance(layer, Mapping):
-            raise ConfigError(f"{where}: expected a mapping of structure keys, got {layer!r}.")
-        check_keys(layer, GENERATED_KEYS, where, UNSUPPORTED_KEYS)
+    for layer in layers:
         for k, v in layer.items():
-            if k in ("materials", "sections", "links", "link_masses") and \
-                    not isinstance(v, Mapping):
-                raise ConfigError(f"{where}.{k}: expected a mapping name: {{…}}, got {v!r}.")
-            if k in ("materials", "sections", "links", "link_masses"):
-                merged = dict(out.get(k) or {})
-                for name, spec in v.items():
-                    if k == "links" and not isinstance(spec, Mapping):
-                        raise ConfigError(f"{where}.links.{name}: expected {{section, material, "
-                                          f"n_elements|element_length}}, got {spec!r}.")
-                    if k == "links" and name in merged:
-                        spec = {**merged[name], **spec}
-                    merged[str(name)] = spec
-                out[k] = merged
-            else:
+            if k not in _MERGED:
                 out[k] = v
+                continue
+            merged = dict(out.get(k) or {})
+            for name, spec in v.items():
+                merged[str(name)] = {**merged[name], **spec} if k == "links" and name in merged \
+                    else spec
+            out[k] = merged
     return out
 
 
@@ -277,25 +287,23 @@ def skeleton(robot: RobotModel) -> Skeleton:
                     ~robot.revolute)
 
 
-def _per_joint(raw: Any, n: int, key: str, width: int | None = None) -> list[Any]:
-    """A per-joint list (entries null = rigid) of positive numbers or 6-vectors."""
+def _per_joint(raw: Sequence[Any] | None, n: int, key: str, width: int | None = None
+               ) -> list[Any]:
+    """A per-joint list (entries null = rigid) of springs (> 0, checked by the schema) or of
+    ``width``-vectors of springs (null entries: rigid directions, NaN here)."""
     if raw is None:
         return [None] * n
-    if not isinstance(raw, Sequence) or isinstance(raw, str) or len(raw) != n:
+    if len(raw) != n:
         raise ConfigError(f"structure.{key}: expected {n} entries (one per joint, null = rigid), "
-                          f"got {raw!r}.")
+                          f"got {list(raw)!r}.")
     out = []
     for i, v in enumerate(raw):
-        key_i = f"structure.{key}[{i}]"
-        if v is None:
-            out.append(None)
-        elif width is None:
-            out.append(as_positive(v, key_i))
-        else:
-            if not isinstance(v, Sequence) or isinstance(v, str) or len(v) != width:
-                raise ConfigError(f"{key_i}: expected {width} stiffnesses (null = rigid), got {v!r}.")
-            arr = np.array([np.nan if x is None else as_positive(x, key_i) for x in v])
-            out.append(arr)
+        if v is not None and width is not None:
+            if len(v) != width:
+                raise ConfigError(f"structure.{key}[{i}]: expected {width} stiffnesses (null = "
+                                  f"rigid), got {list(v)!r}.")
+            v = np.array([np.nan if x is None else x for x in v])
+        out.append(v)
     return out
 
 
@@ -364,7 +372,9 @@ def _n_elements(mesh: LinkMesh, length: float, key: str) -> int:
     rounded up (counted, not meshed: the mesh size is checked before any node is made)."""
     if mesh.n_elements is not None:
         return mesh.n_elements
-    h = as_positive(mesh.element_length, f"{key}.element_length")
+    h = mesh.element_length
+    if h is None:
+        raise ConfigError(f"{key}: give n_elements (per straight segment) or element_length (m).")
     count = length / h
     if not count < 1e15:
         raise ConfigError(f"{key}.element_length: {h!r} m gives {count:.3g} elements on a "
@@ -408,8 +418,7 @@ def _inertials(robot: RobotModel, spec: GeneratedSpec
         key = f"structure.link_masses.{name}"
         if name not in links:
             raise ConfigError(f"{key}: name a moving link link1…link{robot.n}.")
-        out.append((links[name], m.mass, node_point(m.com, f"{key}.com"),
-                    inertia_tensor(m.inertia, f"{key}.inertia")))
+        out.append((links[name], m.mass, m.com, m.inertia))
     return out
 
 
@@ -583,8 +592,7 @@ def _lumped_masses(robot: RobotModel, spec: GeneratedSpec, lines, aliases, sk: S
     payload = spec.payload
     if payload is not None:
         R, t = robot.tool[:3, :3], robot.tool[:3, 3]
-        offset = node_point(payload.offset, "structure.payload.offset")
-        I = inertia_tensor(payload.inertia, "structure.payload.inertia")
+        offset, I = payload.offset, payload.inertia
         node, off = _nearest(lines, robot.n, t + R @ offset)
         out.append({"node": node, "mass": payload.mass, "offset": off.tolist(),
                     "inertia": (R @ I @ R.T).tolist(), "link": robot.n})

@@ -45,25 +45,17 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 from dataclasses import asdict, dataclass, field
-from typing import Any
+from typing import Any, ClassVar, Literal
 
 import numpy as np
 
 from ..errors import ConfigError
-from ..schema import at_least, check_keys, parse
-from ..validate import as_positive
-from .structure import (UNSUPPORTED_KEYS, Structure, check_mesh_size, frame_structure_from_config,
-                        positive_int, refine_factor)
-
-LATTICE_KEYS = ("name", "kind", "n_bays", "bay_length", "width", "cells", "root", "refine",
-                "materials", "sections", "members", "tip_mass")
+from ..schema import at_least, greater_than, parse
+from .structure import Structure, check_mesh_size, frame_structure_from_config
+from .structure_spec import UNSUPPORTED_KEYS
 
 FAMILIES = ("longeron", "diagonal", "batten", "section_diagonal")
 REQUIRED_FAMILIES = FAMILIES[:3]
-
-
-def _positive_int(cfg: Mapping, key: str, default: int | None = None) -> int:
-    return positive_int(cfg.get(key, default), f"structure.{key}")
 
 
 @dataclass(frozen=True)
@@ -75,31 +67,44 @@ class Family:
     n_elements: int = field(default=1, metadata=at_least(1))
 
 
-def _families(cfg: Mapping) -> dict[str, dict[str, Any]]:
-    """family → {section, material, n_elements} of ``structure.members`` (kind: lattice)."""
-    raw = cfg.get("members")
-    if not isinstance(raw, Mapping):
-        raise ConfigError("structure.members (kind: lattice): give a mapping family: {section, "
-                          "material[, n_elements]} for the families "
-                          f"{list(REQUIRED_FAMILIES)} "
-                          "(and optionally section_diagonal).")
-    unknown = sorted(set(map(str, raw)) - set(FAMILIES))
-    missing = [f for f in REQUIRED_FAMILIES if f not in raw]
-    if unknown or missing:
-        raise ConfigError(f"structure.members (kind: lattice): unknown families {unknown}, "
-                          f"missing {missing}; the families are {list(FAMILIES)} "
-                          "(section_diagonal optional).")
-    return {str(fam): asdict(parse(Family, spec, f"structure.members.{fam}"))
-            for fam, spec in raw.items()}
+@dataclass(frozen=True, kw_only=True)
+class LatticeSpec:
+    """``kind: lattice`` (see the module docstring); ``materials`` and ``sections`` are those of
+    a ``kind: frame`` structure, checked when the expanded frame is parsed."""
+
+    REFUSED_KEYS: ClassVar[dict[str, str]] = UNSUPPORTED_KEYS
+    name: str = "lattice"
+    kind: Literal["lattice"] = "lattice"
+    n_bays: int = field(metadata=at_least(1))
+    bay_length: float = field(metadata=greater_than(0.0, True, "m"))
+    width: float = field(metadata=greater_than(0.0, True, "m"))
+    cells: int = field(default=1, metadata=at_least(1))
+    root: Literal["clamped", "free"] = "clamped"
+    refine: int = field(default=1, metadata=at_least(1))
+    materials: dict[str, Any] = field(default_factory=dict)
+    sections: dict[str, Any] = field(default_factory=dict)
+    members: dict[str, Family] = field(default_factory=dict)
+    tip_mass: float | None = field(default=None, metadata=greater_than(0.0, True, "kg"))
+
+    def check(self, where: str) -> None:
+        """The member families are known and the required ones given."""
+        unknown = sorted(set(self.members) - set(FAMILIES))
+        missing = [f for f in REQUIRED_FAMILIES if f not in self.members]
+        if unknown or missing:
+            raise ConfigError(f"{where}.members (kind: lattice): unknown families {unknown}, "
+                              f"missing {missing}; the families are {list(FAMILIES)} "
+                              "(section_diagonal optional), each {section, material[, "
+                              "n_elements]}.")
 
 
-def lattice_nodes(n_bays: int, cells: int, families: Mapping[str, Mapping[str, Any]],
-                  refine: int) -> int:
+def lattice_nodes(spec: LatticeSpec) -> int:
     """Nodes of the meshed boom: the station joints plus every member's interior nodes."""
+    cells = spec.cells
     per_bay = {"longeron": (cells + 1) ** 2, "diagonal": 2 * cells * (cells + 1),
                "batten": 2 * cells * (cells + 1), "section_diagonal": cells ** 2}
-    interior = sum(per_bay[f] * (spec["n_elements"] * refine - 1) for f, spec in families.items())
-    return (n_bays + 1) * (cells + 1) ** 2 + n_bays * interior
+    interior = sum(per_bay[f] * (fam.n_elements * spec.refine - 1)
+                   for f, fam in spec.members.items())
+    return (spec.n_bays + 1) * (cells + 1) ** 2 + spec.n_bays * interior
 
 
 def _reference_point(a: np.ndarray, b: np.ndarray) -> list[float]:
@@ -109,18 +114,16 @@ def _reference_point(a: np.ndarray, b: np.ndarray) -> list[float]:
     return (0.5 * (a + b) + axis).tolist()
 
 
-def lattice_frame_config(cfg: Mapping, max_dofs: int | None = None) -> dict[str, Any]:
-    """Expand a ``kind: lattice`` config into the equivalent ``kind: frame`` config (a dict);
-    a boom of more than ``max_dofs`` DOF (6 per node) is refused before it is expanded."""
-    n_bays = _positive_int(cfg, "n_bays")
-    cells = _positive_int(cfg, "cells", 1)
-    bay = as_positive(cfg.get("bay_length"), "structure.bay_length")
-    width = as_positive(cfg.get("width"), "structure.width")
-    root = str(cfg.get("root", "clamped"))
-    if root not in ("clamped", "free"):
-        raise ConfigError(f"structure.root: use 'clamped' or 'free', got {root!r}.")
-    families = _families(cfg)
-    check_mesh_size(lattice_nodes(n_bays, cells, families, refine_factor(cfg)), max_dofs,
+def lattice_frame_config(cfg: Mapping | LatticeSpec, max_dofs: int | None = None
+                         ) -> dict[str, Any]:
+    """Expand a ``kind: lattice`` config (or its parsed :class:`LatticeSpec`) into the
+    equivalent ``kind: frame`` config (a dict); a boom of more than ``max_dofs`` DOF (6 per
+    node) is refused before it is expanded."""
+    spec = cfg if isinstance(cfg, LatticeSpec) else parse(LatticeSpec, cfg, "structure")
+    n_bays, cells, bay, width, root = (spec.n_bays, spec.cells, spec.bay_length, spec.width,
+                                       spec.root)
+    families = {fam: asdict(f) for fam, f in spec.members.items()}
+    check_mesh_size(lattice_nodes(spec), max_dofs,
                     f"n_bays={n_bays}, cells={cells}, the families' n_elements × refine")
     grid = width * (np.arange(cells + 1) / cells - 0.5)
 
@@ -158,20 +161,18 @@ def lattice_frame_config(cfg: Mapping, max_dofs: int | None = None) -> dict[str,
                 add("section_diagonal", (i, j, k), (i, j + 1, k + 1))
     tip_joints = [name(n_bays, j, k) for j, k in joints]
     masses = []
-    if cfg.get("tip_mass") is not None:
-        m = as_positive(cfg["tip_mass"], "structure.tip_mass") / len(tip_joints)
+    if spec.tip_mass is not None:
+        m = spec.tip_mass / len(tip_joints)
         masses = [{"node": n, "mass": m} for n in tip_joints]
     supports = {name(0, j, k): "all" for j, k in joints} if root == "clamped" else {}
-    return {"name": str(cfg.get("name", "lattice")), "kind": "frame",
-            "refine": cfg.get("refine", 1), "materials": cfg.get("materials"),
-            "sections": cfg.get("sections"), "nodes": nodes, "members": members,
-            "masses": masses, "supports": supports, "tip": tip_joints[0]}
+    return {"name": spec.name, "kind": "frame", "refine": spec.refine,
+            "materials": spec.materials, "sections": spec.sections, "nodes": nodes,
+            "members": members, "masses": masses, "supports": supports, "tip": tip_joints[0]}
 
 
 def lattice_structure_from_config(cfg: Mapping, max_dofs: int | None = None) -> Structure:
     """Build the :class:`Structure` of a ``kind: lattice`` config (see the module docstring);
     a boom above ``max_dofs`` DOF is refused before it is expanded."""
-    check_keys(cfg, LATTICE_KEYS, "structure", UNSUPPORTED_KEYS)
     return frame_structure_from_config(lattice_frame_config(cfg, max_dofs), max_dofs)
 
 

@@ -21,13 +21,12 @@ import numpy as np
 from ..errors import ConfigError, ModelError
 from ..robot import kinematics as kin
 from ..robot.model import RobotModel
-from ..schema import check_keys
+from ..schema import parse
 from .coupling import CouplingSpec, resolve_couplings
-from .structure import (FRAME_KEYS, UNSUPPORTED_KEYS, Structure, _mapping, check_connected,
-                        check_lengths, check_references, element_properties, mesh_members,
-                        node_point,
-                        parse_masses, parse_materials, parse_members, parse_sections,
-                        parse_supports, reference_point, tip_index)
+from .structure import (Structure, check_connected, check_lengths, check_references,
+                        element_properties, masses_of, materials_of, members_of, mesh_members,
+                        reference_point, sections_of, supports_of, tip_index)
+from .structure_spec import RobotStructureSpec
 
 _RIGID_TOL = 1e-9
 
@@ -62,41 +61,32 @@ def _in_link(frames: np.ndarray, from_link: int, point: np.ndarray, to_link: int
     return frames[to_link, :3, :3].T @ (world - frames[to_link, :3, 3])
 
 
-def _parse_nodes(cfg: Mapping, robot: RobotModel) -> tuple[list[str], list[int], list[np.ndarray]]:
-    nodes_cfg = _mapping(cfg.get("nodes"), "structure.nodes")
-    named, links, points = [], [], []
-    for name, spec in nodes_cfg.items():
-        key = f"structure.nodes.{name}"
-        if not isinstance(spec, Mapping) or "link" not in spec or "point" not in spec:
-            raise ConfigError(f"{key}: a robot structure node is {{link: i, point: [x, y, z]}} "
-                              f"(point in link i's frame, m), got {spec!r}.")
-        check_keys(spec, ("link", "point"), key)
-        link = spec["link"]
-        if not isinstance(link, (int, np.integer)) or isinstance(link, bool) or \
-                not 0 <= link <= robot.n:
-            raise ConfigError(f"{key}.link: must be an integer 0…{robot.n} (0 = base) for robot "
-                              f"{robot.name!r}, got {link!r}.")
-        named.append(str(name))
-        links.append(int(link))
-        points.append(node_point(spec["point"], f"{key}.point"))
-    return named, links, points
-
-
-def robot_structure_from_config(cfg: Mapping, robot: RobotModel,
+def robot_structure_from_config(cfg: Mapping | RobotStructureSpec, robot: RobotModel,
                                 couplings: tuple[CouplingSpec, ...] = (),
                                 max_dofs: int | None = None) -> Structure:
-    """Build a ``kind: robot`` structure for ``robot``; raises ConfigError/ModelError.
+    """Build a ``kind: robot`` structure for ``robot`` from its config or its parsed
+    :class:`~pipeline.fe.structure_spec.RobotStructureSpec`; raises ConfigError/ModelError.
 
     ``couplings`` (from :mod:`pipeline.fe.generated`) couple named nodes; with couplings the
     member list may be empty (rigid links: every node follows a master node). A mesh above
     ``max_dofs`` DOF is refused before it is built.
     """
-    check_keys(cfg, FRAME_KEYS, "structure", UNSUPPORTED_KEYS)
-    named, links, points = _parse_nodes(cfg, robot)
-    materials = parse_materials(cfg.get("materials")) if cfg.get("materials") else {}
-    sections = parse_sections(cfg.get("sections")) if cfg.get("sections") else {}
-    members = parse_members(cfg, named, sections, materials) if cfg.get("members") or \
-        not couplings else []
+    spec = cfg if isinstance(cfg, RobotStructureSpec) else \
+        parse(RobotStructureSpec, cfg, "structure")
+    named = list(spec.nodes)
+    for name, node in spec.nodes.items():
+        if node.link > robot.n:
+            raise ConfigError(f"structure.nodes.{name}.link: must be an integer 0…{robot.n} "
+                              f"(0 = base) for robot {robot.name!r}, got {node.link!r}.")
+    links = [node.link for node in spec.nodes.values()]
+    points = [node.point for node in spec.nodes.values()]
+    members = []
+    if spec.members or not couplings:
+        if not spec.members:
+            raise ConfigError("structure.members: give a list of members "
+                              "{from, to, section, material, n_elements}.")
+        members = members_of(spec.members, spec.refine, named, sections_of(spec.sections),
+                             materials_of(spec.materials))
     index = {n: i for i, n in enumerate(named)}
     probes = [kin.link_frames(robot, kin.make_data(robot), q) for q in _probe_configurations(robot)]
     ends = []
@@ -141,23 +131,23 @@ def robot_structure_from_config(cfg: Mapping, robot: RobotModel,
     all_index = {n: i for i, n in enumerate(names)}
     resolved = resolve_couplings(couplings, all_index)
     check_connected(names, elements, [i for c in resolved for i in (c.slave, c.master)])
-    P = reference_point(cfg)
+    P = reference_point(spec)
     reps = [m.n_elements for m in members]
     refs = np.repeat(np.array([P if m.ref_point is None else m.ref_point for m in members]),
                      reps, axis=0).reshape(-1, 3)
     ref_links = np.repeat([-1 if m.ref_point is None else m.link for m in members], reps)
-    check_references(cfg, named, names)
-    mass_nodes, masses, offsets, inertia, mass_links = parse_masses(cfg.get("masses"), all_index)
+    check_references(spec, named, names)
+    mass_nodes, masses, offsets, inertia, mass_links = masses_of(spec.masses, all_index)
     node_links = np.array(node_links, dtype=int)
     mass_links = np.where(mass_links < 0, node_links[mass_nodes], mass_links)
     if np.any(mass_links > robot.n):
         raise ConfigError(f"structure.masses[].link: must be 0…{robot.n}, got {mass_links.max()}.")
-    tip = tip_index(cfg, names, members) if members or cfg.get("tip") is not None else len(names) - 1
-    return Structure(name=str(cfg.get("name", robot.name)), node_names=tuple(names),
+    tip = tip_index(spec, names, members) if members or spec.tip is not None else len(names) - 1
+    return Structure(name=spec.name or robot.name, node_names=tuple(names),
                      elements=elements, member_names=tuple(m.name for m in members),
                      ref_points=refs, ref_links=np.asarray(ref_links, int), mass_nodes=mass_nodes,
                      masses=masses, mass_offsets=offsets, mass_inertia=inertia,
-                     fixed=parse_supports(cfg.get("supports"), all_index),
+                     fixed=supports_of(spec.supports, all_index),
                      tip_node=tip, node_links=node_links,
                      node_points=np.array(node_points, float).reshape(-1, 3), robot=robot,
                      mass_links=mass_links, couplings=resolved, **props)

@@ -19,7 +19,6 @@ from __future__ import annotations
 
 import importlib.metadata
 import os
-from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
@@ -28,6 +27,7 @@ import pinocchio as pin
 
 from ..errors import ConfigError, ModelError
 from .model import RobotModel
+from .spec import URDFRobotSpec, swapped_limit
 
 _ERD_PREFIX = "example_robot_data:"
 
@@ -128,17 +128,14 @@ def bounded_model(model: Any) -> Any:
     return new
 
 
-def urdf_robot_from_config(cfg: Mapping[str, Any]) -> RobotModel:
-    """Load a URDF robot; ``cfg`` keys: ``source``, optional ``tool_frame``, ``name``."""
-    source = cfg.get("source")
-    if not source:
-        raise ConfigError("robot.source: missing; give a URDF path or example_robot_data:NAME.")
-    path = resolve_urdf(str(source))
+def urdf_robot_from_spec(spec: URDFRobotSpec) -> RobotModel:
+    """Load the URDF robot of a checked spec (``source``, ``tool_frame``, ``name``)."""
+    path = resolve_urdf(spec.source)
     try:
         full = pin.buildModelFromUrdf(str(path))
     except Exception as exc:  # Pinocchio raises plain RuntimeError/ValueError on parse errors
         raise ConfigError(f"robot.source: {path} does not parse as URDF ({exc}).") from None
-    tool_name = cfg.get("tool_frame") or full.frames[len(full.frames) - 1].name
+    tool_name = spec.tool_frame or full.frames[len(full.frames) - 1].name
     if not full.existFrame(str(tool_name)):
         raise ConfigError(f"robot.tool_frame: {tool_name!r} is not a frame of {path.name}.")
     tool_frame = full.frames[full.getFrameId(str(tool_name))]
@@ -167,15 +164,14 @@ def urdf_robot_from_config(cfg: Mapping[str, Any]) -> RobotModel:
         raise ModelError(f"robot.tool_frame {tool_name!r} is not carried by the last chain joint.")
     lower = np.array(model.lowerPositionLimit, dtype=float)
     upper = np.array(model.upperPositionLimit, dtype=float)
-    swapped = np.flatnonzero(lower > upper)
-    if swapped.size:
-        i = int(swapped[0])
+    i = swapped_limit(lower, upper)
+    if i is not None:
         raise ConfigError(f"robot.source: URDF {path.name} joint {names[i]!r} has lower limit "
                           f"{lower[i]:g} > upper limit {upper[i]:g} (<limit lower=… upper=…>, "
                           "rad or m); swap or correct them.")
     vel = np.array(model.velocityLimit, dtype=float)
     vel[vel <= 0] = np.inf
-    return RobotModel(name=str(cfg.get("name") or path.stem), joint_types=types, joint_names=names,
+    return RobotModel(name=spec.name or path.stem, joint_types=types, joint_names=names,
                       lower=lower, upper=upper, max_velocity=vel,
                       max_acceleration=np.full(len(types), np.inf), dh=None, base=np.eye(4),
                       tool=np.asarray(tool), pin_model=model, link_frame_ids=frame_ids,

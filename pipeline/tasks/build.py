@@ -13,20 +13,22 @@ from collections.abc import Callable, Mapping
 from typing import Any
 
 from ..errors import ConfigError
+from ..schema import config_file, parse
 from .config_values import plain
-from .general import grid_task, pose_task, waypoints_task
-from .plate import plate_task
+from .general import GridTask, PoseTask, WaypointsTask, grid_task, pose_task, waypoints_task
+from .plate import PlateTask, plate_task
 from .samples import TaskSamples
-from .stepped_shaft import stepped_shaft_task
+from .stepped_shaft import SteppedShaftTask, stepped_shaft_task
 
-TaskBuilder = Callable[[Mapping[str, Any], Mapping[str, Any] | None], TaskSamples]
+TaskBuilder = Callable[[Any, Mapping[str, Any] | None], TaskSamples]
 
-TASK_BUILDERS: dict[str, TaskBuilder] = {
-    "plate": plate_task,
-    "stepped_shaft": stepped_shaft_task,
-    "pose": pose_task,
-    "grid": grid_task,
-    "waypoints": waypoints_task,
+#: task name → (its schema, the builder of its samples from a parsed spec)
+TASK_BUILDERS: dict[str, tuple[type, TaskBuilder]] = {
+    "plate": (PlateTask, plate_task),
+    "stepped_shaft": (SteppedShaftTask, stepped_shaft_task),
+    "pose": (PoseTask, pose_task),
+    "grid": (GridTask, grid_task),
+    "waypoints": (WaypointsTask, waypoints_task),
 }
 
 #: The task names (the options of the ``task`` config group).
@@ -62,8 +64,8 @@ def supported_stages(cfg_or_name: Mapping[str, Any] | str) -> tuple[str, ...]:
     return TASK_STAGES[_task_name({"name": name})]
 
 
-def task_from_config(cfg: Mapping[str, Any],
-                     workpieces: Mapping[str, Any] | None = None) -> TaskSamples:
+def task_from_config(cfg: Mapping[str, Any], workpieces: Mapping[str, Any] | None = None,
+                     file: str | None = None) -> TaskSamples:
     """The samples of the task ``cfg`` (a mapping or OmegaConf node with ``name`` and the task's
     keys, see configs/task/*.yaml).
 
@@ -71,13 +73,17 @@ def task_from_config(cfg: Mapping[str, Any],
         cfg: the ``task`` config node.
         workpieces: the robot config's ``workpieces`` mapping (used when ``cfg`` has no
             resolved ``placement``), or None.
+        file: the file ``cfg`` came from (e.g. ``task/plate.yaml``), named in error messages.
 
     Raises:
-        ConfigError: unknown task name, unknown key, missing/NaN/inf/wrongly shaped value,
-            non-orthonormal rotation, dt ≤ 0 or dt > duration, duration ≤ 0, empty grid axis.
+        ConfigError: unknown task name, unknown key (with the closest accepted one),
+            missing/NaN/inf/wrongly shaped value, non-orthonormal rotation, dt ≤ 0 or
+            dt > duration, duration ≤ 0, empty grid axis (the schemas: :class:`PlateTask`, …).
     """
-    cfg = plain(cfg)
-    if not isinstance(cfg, Mapping):
-        raise ConfigError(f"task: expected a mapping with a name, got {cfg!r}; use task=<name>.")
-    workpieces = plain(workpieces)
-    return TASK_BUILDERS[_task_name(cfg)](cfg, workpieces)
+    with config_file(file, "task"):
+        cfg = plain(cfg)
+        if not isinstance(cfg, Mapping):
+            raise ConfigError(f"task: expected a mapping with a name, got {cfg!r}; use "
+                              "task=<name>.")
+        schema, build = TASK_BUILDERS[_task_name(cfg)]
+        return build(parse(schema, cfg, "task"), plain(workpieces))

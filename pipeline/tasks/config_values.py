@@ -1,24 +1,25 @@
-"""Checked reading of task config values (shared by the task builders; their keys are checked
-by :func:`pipeline.schema.check_keys`).
+"""Field types and shared keys of the task schemas (``configs/task/*.yaml``), parsed by
+:func:`pipeline.schema.parse`.
 
-Every function raises :class:`~pipeline.errors.ConfigError` with a one-paragraph message naming
-the ``task.<key>`` at fault and how to fix it. Config units: m and s; orientations are given as
-3×3 rotation matrices, so no task key holds an angle.
+Config units: m and s; orientations are 3×3 rotation matrices (world axes of the tool), so no
+task key holds an angle. :class:`Timed` holds the keys of the timed tasks (duration, dt, timing
+law); :func:`placement` reads a workpiece placement from the task or the robot config.
 """
 
 from __future__ import annotations
 
-import math
 from collections.abc import Mapping
-from typing import Any
+from dataclasses import dataclass, field
+from typing import Any, Literal, TypeVar
 
 import numpy as np
 
 from ..errors import ConfigError
-from ..validate import as_float_array
-from .timing import DEFAULT_ACCEL_FRACTION, TimingLaw, timing_law
+from ..schema import array, between, greater_than, parse
+from .timing import DEFAULT_ACCEL_FRACTION, TIMING_LAWS, TimingLaw, timing_law
 
 ROTATION_TOL = 1e-6
+S = TypeVar("S")
 
 
 def plain(value: Any) -> Any:
@@ -37,95 +38,99 @@ def plain(value: Any) -> Any:
     return value
 
 
-def required(cfg: Mapping[str, Any], key: str) -> Any:
-    """``cfg[key]``, or a ConfigError saying the key is missing."""
-    if cfg.get(key) is None:
-        raise ConfigError(
-            f"task.{key}: missing for task {cfg.get('name')!r}; set it in "
-            f"configs/task/{cfg.get('name')}.yaml or on the command line (task.{key}=...)."
-        )
-    return cfg[key]
-
-
-def rotation_value(value: Any, key: str) -> np.ndarray:
-    """A 3×3 rotation matrix (orthonormal to 1e-6, det +1) from a nested list."""
-    R = as_float_array(value, f"task.{key}", (3, 3))
+def rotation_check(R: np.ndarray, where: str) -> np.ndarray:
+    """``R`` (3, 3) when orthonormal to :data:`ROTATION_TOL` with det +1."""
     err = float(np.max(np.abs(R.T @ R - np.eye(3))))
     det = float(np.linalg.det(R))
     if err > ROTATION_TOL or det < 0.0:
         raise ConfigError(
-            f"task.{key}: not a rotation matrix (max |RᵀR − I| = {err:.2g}, det = {det:.6g}); "
+            f"{where}: not a rotation matrix (max |RᵀR − I| = {err:.2g}, det = {det:.6g}); "
             f"give the 3×3 matrix of the tool axes in world coordinates, orthonormal to "
             f"{ROTATION_TOL:g} with det +1 (write 0.70710678, not 0.7071)."
         )
     return R
 
 
-def optional_rotation(cfg: Mapping[str, Any], key: str = "rotation") -> np.ndarray | None:
-    """The checked rotation under ``key``, or None when absent."""
-    value = cfg.get(key)
-    return None if value is None else rotation_value(value, key)
+def unit_vector(v: np.ndarray, where: str) -> np.ndarray:
+    """``v`` (3,) normalised to length 1 (ConfigError for a zero vector)."""
+    n = float(np.sqrt(v @ v))
+    if n < 1e-12:
+        raise ConfigError(f"{where}: the direction {v.tolist()} has zero length; give a non-zero "
+                          "vector.")
+    return v / n
 
 
-def points_value(value: Any, key: str, min_count: int = 1) -> np.ndarray:
-    """An (M, 3) array of positions (m) with M ≥ ``min_count``."""
-    pts = as_float_array(value, f"task.{key}", (None, 3))
-    if len(pts) < min_count:
-        raise ConfigError(
-            f"task.{key}: needs at least {min_count} points [x, y, z], got {len(pts)}."
-        )
-    return pts
+def non_empty(v: np.ndarray, where: str) -> np.ndarray:
+    """``v`` when it has at least one entry."""
+    if v.size == 0:
+        raise ConfigError(f"{where}: must not be empty; give at least one value, e.g. "
+                          f"{where}=[1.0,1.5,2.0].")
+    return v
 
 
-def positive(value: Any, key: str) -> float:
-    """A finite number > 0 (durations and dt in s, lengths in m); ``key`` is the full config
-    key used in the message (e.g. ``task.dt``)."""
-    x = float(as_float_array(value, key, ()))
-    if x <= 0.0:
-        raise ConfigError(
-            f"{key}: must be > 0, got {x}; give a positive value (s for durations and dt, m for "
-            f"lengths, a plain factor for a scale)."
-        )
-    return x
+#: a position [x, y, z] (m)
+Point = array(3, layout="[x, y, z] (m)")
+#: positions (M, 3) (m)
+Points = array(None, 3, layout="(rows [x, y, z], m)")
+#: a rotation matrix (tool axes in world coordinates)
+Rotation = array(3, 3, layout="(a rotation: tool axes in world coordinates)",
+                 checks=(rotation_check,))
+#: a direction (3,), normalised when parsed
+Direction = array(3, layout="[x, y, z] (a direction)", checks=(unit_vector,))
+#: the timing laws by name
+TimingName = Literal[tuple(TIMING_LAWS)]  # type: ignore[valid-type]
 
 
-def durations_value(cfg: Mapping[str, Any], n_segments: int) -> np.ndarray:
-    """(n_segments,) durations (s): ``durations`` (one per segment) if given, else ``duration``
-    repeated."""
-    if cfg.get("durations") is not None:
-        d = as_float_array(cfg["durations"], "task.durations", (None,))
-        if len(d) != n_segments:
+@dataclass(frozen=True, kw_only=True)
+class Timed:
+    """Keys of the timed tasks: rest-to-rest segments of ``duration`` s sampled every ``dt`` s.
+
+    Attributes:
+        duration: s per segment (required unless the task has ``durations`` and they are set).
+        dt: s, the largest sample step (≤ the shortest segment).
+        timing: the timing law (null = cycloidal).
+        accel_fraction: trapezoidal only, the fraction of each segment spent accelerating.
+    """
+
+    duration: float | None = field(default=None, metadata=greater_than(0.0, True, "s"))
+    dt: float = field(metadata=greater_than(0.0, True, "s"))
+    timing: TimingName | None = None
+    accel_fraction: float | None = field(default=None,
+                                         metadata=between(0.0, 0.5, open_low=True))
+
+    def segment_durations(self, n_segments: int, where: str) -> np.ndarray:
+        """(n_segments,) durations (s): ``durations`` (when the task has them and they are
+        set), else ``duration`` repeated."""
+        durations = getattr(self, "durations", None)
+        if durations is not None:
+            if len(durations) != n_segments:
+                raise ConfigError(
+                    f"{where}.durations: expected one duration per segment ({n_segments}), got "
+                    f"{len(durations)}; give {n_segments} values or a single {where}.duration.")
+            return np.array(durations, dtype=float)
+        if self.duration is None:
+            raise ConfigError(f"{where}.duration: required key missing or null (s per segment); "
+                              f"set it in the config file or on the command line "
+                              f"({where}.duration=...).")
+        return np.full(n_segments, self.duration)
+
+    def law_and_dt(self, durations: np.ndarray, where: str) -> tuple[TimingLaw, float]:
+        """The timing law and the sample step dt (s), checked against the segment durations."""
+        shortest = float(np.min(durations))
+        if self.dt > shortest * (1.0 + 1e-12):
             raise ConfigError(
-                f"task.durations: expected one duration per segment ({n_segments}), got "
-                f"{len(d)}; give {n_segments} values or a single task.duration."
+                f"{where}.dt: the sample step {self.dt} s is longer than the segment duration "
+                f"{shortest} s; choose dt ≤ duration (e.g. duration/10)."
             )
-        for k, x in enumerate(d):
-            positive(x, f"task.durations[{k}]")
-        return d
-    return np.full(n_segments, positive(required(cfg, "duration"), "task.duration"))
+        frac = DEFAULT_ACCEL_FRACTION if self.accel_fraction is None else self.accel_fraction
+        return timing_law(self.timing or "cycloidal", frac), self.dt
 
 
-def timing_value(cfg: Mapping[str, Any], durations: np.ndarray) -> tuple[TimingLaw, float]:
-    """The timing law and the sample step dt (s), checked against the segment durations."""
-    dt = positive(required(cfg, "dt"), "task.dt")
-    shortest = float(np.min(durations))
-    if dt > shortest * (1.0 + 1e-12):
-        raise ConfigError(
-            f"task.dt: the sample step {dt} s is longer than the segment duration "
-            f"{shortest} s; choose dt ≤ duration (e.g. duration/10)."
-        )
-    name = cfg.get("timing") or "cycloidal"
-    frac = cfg.get("accel_fraction")
-    frac = DEFAULT_ACCEL_FRACTION if frac is None else float(
-        as_float_array(frac, "task.accel_fraction", ()))
-    return timing_law(str(name), frac), dt
-
-
-def placement_value(cfg: Mapping[str, Any], workpieces: Mapping[str, Any] | None,
-                    workpiece: str, default: Mapping[str, Any] | None = None) -> Mapping[str, Any]:
-    """The workpiece placement: ``task.placement`` when it is a mapping, else
-    ``workpieces[workpiece]`` (the robot config's ``workpieces``), else ``default``."""
-    value = cfg.get("placement")
+def placement(value: Any, workpieces: Mapping[str, Any] | None, workpiece: str,
+              schema: type[S], default: Mapping[str, Any] | None = None) -> S:
+    """The workpiece placement, parsed by ``schema``: ``task.placement`` when it is a mapping,
+    else ``workpieces[workpiece]`` (the robot config's ``workpieces``), else ``default``.
+    Messages name ``robot.workpieces.<workpiece>`` (the task YAMLs interpolate it)."""
     if not isinstance(value, Mapping):  # absent, null or an unresolved "${robot...}" string
         value = (workpieces or {}).get(workpiece, default)
     if not isinstance(value, Mapping):
@@ -134,15 +139,4 @@ def placement_value(cfg: Mapping[str, Any], workpieces: Mapping[str, Any] | None
             f"workpieces.{workpiece} to the robot config (see configs/robot/t3r3.yaml) or set "
             f"task.placement to a mapping."
         )
-    return value
-
-
-def unit_vector(value: Any, key: str) -> np.ndarray:
-    """A (3,) direction normalised to length 1 (ConfigError for a zero vector)."""
-    v = as_float_array(value, key, (3,))
-    n = math.sqrt(float(v @ v))
-    if n < 1e-12:
-        raise ConfigError(
-            f"{key}: the direction {value!r} has zero length; give a non-zero vector."
-        )
-    return v / n
+    return parse(schema, value, f"robot.workpieces.{workpiece}")

@@ -15,22 +15,68 @@
 from __future__ import annotations
 
 from collections.abc import Mapping
-from typing import Any
+from dataclasses import dataclass, field
+from typing import Any, Literal
 
 import numpy as np
 
 from ..errors import ConfigError
-from ..schema import check_keys
-from ..validate import as_float_array
-from .config_values import (durations_value, optional_rotation, points_value,
-                            required, rotation_value, timing_value)
+from ..schema import array, greater_than
+from .config_values import Point, Points, Rotation, Timed, non_empty
 from .path import straight_path
 from .samples import TaskSamples
 
-POSE_KEYS = ("position", "rotation")
-GRID_KEYS = ("x", "y", "z", "rotation")
-WAYPOINT_KEYS = ("points", "rotations", "rotation", "duration", "durations", "dt", "timing",
-                 "accel_fraction")
+#: a grid axis: coordinates (m), one number or a non-empty list
+GridAxis = float | array(None, layout="(coordinates, m)", checks=(non_empty,))
+
+
+@dataclass(frozen=True, kw_only=True)
+class PoseTask:
+    """``task=pose``: one untimed sample at ``position`` (m), optional ``rotation``."""
+
+    name: Literal["pose"] = "pose"
+    position: Point
+    rotation: Rotation | None = None
+
+
+@dataclass(frozen=True, kw_only=True)
+class GridTask:
+    """``task=grid``: every combination of the coordinates ``x``, ``y``, ``z`` (m)."""
+
+    name: Literal["grid"] = "grid"
+    x: GridAxis
+    y: GridAxis
+    z: GridAxis
+    rotation: Rotation | None = None
+
+
+@dataclass(frozen=True, kw_only=True)
+class WaypointsTask(Timed):
+    """``task=waypoints``: straight segments through ``points`` (m, at least two); orientation
+    ``rotations`` (one per waypoint) or a constant ``rotation``; ``durations`` (s, one per
+    segment) override ``duration``."""
+
+    name: Literal["waypoints"] = "waypoints"
+    points: Points
+    rotations: tuple[Rotation, ...] | None = None
+    rotation: Rotation | None = None
+    durations: tuple[float, ...] | None = field(default=None, metadata=greater_than(0.0, True, "s"))
+
+    def check(self, where: str) -> None:
+        """At least two points; one rotation per waypoint, or one constant rotation."""
+        if len(self.points) < 2:
+            raise ConfigError(f"{where}.points: needs at least 2 points [x, y, z], got "
+                              f"{len(self.points)}.")
+        if self.rotations is not None and self.rotation is not None:
+            raise ConfigError(
+                f"{where}.rotations and {where}.rotation are both set; give either one rotation "
+                f"per waypoint ({where}.rotations) or one constant rotation ({where}.rotation), "
+                "not both.")
+        if self.rotations is not None and len(self.rotations) != len(self.points):
+            raise ConfigError(
+                f"{where}.rotations: expected one 3×3 rotation per waypoint ({len(self.points)}), "
+                f"got {len(self.rotations)}; give a list of {len(self.points)} matrices or a "
+                f"single {where}.rotation.")
 
 
 def _at_rest(name: str, position: np.ndarray, rotation: np.ndarray | None,
@@ -44,62 +90,34 @@ def _at_rest(name: str, position: np.ndarray, rotation: np.ndarray | None,
                        labels=labels)
 
 
-def pose_task(cfg: Mapping[str, Any], workpieces: Mapping[str, Any] | None = None) -> TaskSamples:
+def pose_task(spec: PoseTask, workpieces: Mapping[str, Any] | None = None) -> TaskSamples:
     """The single-pose task (``workpieces`` unused)."""
-    check_keys(cfg, (*POSE_KEYS, "name"), "task")
-    position = as_float_array(required(cfg, "position"), "task.position", (3,))
-    return _at_rest("pose", position[None], optional_rotation(cfg), ("pose",))
+    return _at_rest("pose", spec.position[None], spec.rotation, ("pose",))
 
 
-def _axis(cfg: Mapping[str, Any], key: str) -> np.ndarray:
-    values = np.atleast_1d(as_float_array(required(cfg, key), f"task.{key}"))
-    if values.ndim != 1 or values.size == 0:
-        raise ConfigError(
-            f"task.{key}: the grid axis must be a non-empty list of coordinates (m), got "
-            f"{cfg[key]!r}; e.g. task.{key}=[1.0,1.5,2.0]."
-        )
-    return values
-
-
-def grid_task(cfg: Mapping[str, Any], workpieces: Mapping[str, Any] | None = None) -> TaskSamples:
+def grid_task(spec: GridTask, workpieces: Mapping[str, Any] | None = None) -> TaskSamples:
     """The grid-of-positions task (``workpieces`` unused)."""
-    check_keys(cfg, (*GRID_KEYS, "name"), "task")
-    axes = [_axis(cfg, key) for key in ("x", "y", "z")]
+    axes = [np.atleast_1d(np.asarray(a, dtype=float)) for a in (spec.x, spec.y, spec.z)]
     mesh = np.meshgrid(*axes, indexing="ij")
     position = np.stack([m.ravel() for m in mesh], axis=1)
     index = np.meshgrid(*[np.arange(len(a)) for a in axes], indexing="ij")
     labels = tuple(f"{i},{j},{k}" for i, j, k in zip(*(ix.ravel() for ix in index)))
-    return _at_rest("grid", position, optional_rotation(cfg), labels)
+    return _at_rest("grid", position, spec.rotation, labels)
 
 
-def _waypoint_rotations(cfg: Mapping[str, Any], n_points: int) -> np.ndarray | None:
-    """(M, 3, 3) orientations from ``rotations`` or a constant ``rotation``, or None."""
-    if cfg.get("rotations") is not None and cfg.get("rotation") is not None:
-        raise ConfigError(
-            "task.rotations and task.rotation are both set; give either one rotation per "
-            "waypoint (task.rotations) or one constant rotation (task.rotation), not both."
-        )
-    if cfg.get("rotations") is not None:
-        value = cfg["rotations"]
-        if not isinstance(value, (list, tuple)) or len(value) != n_points:
-            count = len(value) if isinstance(value, (list, tuple)) else "not a list"
-            raise ConfigError(
-                f"task.rotations: expected one 3×3 rotation per waypoint ({n_points}), got "
-                f"{count}; give a list of {n_points} matrices or a single task.rotation."
-            )
-        return np.array([rotation_value(r, f"rotations[{k}]") for k, r in enumerate(value)])
-    rotation = optional_rotation(cfg)
-    return None if rotation is None else np.repeat(rotation[None], n_points, axis=0)
-
-
-def waypoints_task(cfg: Mapping[str, Any],
+def waypoints_task(spec: WaypointsTask,
                    workpieces: Mapping[str, Any] | None = None) -> TaskSamples:
     """The waypoints task (``workpieces`` unused)."""
-    check_keys(cfg, (*WAYPOINT_KEYS, "name"), "task")
-    points = points_value(required(cfg, "points"), "points", min_count=2)
-    durations = durations_value(cfg, len(points) - 1)
-    law, dt = timing_value(cfg, durations)
-    path = straight_path(points, durations, dt, law, _waypoint_rotations(cfg, len(points)))
+    points = spec.points
+    durations = spec.segment_durations(len(points) - 1, "task")
+    law, dt = spec.law_and_dt(durations, "task")
+    if spec.rotations is not None:
+        rotations = np.array(spec.rotations)
+    elif spec.rotation is not None:
+        rotations = np.repeat(spec.rotation[None], len(points), axis=0)
+    else:
+        rotations = None
+    path = straight_path(points, durations, dt, law, rotations)
     labels = [""] * len(path.t)
     for k, idx in enumerate(path.knots):
         labels[idx] = str(k + 1)

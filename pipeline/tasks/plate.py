@@ -19,96 +19,107 @@ With the default sampling the labelled samples are the corners and the side mid-
 from __future__ import annotations
 
 from collections.abc import Mapping
-from typing import Any
+from dataclasses import dataclass, field
+from typing import Any, Literal
 
 import numpy as np
 
 from ..errors import ConfigError
-from ..schema import check_keys
-from ..validate import as_float_array
-from .config_values import (optional_rotation, placement_value, positive, required,
-                            timing_value, unit_vector)
+from ..schema import at_least, between, greater_than, parse
+from .config_values import Direction, Point, Rotation, Timed, placement
 from .path import straight_path
 from .samples import TaskSamples
 
-KEYS = ("placement", "sides", "duration", "dt", "timing", "accel_fraction", "side_length",
-        "intervals_per_side", "rotation")
+
+@dataclass(frozen=True, kw_only=True)
+class PlatePlacement:
+    """``robot.workpieces.plate``: centre (m), plate normal and the direction of side 1 (unit
+    vectors once parsed; side 1 must lie in the plate plane)."""
+
+    center: Point
+    normal: Direction
+    first_side: Direction
+
+    def check(self, where: str) -> None:
+        """``first_side`` ⟂ ``normal`` (to 1e-6 in cosine)."""
+        cos = float(self.normal @ self.first_side)
+        if abs(cos) > 1e-6:
+            raise ConfigError(
+                f"{where}: first_side {self.first_side.tolist()} is not perpendicular to the "
+                f"plate normal {self.normal.tolist()} (cos = {cos:.3g}); give a first_side "
+                "direction that lies in the plate plane.")
 
 
-def plate_frame(placement: Mapping[str, Any]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+@dataclass(frozen=True, kw_only=True)
+class PlateTask(Timed):
+    """``task=plate``: ``sides`` (consecutive in travel order) of a square plate of
+    ``side_length`` m, each a segment of ``duration`` s; ``intervals_per_side`` weld points per
+    side; optional constant ``rotation``."""
+
+    name: Literal["plate"] = "plate"
+    placement: Any = None             # a PlatePlacement mapping, else the robot's workpieces
+    sides: int | tuple[int, ...] = field(default=(1, 2, 3, 4), metadata=between(1, 4))
+    side_length: float = field(default=0.4572, metadata=greater_than(0.0, True, "m"))
+    intervals_per_side: int = field(default=10, metadata=at_least(1))
+    rotation: Rotation | None = None
+
+    @property
+    def side_list(self) -> list[int]:
+        """The sides as a list."""
+        return [self.sides] if isinstance(self.sides, int) else list(self.sides)
+
+    def check(self, where: str) -> None:
+        """1 to 4 sides, consecutive in the order of travel."""
+        sides = self.side_list
+        if not 1 <= len(sides) <= 4 or not all((b - a) % 4 == 1 for a, b in zip(sides, sides[1:])):
+            raise ConfigError(
+                f"{where}.sides: expected 1 to 4 side numbers from 1–4, consecutive in the order "
+                f"of travel (e.g. [1], [1, 2, 3, 4], [4, 1]), got {self.sides!r}.")
+
+
+def plate_frame(place: Mapping[str, Any] | PlatePlacement
+                ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Centre c (3,) m and the unit in-plane directions u (side 1) and w = n × u (side 2)."""
-    c = as_float_array(placement.get("center"), "robot.workpieces.plate.center", (3,))
-    n = unit_vector(placement.get("normal"), "robot.workpieces.plate.normal")
-    u = unit_vector(placement.get("first_side"), "robot.workpieces.plate.first_side")
-    if abs(float(n @ u)) > 1e-6:
-        raise ConfigError(
-            f"robot.workpieces.plate: first_side {placement.get('first_side')!r} is not "
-            f"perpendicular to the plate normal {placement.get('normal')!r} (cos = {n @ u:.3g}); "
-            f"give a first_side direction that lies in the plate plane."
-        )
+    if not isinstance(place, PlatePlacement):
+        place = parse(PlatePlacement, place, "robot.workpieces.plate")
+    c, n, u = place.center, place.normal, place.first_side
     u = u - (n @ u) * n
     u /= np.linalg.norm(u)
     return c, u, np.cross(n, u)
 
 
-def plate_corners(placement: Mapping[str, Any], side_length: float) -> np.ndarray:
+def plate_corners(place: Mapping[str, Any] | PlatePlacement, side_length: float) -> np.ndarray:
     """(5, 3) corners P1, P11, P21, P31, P1 (m) in the order of travel."""
-    c, u, w = plate_frame(placement)
+    c, u, w = plate_frame(place)
     half = 0.5 * side_length
     p1 = c - half * (u + w)
     corners = [p1, p1 + side_length * u, p1 + side_length * (u + w), p1 + side_length * w, p1]
     return np.array(corners)
 
 
-def weld_points(placement: Mapping[str, Any], side_length: float,
+def weld_points(place: Mapping[str, Any] | PlatePlacement, side_length: float,
                 intervals_per_side: int = 10) -> np.ndarray:
     """(4m, 3) weld points 1…4m (m), m = ``intervals_per_side``, equally spaced round the
     perimeter from P1 (see module docstring)."""
-    corners = plate_corners(placement, side_length)
+    corners = plate_corners(place, side_length)
     frac = np.arange(intervals_per_side) / intervals_per_side
     return np.vstack([corners[k] + frac[:, None] * (corners[k + 1] - corners[k])
                       for k in range(4)])
 
 
-def _sides_value(value: Any) -> list[int]:
-    """Checked side numbers: a non-empty run of consecutive sides in travel order."""
-    if isinstance(value, int) and not isinstance(value, bool):
-        value = [value]
-    try:
-        if isinstance(value, str):
-            raise TypeError(value)
-        sides = [int(s) for s in value]
-        ok = all(float(s) == int(s) for s in value)
-    except (TypeError, ValueError):
-        sides, ok = [], False
-    consecutive = all((b - a) % 4 == 1 for a, b in zip(sides, sides[1:]))
-    if (not ok or not sides or len(sides) > 4 or not set(sides) <= {1, 2, 3, 4}
-            or not consecutive):
-        raise ConfigError(
-            f"task.sides: expected 1 to 4 side numbers from 1–4, consecutive in the order of "
-            f"travel (e.g. [1], [1, 2, 3, 4], [4, 1]), got {value!r}."
-        )
-    return sides
-
-
-def plate_task(cfg: Mapping[str, Any], workpieces: Mapping[str, Any] | None) -> TaskSamples:
-    """Samples of the plate task ``cfg`` (keys :data:`KEYS`); see the module docstring."""
-    check_keys(cfg, (*KEYS, "name"), "task")
-    side_length = positive(cfg.get("side_length", 0.4572), "task.side_length")
-    m = cfg.get("intervals_per_side", 10)
-    if not isinstance(m, int) or isinstance(m, bool) or m < 1:
-        raise ConfigError(f"task.intervals_per_side: must be a whole number ≥ 1, got {m!r}.")
-    sides = _sides_value(cfg.get("sides", [1, 2, 3, 4]))
-    placement = placement_value(cfg, workpieces, "plate")
-    corners = plate_corners(placement, side_length)
-    duration = positive(required(cfg, "duration"), "task.duration")
-    law, dt = timing_value(cfg, np.array([duration]))
+def plate_task(spec: PlateTask, workpieces: Mapping[str, Any] | None) -> TaskSamples:
+    """Samples of the plate task ``spec``; see the module docstring."""
+    side_length, m, sides = spec.side_length, spec.intervals_per_side, spec.side_list
+    place = placement(spec.placement, workpieces, "plate", PlatePlacement)
+    corners = plate_corners(place, side_length)
+    duration = float(spec.segment_durations(1, "task")[0])
+    law, dt = spec.law_and_dt(np.array([duration]), "task")
     points = np.array([corners[s - 1] for s in sides] + [corners[sides[-1]]])
-    rotation = optional_rotation(cfg)
+    rotation = spec.rotation
     rotations = None if rotation is None else np.repeat(rotation[None], len(points), axis=0)
     path = straight_path(points, np.full(len(sides), duration), dt, law, rotations)
 
-    welds = weld_points(placement, side_length, m)
+    welds = weld_points(place, side_length, m)
     dist = np.linalg.norm(path.position[:, None, :] - welds[None, :, :], axis=2)
     nearest = np.argmin(dist, axis=1)
     hit = dist[np.arange(len(nearest)), nearest] <= 1e-9 * side_length

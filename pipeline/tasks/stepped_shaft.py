@@ -10,18 +10,35 @@ the sample of each path point, ``""`` in between.
 from __future__ import annotations
 
 from collections.abc import Mapping
-from typing import Any
+from dataclasses import dataclass, field
+from typing import Any, Literal
 
 import numpy as np
 
-from ..schema import check_keys
-from ..validate import as_float_array
-from .config_values import (durations_value, optional_rotation, placement_value,
-                            positive, timing_value)
+from ..schema import greater_than, parse
+from .config_values import Point, Rotation, Timed, placement
 from .path import straight_path
 from .samples import TaskSamples
 
-KEYS = ("placement", "duration", "durations", "dt", "timing", "accel_fraction", "rotation")
+
+@dataclass(frozen=True, kw_only=True)
+class ShaftPlacement:
+    """``robot.workpieces.stepped_shaft``: a point p of the study becomes scale·p + offset."""
+
+    scale: float = field(default=1.0, metadata=greater_than(0.0, True))
+    offset: Point = field(default_factory=lambda: np.zeros(3))
+
+
+@dataclass(frozen=True, kw_only=True)
+class SteppedShaftTask(Timed):
+    """``task=stepped_shaft``: the closed tour of :data:`SHAFT_PATH`; ``durations`` (s, one per
+    segment) override ``duration``; optional constant ``rotation``."""
+
+    name: Literal["stepped_shaft"] = "stepped_shaft"
+    placement: Any = None             # a ShaftPlacement mapping, else the robot's workpieces
+    durations: tuple[float, ...] | None = field(default=None,
+                                                metadata=greater_than(0.0, True, "s"))
+    rotation: Rotation | None = None
 
 #: docs/method.md §3.2 points (m), in the base frame of the reference study.
 SHAFT_POINTS: dict[str, tuple[float, float, float]] = {
@@ -41,24 +58,21 @@ SHAFT_POINTS: dict[str, tuple[float, float, float]] = {
 SHAFT_PATH: tuple[str, ...] = ("H1", "H'", "A", "B", "C", "D", "E", "F", "G", "G'", "H1")
 
 
-def shaft_points(placement: Mapping[str, Any] | None = None) -> np.ndarray:
+def shaft_points(place: Mapping[str, Any] | ShaftPlacement | None = None) -> np.ndarray:
     """(11, 3) path points of :data:`SHAFT_PATH` (m) after scale and offset."""
-    placement = placement or {}
-    scale = positive(placement.get("scale", 1.0), "robot.workpieces.stepped_shaft.scale")
-    offset = as_float_array(placement.get("offset", [0.0, 0.0, 0.0]),
-                            "robot.workpieces.stepped_shaft.offset", (3,))
-    return scale * np.array([SHAFT_POINTS[name] for name in SHAFT_PATH]) + offset
+    if not isinstance(place, ShaftPlacement):
+        place = parse(ShaftPlacement, place, "robot.workpieces.stepped_shaft")
+    return place.scale * np.array([SHAFT_POINTS[name] for name in SHAFT_PATH]) + place.offset
 
 
-def stepped_shaft_task(cfg: Mapping[str, Any],
+def stepped_shaft_task(spec: SteppedShaftTask,
                        workpieces: Mapping[str, Any] | None) -> TaskSamples:
-    """Samples of the stepped-shaft task ``cfg`` (keys :data:`KEYS`; ``durations`` per segment
-    overrides ``duration``)."""
-    check_keys(cfg, (*KEYS, "name"), "task")
-    points = shaft_points(placement_value(cfg, workpieces, "stepped_shaft", {}))
-    durations = durations_value(cfg, len(points) - 1)
-    law, dt = timing_value(cfg, durations)
-    rotation = optional_rotation(cfg)
+    """Samples of the stepped-shaft task ``spec``."""
+    points = shaft_points(placement(spec.placement, workpieces, "stepped_shaft",
+                                    ShaftPlacement, {}))
+    durations = spec.segment_durations(len(points) - 1, "task")
+    law, dt = spec.law_and_dt(durations, "task")
+    rotation = spec.rotation
     rotations = None if rotation is None else np.repeat(rotation[None], len(points), axis=0)
     path = straight_path(points, durations, dt, law, rotations)
     labels = [""] * len(path.t)
