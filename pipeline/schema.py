@@ -474,6 +474,19 @@ def config_file(file: str | None, group: str) -> Iterator[None]:
         raise type(exc)(f"{text} [in {file}]") from None
 
 
+def unparse(obj: Any) -> Any:
+    """The config node of a parsed schema instance (the inverse of :func:`parse`: config keys,
+    nested schemas as mappings), e.g. to hand a checked entry to another builder."""
+    if dataclasses.is_dataclass(obj) and not isinstance(obj, type):
+        return {f.metadata.get("key", f.name): unparse(getattr(obj, f.name))
+                for f in dataclasses.fields(obj) if f.init}
+    if isinstance(obj, tuple):
+        return [unparse(v) for v in obj]
+    if isinstance(obj, dict):
+        return {k: unparse(v) for k, v in obj.items()}
+    return obj
+
+
 def defaults(cls: type) -> dict[str, Any]:
     """The default value of every field of ``cls`` (for docs and the config-consistency test)."""
     out = {}

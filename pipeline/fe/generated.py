@@ -79,12 +79,13 @@ import numpy as np
 from ..errors import ConfigError
 from ..robot import kinematics as kin
 from ..robot.model import RobotModel
-from ..schema import at_least, check_keys, greater_than, parse
+from ..schema import at_least, check_keys, greater_than, parse, unparse
 from .coupling import CouplingSpec
 from .link_inertia import about_origin, beam_inertias, split_inertial
 from .robot_structure import robot_structure_from_config
 from .structure import Structure
-from .structure_spec import UNSUPPORTED_KEYS, Coordinates, Inertia, Point3
+from .structure_spec import (UNSUPPORTED_KEYS, Coordinates, Inertia, MassEntry, MemberEntry,
+                             Point3, RobotNode)
 
 log = logging.getLogger("flexarm")
 #: unit of a joint spring
@@ -158,9 +159,9 @@ class GeneratedSpec:
     reference_point: Point3 | None = None   # world point (m); null: per member, in its link
     supports: dict[str, Any] = field(default_factory=dict)
     refine: int = field(default=1, metadata=at_least(1))
-    nodes: dict[str, Any] = field(default_factory=dict)
-    members: tuple[Any, ...] = ()
-    masses: tuple[Any, ...] = ()
+    nodes: dict[str, RobotNode] = field(default_factory=dict)     # extra nodes, members and
+    members: tuple[MemberEntry, ...] = ()                           # masses in the kind: robot
+    masses: tuple[MassEntry, ...] = ()                              # format
     tip: str | None = None
     presets: Any = None
 
@@ -488,32 +489,25 @@ def generated_structure_from_config(cfg: Mapping, robot: RobotModel,
         raise ConfigError(f"structure.rigid_links=true: robot {robot.name!r} has no masses "
                           "(massless rigid links); give its inertials (URDF), "
                           "structure.link_masses, motor_masses or a payload.")
-    extra_nodes = spec.nodes
+    extra_nodes = unparse(spec.nodes)
     clash = sorted(set(extra_nodes) & (set(nodes) | set(aliases)))
     if clash:
         raise ConfigError(f"structure.nodes: {clash} are generated node names; choose others.")
     nodes.update(extra_nodes)
     if rigid_links:                     # extra nodes follow their link's first node rigidly
-        for name, node in extra_nodes.items():
-            link = node.get("link") if isinstance(node, Mapping) else None
-            if not isinstance(link, int) or not 0 <= link <= n:
-                raise ConfigError(f"structure.nodes.{name}.link: an integer 0…{n}, got {link!r}.")
-            couplings.append(CouplingSpec(str(name), lines[link][0][0], link, np.zeros((0, 6)),
-                                          np.zeros(0), f"link{link}"))
+        for name, node in spec.nodes.items():
+            if node.link > n:
+                raise ConfigError(f"structure.nodes.{name}.link: an integer 0…{n}, got "
+                                  f"{node.link!r}.")
+            couplings.append(CouplingSpec(name, lines[node.link][0][0], node.link,
+                                          np.zeros((0, 6)), np.zeros(0), f"link{node.link}"))
 
     def ref(name: Any) -> Any:
         return _resolve(str(name), aliases)
 
-    extra_members = []
-    for k, m in enumerate(() if rigid_links else spec.members):
-        if not isinstance(m, Mapping):
-            raise ConfigError(f"structure.members[{k}]: expected a mapping, got {m!r}.")
-        extra_members.append({**m, **{e: ref(m[e]) for e in ("from", "to") if e in m}})
-    extra_masses = []
-    for k, m in enumerate(spec.masses):
-        if not isinstance(m, Mapping):
-            raise ConfigError(f"structure.masses[{k}]: expected a mapping, got {m!r}.")
-        extra_masses.append({**m, "node": ref(m.get("node"))})
+    extra_members = [{**m, **{e: ref(m[e]) for e in ("from", "to") if m[e] is not None}}
+                     for m in unparse(() if rigid_links else spec.members)]
+    extra_masses = [{**m, "node": ref(m["node"])} for m in unparse(spec.masses)]
     out = {"name": spec.name or f"generated_{robot.name}", "kind": "robot",
            "materials": spec.materials, "sections": spec.sections, "nodes": nodes,
            "members": members + extra_members, "masses": masses + extra_masses,
