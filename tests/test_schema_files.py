@@ -103,6 +103,8 @@ def test_the_cases_cover_every_kind_of_file_and_nested_entries():
     ("robot", "puma560", {"convention": "modifed"},
      "robot.convention: unknown value 'modifed'; accepted: ['standard', 'modified'] (did you "
      "mean 'modified'?)"),
+    ("robot", "t3r3", {"workpieces": {"plat": {}}},
+     "robot.workpieces.plat: unknown key (did you mean 'plate'?)"),
     ("task", "plate", {"accel_fraction": 0.6}, "task.accel_fraction: must be in (0.0, 0.5], got "
                                                "0.6."),
     ("task", "plate", {"side_length": -0.4}, "task.side_length: must be finite and > 0.0 (m), "

@@ -55,6 +55,16 @@ DHRow = array(4, layout="[alpha_deg, a_m, d_m, theta_deg]")
 
 
 @dataclass(frozen=True)
+class Workpieces:
+    """``robot.workpieces``: where this robot's workpieces sit (each checked by the task that
+    uses it: :class:`~pipeline.tasks.plate.PlatePlacement`,
+    :class:`~pipeline.tasks.stepped_shaft.ShaftPlacement`)."""
+
+    plate: dict[str, Any] | None = None
+    stepped_shaft: dict[str, Any] | None = None
+
+
+@dataclass(frozen=True)
 class CommonRobotKeys:
     """Keys of both kinds, read by the plan, the tasks and IK.
 
@@ -68,7 +78,7 @@ class CommonRobotKeys:
     """
 
     seed: tuple[float, ...] | None = field(default=None, metadata=finite(ANGLE_OR_LENGTH))
-    workpieces: dict[str, Any] = field(default_factory=dict)
+    workpieces: Workpieces | None = None
     position_joints: int | None = field(default=None, metadata=at_least(1))
 
 
