@@ -14,11 +14,12 @@ optionally followed by checks ``(array, where) -> array``, e.g. a rotation's ort
 ``Any`` (passed through). Ranges and units sit beside each field
 (``field(metadata=at_least(1))``, ``greater_than(0.0, unit="m")``); a range on a tuple, dict or
 array field applies to every entry. Checks across fields (limits lower ≤ upper, one value per
-joint) are the schema's ``check(self, where)`` method, called by :func:`parse` after the fields (class
-attributes: ``REFUSED_KEYS`` key → why a known key is refused, ``LABEL_KEY`` the key whose value
-names a list entry in messages);
-:func:`parse_kind` picks the schema of a file by its ``kind`` (or ``name``) key, and
-:func:`config_file` adds the file a mistake is in to its message.
+joint) are the schema's ``check(self, where)`` method, called by :func:`parse` after the
+fields. A config key that is a Python keyword is declared ``field(metadata={"key": "from"})``;
+class attributes ``REFUSED_KEYS`` (key → why a key other programs know is refused) and
+``LABEL_KEY`` (the key whose value names a list entry in messages) refine the messages.
+:func:`parse_kind` picks the schema of a file by its ``kind`` key, :func:`config_file` adds the
+file a mistake is in to its message, :func:`unparse` turns a parsed instance back into a node.
 
 Example::
 
