@@ -9,7 +9,7 @@ WARM_STAMP  := $(VENV)/.numba-warm
 ARGS   ?=
 SHELL  := /bin/bash
 
-.PHONY: install warm warm-all run test test-fast test-all bench bench-quick verify tables figures report clean clean-numba help
+.PHONY: install warm warm-all wheel run test test-fast test-all bench bench-quick verify tables figures report clean clean-numba help
 
 help:
 	@echo "make install  set up .venv, install flexarm and compile its numba kernels ahead (once)"
@@ -20,6 +20,7 @@ help:
 	@echo "make verify   FE verification suite (closed forms, Newmark checks)"
 	@echo "make tables / figures   regenerate the reference study's tables / figures into runs/report/"
 	@echo "make warm-all compile the kernels of every built-in robot/task/plugin config too"
+	@echo "make wheel    build dist/flexarm-*.whl shipping those compiled kernels (its first runs compile nothing)"
 	@echo "make clean    remove build files, Python caches and run outputs (keeps .venv and numba's compiled kernels)"
 	@echo "make clean-numba   drop numba's compiled caches (after editing a kernel another module calls)"
 
@@ -47,6 +48,13 @@ warm-all: $(STAMP)
 	$(BIN)/python -m flexarm.pipeline.warmup --jobs 2 --all
 
 install: $(WARM_STAMP)
+
+# the wheel ships the valid compiled kernels of this tree (setup.py): compile them all first
+wheel: $(STAMP)
+	$(BIN)/python -m flexarm.pipeline.warmup --jobs 2 --all
+	rm -rf build
+	$(PIP) wheel -q --no-deps --no-build-isolation -w dist .
+	@ls -l dist/flexarm-*.whl
 
 run: install
 	$(BIN)/flexarm $(ARGS)

@@ -13,6 +13,13 @@ beside the sources is not read). Cases:
   default job (``--start default``: a copy of the cache the cold default run filled, so only
   the kernels that config adds compile).
 
+``--wheel DIST/flexarm-*.whl`` (built by ``make wheel``: it ships the compiled kernels of every
+built-in config) measures what a fresh install pays instead: the wheel installed into a fresh
+venv (:mod:`benchmarks._wheel`), each case's first run with an empty user cache
+(``XDG_CACHE_HOME``; the shipped kernels are copied in), and, for reference, the first runs of
+``--cold`` cases with an empty ``NUMBA_CACHE_DIR`` (the shipped kernels unused: every kernel
+compiles), all from a working folder outside the checkout.
+
 Baselines measured in the same run: a process that only imports the libraries a run loads
 (numpy, scipy, numba, pinocchio, hydra, h5py), and ``python -c "import roboticstoolbox"`` when
 the bench extra installed it. The compile count and time of each run come from its own
@@ -22,8 +29,8 @@ time is close to them). Goal (issue 20): default job's first run ≤ 30 s and an
 ≤ 60 s on 2 cores; the table's verdict column compares CPU seconds with the goal.
 
 Usage: ``python -m benchmarks.bench_startup [--quick] [--start empty|default]
-[--cases default,urdf,...]`` (quick: one run per case, the plugin cases on the kinematics
-stages only).
+[--cases default,urdf,...] [--wheel WHEEL [--cold default,urdf]]`` (quick: one run per case,
+the plugin cases on the kinematics stages only).
 """
 
 from __future__ import annotations
@@ -41,6 +48,7 @@ import time
 from pathlib import Path
 
 from ._util import print_table, write_results
+from ._wheel import clean_env, install_wheel
 
 ROOT = Path(__file__).resolve().parents[1]
 IMPORTS = "import numpy, scipy, numba, pinocchio, hydra, h5py"
@@ -60,6 +68,7 @@ GOAL_DEFAULT_S, GOAL_OTHER_S = 30.0, 60.0
 
 
 def _env(cache: Path) -> dict[str, str]:
+    """This checkout's flexarm with the numba cache ``cache``."""
     path = os.pathsep.join(filter(None, [str(ROOT), os.environ.get("PYTHONPATH", "")]))
     return {**os.environ, "NUMBA_CACHE_DIR": str(cache), "PYTHONPATH": path}
 
@@ -67,13 +76,16 @@ def _env(cache: Path) -> dict[str, str]:
 CPU_S: list[float] = []  # CPU seconds (user + system) of each timed process and its children
 
 
-def timed(args: list[str], cache: Path, cwd: Path, check: bool = True) -> tuple[float, str, int]:
+def timed(args: list[str], cache: Path | dict[str, str], cwd: Path, check: bool = True
+          ) -> tuple[float, str, int]:
     """Wall seconds of one process, its stderr and exit code (raises on failure if ``check``;
     flexarm's exit code 3, a partial result, counts as a run); its CPU seconds are appended to
-    :data:`CPU_S` (on a busy machine the CPU time is the figure an idle one would show)."""
+    :data:`CPU_S` (on a busy machine the CPU time is the figure an idle one would show).
+    ``cache``: the ``NUMBA_CACHE_DIR`` of a checkout run, or the whole environment."""
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
     t0 = time.perf_counter()
-    res = subprocess.run(args, cwd=cwd, env=_env(cache), capture_output=True, text=True,
+    env = cache if isinstance(cache, dict) else _env(cache)
+    res = subprocess.run(args, cwd=cwd, env=env, capture_output=True, text=True,
                          timeout=3600, stdin=subprocess.DEVNULL)
     elapsed = time.perf_counter() - t0
     after = resource.getrusage(resource.RUSAGE_CHILDREN)
@@ -83,8 +95,8 @@ def timed(args: list[str], cache: Path, cwd: Path, check: bool = True) -> tuple[
     return elapsed, res.stderr, res.returncode
 
 
-def job(tmp: Path, tag: str, *overrides: str) -> list[str]:
-    return [sys.executable, "-m", "flexarm.pipeline.cli", f"hydra.run.dir={tmp / tag}",
+def job(tmp: Path, tag: str, *overrides: str, python: str = sys.executable) -> list[str]:
+    return [python, "-m", "flexarm.pipeline.cli", f"hydra.run.dir={tmp / tag}",
             "progress=false", *overrides]
 
 
@@ -99,16 +111,67 @@ def _cpu(n: int = 1) -> str:
     return f"{statistics.median(CPU_S[-n:]):.1f} s"
 
 
-def _rtb_import(tmp: Path, repeats: int) -> float | None:
-    probe = subprocess.run([sys.executable, "-c", "import roboticstoolbox"], capture_output=True)
+def _rtb_import(tmp: Path, repeats: int, python: str = sys.executable,
+                env: dict[str, str] | None = None) -> float | None:
+    probe = subprocess.run([python, "-c", "import roboticstoolbox"], capture_output=True, env=env)
     if probe.returncode != 0:
         return None
-    return statistics.median(timed([sys.executable, "-c", "import roboticstoolbox"],
-                                   tmp / "nb-rtb", tmp)[0] for _ in range(repeats))
+    return statistics.median(timed([python, "-c", "import roboticstoolbox"],
+                                   env or tmp / "nb-rtb", tmp)[0] for _ in range(repeats))
 
 
 def _verdict(cpu_s: float, goal_s: float) -> str:
     return f"≤ {goal_s:.0f} s: {'met' if cpu_s <= goal_s else 'missed'}"
+
+
+def _label(overrides: tuple[str, ...]) -> str:
+    return " ".join(overrides) or "default job"
+
+
+def wheel_runs(wheel: Path, cases: dict[str, tuple[str, ...]], cold: list[str], quick: bool,
+               n_floor: int, tmp: Path, add, results: dict) -> None:
+    """The rows of ``--wheel``: ``wheel`` installed into a fresh venv; the baselines, each
+    case's first run on an empty user cache (shipped kernels), then the ``cold`` cases with an
+    empty ``NUMBA_CACHE_DIR`` (every kernel compiles)."""
+    venv, work = tmp / "venv", tmp / "work"
+    install_wheel(wheel, venv)
+    work.mkdir()
+    python = str(venv / "bin" / "python")
+    base = clean_env(XDG_CACHE_HOME=str(tmp / "xdg-base"))
+    floor = statistics.median(timed([python, "-c", IMPORTS], base, work)[0] for _ in range(n_floor))
+    add(["imports only (baseline)", f"{floor:.1f} s", _cpu(n_floor), "", ""])
+    rtb = _rtb_import(tmp, n_floor, python, base)
+    add(["python -c 'import roboticstoolbox'", "not installed" if rtb is None else f"{rtb:.1f} s",
+         "" if rtb is None else _cpu(n_floor), "", ""])
+    results.update(wheel=str(wheel), wheel_mb=wheel.stat().st_size / 1e6, imports_s=floor,
+                   rtb_import_s=rtb)
+
+    def first_run(tag: str, what: str, overrides: tuple[str, ...], env: dict[str, str]) -> None:
+        extra = ("stages=[task,kinematics]",) if quick and overrides[:1] and \
+            overrides[0].startswith(("ik", "rates")) else ()
+        folder = re.sub(r"[^\w.-]+", "-", tag)  # a Hydra override value: no spaces, =, commas
+        seconds, err, code = timed(job(work, folder, *overrides, *extra, python=python), env,
+                                   work, check=False)
+        k, s = compiled(err)
+        goal = GOAL_OTHER_S if overrides else GOAL_DEFAULT_S
+        status = "" if code in (0, 3) else f" (exit {code})"
+        if status:
+            print(err[-2000:], file=sys.stderr)
+        add([f"{what} {_label(overrides + extra)}", f"{seconds:.1f} s{status}", _cpu(),
+             _verdict(CPU_S[-1], goal), f"{k} kernels, {s:.0f} s"])
+        results[tag] = {"overrides": list(overrides + extra), "wall_s": seconds,
+                             "cpu_s": CPU_S[-1], "kernels": k, "compile_s": s, "exit": code}
+
+    for i, (case, overrides) in enumerate(cases.items()):
+        env = clean_env(XDG_CACHE_HOME=str(tmp / f"xdg-{i}"))
+        first_run(f"wheel {case}", "wheel, empty user cache: first", overrides, env)
+        if case == "default":
+            first_run("wheel default, second run", "wheel, second run:", overrides, env)
+    for case in cold:
+        env = clean_env(XDG_CACHE_HOME=str(tmp / f"xdg-cold-{case}"),
+                        NUMBA_CACHE_DIR=str(tmp / f"nb-cold-{case}"))
+        first_run(f"cold {case}", "no shipped kernels (empty NUMBA_CACHE_DIR): first",
+                  cases.get(case, OTHER_CONFIGS.get(case, ())), env)
 
 
 def main(argv: list[str] | None = None) -> None:
@@ -118,6 +181,10 @@ def main(argv: list[str] | None = None) -> None:
                     help="cache of the other configs' first runs: empty, or the default job's")
     ap.add_argument("--cases", default="",
                     help="comma-separated subset of: default, warmup, " + ", ".join(OTHER_CONFIGS))
+    ap.add_argument("--wheel", type=Path, default=None,
+                    help="measure this wheel (make wheel) installed into a fresh venv instead")
+    ap.add_argument("--cold", default="default,urdf",
+                    help="with --wheel: the cases also run without shipped kernels (reference)")
     args = ap.parse_args(argv)
     quick = args.quick
     wanted = set(filter(None, args.cases.split(","))) or {"default", "warmup", *OTHER_CONFIGS}
@@ -130,6 +197,20 @@ def main(argv: list[str] | None = None) -> None:
     def add(row: list[str]) -> None:
         rows.append(row)
         print(" | ".join(row), flush=True)  # as it goes: a case can take minutes
+
+    if args.wheel is not None:
+        cases = {c: o for c, o in {"default": (), **OTHER_CONFIGS}.items() if c in wanted}
+        cold = [c for c in filter(None, args.cold.split(",")) if c in cases]
+        with tempfile.TemporaryDirectory(prefix="flexarm-startup-wheel-") as name:
+            wheel_runs(args.wheel.resolve(), cases, cold, quick, n_floor, Path(name), add, results)
+        load = os.getloadavg()
+        print_table(f"First runs of an installed wheel ({args.wheel.name}, "
+                    f"{results['wheel_mb']:.1f} MB; fresh venv, empty user cache; load average "
+                    f"{load[0]:.1f} / {load[1]:.1f} / {load[2]:.1f})",
+                    ["process", "wall", "CPU", "goal (CPU)", "compiled"], rows)
+        results.update(cpu_s=CPU_S, load_average=load)
+        print(f"written {write_results('startup_wheel', results)}")
+        return
 
     with tempfile.TemporaryDirectory(prefix="flexarm-startup-") as name:
         tmp = Path(name)

@@ -15,9 +15,14 @@ The Python API (see :mod:`flexarm.api` and docs/configs.md, "Python API")::
     with flexarm.open_result(path) as res:
         q = res["/kinematics/q"]
 
-Installed (not a checkout), numba's compiled kernels are cached under the user's cache folder
-(``$XDG_CACHE_HOME/flexarm/numba``, default ``~/.cache/flexarm/numba``) instead of beside the
-sources in site-packages; set ``NUMBA_CACHE_DIR`` yourself to choose another place.
+numba's compiled kernels (:mod:`flexarm._kernel_cache`, registered before the first kernel
+is defined): in a checkout cached in ``__pycache__`` beside the sources; installed, under the
+user's cache folder (``$XDG_CACHE_HOME/flexarm/numba``, default ``~/.cache/flexarm/numba``),
+never in site-packages; ``NUMBA_CACHE_DIR`` overrides both. A cached kernel is valid while its
+module and every flexarm module it imports are unchanged (a content stamp), so a wheel built by
+``make wheel`` ships the kernels it compiled: they are copied into the user cache on first use,
+and a first run on the same CPU model with the same numba compiles nothing (elsewhere: about
+2 min of CPU for the default job, once).
 """
 
 from __future__ import annotations
@@ -26,6 +31,8 @@ import os as _os
 import signal as _signal
 import sys as _sys
 from pathlib import Path as _Path
+
+from ._after_import import call_after_import as _call_after_import
 
 
 def _interrupted_while_starting(signum, frame) -> None:  # noqa: ARG001
@@ -43,9 +50,19 @@ _ROOT = _Path(__file__).resolve().parent.parent
 CHECKOUT = (_ROOT / "pipeline" / "__init__.py").is_file() and (_ROOT / "pyproject.toml").is_file()
 if CHECKOUT:
     __path__.append(str(_ROOT))  # source checkout: flexarm.pipeline -> <root>/pipeline
-elif "NUMBA_CACHE_DIR" not in _os.environ and "numba" not in _sys.modules:
-    _cache = _Path(_os.environ.get("XDG_CACHE_HOME") or _Path.home() / ".cache")
-    _os.environ["NUMBA_CACHE_DIR"] = str(_cache / "flexarm" / "numba")
+
+
+#: numba's cache of flexarm's kernels when installed (None in a checkout: ``__pycache__``)
+KERNEL_CACHE = None if CHECKOUT else \
+    _Path(_os.environ.get("XDG_CACHE_HOME") or _Path.home() / ".cache") / "flexarm" / "numba"
+
+
+def _use_flexarm_cache_locator(_caching) -> None:
+    """numba's cache locator for flexarm's kernels: importing the module registers it."""
+    import flexarm._kernel_cache  # noqa: F401
+
+
+_call_after_import("numba.core.caching", _use_flexarm_cache_locator)  # before any kernel
 
 from flexarm.pipeline import __version__  # noqa: E402
 from flexarm.pipeline.errors import ConfigError, FlexarmError, StageError  # noqa: E402

@@ -125,11 +125,11 @@ COMPILE_CLOCK = CompileClock()
 
 
 def numba_cache_location() -> str:
-    """Where numba keeps the compiled kernels of this process (``NUMBA_CACHE_DIR`` or the
-    ``__pycache__`` folders beside the sources)."""
-    from numba.core import config
+    """Where numba keeps flexarm's compiled kernels in this process (``NUMBA_CACHE_DIR``, the
+    ``__pycache__`` folders beside the sources, or an installed wheel's user cache)."""
+    from flexarm._kernel_cache import location
 
-    return config.CACHE_DIR or "the __pycache__ folders beside the flexarm sources"
+    return location()
 
 
 #: what the compile notice promises (measured: benchmarks/bench_startup.py, 2-core Xeon)

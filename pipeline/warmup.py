@@ -9,8 +9,10 @@ default job (the SLA IK loop first) beside the same job with the LSM IK plugin (
 rate QP and the FE kernels straight away), so that two cores cut the wall time of the warm-up
 nearly in half. ``--all`` adds one job per built-in robot, task and IK/rate plugin.
 
-The kernels a warm-up compiles are cached for the interpreter and CPU it ran on; a compiled
-kernel numba finds stale (its source edited) compiles again on its next call.
+The kernels a warm-up compiles are cached for the interpreter, numba version and CPU it ran
+on; a compiled kernel found stale (its module or a flexarm module it imports edited) compiles
+again on its next call. ``make wheel`` runs ``--all`` before building, so that the wheel ships
+the kernels of every built-in config (setup.py).
 """
 
 from __future__ import annotations
@@ -87,7 +89,11 @@ def warm_up(jobs: Sequence[Sequence[str]] = DEFAULT_JOBS, processes: int = 2,
 
 
 def _cache_location() -> str:
-    return os.environ.get("NUMBA_CACHE_DIR") or "__pycache__ beside the sources"
+    """Where the jobs cache the kernels (flexarm/_kernel_cache.py; numba is not imported here)."""
+    import flexarm
+
+    return os.environ.get("NUMBA_CACHE_DIR") or str(flexarm.KERNEL_CACHE or
+                                                    "__pycache__ beside the sources")
 
 
 def main(argv: Sequence[str] | None = None) -> None:

@@ -1,32 +1,41 @@
 """The built wheel installs and works like any Python library, from any working directory.
 
-The wheel is built from a copy of the sources (so nothing lands in the repository), installed
-without dependencies into a fresh venv whose only other packages are this venv's (a ``.pth``
-adds its site-packages: no network, no re-download), and then, from a temporary working
-directory and with no ``PYTHONPATH``: one ``flexarm`` job and the Python API. Checked: outputs
-under the working directory, nothing written into site-packages (numba's cache goes to the
-user cache folder), no top-level ``pipeline`` or ``plugins``, a compile notice on the first run.
+The wheel is built from a copy of the sources and of their compiled numba kernels (so nothing
+lands in the repository), warmed first (``python -m flexarm.pipeline.warmup`` in the copy, as
+``make wheel`` does), installed without dependencies into a fresh venv whose only other packages
+are this venv's (a ``.pth`` adds its site-packages: no network, no re-download), and then, from a
+temporary working directory, with no ``PYTHONPATH`` and an empty user cache: one ``flexarm`` job
+and the Python API. Checked: outputs under the working directory, nothing written into
+site-packages (numba's cache goes to the user cache folder), no top-level ``pipeline`` or
+``plugins``; the wheel ships only valid kernels, and the installed default job compiles none;
+with shipped kernels damaged or stale (an edited source, a corrupted index) it compiles those
+again and computes the same results.
 """
 
 from __future__ import annotations
 
-import os
+import re
 import shutil
 import subprocess
 import sys
-import sysconfig
 import textwrap
 from pathlib import Path
 
 import h5py
 import numpy as np
 import pytest
+
+from benchmarks._wheel import clean_env, install_wheel
+
 from .conftest import HANG_GUARD_S
+
+pytestmark = pytest.mark.xdist_group("wheel")  # one worker builds the wheel once
 
 ROOT = Path(__file__).resolve().parents[1]
 SOURCES = ("pipeline", "plugins", "configs", "flexarm", "setup.py", "pyproject.toml", "README.md",
            "LICENSE")
-IGNORE = shutil.ignore_patterns("__pycache__", "*.pyc", "*.nbi", "*.nbc", "*.egg-info")
+IGNORE = shutil.ignore_patterns("*.pyc", "*.egg-info", "*.tmp.*")  # compiled kernels are copied
+COMPILING = "compiling numba kernels"
 
 API_SCRIPT = textwrap.dedent('''
     import numpy as np
@@ -48,42 +57,51 @@ API_SCRIPT = textwrap.dedent('''
 ''')
 
 
-def _site_packages(venv: Path) -> Path:
-    return venv / "lib" / f"python{sys.version_info.major}.{sys.version_info.minor}" / "site-packages"
-
-
 @pytest.fixture(scope="module")
-def installed(tmp_path_factory) -> dict[str, Path]:
+def wheel(tmp_path_factory) -> Path:
+    """The wheel of a warmed copy of this checkout (sources and their compiled kernels)."""
     tmp = tmp_path_factory.mktemp("wheel")
     src = tmp / "src"
     for name in SOURCES:
         source = ROOT / name
         (shutil.copytree(source, src / name, ignore=IGNORE) if source.is_dir()
          else shutil.copy2(source, src / name))
+    warm = subprocess.run([sys.executable, "-m", "flexarm.pipeline.warmup", "--jobs", "2"],
+                          cwd=src, env=clean_env(), capture_output=True, text=True,
+                          timeout=HANG_GUARD_S)
+    assert warm.returncode == 0, warm.stderr[-3000:]
     build = subprocess.run([sys.executable, "-m", "pip", "wheel", str(src), "--no-deps",
                             "--no-build-isolation", "-w", str(tmp / "dist"), "-q"],
                            capture_output=True, text=True, timeout=HANG_GUARD_S)
     assert build.returncode == 0, build.stderr[-3000:]
-    wheel = next((tmp / "dist").glob("flexarm-*.whl"))
+    return next((tmp / "dist").glob("flexarm-*.whl"))
+
+
+def _install(wheel: Path, tmp: Path) -> dict[str, Path]:
+    """A fresh venv in ``tmp`` with ``wheel`` installed, a working folder and an empty cache."""
     venv = tmp / "venv"
-    subprocess.run([sys.executable, "-m", "venv", "--without-pip", str(venv)], check=True,
-                   timeout=HANG_GUARD_S)
-    site = _site_packages(venv)
-    env = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "NUMBA_CACHE_DIR")}
-    install = subprocess.run([sys.executable, "-m", "pip", "--python", str(venv / "bin" / "python"),
-                              "install", "--no-deps", "--no-index", str(wheel), "-q"],
-                             capture_output=True, text=True, timeout=HANG_GUARD_S, env=env)
-    assert install.returncode == 0, install.stderr[-3000:]
-    # after the install: pip must not see this venv's editable flexarm
-    base = sysconfig.get_paths()["purelib"]  # this venv's packages, minus its editable flexarm
-    (site / "_flexarm_test_base.pth").write_text(
-        f"import site, sys; site.addsitedir({base!r}); "
-        "sys.meta_path[:] = [f for f in sys.meta_path if 'editable' not in str(f)]\n")
+    site = install_wheel(wheel, venv)
     work = tmp / "work"
     work.mkdir()
-    env["XDG_CACHE_HOME"] = str(tmp / "cache")  # keep the user's own cache untouched
+    env = clean_env(XDG_CACHE_HOME=str(tmp / "cache"))  # keep the user's own cache untouched
     return {"venv": venv, "site": site, "work": work, "env": env, "wheel": wheel,
             "cache": tmp / "cache"}
+
+
+@pytest.fixture(scope="module")
+def installed(wheel, tmp_path_factory) -> dict[str, Path]:
+    return _install(wheel, tmp_path_factory.mktemp("installed"))
+
+
+def _default_job(inst: dict[str, Path], tag: str) -> tuple[subprocess.CompletedProcess, Path]:
+    """The default job of the installed flexarm into ``jobs/<tag>``; (process, result.h5)."""
+    out = inst["work"].parent / "jobs" / tag
+    out.parent.mkdir(exist_ok=True)
+    job = subprocess.run([inst["venv"] / "bin" / "flexarm", f"hydra.run.dir={out}",
+                          "progress=false"], cwd=out.parent, env=inst["env"],
+                         capture_output=True, text=True, timeout=HANG_GUARD_S)
+    assert job.returncode == 0, job.stderr[-3000:]
+    return job, out / "result.h5"
 
 
 def _files(folder: Path) -> set[str]:
@@ -97,10 +115,44 @@ def test_wheel_holds_one_namespace_and_every_config(installed):
     assert {n.split("/")[0] for n in names} == {"flexarm", "flexarm-0.1.0.dist-info"}
     yaml_in_repo = {str(p.relative_to(ROOT)) for p in (ROOT / "configs").rglob("*.yaml")}
     assert yaml_in_repo == {n.removeprefix("flexarm/") for n in names if n.endswith(".yaml")}
-    assert not [n for n in names if n.endswith((".nbi", ".nbc", ".pyc"))]
+    assert not [n for n in names if n.endswith(".pyc")]
 
 
-@pytest.mark.slow  # ~1 min: the fresh install compiles numba's kernels once (cold cache)
+def test_the_wheel_ships_only_valid_compiled_kernels(installed):
+    """Every shipped index is valid for the installed sources (stamp over their imports, this
+    numba) and every shipped data file is one such an index names: stale ones were pruned."""
+    import numba
+
+    from flexarm import _kernel_files, _source_stamp
+
+    package = installed["site"] / "flexarm"
+    indices, data, valid = set(), set(), {}
+    for cache in package.rglob("__pycache__"):
+        indices |= set(cache.glob("*.nbi"))
+        data |= set(cache.glob("*.nbc"))
+        valid.update(_kernel_files.valid_entries(
+            cache, cache.parent, lambda p: _source_stamp.source_stamp(p, [package]),
+            numba.__version__))
+    assert len(indices) >= 50  # the default job's kernels at least
+    assert set(valid) == indices
+    assert {d for names in valid.values() for d in names} == data
+
+
+@pytest.mark.slow  # builds (warm-up first) and installs the wheel
+def test_the_installed_default_job_compiles_no_kernel(installed):
+    """The first run of a fresh install, empty user cache: every kernel comes from the wheel."""
+    assert not installed["cache"].exists()
+    before = _files(installed["site"] / "flexarm")
+    job, result = _default_job(installed, "default")
+    assert COMPILING not in job.stderr, job.stderr[-3000:]  # 0 kernels compiled
+    with h5py.File(result) as f:
+        assert f.attrs["status"] == "complete"
+        assert "compile_s" in f["/timing"].attrs
+    assert _files(installed["site"] / "flexarm") == before  # site-packages only read
+    assert len(list((installed["cache"] / "flexarm" / "numba").rglob("*.nbi"))) >= 50
+
+
+@pytest.mark.slow  # runs two jobs of the installed wheel
 def test_installed_job_and_api_from_a_temporary_directory(installed):
     py, work, env = installed["venv"] / "bin" / "python", installed["work"], installed["env"]
     before = _files(installed["site"] / "flexarm")
@@ -116,7 +168,6 @@ def test_installed_job_and_api_from_a_temporary_directory(installed):
                           "task=stepped_shaft", "stages=[task,kinematics]", "progress=false"],
                          cwd=work, env=env, capture_output=True, text=True, timeout=900)
     assert job.returncode == 0, job.stderr[-3000:]
-    assert "compiling numba kernels" in job.stderr  # no silent start on a cold cache
     results = list((work / "runs").rglob("result.h5"))
     assert len(results) == 1 and (results[0].parent / "result.mcap").is_file()
     with h5py.File(results[0]) as f:
@@ -133,3 +184,30 @@ def test_installed_job_and_api_from_a_temporary_directory(installed):
     assert _files(installed["site"] / "flexarm") == before  # nothing written to site-packages
     assert list((installed["cache"] / "flexarm" / "numba").rglob("*.nbi"))  # the user cache
     assert sorted(p.name for p in work.iterdir()) == ["api_run", "runs"]
+
+
+@pytest.mark.slow  # installs the wheel again and runs the default job twice
+def test_damaged_or_stale_shipped_kernels_compile_again(wheel, installed, tmp_path):
+    """An edited installed source (its kernels' stamp changes) and corrupted shipped files:
+    those kernels compile again, nothing crashes, and the results equal an intact install's."""
+    inst = _install(wheel, tmp_path)
+    package = inst["site"] / "flexarm" / "pipeline"
+    with open(package / "linalg" / "skyline.py", "a") as f:
+        f.write("# edited after the install\n")  # the FE's LDLT kernels, called from Python
+    damaged = b"\x80\x04not an index"
+    for index in (package / "ik" / "__pycache__").glob("so3.*.nbi"):
+        index.write_bytes(damaged)
+    truncated = list((package / "robot" / "__pycache__").glob("*.nbc"))
+    for data in truncated:
+        data.write_bytes(data.read_bytes()[:64])
+    job, result = _default_job(inst, "damaged")
+    hit = re.search(r"compiled (\d+) numba kernels", job.stderr)
+    assert COMPILING in job.stderr and hit and int(hit.group(1)) >= 1, job.stderr[-3000:]
+    user = inst["cache"] / "flexarm" / "numba"
+    assert not [p for p in user.rglob("so3.*.nbi") if p.read_bytes() == damaged]  # not copied
+    assert truncated and not [p for p in user.rglob("dh_numba.*.nbc") if p.stat().st_size <= 64]
+    _, reference = _default_job(installed, "reference")
+    same = subprocess.run([sys.executable, str(ROOT / "benchmarks" / "same_results.py"),
+                           str(reference), str(result)], capture_output=True, text=True,
+                          timeout=HANG_GUARD_S)
+    assert same.returncode == 0, same.stdout[-3000:]
