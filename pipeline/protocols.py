@@ -84,10 +84,34 @@ class PositionIKDefaults(PluginDefaults):
         """Adopt the parsed extra constraints (only called when ``takes_constraints``)."""
         raise NotImplementedError
 
+    def robot_data(self, robot: RobotModel, data: Any = None) -> Any:
+        """Per-robot state the plugin reuses over the solves of a task (built once per track
+        and handed back as ``data`` to :meth:`solve_from` and :meth:`solve_sequence`);
+        ``data`` when given. Default: none."""
+        return data
+
+    def solve_from(self, robot: RobotModel, target: PoseTarget, q_start: np.ndarray,
+                   q_previous: np.ndarray | None = None, data: Any = None,
+                   tracking: bool = False) -> IKResult:
+        """One solve for a caller that owns the starts (tracking, its multi-start search): the
+        local method from ``q_start`` first, so its results are the local method's whenever
+        it succeeds; ``tracking``: ``q_start`` is the previous sample's solution; ``data``:
+        :meth:`robot_data`. Default: :meth:`PositionIK.solve`."""
+        return self.solve(robot, target, q_start, q_previous)  # type: ignore[attr-defined]
+
+    def restart_starts(self, robot: RobotModel, first: int, count: int) -> np.ndarray:
+        """Points ``first`` … ``first + count − 1`` (≥ 1) of the one restart sequence inside
+        ``robot``'s limits, (count, n) rad / m: the starts of tracking's multi-start search.
+        Default: the unscrambled sequence (:func:`pipeline.ik.solve_loop.restart_points`)."""
+        from .ik.solve_loop import restart_points  # the IK package imports this module
+
+        return restart_points(robot.lower, robot.upper, 0, first, count)
+
     def solve_sequence(self, robot: RobotModel, samples: Any, start: int,
-                       q_seed: np.ndarray) -> list[IKResult] | None:
+                       q_seed: np.ndarray, data: Any = None) -> list[IKResult] | None:
         """Batch tracking: solve ``samples[start:]`` in one call, each sample from the previous
-        solution (``q_seed`` for the first); ``None`` = not supported, the caller loops."""
+        solution (``q_seed`` for the first; ``data``: :meth:`robot_data`); ``None`` = not
+        supported, the caller loops over :meth:`solve_from`."""
         return None
 
 

@@ -119,7 +119,8 @@ def test_local_solve_alone_often_fails_from_cold_starts():
     ok = 0
     for _ in range(20):
         T = kinematics.tool_pose(robot, pdata, random_q(robot, rng))
-        ok += SLA().solve(robot, PoseTarget(T[:3, 3], T[:3, :3]), random_q(robot, rng)).success
+        ok += SLA(restarts=0).solve(robot, PoseTarget(T[:3, 3], T[:3, :3]),
+                                   random_q(robot, rng)).success
     assert ok < 20
 
 
@@ -132,7 +133,8 @@ def test_unreachable_target_reports_the_best_residual():
     assert "best of 11 start(s)" in res.message
     # the best residual found is at least the distance beyond the reach (≈ 1 m for the UR5)
     assert 1.5 < res.residual < 3.0 and robot.within_limits(res.q)
-    base = SLA().solve(robot, PoseTarget(np.array([3.0, 0.0, 0.5]), np.eye(3)), np.zeros(6))
+    base = SLA(restarts=0).solve(robot, PoseTarget(np.array([3.0, 0.0, 0.5]), np.eye(3)),
+                                 np.zeros(6))
     assert res.residual <= base.residual + 1e-12
 
 
@@ -152,7 +154,7 @@ def test_lsm_restarts():
     T = kinematics.tool_pose(robot, pdata, random_q(robot, rng))
     target = PoseTarget(T[:3, 3], T[:3, :3])
     starts = [random_q(robot, rng) for _ in range(6)]
-    plain = [LSM().solve(robot, target, s) for s in starts]
+    plain = [LSM(restarts=0).solve(robot, target, s) for s in starts]
     restarted = [LSM(restarts=20).solve(robot, target, s) for s in starts]
     for p, r in zip(plain, restarted):
         assert r.success or not p.success
@@ -276,40 +278,40 @@ def _plate_task(name, robot):
             robot.from_display_units(np.array(rcfg["seed"], float)))
 
 
-def test_tracking_passes_the_tracking_keyword_only_to_plugins_that_declare_it(robots):
-    """An IKPlugin whose ``solve`` predates the ``tracking`` keyword (a third-party plugin) is
-    still tracked sample by sample; one that declares ``takes_tracking`` gets it from the
-    second sample on."""
+def test_tracking_calls_every_plugin_through_solve_from(robots):
+    """One call path: tracking calls ``solve_from`` of every plugin (the protocol's default
+    calls the required ``solve``, as for a third-party class the registry completed); the sla
+    plugin's ``solve_from`` passes ``tracking`` from the second sample on."""
+    from flexarm.pipeline.protocols import PositionIKDefaults
+
     calls = []
 
-    class OldSignature(SLA):
-        takes_tracking = False
+    class ThirdParty(PositionIKDefaults):       # only the required method, per sample
+        def solve(self, robot, target, q_start, q_previous=None):
+            calls.append("solve")
+            return SLA(restarts=4).solve(robot, target, q_start, q_previous)
 
-        def solve(self, robot, target, q_start, q_previous=None, data=None, local_first=False):
-            calls.append(local_first)
-            return super().solve(robot, target, q_start, q_previous, data=data,
-                                 local_first=local_first)
-
+    class Tracked(SLA):
         def solve_sequence(self, *args, **kwargs):
             return None                       # the per-sample path
 
-    class Declared(OldSignature):
-        takes_tracking = True
-
         def solve(self, robot, target, q_start, q_previous=None, data=None, local_first=False,
                   tracking=False):
-            calls.append(tracking)
-            return SLA.solve(self, robot, target, q_start, q_previous, data=data,
-                             local_first=local_first, tracking=tracking)
+            calls.append((local_first, tracking))
+            return super().solve(robot, target, q_start, q_previous, data=data,
+                                 local_first=local_first, tracking=tracking)
 
     robot = robots["puma560"]
     samples, seed = _plate_task("puma560", robot)
-    assert track(robot, OldSignature(restarts=4), samples, seed).success.all()
-    assert calls and all(calls)                # local_first=True at every sample
+    assert track(robot, ThirdParty(), samples, seed, multistart=0).success.all()
+    assert calls == ["solve"] * len(samples)
     calls.clear()
-    assert track(robot, Declared(restarts=4), samples, seed).success.all()
+    assert track(robot, Tracked(restarts=4), samples, seed).success.all()
     later = len(samples) - 1                   # sample 0 (and its multistart) come first
-    assert not any(calls[:-later]) and all(calls[-later:]) and len(calls) > later
+    assert all(first for first, _ in calls)    # local first at every sample
+    assert not any(t for _, t in calls[:-later]) and all(t for _, t in calls[-later:])
+    with pytest.raises(TypeError, match="PositionIKDefaults"):
+        track(robot, object(), samples, seed)
 
 
 # ------------------------------------------------------------------ config contract
@@ -351,7 +353,7 @@ def test_tracking_results_are_those_of_the_local_method(robots, name):
     the local method solves gives bit-identical joint values (the experiments' results)."""
     robot = robots[name]
     samples, seed = _plate_task(name, robot)
-    local = track(robot, SLA(), samples, seed)
+    local = track(robot, SLA(restarts=0), samples, seed)
     configured = track(robot, _configured("sla"), samples, seed)
     assert local.success.all()
     np.testing.assert_array_equal(configured.q, local.q)

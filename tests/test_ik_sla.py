@@ -135,7 +135,7 @@ def _slsqp_min_movement(robot, target, q_prev, extra=(), active=None):
 
 def test_redundant_reference_task_minimum_movement(robots):
     robot = robots["cesar7"]
-    res = SLA().solve(robot, CESAR_TARGET, CESAR_PREVIOUS)
+    res = SLA(restarts=0).solve(robot, CESAR_TARGET, CESAR_PREVIOUS)  # the local method
     _check(robot, res, CESAR_TARGET)
     ref = _slsqp_min_movement(robot, CESAR_TARGET, CESAR_PREVIOUS)
     d_sla = np.linalg.norm(res.q - CESAR_PREVIOUS)
@@ -149,7 +149,7 @@ def test_redundant_position_only_minimum_movement(robots):
     data = kinematics.make_data(robot)
     target = PoseTarget(kinematics.tool_pose(robot, data, CESAR_PREVIOUS)[:3, 3]
                         + np.array([0.05, -0.1, 0.05]))
-    res = SLA().solve(robot, target, CESAR_PREVIOUS)
+    res = SLA(restarts=0).solve(robot, target, CESAR_PREVIOUS)  # the local method
     _check(robot, res, target)
     ref = _slsqp_min_movement(robot, target, CESAR_PREVIOUS)
     assert np.linalg.norm(res.q - CESAR_PREVIOUS) <= np.linalg.norm(ref - CESAR_PREVIOUS) * (1 + 1e-8)

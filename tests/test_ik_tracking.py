@@ -9,6 +9,7 @@ import yaml
 
 from flexarm.pipeline.errors import ConfigError
 from flexarm.pipeline.ik.config import build_ik
+from flexarm.pipeline.ik.solve_loop import SAME_SOLUTION
 from flexarm.pipeline.ik.tracking import TrackingOptions, track
 from flexarm.pipeline.protocols import PoseTarget, PositionIK
 from flexarm.pipeline.robot import kinematics
@@ -121,8 +122,9 @@ def test_multistart_for_a_far_first_sample(robots):
     tr = track(robot, SLA(), samples, seed, multistart=32)
     assert tr.success[0], tr.messages[0]
     assert np.linalg.norm(kinematics.tool_pose(robot, data, tr.q[0])[:3, 3] - target) < 1e-10
-    # a far first solution triggers the multi-start search, which keeps the closest one
-    assert np.linalg.norm(tr.q[0] - seed) <= np.linalg.norm(direct.q - seed) + 1e-12
+    # a far first solution triggers the multi-start search, which keeps the closest one (a
+    # copy of the same configuration closer by round-off only does not replace the first)
+    assert np.linalg.norm(tr.q[0] - seed) <= np.linalg.norm(direct.q - seed) + SAME_SOLUTION
     none = track(robot, SLA(), samples_from(np.array([[9.0, 0, 0]])), seed, multistart=4)
     assert not none.success[0] and "also from 4 other starts" in none.messages[0]
 

@@ -1,4 +1,4 @@
-# Least-squares baseline (docs/method.md §4.2): Levenberg–Marquardt with Householder-QR steps.
+# Least-squares baseline (docs/method.md §4.2): the package's Levenberg–Marquardt (pipeline/ik/global_search.py lm_phase).
 _target_: flexarm.plugins.ik.lsm.LSM
 seed: null
 previous: null
@@ -10,5 +10,5 @@ time_budget_s: null     # wall-time limit of one solve's restarts, s; null = non
 restart_seed: 0
 tol: 1.0e-10
 max_iter: 200
-damping: 1.0e-6         # initial λ relative to ‖J‖²
+damping: 1.0            # initial weight w of the damping λ = w·½‖F‖²
 orientation: true

@@ -31,7 +31,7 @@ from ..robot.model import RobotModel
 from .chain import chain_frames, chain_point_jacobian
 from .constraints import (LINEAR, ConstraintSet, PackedConstraints, evaluate_python,
                           geometric_value)
-from .global_search import global_loop, limit_repair, lm_phase
+from .global_search import global_loop, limit_repair, lm_phase, unpack_search
 from .sla_core import bind, bind_loop
 from .so3 import task_residual
 
@@ -177,14 +177,16 @@ def track(flat, positions, rotations, q_start, q_prev, lower, upper, period, act
             S = 1: tracking — the first target from row 0, each later target from (and referring to) the last converged
             solution; S = N: independent solves, target k from row k.
         period: (n,) 2π for revolute, 0 for prismatic joints.
-        opts, gopts: options of the SLA and restart loops; ``first``, ``count``: the starts
-            tried per target (``0, 1`` = the local solve only, with ``gopts[FAR]`` = inf).
+        opts: the SLA loop's options vector; gopts: :meth:`~pipeline.ik.global_search.
+            SearchOptions.vector` of the restart loop's options; ``first``, ``count``: the
+            starts tried per target (``0, 1`` = the local solve only, with ``far`` = inf).
 
     Returns:
         (Q (N, n), status (N,), iterations (N,), θ (N,), violation (N,), index of the start of
         each solution (N,)).
     """
     params = unpack(flat)
+    search_opts = unpack_search(gopts)
     N = positions.shape[0]
     n = q_start.shape[1]
     chained = q_start.shape[0] == 1
@@ -203,7 +205,7 @@ def track(flat, positions, rotations, q_start, q_prev, lower, upper, period, act
         pk = EvalParams(params.kin, params.tool, np.ascontiguousarray(positions[k]),
                         np.ascontiguousarray(rotations[k]), rows, params.cons)
         q, st, it, th, vi, r = search(pk, qs, qp, lower, upper, period, active, weights, rows,
-                                      opts, gopts, first, count)
+                                      opts, search_opts, first, count)
         Q[k] = q
         status[k] = st
         iters[k] = it
@@ -341,8 +343,18 @@ def python_evaluate(params: PythonParams, q: np.ndarray):
 sla_solve_python = bind_loop(python_evaluate, "sla_solve_python")
 lm_phase_python, global_solve_python = _bind_global(python_evaluate, sla_solve_python, "python",
                                                     False)
+
+
+def _search_python(params, q_start, q_prev, lower, upper, period, active, weights, rows, opts,
+                   gopts, first, count):
+    """The restart loop on :func:`python_evaluate`, taking the options vector as the
+    compiled entries do."""
+    return global_solve_python(params, q_start, q_prev, lower, upper, period, active, weights,
+                               rows, opts, unpack_search.py_func(gopts), first, count)
+
+
 PYTHON_KERNELS = Kernels(python_evaluate, sla_solve_python, lm_phase_python, global_solve_python,
-                         _identity, sla_solve_python, global_solve_python, None)
+                         _identity, sla_solve_python, _search_python, None)
 
 
 def _kernels_of_compiled():

@@ -37,39 +37,28 @@ The best iterate (lowest residual + violation) is returned when no start converg
 
 from __future__ import annotations
 
+from typing import NamedTuple
+
 import numpy as np
 from numba import njit
 
 from .sla_core import (CONVERGED, MAX_ITERS, MAX_PERTURB, STALLED, fold_escape,
                        min_norm_correction, task_norm, violation)
 
-# indices of the global-search options vector
-(FAR, SWITCH, LM_ITERS, SHIFT_SEED, FINISH_PERTURB, FINISH_ITERS, MOVE_FROM_START, DAMPING,
- PROGRESS_ITERS, DAMPING_MIN, CLIP_TOL, LM_AFTER_LOCAL, REPAIR_ITERS, REPAIR_MAX,
- REPAIR_FROM, POLISH) = range(16)
-
 _PRIMES = np.array([2, 3, 5, 7, 11, 13, 17, 19, 23, 29, 31, 37, 41, 43, 47, 53, 59, 61, 67, 71,
                     73, 79, 83, 89, 97, 101, 103, 107, 109, 113], dtype=np.int64)
 
 
-def global_options(far: float = 1e-2, switch: float = 1e-3, lm_iters: int = 40,
-                   seed: int = 0, finish_perturb: int = 1, finish_iters: int = 200,
-                   move_from_start: bool = False, damping: float = 1.0,
-                   progress_iters: int = 10, damping_min: float = 1e-3,
-                   clip_tol: float = 0.05, lm_after_local: bool = False,
-                   repair_iters: int = 30, repair_max: float = 0.3,
-                   repair_from: int = 8, polish: float = 1e-11) -> np.ndarray:
-    """The options vector of :func:`global_loop`.
+class SearchOptions(NamedTuple):
+    """Options of :func:`global_loop` (build with :func:`search_options`: it fixes the types,
+    so that every set of values is one compiled signature).
 
-    Args:
-        far: residual (m / rad) of the caller's start above which it gets the LM first phase.
+    Attributes:
+        far: residual (m / rad) of the caller's start above which it gets the LM first phase
+            (inf: every caller's start gets the local SLA solve first).
         switch: residual an LM phase must reach for SLA to take over.
-        polish: residual down to which LM goes on while it converges (θ halving within
-            ``progress_iters`` steps): below ``switch`` its quadratic steps are cheaper than
-            SLA's LPs (paired on 2000 cold targets per arm: medians 3–9 % lower than stopping at
-            ``switch``), and SLA then only confirms or finishes the limits and constraints.
         lm_iters: LM steps per start.
-        seed: scrambling of the Halton sequence (a non-negative integer).
+        seed: scrambling of the restart sequence (a non-negative integer; 0 = plain Halton).
         finish_perturb, finish_iters: the SLA loop's restarts (perturbations) and iterations
             after an LM phase (a start that does not converge soon is left for the next one).
         move_from_start: minimum movement after an LM phase refers to the caller's reference
@@ -81,20 +70,89 @@ def global_options(far: float = 1e-2, switch: float = 1e-3, lm_iters: int = 40,
             most this much (rad / m), is clipped into them and finished by SLA (a redundant
             arm moves along its self-motion to a solution inside); farther out, the next
             start follows.
+        lm_after_local: when the local solve from a near caller's start fails, run the LM
+            phase from that same start before the restarts (tracking samples after the first:
+            the start is the previous solution, one task step away).
         repair_iters, repair_max: an LM solution more than ``clip_tol`` but at most
             ``repair_max`` outside the limits gets up to ``repair_iters`` steps of
             :func:`limit_repair` (0: none); farther out, repairing costs more than the next
             start (measured on the Panda: the median doubles when every LM solution is repaired).
         repair_from: the first start index whose LM solution may be repaired (the first
             starts are cheaper to replace than to repair: the median stays that of no repair).
-        lm_after_local: when the local solve from a near caller's start fails, run the LM
-            phase from that same start before the restarts (tracking samples after the first:
-            the start is the previous solution, one task step away).
+        polish: residual down to which LM goes on while it converges (θ halving within
+            ``progress_iters`` steps): below ``switch`` its quadratic steps are cheaper than
+            SLA's LPs (paired on 2000 cold targets per arm: medians 3–9 % lower than stopping at
+            ``switch``), and SLA then only confirms or finishes the limits and constraints.
     """
-    return np.array([far, switch, lm_iters, seed, finish_perturb, finish_iters,
-                     float(move_from_start), damping, progress_iters, damping_min,
-                     float(clip_tol), float(lm_after_local), float(repair_iters),
-                     float(repair_max), float(repair_from), float(polish)], dtype=float)
+
+    far: float = 1e-2
+    switch: float = 1e-3
+    lm_iters: int = 40
+    seed: int = 0
+    finish_perturb: int = 1
+    finish_iters: int = 200
+    move_from_start: bool = False
+    damping: float = 1.0
+    progress_iters: int = 10
+    damping_min: float = 1e-3
+    clip_tol: float = 0.05
+    lm_after_local: bool = False
+    repair_iters: int = 30
+    repair_max: float = 0.3
+    repair_from: int = 8
+    polish: float = 1e-11
+
+
+    def vector(self) -> np.ndarray:
+        """The options as the float vector the compiled entries take from Python (a vector
+        dispatches in 0.4 µs, a 16-field named tuple in 4 µs); :func:`unpack_search` inverts
+        it inside."""
+        return np.array(self, dtype=float)
+
+
+@njit(cache=True, inline="always")
+def unpack_search(v):
+    """The :class:`SearchOptions` of :meth:`SearchOptions.vector` ``v`` (16,) (inside the
+    compiled entries; plain Python through ``unpack_search.py_func``)."""
+    return SearchOptions(v[0], v[1], int(v[2]), int(v[3]), int(v[4]), int(v[5]), v[6] != 0.0,
+                         v[7], int(v[8]), v[9], v[10], v[11] != 0.0, int(v[12]), v[13],
+                         int(v[14]), v[15])
+
+
+def search_options(**values) -> SearchOptions:
+    """:class:`SearchOptions` with ``values`` (by name; the others default), each converted to
+    its field's type (float, int or bool). Raises TypeError for an unknown name."""
+    unknown = set(values) - set(SearchOptions._fields)
+    if unknown:
+        raise TypeError(f"search_options: unknown option(s) {sorted(unknown)}; the options are "
+                        f"{', '.join(SearchOptions._fields)}")
+    base = SearchOptions()._replace(**values)
+    return SearchOptions(*(type(d)(v) for d, v in zip(SearchOptions(), base)))
+
+
+class LMOptions(NamedTuple):
+    """Options of the one Levenberg–Marquardt descent, :func:`lm_phase`.
+
+    Attributes:
+        iters: steps (accepted or rejected). target: θ below which it stops (m / rad).
+        damping, damping_min, damping_max: initial, smallest and largest weight w of the
+            damping λ = w·½‖F‖² (÷10 after an accepted step, ×10 after a rejected one; the
+            descent stops when w exceeds ``damping_max``).
+        progress_iters: stop when θ has not halved in this many steps.
+        inside: reject steps that leave the joint limits (false: the limits are ignored and the
+            caller wraps the result into them).
+        violation_tol: reject steps whose extra-constraint violation is not below this (inf:
+            the constraints are not evaluated).
+    """
+
+    iters: int
+    target: float
+    damping: float
+    damping_min: float
+    damping_max: float
+    progress_iters: int
+    inside: bool
+    violation_tol: float
 
 
 @njit(cache=True)
@@ -156,13 +214,18 @@ def wrap_into_limits(q, lower, upper, period, ref, clip=True):
 FOLD_SIZES = np.array([0.4, 0.8])  # rad (m): moves off a fold along J's worst direction
 
 
-def lm_phase(params, q_start, active, rows, lm_iters, target, w0, progress_iters, w_min):
-    """LM from ``q_start`` until θ < ``target``, without the joint limits (clipping the steps
-    into the limits blocks the descent path of about half the starts; the caller wraps the
-    result into them): damping λ = w·½‖F‖² with w from ``w0`` (÷10 after an accepted step,
-    down to ``w_min``; ×10 after a rejected one); stops after ``lm_iters`` steps, when w blows
-    up or when θ has not halved in the last ``progress_iters`` steps (a valley or a local
-    minimum: the next start is cheaper).
+def lm_phase(params, q_start, lower, upper, active, rows, lm):
+    """The one Levenberg–Marquardt descent (damped Gauss–Newton on ½‖F‖², every LM of the
+    package: the first phase of the restart loop and ``ik=lsm``) from ``q_start`` until
+    θ < ``lm.target``: step Δq = −J_aᵀ(J_a J_aᵀ + λI)⁻¹F with λ = w·½‖F‖² + 10⁻¹² (the damping
+    vanishes with the residual: quadratic convergence at a zero-residual solution), accepted
+    when ‖F‖ falls (and, ``lm.inside``, the step stays inside [``lower``, ``upper``]; with a
+    finite ``lm.violation_tol``, the constraint violation stays below it); w from
+    ``lm.damping``, ÷10 after an accepted step (down to ``lm.damping_min``), ×10 after a
+    rejected one. Stops after ``lm.iters`` steps, when w exceeds ``lm.damping_max`` or when θ
+    has not halved in the last ``lm.progress_iters`` steps (a valley or a local minimum). The
+    restart loop runs it without the limits (clipping the steps into the limits blocks the
+    descent path of about half the starts) and wraps the result into them.
 
     ``evaluate`` is a global of the function: use a copy made by :func:`~pipeline.ik.sla_core.bind`.
 
@@ -175,26 +238,40 @@ def lm_phase(params, q_start, active, rows, lm_iters, target, w0, progress_iters
     theta = task_norm(F, rows)
     theta_ref = theta  # θ at the last halving
     it_ref = 0
-    w = w0
+    w = lm.damping
     it = 0
-    while theta >= target and it < lm_iters:
-        if it - it_ref >= progress_iters:
+    while theta >= lm.target and it < lm.iters:
+        if it - it_ref >= lm.progress_iters:
             break  # θ has not halved in the last progress_iters steps
         it += 1
         q_new = q + min_norm_correction(F, JF, active, w * E + 1e-12)
-        F2, JF2, C2, JC2, ceq2 = evaluate(params, q_new)
-        E2 = 0.5 * np.sum(F2 * F2)
-        if E2 < E:
+        ok = not lm.inside or inside_limits(q_new, lower, upper, 0.0)
+        if ok:
+            F2, JF2, C2, JC2, ceq2 = evaluate(params, q_new)
+            E2 = 0.5 * np.sum(F2 * F2)
+            ok = E2 < E and (lm.violation_tol == np.inf or
+                             violation(C2, ceq2) < lm.violation_tol)
+        if ok:
             q, F, JF, E = q_new, F2, JF2, E2
             theta = task_norm(F, rows)
-            w = max(w * 0.1, w_min)
+            w = max(w * 0.1, lm.damping_min)
             if theta <= 0.5 * theta_ref:
                 theta_ref, it_ref = theta, it
         else:
             w *= 10.0
-            if w > 1e6:
+            if w > lm.damping_max:
                 break
     return q, theta, it
+
+
+@njit(cache=True)
+def inside_limits(q, lower, upper, tol):
+    """Whether lower − tol ≤ q ≤ upper + tol for every joint (compiled: no NumPy call overhead;
+    the test of RobotModel.within_limits)."""
+    for j in range(q.shape[0]):
+        if not lower[j] - tol <= q[j] <= upper[j] + tol:
+            return False
+    return True
 
 
 def limit_repair(params, q_start, lower, upper, active, rows, iters, tol):
@@ -242,7 +319,8 @@ def global_loop(params, q_start, q_prev, lower, upper, period, active, weights, 
     """Starts ``first`` … ``first + count − 1`` (0 = ``q_start``, then Halton points) until one
     converges: LM first phase from far starts (its result wrapped into the limits: ``period``
     (n,) is 2π for revolute joints, 0 for prismatic ones), then the SLA loop (``opts``: its
-    options).
+    options vector, :func:`~pipeline.ik.sla_core.sla_options`; ``gopts``: the
+    :class:`SearchOptions`).
 
     ``evaluate``, ``lm_phase``, ``limit_repair`` and ``sla_solve`` are globals of the function:
     use a copy made by :func:`~pipeline.ik.sla_core.bind`.
@@ -252,10 +330,11 @@ def global_loop(params, q_start, q_prev, lower, upper, period, active, weights, 
         ``q`` (−1 when none ran)).
     """
     n = q_start.shape[0]
-    far = gopts[FAR]
-    switch = gopts[SWITCH]
-    lm_iters = int(gopts[LM_ITERS])
-    seed = int(gopts[SHIFT_SEED])
+    far = gopts.far
+    switch = gopts.switch
+    seed = gopts.seed
+    lm = LMOptions(gopts.lm_iters, gopts.polish, gopts.damping, gopts.damping_min, 1e6,
+                   gopts.progress_iters, False, np.inf)
     best_q = q_start.copy()
     best_status = STALLED
     best_merit = np.inf
@@ -265,16 +344,16 @@ def global_loop(params, q_start, q_prev, lower, upper, period, active, weights, 
     total = 0
     start = np.empty(n)
     finish = opts.copy()
-    finish[MAX_PERTURB] = gopts[FINISH_PERTURB]
-    finish[MAX_ITERS] = gopts[FINISH_ITERS]
+    finish[MAX_PERTURB] = gopts.finish_perturb
+    finish[MAX_ITERS] = gopts.finish_iters
     # restarts configured (more than the one start): LM fallbacks after a failed local solve
-    lm_after_local = gopts[LM_AFTER_LOCAL] != 0.0 and first + count > 1
+    lm_after_local = gopts.lm_after_local and first + count > 1
     local = opts
     if lm_after_local:
         # tracking with restarts: the local solve's own step-aside restarts (each a crawl of
         # some twenty iterations) are left to the LM fallbacks
         local = opts.copy()
-        local[MAX_PERTURB] = min(opts[MAX_PERTURB], gopts[FINISH_PERTURB])
+        local[MAX_PERTURB] = min(opts[MAX_PERTURB], gopts.finish_perturb)
     JF = np.zeros((1, n))  # J at the caller's start, evaluated only when a fold escape needs it
     for r in range(first, first + count):
         if r == 0:
@@ -309,18 +388,16 @@ def global_loop(params, q_start, q_prev, lower, upper, period, active, weights, 
         for c in range(lm_starts):
             lm_from = start if c == 0 else fold_escape(start, JF, lower, upper, active,
                                                         FOLD_SIZES[(c - 1) // 2], c)
-            q0, theta, its = lm_phase(params, lm_from, active, rows, lm_iters, gopts[POLISH],
-                                      gopts[DAMPING], int(gopts[PROGRESS_ITERS]),
-                                      gopts[DAMPING_MIN])
+            q0, theta, its = lm_phase(params, lm_from, lower, upper, active, rows, lm)
             total += its
             q0, excess = wrap_into_limits(q0, lower, upper, period, q_prev, np.bool_(False))
-            if (r >= gopts[REPAIR_FROM] and theta < switch and
-                    gopts[CLIP_TOL] < excess <= gopts[REPAIR_MAX]):
+            if (r >= gopts.repair_from and theta < switch and
+                    gopts.clip_tol < excess <= gopts.repair_max):
                 # outside the limits: slide along the self-motion into them, if possible
                 q0, theta = limit_repair(params, q0, lower, upper, active, rows,
-                                         int(gopts[REPAIR_ITERS]), gopts[CLIP_TOL])
+                                         gopts.repair_iters, gopts.clip_tol)
             q0, excess = wrap_into_limits(q0, lower, upper, period, q_prev, np.bool_(True))
-            if theta >= switch or excess > gopts[CLIP_TOL]:
+            if theta >= switch or excess > gopts.clip_tol:
                 if theta < best_merit:
                     F, _, C, _, ceq = evaluate(params, q0)
                     best_q, best_status, best_theta = q0, STALLED, theta
@@ -328,7 +405,7 @@ def global_loop(params, q_start, q_prev, lower, upper, period, active, weights, 
                     best_merit = theta + best_viol
                     best_start = r
                 continue
-            ref = q_prev if gopts[MOVE_FROM_START] != 0.0 else q0
+            ref = q_prev if gopts.move_from_start else q0
             q, status, it, theta, viol, _ = sla_solve(params, q0, ref, lower, upper, active,
                                                       weights, rows, finish)
             total += it

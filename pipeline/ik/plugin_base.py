@@ -6,21 +6,26 @@ builds a plugin from any ``configs/ik/*.yaml`` node. Its fields are
 
 - the method options every plugin has: ``tol``, ``orientation``, ``constraints``;
 - the cold-start options (``restarts``, ``time_budget_s``, ``restart_seed``): restarts of one
-  solve from well-spread starts inside the limits (:mod:`pipeline.ik.global_search`);
+  solve from the one restart sequence inside the limits (:mod:`pipeline.ik.solve_loop`; the
+  compiled SLA path: :mod:`pipeline.ik.global_search`);
 - the tracking options read by :func:`pipeline.ik.config.build_ik` (``seed``, ``previous``,
   ``stop_on_failure``, ``multistart``), stored as given (config units).
 
+The field defaults are the plugin's defaults everywhere: each ``configs/ik/<name>.yaml`` lists
+every field with the same value (tests/test_ik_defaults.py checks them), so ``SLA()`` in Python
+and ``ik=sla`` solve alike.
+
 Optional abilities are those of :class:`~pipeline.protocols.PositionIKDefaults` (methods with
-defaults, so callers never probe for them): :meth:`IKPlugin.solve_sequence` (a whole task in one
-call; None = not offered), :attr:`IKPlugin.takes_constraints` and
-:meth:`IKPlugin.use_constraints`. Per-robot compiled state is an explicit
+defaults, so callers never probe for them, and tracking calls every plugin the same way):
+:meth:`IKPlugin.robot_data`, :meth:`IKPlugin.solve_from` (one solve for a loop that owns the
+starts), :meth:`IKPlugin.solve_sequence` (a whole task in one call; None = not offered),
+:attr:`IKPlugin.takes_constraints` and :meth:`IKPlugin.use_constraints`. Per-robot compiled state is an explicit
 :class:`~pipeline.ik.data.IKData` (``data=``); a plugin called without it builds one and keeps
 the last one (one robot at a time).
 """
 
 from __future__ import annotations
 
-import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from typing import Any, ClassVar
@@ -32,8 +37,8 @@ from ..robot.model import RobotModel
 from ..tasks.samples import TaskSamples
 from .constraints import ConstraintSet, parse_constraints
 from .data import IKData, ik_data
-from .global_search import halton_start
 from .problem import IKProblem, make_problem
+from .solve_loop import Restarts, restart_points, solve_loop
 
 
 @dataclass(kw_only=True, eq=False)
@@ -45,20 +50,21 @@ class IKPlugin(PositionIKDefaults):
         orientation: use the target rotation when given (SO(3) log residual).
         constraints: extra constraints (a ConstraintSet from build_ik, or the raw config list).
         restarts: extra starts of one solve when it fails from its start (0 = local solve only):
-            points of a scrambled Halton sequence inside the limits, tried in order until one
-            converges.
+            points of the restart sequence (:func:`~pipeline.ik.solve_loop.restart_points`),
+            tried in order until one converges.
         time_budget_s: wall-time limit of the restarts of one solve (s; None = no limit).
         restart_seed: scrambling of the restart sequence (deterministic for a given value).
         seed: tracking: start of the first sample (config units: deg for R, m for P; None =
             the robot config's seed).
         previous: tracking: minimum-movement reference of the first sample (None = the seed).
         stop_on_failure: tracking: skip the samples after the first unreachable one.
-        multistart: tracking: extra starts when the first sample fails from the seed.
+        multistart: tracking: extra starts (points of the restart sequence) when the first
+            sample fails from the seed or lands far from the reference.
     """
 
     tol: float = 1e-10
     orientation: bool = True
-    constraints: Any = None
+    constraints: Any = field(default_factory=list)
     restarts: int = 0
     time_budget_s: float | None = None
     restart_seed: int = 0
@@ -72,9 +78,6 @@ class IKPlugin(PositionIKDefaults):
 
     #: the plugin honours extra constraints (``ik.constraints``)
     takes_constraints: ClassVar[bool] = True
-    #: ``solve`` takes ``tracking=True`` (the start is the previous sample's solution; tracking
-    #: passes it from the second sample on only to plugins that declare this)
-    takes_tracking: ClassVar[bool] = False
 
     def use_constraints(self, constraints: Any) -> None:
         """Adopt the extra constraints (a ConstraintSet from build_ik, or a raw config list)."""
@@ -96,6 +99,8 @@ class IKPlugin(PositionIKDefaults):
         constraints = self.constraints
         if constraints is None or isinstance(constraints, ConstraintSet):
             return constraints
+        if len(constraints) == 0:
+            return None
         if self._parsed is None or self._parsed[0] is not robot:
             self._parsed = (robot, parse_constraints(list(constraints), robot))
         return self._parsed[1]
@@ -112,37 +117,30 @@ class IKPlugin(PositionIKDefaults):
         first from ``q_seed``), or None when the plugin solves sample by sample (default)."""
         return None
 
+    @property
+    def restart_policy(self) -> Restarts:
+        """The restarts of one solve (count, time budget, sequence seed) from the fields."""
+        budget = None if self.time_budget_s is None else float(self.time_budget_s)
+        return Restarts(int(self.restarts), budget, int(self.restart_seed))
+
     def restart_starts(self, robot: RobotModel, first: int, count: int) -> np.ndarray:
-        """Restart starts ``first`` … ``first + count − 1`` (≥ 1) of the scrambled Halton
-        sequence inside the limits, (count, n); the same points as the compiled restart loop."""
-        out = np.empty((count, robot.n))
-        for i in range(count):
-            halton_start(first + i, robot.lower, robot.upper, int(self.restart_seed), out[i])
-        return out
+        """Restart starts ``first`` … ``first + count − 1`` (≥ 1) of this plugin's restart
+        sequence inside ``robot``'s limits, (count, n)."""
+        return restart_points(robot.lower, robot.upper, int(self.restart_seed), first, count)
 
     def with_restarts(self, local: Callable[[np.ndarray], IKResult], robot: RobotModel,
                       first: IKResult) -> IKResult:
-        """The restart strategy around a plugin's local solve ``local(q_start)`` (Python loop,
-        for plugins without a compiled one): ``first`` is the result from the caller's start;
-        on failure, the Halton starts are tried until one succeeds, ``restarts`` are used or
-        ``time_budget_s`` is spent; the best (lowest residual) result is returned otherwise."""
-        if first.success or int(self.restarts) <= 0:
-            return first
-        t_end = np.inf if self.time_budget_s is None else time.perf_counter() + self.time_budget_s
-        best, used = first, 0
-        for start in self.restart_starts(robot, 1, int(self.restarts)):
-            if time.perf_counter() > t_end:
-                break
-            used += 1
-            res = local(start)
-            if res.success:
-                res.message += f" (restart {used} of {int(self.restarts)})"
-                return res
-            if res.residual < best.residual:
-                best = res
-        best.message += (f" (best of the start and {used} restart(s) inside the limits; "
-                         f"best residual {best.residual:.3g})")
-        return best
+        """:func:`~pipeline.ik.solve_loop.solve_loop` with this plugin's restart policy around
+        its local solve ``local(q_start)``; ``first``: the result from the caller's start."""
+        return solve_loop(local, first, robot.lower, robot.upper, self.restart_policy)
+
+    def solve_from(self, robot: RobotModel, target: PoseTarget, q_start: np.ndarray,
+                   q_previous: np.ndarray | None = None, data: IKData | None = None,
+                   tracking: bool = False) -> IKResult:
+        """:meth:`solve` with the local method first (``local_first``) and the track's IK data;
+        ``tracking`` is used by plugins whose ``solve`` takes it (override)."""
+        return self.solve(robot, target, q_start, q_previous,  # type: ignore[attr-defined]
+                          data=data, local_first=True)
 
 
 class RestartingIKPlugin(IKPlugin):

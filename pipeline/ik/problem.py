@@ -12,7 +12,6 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 import numpy as np
-from numba import njit
 
 from ..protocols import IKResult, PoseTarget
 from ..robot.dh_numba import dh_arrays, dh_frames, frames_point_jacobian
@@ -21,6 +20,7 @@ from .constraints import ConstraintSet, empty_constraints
 from .data import IKData, ik_data
 from .evaluators import (CHAIN_KERNELS, DH_KERNELS, PYTHON_KERNELS, Kernels, PythonParams,
                          eval_params)
+from .global_search import inside_limits
 
 
 @dataclass
@@ -122,16 +122,6 @@ def finish(problem: IKProblem, q: np.ndarray, iterations: int, method_ok: bool,
     return make_result(q, residual, viol, inside_limits(q, robot.lower, robot.upper, 1e-12),
                        iterations, method_ok,
                        method_message, tol, problem.notes)
-
-
-@njit(cache=True)
-def inside_limits(q, lower, upper, tol):
-    """Whether lower − tol ≤ q ≤ upper + tol for every joint (compiled: no NumPy call overhead;
-    same test as RobotModel.within_limits)."""
-    for j in range(q.shape[0]):
-        if not lower[j] - tol <= q[j] <= upper[j] + tol:
-            return False
-    return True
 
 
 def make_result(q: np.ndarray, residual: float, viol: float, inside: bool, iterations: int,

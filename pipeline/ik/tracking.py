@@ -1,18 +1,21 @@
 """Position IK along a task: each sample starts from the previous solution (minimum movement).
 
-The first sample starts from the seed; when that fails (or lands far from the reference), a
-small deterministic multi-start search inside the joint limits is tried and the successful
-solution closest to the reference configuration is kept. A failed sample is reported (message, residual, ``success=False``) and
-the next sample starts from the last successful solution; with ``stop_on_failure`` the remaining
-samples are marked skipped. An :class:`~pipeline.ik.plugin_base.IKPlugin` gets the robot's
-:class:`~pipeline.ik.data.IKData` (built once per track) and may solve samples 1… in one call
-(:meth:`~pipeline.ik.plugin_base.IKPlugin.solve_sequence`: the sla plugin does, compiled, for DH
-robots and URDF chains) with the same rules; their ``solve_time_s`` is then the batch time shared
-in proportion to the iterations. Any other :class:`~pipeline.protocols.PositionIK` is called
-sample by sample. Every sample first gets the plugin's local solve from its start (the seed, or
-the last solution), so tracking results are those of the local method whenever it succeeds;
-with ``ik.restarts`` a failing sample is then restarted from well-spread starts inside the
-limits (see :mod:`pipeline.ik.global_search`).
+The first sample starts from the seed; when that fails (or lands far from the reference), the
+first ``multistart`` points of the plugin's restart sequence
+(:meth:`~pipeline.protocols.PositionIKDefaults.restart_starts`) are tried as well and the successful solution closest to the reference configuration is kept
+(:func:`pipeline.ik.solve_loop.closest_solution`). A failed sample is reported (message,
+residual, ``success=False``) and the next sample starts from the last successful solution; with
+``stop_on_failure`` the remaining samples are marked skipped.
+
+Every plugin is called the same way, through the optional abilities of
+:class:`~pipeline.protocols.PositionIKDefaults` (the registry mixes their defaults into a
+third-party class): :meth:`~pipeline.protocols.PositionIKDefaults.robot_data` once per track,
+:meth:`~pipeline.protocols.PositionIKDefaults.solve_from` per sample (the local method first,
+so tracking results are those of the local method whenever it succeeds; the plugin's restarts
+follow a failure), and :meth:`~pipeline.protocols.PositionIKDefaults.solve_sequence` for
+samples 1… in one call where the plugin offers it (the sla plugin does, compiled, for DH robots
+and URDF chains); their ``solve_time_s`` is then the batch time shared in proportion to the
+iterations.
 """
 
 from __future__ import annotations
@@ -23,11 +26,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..protocols import IKResult, PositionIK
+from ..protocols import IKResult, PositionIK, PositionIKDefaults
 from ..robot.model import RobotModel
 from ..tasks.samples import TaskSamples
-from .data import IKData, ik_data
-from .plugin_base import IKPlugin
+from .data import IKData
+from .solve_loop import closest_solution
 
 
 @dataclass
@@ -72,55 +75,20 @@ def default_seed(robot: RobotModel) -> np.ndarray:
     return np.clip(mid, lo, hi)
 
 
-def multistart_points(robot: RobotModel, count: int) -> np.ndarray:
-    """``count`` deterministic start configurations spread inside the limits, (count, n)."""
-    lo = np.where(np.isfinite(robot.lower), robot.lower, -np.pi)
-    hi = np.where(np.isfinite(robot.upper), robot.upper, np.pi)
-    rng = np.random.default_rng(12345)
-    return lo + (hi - lo) * (0.05 + 0.9 * rng.random((count, robot.n)))
-
-
 NEAR_SEED = np.radians(30.0)  # a first solution within this of the reference is kept as is
 
 
-def _solver_call(solver: PositionIK, robot: RobotModel, data: IKData | None):
-    """``solve(target, start, previous, tracking)`` of ``solver`` (with the IK data for IK
-    plugins; ``tracking``: the start is the previous sample's solution)."""
-    if not isinstance(solver, IKPlugin):
-        return lambda target, start, previous, tracking=False: solver.solve(robot, target, start,
-                                                                            previous)
-    takes_tracking = solver.takes_tracking
-
-    def call(target, start, previous, tracking=False):
-        extra = {"tracking": tracking} if takes_tracking else {}
-        return solver.solve(robot, target, start, previous, data=data, local_first=True, **extra)
-
-    return call
-
-
-def _first_sample(robot: RobotModel, solve, samples: TaskSamples,
-                  seed: np.ndarray, previous: np.ndarray, multistart: int) -> IKResult:
+def _first_sample(robot: RobotModel, solve, samples: TaskSamples, seed: np.ndarray,
+                  previous: np.ndarray, multistart: int, starts) -> IKResult:
     """Solve sample 0 from the seed; if that fails or lands far from the reference (a seed far
-    from the task can lead to any branch), also from the multi-start points, keeping the
-    successful solution closest to the reference."""
+    from the task can lead to any branch), also from the first ``multistart`` restart points,
+    keeping the successful solution closest to the reference."""
     res = solve(samples.target(0), seed, previous)
     near = res.success and float(np.max(np.abs(res.q - previous), initial=0.0)) <= NEAR_SEED
     if near or multistart <= 0:
         return res
-    best = res if res.success else None
-    for start in multistart_points(robot, multistart):
-        trial = solve(samples.target(0), start, previous)
-        if trial.success and (best is None or np.linalg.norm(trial.q - previous)
-                              < np.linalg.norm(best.q - previous)):
-            best = trial
-    if best is None:
-        res.message += f" (also from {multistart} other starts inside the limits)"
-        return res
-    if best is not res:
-        best.message += (" (solved from a multi-start point" +
-                         (f"; the seed gave: {res.message})" if not res.success else
-                          ", closer to the reference than the seed's solution)"))
-    return best
+    return closest_solution(lambda start: solve(samples.target(0), start, previous), res,
+                            starts(robot, 1, multistart), previous)
 
 
 def track(robot: RobotModel, solver: PositionIK, samples: TaskSamples, seed: np.ndarray | None,
@@ -134,8 +102,14 @@ def track(robot: RobotModel, solver: PositionIK, samples: TaskSamples, seed: np.
         previous: (n,) minimum-movement reference of the first sample (None: the seed).
         stop_on_failure: mark the samples after the first failure as skipped.
         progress: called as ``progress(done, total)`` after each sample.
-        multistart: extra starts for the first sample when the seed fails.
-        data: the robot's IK data (IK plugins; built here when None).
+        multistart: extra starts (the first points of the plugin's restart sequence) for the
+            first sample when the seed fails or its solution lands far from the reference.
+        data: the plugin's per-robot state (:meth:`~pipeline.protocols.PositionIKDefaults.
+            robot_data`; built here when None).
+
+    Raises:
+        TypeError: ``solver`` does not derive from PositionIKDefaults (build plugins with
+            the registry, which mixes the optional abilities into third-party classes).
     """
     N, n = len(samples), robot.n
     seed = default_seed(robot) if seed is None else np.asarray(seed, float)
@@ -148,19 +122,25 @@ def track(robot: RobotModel, solver: PositionIK, samples: TaskSamples, seed: np.
     messages = [""] * N
     last_good = None
     batch: list[IKResult] | None = None
-    native = isinstance(solver, IKPlugin)
-    if native and (data is None or data.robot is not robot):
-        data = ik_data(robot)
-    solve = _solver_call(solver, robot, data)
+    if not isinstance(solver, PositionIKDefaults):  # built by hand, not by the registry
+        raise TypeError(f"track: {type(solver).__name__} does not derive from "
+                        "PositionIKDefaults (build plugins with pipeline.registry."
+                        "instantiate_plugin, which mixes the optional abilities in)")
+    data = solver.robot_data(robot, data)
+
+    def solve(target, start, previous, tracking=False):
+        return solver.solve_from(robot, target, start, previous, data, tracking)
+
     for k in range(N):
         t0 = time.perf_counter()
         if k == 0:
-            res = _first_sample(robot, solve, samples, seed, ref, multistart)
+            res = _first_sample(robot, solve, samples, seed, ref, multistart,
+                                solver.restart_starts)
         elif batch is not None:
             res = batch[k - 1]
         else:
             start = q[k - 1] if last_good is None else last_good
-            if k == 1 and native and N > 1:
+            if k == 1 and N > 1:
                 # the whole rest of the task in one compiled call; per-sample times are the
                 # batch time shared in proportion to the iterations
                 batch = solver.solve_sequence(robot, samples, 1, start, data)

@@ -34,6 +34,7 @@ class Complex(RestartingIKPlugin):
         orientation: use the target rotation when given. constraints: extra constraints.
     """
 
+    multistart: int = 0
     max_evals: int = 200000
     alpha: float = 1.3
     radius_deg: float = 5.0

@@ -18,14 +18,13 @@ from __future__ import annotations
 from collections.abc import Sequence
 import time
 from dataclasses import dataclass
-from typing import ClassVar
 
 import numpy as np
 
 from flexarm.pipeline.ik.plugin_base import IKPlugin
-from flexarm.pipeline.ik.problem import IKProblem, finish, inside_limits, make_result, wrist_targets
+from flexarm.pipeline.ik.problem import IKProblem, finish, make_result, wrist_targets
 from flexarm.pipeline.ik.data import IKData
-from flexarm.pipeline.ik.global_search import FAR, global_options
+from flexarm.pipeline.ik.global_search import inside_limits, search_options
 from flexarm.pipeline.ik.prepared import PreparedIK
 from flexarm.pipeline.ik.sla_core import CONVERGED, MAX_ITER, STALLED, sla_options
 from flexarm.pipeline.protocols import IKResult, PoseTarget
@@ -53,10 +52,10 @@ class SLA(IKPlugin):
         position_joints: number of arm joints for ``decoupled`` (default: found from the model).
         weights: per-joint weights of the movement term (default 1).
         constraints: extra constraints (a ConstraintSet from build_ik, or the raw config list).
+        restarts: extra starts of a failed solve (default 100: cold starts, docs/ik.md).
     """
 
-    takes_tracking: ClassVar[bool] = True
-
+    restarts: int = 100
     step_tol: float = 1e-9
     move_limit_deg: float = 11.5
     max_move_deg: float = 23.0
@@ -96,17 +95,19 @@ class SLA(IKPlugin):
                         self._joint_arrays(robot.n)[1], rows, self._options())
 
     def _global_options(self, local_first: bool, tracking: bool = False) -> np.ndarray:
-        """The restart loop's options vector. ``local_first`` (or no restarts): the caller's
-        start always gets the plain local SLA solve, whatever its distance to the target;
-        ``tracking`` (samples after the first): a failed local solve is followed by LM from
-        the same start (the previous solution) before the restarts."""
+        """The restart loop's options (:meth:`SearchOptions.vector`, built once per case).
+        ``local_first`` (or no restarts): the caller's start always gets the plain local SLA
+        solve, whatever its distance to the target; ``tracking`` (samples after the first): a
+        failed local solve is followed by LM from the same start (the previous solution)
+        before the restarts."""
         local_first = local_first or int(self.restarts) <= 0
         key = ("global", local_first, tracking, int(self.restart_seed))
         opts = self._cache.get(key)
         if opts is None:
-            opts = global_options(seed=int(self.restart_seed), lm_after_local=tracking)
+            opts = search_options(seed=int(self.restart_seed), lm_after_local=tracking)
             if local_first:
-                opts[FAR] = np.inf
+                opts = opts._replace(far=np.inf)
+            opts = opts.vector()
             self._cache[key] = opts
         return opts
 
@@ -189,6 +190,14 @@ class SLA(IKPlugin):
         inside = inside_limits(q, robot.lower, robot.upper, 1e-12)
         return make_result(q, theta, viol, inside, it_total, status == CONVERGED,
                            _STATUS_TEXT[int(status)], float(self.tol), notes)
+
+    def solve_from(self, robot: RobotModel, target: PoseTarget, q_start: np.ndarray,
+                   q_previous: np.ndarray | None = None, data: IKData | None = None,
+                   tracking: bool = False) -> IKResult:
+        """:meth:`solve` with the local SLA solve first and, ``tracking``, LM from the
+        previous solution before the restarts."""
+        return self.solve(robot, target, q_start, q_previous, data=data, local_first=True,
+                          tracking=tracking)
 
     def prepare(self, robot: RobotModel, data: IKData | None = None, pose: bool = True,
                 local_first: bool = False, tracking: bool = False) -> PreparedIK:
