@@ -24,8 +24,9 @@ settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "reproducible"))
 ROOT = Path(__file__).resolve().parents[1]
 CONFIGS = ROOT / "configs"
 BUILTIN_ROBOTS = ("t3r3", "puma560", "stanford", "cesar7", "stanford7")
-#: a subprocess timeout only guards against a hang (a verdict never depends on wall time)
-HANG_GUARD_S = 900
+#: a subprocess timeout only guards against a hang (a verdict never depends on wall time); one
+#: CLI run of 20 CPU s took 790 s at load 28 on 2 cores, so the guard is 30 min
+HANG_GUARD_S = 1800
 
 
 def robot_config(name: str) -> dict:

@@ -39,6 +39,8 @@ from pathlib import Path
 
 import pytest
 
+from .conftest import HANG_GUARD_S
+
 ROOT = Path(__file__).resolve().parents[1]
 DOCS = [ROOT / "README.md", *sorted((ROOT / "docs").glob("*.md"))]
 RUNNABLE_LANGS = ("bash", "python")
@@ -53,7 +55,7 @@ SHORTENED = {"FLEXARM_REPORT_QUICK": "1"}
 #: they collect it instead (pytest's documented PYTEST_ADDOPTS)
 SUITE = (("make", "test"), ("make", "test-all"), ("make", "test-fast"))
 OPTIONAL_LAUNCHERS = ("hydra/launcher=ray", "hydra/launcher=submitit")
-TIMEOUT_S = 900
+TIMEOUT_S = HANG_GUARD_S   # one documented command: a hang guard only
 
 
 @dataclass(frozen=True)

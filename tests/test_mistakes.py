@@ -20,6 +20,8 @@ import h5py
 import numpy as np
 import pytest
 
+from .conftest import HANG_GUARD_S
+
 ROOT = Path(__file__).resolve().parents[1]
 SCHEMAS = pytest.mark.xfail(reason="needs strict schemas (lead)", strict=False)
 
@@ -190,7 +192,7 @@ def run_cases(tmp: Path, cases: dict[str, dict], env: dict | None = None) -> dic
         filter(None, [str(ROOT), str(tmp / "site"), os.environ.get("PYTHONPATH", "")])),
         **(env or {})}
     res = subprocess.run([sys.executable, "-c", DRIVER], input=json.dumps(payload), text=True,
-                         capture_output=True, timeout=900, env=full_env, cwd=tmp)
+                         capture_output=True, timeout=HANG_GUARD_S, env=full_env, cwd=tmp)
     assert res.returncode == 0, res.stderr[-3000:]
     codes = json.loads(res.stdout.strip().splitlines()[-1])
     out = {}

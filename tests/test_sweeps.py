@@ -57,7 +57,7 @@ def test_ctrl_c_during_a_job_stops_the_sweep_and_names_the_jobs_not_run(tmp_path
                 pass
             time.sleep(0.2)
         proc.send_signal(signal.SIGINT)
-        out, err = proc.communicate(timeout=900)   # a hang guard only
+        out, err = proc.communicate(timeout=HANG_GUARD_S)
     finally:
         if proc.poll() is None:
             proc.kill()

@@ -13,6 +13,7 @@ from pathlib import Path
 import h5py
 import pytest
 
+from .conftest import HANG_GUARD_S
 from .test_cli import BIN, flexarm
 
 
@@ -56,7 +57,8 @@ def _start_slow_transient(tmp_path: Path) -> subprocess.Popen:
                             preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
 
 
-def _wait_for_checkpoint(path: Path, stage: str, proc: subprocess.Popen, timeout: float = 1200):
+def _wait_for_checkpoint(path: Path, stage: str, proc: subprocess.Popen,
+                         timeout: float = HANG_GUARD_S):
     """Wait until the run's checkpoint lists ``stage`` (``timeout``: a hang guard only)."""
     t0 = time.monotonic()
     while time.monotonic() - t0 < timeout:
@@ -82,7 +84,7 @@ def test_interruption_keeps_the_finished_stages(tmp_path, sig, status):
     _wait_for_checkpoint(result, "modal", proc)
     time.sleep(0.5)
     proc.send_signal(sig)
-    out, err = proc.communicate(timeout=900)  # a hang guard: the verdict is the exit, not its time
+    out, err = proc.communicate(timeout=HANG_GUARD_S)  # the verdict is the exit, not its time
     attrs = _attrs(result)
     assert attrs["status"] == status  # never complete-looking
     assert {"task", "kinematics", "modal"} <= set(json.loads(attrs["stages_done"]))
@@ -101,7 +103,7 @@ def test_sweep_with_bad_jobs_completes_the_others_and_summarises(tmp_path):
     args = [str(BIN / "flexarm"), "-m", f"hydra.sweep.dir={sweep}", "progress=false",
             "robot=t3r3", "task=pose", "stages=[task,kinematics]",
             "task.position=" + ",".join(positions)]
-    res = subprocess.run(args, cwd=tmp_path, capture_output=True, text=True, timeout=900)
+    res = subprocess.run(args, cwd=tmp_path, capture_output=True, text=True, timeout=HANG_GUARD_S)
     assert res.returncode == 1, res.stderr  # some jobs did not complete
     records = {p.parent.name: json.loads(p.read_text()) for p in sweep.glob("*/job_status.json")}
     assert len(records) == 10
@@ -155,7 +157,7 @@ def test_an_unwritable_run_dir_is_a_one_line_error(tmp_path):
     ro.mkdir(mode=0o500)
     res = subprocess.run([str(BIN / "flexarm"), f"hydra.run.dir={ro / 'run'}", "progress=false",
                           "robot=puma560", "task=stepped_shaft", "stages=[task]"],
-                         cwd=tmp_path, capture_output=True, text=True, timeout=900)
+                         cwd=tmp_path, capture_output=True, text=True, timeout=HANG_GUARD_S)
     assert res.returncode != 0 and "Traceback" not in res.stderr, res.stderr
 
 
