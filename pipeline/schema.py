@@ -343,6 +343,8 @@ def checked_value(tp: Any, value: Any, where: str) -> Any:
 def check_range(value: Any, meta: Mapping[str, Any], where: str) -> None:
     """Refuse a number (or each number of a tuple) outside the range of field metadata
     ``meta`` (``min``, ``exclusive``, ``max``); ``None`` and non-numbers pass."""
+    if not (meta.get("min") is not None or meta.get("max") is not None or meta.get("finite")):
+        return
     if isinstance(value, np.ndarray):
         value = value.tolist() if value.ndim else float(value)
     if isinstance(value, (tuple, list)):
