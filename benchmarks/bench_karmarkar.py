@@ -1,16 +1,17 @@
 """Karmarkar benchmark: the iteration table of issue 18 on every NETLIB LP of tests/data/netlib of
 up to 500 rows.
 
-Run: ``.venv/bin/python -m benchmarks.bench_karmarkar [--quick]``.
+Run: ``.venv/bin/python -m benchmarks.bench_karmarkar [--quick] [--max-rows R]`` (default 500).
 
 Per problem: rows (as read), long-step iterations, status of ``linprog(method="karmarkar")``
 (presolve, standard form, certificate on the LP as read) and whether the vertex polish finished
 it, relative error to the target optimum (benchmarks/_netlib.py TARGET), the certificate's worst
-measure relative to its tolerance, and the median wall time of ``linprog(method="karmarkar")``
+measure relative to its tolerance, and the median process CPU time of
+``linprog(method="karmarkar")``
 (block QR projections, the default) and with ``factorization="cholesky"`` (normal equations,
 its status and iterations too) beside ``linprog(method="highs", solver="ipm")`` on the same
 arguments (all with their conversions and certificates), measured in the same run, in the same
-process; goals: ≤ 80 iterations, Karmarkar / HiGHS IPM ≤ 10× up
+process, in interleaved rounds (one call of each per round); goals: ≤ 80 iterations, Karmarkar / HiGHS IPM ≤ 10× up
 to 500 rows. The last line gives the median and the worst ratio. Figures go to
 runs/bench/karmarkar.json. BLAS runs single-threaded (the machine is shared).
 """
@@ -34,26 +35,29 @@ from flexarm.pipeline.optim.karmarkar import TOL  # noqa: E402
 QUICK = ["afiro", "sc50b", "kb2", "adlittle"]
 
 
-def _median_s(fn, repeats: int) -> float:
-    times = []
-    for _ in range(repeats):
-        t0 = time.perf_counter()
-        fn()
-        times.append(time.perf_counter() - t0)
-    return float(np.median(times))
+def _cpu_s(fn) -> float:
+    """Process CPU seconds of one call (all threads: HiGHS may use its own)."""
+    t0 = time.process_time()
+    fn()
+    return time.process_time() - t0
 
 
 def problem(name: str, repeats: int) -> dict:
-    """One row of the table (see the module docstring)."""
+    """One row of the table (see the module docstring): the three solvers timed in interleaved
+    rounds (the machine is shared: a load change hits all three alike), medians."""
     kw, offset = read_lp(DATA / f"{name}.mps")
     r = linprog(**kw, method="karmarkar")
+    chol = linprog(**kw, method="karmarkar", factorization="cholesky")
+    linprog(**kw, method="highs", solver="ipm")
     worst = max(r.primal_residual / TOL["primal"], r.dual_residual / TOL["dual"],
                 r.gap / TOL["gap"])
-    own = _median_s(lambda: linprog(**kw, method="karmarkar"), repeats)
-    chol = linprog(**kw, method="karmarkar", factorization="cholesky")
-    own_chol = _median_s(lambda: linprog(**kw, method="karmarkar", factorization="cholesky"),
-                         repeats)
-    ipm = _median_s(lambda: linprog(**kw, method="highs", solver="ipm"), repeats)
+    runs: dict[str, list[float]] = {"qr": [], "cholesky": [], "ipm": []}
+    for _ in range(repeats):
+        runs["qr"].append(_cpu_s(lambda: linprog(**kw, method="karmarkar")))
+        runs["cholesky"].append(_cpu_s(lambda: linprog(**kw, method="karmarkar",
+                                                       factorization="cholesky")))
+        runs["ipm"].append(_cpu_s(lambda: linprog(**kw, method="highs", solver="ipm")))
+    own, own_chol, ipm = (float(np.median(runs[k])) for k in ("qr", "cholesky", "ipm"))
     return {"rows": ROWS[name], "cols": int(np.size(kw["c"])), "iterations": r.iterations,
             "status": r.status_name, "polished": bool(r.extra.get("polished")),
             "relerr": abs(r.fun + offset - TARGET[name]) / abs(TARGET[name]),
@@ -65,8 +69,16 @@ def problem(name: str, repeats: int) -> dict:
 
 
 def main(argv: list[str] | None = None) -> None:
+    import sys
+
+    argv = list(sys.argv[1:] if argv is None else argv)
+    max_rows = 500
+    if "--max-rows" in argv:
+        i = argv.index("--max-rows")
+        max_rows = int(argv[i + 1])
+        del argv[i:i + 2]
     quick, repeats, _ = bench_settings(__doc__, argv)
-    names = QUICK if quick else sorted((n for n in ROWS if ROWS[n] <= 500), key=ROWS.get)
+    names = QUICK if quick else sorted((n for n in ROWS if ROWS[n] <= max_rows), key=ROWS.get)
     results, rows = {}, []
     for name in names:
         res = problem(name, min(repeats, 3))
@@ -77,8 +89,8 @@ def main(argv: list[str] | None = None) -> None:
                      fmt_time(res["highs_ipm_s"]), f"{res['ratio']:.1f}×",
                      f"{res['cholesky_status']} {res['cholesky_iterations']}",
                      fmt_time(res["cholesky_s"]), f"{res['cholesky_ratio']:.1f}×"])
-    print_table("NETLIB: Karmarkar (long steps α=0.99) vs HiGHS IPM, median wall time of "
-                "linprog (goals: ≤ 80 iterations, ≤ 10× up to 500 rows)",
+    print_table("NETLIB: Karmarkar (long steps α=0.99) vs HiGHS IPM, median CPU time of "
+                "linprog, process CPU (goals: ≤ 80 iterations, ≤ 10× up to 500 rows)",
                 ["problem", "rows", "iterations", "status", "rel.err", "cert/tol",
                  "Karmarkar", "HiGHS IPM", "ratio", "cholesky: status it", "time", "ratio"],
                 rows)

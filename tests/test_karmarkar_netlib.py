@@ -29,20 +29,27 @@ FORMS = ["permuted", "scaled", "dependent", "free_boxed"]
 CORPUS = sorted((n for n in ROWS if ROWS[n] <= 2000), key=ROWS.get)
 SLOW_ROWS = 250
 SLOW = {"fit1d", "forplan", "wood1p"}
-#: corpus problems after stair (356 rows, in CORPUS order) were not yet run to the end on the
-#: shared 2-core machine with this version (issue 18 open): skipped, not claimed
-MEASURED = set(CORPUS[:CORPUS.index("stair") + 1])
+#: corpus problems run to the end once with this version on the shared 2-core machine (issue 18;
+#: those above stair by benchmarks/run_karmarkar_corpus.py, a 200 CPU-s guard per problem);
+#: the others are skipped as not measured, not claimed
+MEASURED = set(CORPUS[:CORPUS.index("stair") + 1]) | {
+    "standata", "standgub", "scorpion", "scsd8", "etamacro", "ship04l", "ship04s", "d6cube",
+    "grow22", "degen2", "standmps", "scagr25", "agg", "scrs8", "finnis", "seba", "agg2", "agg3",
+    "fffff800", "shell", "gfrd-pnc", "perold", "fit1p", "scfxm2", "modszk1", "ship08s",
+    "maros"}
 #: corpus problems Karmarkar does not certify yet, with the measured reason (strict xfail)
 UNCERTIFIED: dict[str, str] = {
     "forplan": "certified, but after 90 long steps (> 80)",
     "wood1p": "numerical_error after 85 steps: gap 2.4e-7 > 1e-7 (error to target 2.6e-7)",
-    "capri": "numerical_error: x at the target (1e-11) but no dual estimate certifies it "
-             "(dual residual 0.96)",
-    "tuff": "numerical_error: dual residual 9e-3 (degenerate dual; purified duals fail too)",
     "boeing1": "numerical_error after 438 steps (σ/M restarts): dual residual 1.1e-7, gap "
                "1.6e-6",
-    "stair": "numerical_error: dual residual 2.8e-5 on a clean clone of main (its worker saw it "
-             "certified; cause not found)",
+    "degen2": "numerical_error: x at the optimum (error 2e-16), dual residual 3.3e-6 (degenerate "
+              "dual; neither the purified duals nor a polished vertex's certify)",
+    "standmps": "numerical_error after 103 steps: x at the optimum, dual residual 0.94 (the "
+                "complementary duals' BVLS is off above m·n = 2.5e5)",
+    "scrs8": "numerical_error: x at the optimum (9e-10), dual residual 0.91 (as standmps)",
+    "finnis": "numerical_error: error 5.8e-7, dual residual 0.76 (as standmps)",
+    "fffff800": "numerical_error: error 8.4e-8, dual residual 0.99 (as standmps)",
 }
 
 
@@ -119,7 +126,7 @@ def solve_and_certify(lp: LPArrays):
 def _corpus_case(name: str):
     marks = [pytest.mark.slow] if ROWS[name] > SLOW_ROWS or name in SLOW else []
     if name not in MEASURED:
-        marks.append(pytest.mark.skip(reason="not measured yet (see MEASURED)"))
+        marks.append(pytest.mark.skip(reason="not run to the end yet (see MEASURED)"))
     elif name in UNCERTIFIED:
         marks.append(pytest.mark.xfail(strict=True, reason=UNCERTIFIED[name]))
     return pytest.param(name, marks=marks, id=name)
@@ -175,3 +182,24 @@ def test_karmarkar_netlib_equivalent_forms(name, form):
     assert r.status == OPTIMAL and cert.passed, (r.stop_reason, cert.detail)
     assert r.iterations <= MAX_ITERATIONS, r.iterations
     assert float(variant.c @ x) + offset == pytest.approx(PUBLISHED[name], rel=1e-6)
+
+
+#: NETLIB problems of 100–400 rows on which the normal-equations path (sparse Cholesky, QR for
+#: the last iterates only) was measured certified
+CHOLESKY_CASES = ["share1b", "bandm", "capri", "scfxm1", "stair", "scorpion", "ship04s"]
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", CHOLESKY_CASES)
+def test_karmarkar_cholesky_certified_optimum(name):
+    lp, offset = netlib(name)
+    r = linprog(lp.c, lp.A_ub, lp.b_ub, lp.A_eq, lp.b_eq, np.column_stack([lp.lb, lp.ub]),
+                method="karmarkar", factorization="cholesky")
+    assert r.status == OPTIMAL and r.crossover == "", (r.message, r.stop_reason)
+    y_ub = np.zeros(lp.b_ub.size) if r.y_ub is None else r.y_ub
+    y_eq = np.zeros(lp.b_eq.size) if r.y_eq is None else r.y_eq
+    cert = check_optimal(lp.c, r.x, lp.A_ub, lp.b_ub, lp.A_eq, lp.b_eq, lp.lb, lp.ub, y_ub, y_eq,
+                         float(lp.c @ r.x))
+    assert cert.passed, cert.detail
+    assert r.iterations <= MAX_ITERATIONS, r.iterations
+    assert float(lp.c @ r.x) + offset == pytest.approx(TARGET[name], rel=1e-6)

@@ -1,7 +1,8 @@
 """The normal-equations projection of Karmarkar's method against LAPACK's least squares on the
 assembled matrix D Ãᵀ: block-diagonal A (batched small blocks, one large sparse block), box
-rows (eliminated by their Schur complement), dependent rows (regularised pivots) and iterates
-spread over many decades."""
+rows (eliminated by their Schur complement), dependent rows (regularised pivots, or in a
+sparse factor replaced pivots), a block factorised by the sparse Cholesky and iterates spread
+over many decades."""
 
 from __future__ import annotations
 
@@ -28,8 +29,15 @@ def _cases():
     large = sp.random(60, 120, density=0.08, random_state=3).toarray() + np.eye(60, 120)
     dependent = large.copy()
     dependent[5] = dependent[1] + 2.0 * dependent[2]
+    # a staircase (each row couples two stages): one block whose factor stays sparse
+    stair = np.zeros((120, 240))
+    for i in range(120):
+        stair[i, 2 * i:2 * i + 4] = rng.normal(size=min(4, 240 - 2 * i))
+    stair_dependent = stair.copy()
+    stair_dependent[7] = stair[6] - stair[8]
     return {"small blocks": small, "large block": large,
-            "box rows": _with_box_rows(large, rng, 25), "dependent rows": dependent}
+            "box rows": _with_box_rows(large, rng, 25), "dependent rows": dependent,
+            "sparse block": stair, "sparse block, dependent rows": stair_dependent}
 
 
 CASES = _cases()
@@ -44,6 +52,8 @@ def test_projection_matches_lapack(name, spread):
     st = NormalStructure(A)
     if name == "box rows":
         assert st.box.size == 25
+    if name.startswith("sparse block"):       # the sparse Cholesky path is the one tested
+        assert [g.chol is not None for g in st.groups] == [True]
     # as in Karmarkar's canonical form: β = A x₀ (b of a feasible LP), ρ = A e − β, so that a
     # dependent row of A stays dependent in Ã
     beta = A @ rng.uniform(0.0, 2.0, n)

@@ -51,7 +51,9 @@ itself fails, purified candidates are checked (:mod:`.purify`: x projected back 
 the guessed optimal face, the least-squares or the complementary duals). Only a passing
 certificate ends the iteration as optimal; otherwise it goes on (at most ``_STALL`` further
 steps). ``polish`` then picks a basis from the largest components (a pivoted
-QR) and keeps its vertex when the same check passes on it and it is no worse (an exact answer
+QR), or — a degenerate vertex needs columns at zero — from the largest values of the basic
+indicator x_j/(x_j + d_j), completed to full rank by the columns next in that order, and keeps
+its vertex when the same check passes on it and it is no worse (an exact answer
 instead of an interior point; ``polished`` says so). A point whose certificate fails on both is
 returned as ``numerical_error`` with its measured residuals (``certificate``).
 
@@ -84,8 +86,8 @@ STATUS_NAMES = ("optimal", "iteration_limit", "infeasible", "unbounded", "numeri
 STEPS = ("long", "classical")
 FACTORIZATIONS = ("cholesky", "qr")
 _ACCURACY = 1e-10   # relative accuracy of a normal-equations projection before QR takes over
-_BVLS_SIZE = 100_000  # m·n up to which purification tries the complementary (BVLS) duals
-_QR_GAP = 1e-3      # normal equations: the last iterations (relative gap below this) by QR
+_BVLS_SIZE = 250_000  # m·n up to which purification tries the complementary (BVLS) duals
+_QR_GAP = 1e-6      # normal equations: the last iterations (relative gap below this) by QR
 _STALL = 3          # steps after the gap test passed while the certificate still fails
 
 #: certify(x (n,), y (m,)) → Certificate of a standard-form point and its row duals
@@ -473,13 +475,14 @@ def _iterate(can: _Canonical, alpha: float, step: str, tol: float, max_iter: int
 
 
 def _polish(As: sp.csr_matrix, A: sp.csr_matrix, b: np.ndarray, c: np.ndarray,
-            xs: np.ndarray) -> tuple[np.ndarray, np.ndarray] | None:
+            weight: np.ndarray) -> tuple[np.ndarray, np.ndarray] | None:
     """(vertex x (n,), its row duals y = B⁻ᵀc_B (m,)) near the interior point, or ``None``.
 
-    The basis: the columns of the equilibrated As weighted by the scaled point xs (n,), picked
-    by a pivoted Householder QR among the 2m + 1 largest (linearly independent, largest first);
-    the vertex solves B x_B = b by a sparse LU of the unscaled A. ``None`` when no such basis
-    exists or its vertex is not feasible to round-off (the caller certifies the rest).
+    The basis: the columns of the equilibrated As weighted by ``weight`` (n,) ≥ 0 (the scaled
+    point, or an indicator of the basic columns), picked by a pivoted Householder QR among the
+    2m + 1 largest (linearly independent, largest first); the vertex solves B x = b by a sparse
+    LU of the unscaled A. ``None`` when no such basis exists or its vertex is not feasible to
+    round-off (the caller certifies the rest).
     """
     import scipy.linalg as sla
     from scipy.sparse.linalg import splu
@@ -487,14 +490,18 @@ def _polish(As: sp.csr_matrix, A: sp.csr_matrix, b: np.ndarray, c: np.ndarray,
     m, n = A.shape
     if m == 0 or n < m:
         return None
-    cand = np.argsort(-xs)[:min(n, 2 * m + 1)]
-    W = As[:, cand].toarray() * xs[cand]
+    order = np.argsort(-weight)
+    cand = order[:min(n, 2 * m + 1)]
+    W = As[:, cand].toarray() * weight[cand]
     R, piv = sla.qr(W, mode="r", pivoting=True)
     d = np.abs(np.diag(R))
-    rank = int(np.sum(d > 1e-11 * max(d[0] if d.size else 0.0, 1e-300)))
+    rank = min(m, int(np.sum(d > 1e-11 * max(d[0] if d.size else 0.0, 1e-300))))
+    basis = cand[piv[:rank]]
     if rank < m:
-        return None
-    basis = np.sort(cand[piv[:m]])
+        basis = _complete_basis(As, basis, order)
+        if basis is None:
+            return None
+    basis = np.sort(basis)
     try:
         lu = splu(A[:, basis].tocsc())
     except RuntimeError:            # exactly singular
@@ -506,6 +513,46 @@ def _polish(As: sp.csr_matrix, A: sp.csr_matrix, b: np.ndarray, c: np.ndarray,
     x = np.maximum(x, 0.0)
     y = lu.solve(c[basis], trans="T")
     return (x, y) if np.all(np.isfinite(y)) else None
+
+
+def _complete_basis(As: sp.csr_matrix, basis: np.ndarray, order: np.ndarray
+                    ) -> np.ndarray | None:
+    """``basis`` (r < m column indices of As (m, n)) completed to m independent columns, taken
+    from ``order`` (preference, best first; the 4m first that are not in it) by a
+    pivoted QR of their parts orthogonal to the basis (unit columns, weighted by preference
+    down to 1e-3); ``None`` when they do not span the rest."""
+    import scipy.linalg as sla
+
+    m = As.shape[0]
+    rest = order[~np.isin(order, basis)][:4 * m]
+    P = As[:, rest].toarray()
+    if basis.size:
+        Q = np.linalg.qr(As[:, basis].toarray())[0]
+        P -= Q @ (Q.T @ P)
+        P -= Q @ (Q.T @ P)                  # twice is enough (Kahan–Parlett)
+    norms = np.linalg.norm(P, axis=0)
+    keep = norms > 1e-9 * max(1.0, float(norms.max(initial=0.0)))
+    P, rest = P[:, keep] / norms[keep], rest[keep]
+    P *= np.maximum(np.linspace(1.0, 0.0, rest.size), 1e-3)
+    if rest.size < m - basis.size:
+        return None
+    R, piv = sla.qr(P, mode="r", pivoting=True)
+    d = np.abs(np.diag(R))
+    need = m - basis.size
+    if d.size < need or not d[need - 1] > 1e-9 * 1e-3:
+        return None
+    return np.concatenate([basis, rest[piv[:need]]])
+
+
+def basic_indicator(xs: np.ndarray, ds: np.ndarray) -> np.ndarray:
+    """(n,) x_j / (x_j + d_j⁺) of a near-optimal point xs and its reduced costs ds (both of the
+    equilibrated problem): near 1 for the columns of an optimal basis, also for those at zero
+    with a zero reduced cost that a degenerate vertex needs (where ranking by x alone picks a
+    basis that is not dual feasible), near 0 for the nonbasic ones (El-Bakry, Tapia, Zhang
+    1994)."""
+    ds = np.maximum(ds, 0.0)
+    den = xs + ds
+    return np.where(den > 0, xs / np.where(den > 0, den, 1.0), 0.0)
 
 
 def _empty_row_infeasible(A: sp.csr_matrix, b: np.ndarray) -> np.ndarray | None:
@@ -649,8 +696,14 @@ def karmarkar(c, A, b, alpha: float = 0.99, step: str = "long", sigma: float | N
         x, y, cert = scaling.x(xs), scaling.y(res.u), None
     polished = False
     if polish and status in (OPTIMAL, NUMERICAL, ITERATION_LIMIT):
-        vertex = _polish(As, A, b, c, xs)
-        if vertex is not None:
+        # the basis by the size of x, else (degenerate vertices) by the basic indicator of
+        # x and the reduced costs of the best duals seen
+        u_s = res.u if res.checked is None else res.checked.y / (cmax * rs)
+        indicator = lambda: basic_indicator(xs, cn - As.T @ u_s)  # noqa: E731
+        for weight in (lambda: xs, indicator):
+            vertex = _polish(As, A, b, c, weight())
+            if vertex is None:
+                continue
             v_cert = certify(*vertex)
             # a vertex is kept when no worse in cost or more accurate (the interior point may be
             # below the optimum by its infeasibility)
@@ -659,6 +712,8 @@ def karmarkar(c, A, b, alpha: float = 0.99, step: str = "long", sigma: float | N
             if v_cert.passed and (no_worse or status != OPTIMAL):
                 (x, y), cert, polished, status = vertex, v_cert, True, OPTIMAL
                 reason += ", polished to a certified vertex"
+            if v_cert.passed:
+                break
     ray = None
     options = dict(alpha=alpha, step=step, tol=tol, max_iter=max_iter, scale=scale,
                    factorization=factorization)

@@ -20,7 +20,9 @@ eliminated first: their block of S is diagonal, so the rest R sees A_R D̃² A_R
 D̃²_j = w_j² γ² w_k² / (α² w_j² + γ² w_k²) — an upper bound costs no row in the factorisation.
 The blocks of A_R D̃² A_Rᵀ (independent row/column groups, from
 :func:`.bordered_ls.block_groups`) are factorised by dense Cholesky — small equal-shape blocks
-in one batched call, large blocks from their sparse product. Safeguard for the near-singular
+in one batched call, large blocks from their sparse product — or, when its factor stays sparse
+(at most ``_SPARSE_FILL`` of a dense one), by the sparse Cholesky of :mod:`.sparse_cholesky`
+(minimum-degree ordering and symbolic analysis once, dependent rows' pivots replaced). Safeguard for the near-singular
 pivots of a degenerate vertex or of dependent rows: every block is scaled to unit diagonal
 (Jacobi) and gets the regularisation ``_REG``·I (raised ×10³ while the factorisation fails),
 and the solution is refined on the exact operator (iterative refinement, at most ``_REFINE``
@@ -39,22 +41,26 @@ import scipy.linalg as sla
 import scipy.sparse as sp
 
 from .bordered_ls import block_groups
+from .sparse_cholesky import CholeskyFactor, NormalCholesky
 
 _REG = 1e-14        # relative regularisation of each block's pivots
 _REG_MAX = 1e-6     # give up raising it beyond this (the caller sees a non-finite result)
 _REFINE = 3         # iterative-refinement passes per solve
 _SPARSE_ROWS = 48   # blocks with more rows are formed from their sparse product
+_SPARSE_FILL = 0.3  # ... and factorised sparse when L has at most this fraction of a dense one
 
 
 @dataclass
 class _Group:
     """Equal-shape blocks: ``con`` (K, m_k) row indices, ``var`` (K, n_k) column indices and
-    either the dense blocks ``A`` (K, m_k, n_k) or, for one large block, its CSR matrix."""
+    either the dense blocks ``A`` (K, m_k, n_k) or, for one large block, its CSR matrix and,
+    when its factor is sparse enough, the symbolic sparse Cholesky of its normal matrix."""
 
     con: np.ndarray
     var: np.ndarray
     A: np.ndarray | None
     sparse: sp.csr_matrix | None
+    chol: NormalCholesky | None = None
 
 
 def _box_rows(A: sp.csr_matrix) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray,
@@ -99,7 +105,9 @@ class NormalStructure:
             K, mk = g.con.shape
             if K == 1 and mk > _SPARSE_ROWS:
                 sub = self.A_R[g.con[0]][:, g.var[0]].tocsr()
-                self.groups.append(_Group(g.con, g.var, None, sub))
+                chol = NormalCholesky(sub)
+                dense = chol.fill > _SPARSE_FILL * mk * (mk + 1) / 2
+                self.groups.append(_Group(g.con, g.var, None, sub, None if dense else chol))
             else:
                 self.groups.append(_Group(g.con, g.var, g.A, None))
 
@@ -150,7 +158,11 @@ class NormalProjector:
     # -- factorisation -------------------------------------------------------------------------
     def _factor(self, g: _Group, wy2: np.ndarray):
         """(s (K, m_k), Cholesky factors L (K, m_k, m_k)) of the group's blocks:
-        diag(s) A_k D² A_kᵀ diag(s) + δ I = L Lᵀ (s the inverse square roots of the diagonal)."""
+        diag(s) A_k D² A_kᵀ diag(s) + δ I = L Lᵀ (s the inverse square roots of the diagonal);
+        (None, the sparse factor) for a block with a sparse Cholesky (dependent rows' pivots
+        replaced, :mod:`.sparse_cholesky`)."""
+        if g.chol is not None:
+            return None, g.chol.factor(wy2[g.var[0]])
         if g.sparse is not None:
             d = wy2[g.var[0]]
             Kb = (g.sparse.multiply(d) @ g.sparse.T).toarray()[None]
@@ -176,6 +188,9 @@ class NormalProjector:
         """(A D_y² Aᵀ + δ)⁻¹ G for G (m, p); rows in no block get 0."""
         out = np.zeros_like(G)
         for g, (s, L) in zip(self.st.groups, self.factors):
+            if isinstance(L, CholeskyFactor):
+                out[g.con[0]] = L.solve(G[g.con[0]])
+                continue
             rhs = s[:, :, None] * G[g.con]                          # (K, m_k, p)
             if L.shape[0] == 1:
                 y = sla.cho_solve((L[0], True), rhs[0], check_finite=False)[None]
