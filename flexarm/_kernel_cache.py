@@ -51,8 +51,14 @@ INDEX_SUFFIX = ".py%d%d%s.nbi" % (*sys.version_info[:2], getattr(sys, "abiflags"
 
 
 def stamp_of(path: str | os.PathLike) -> str:
-    """The stamp of one flexarm source file (see :mod:`flexarm._source_stamp`)."""
-    return source_stamp(path, _ROOTS, _PACKAGE)
+    """The stamp of one flexarm source file (see :mod:`flexarm._source_stamp`); computed once
+    per file and process (every kernel of a module asks for it at import)."""
+    return _stamp(os.fspath(path), _ROOTS, _PACKAGE)
+
+
+@functools.lru_cache(maxsize=None)
+def _stamp(path: str, roots: tuple[Path, ...], package: str) -> str:
+    return source_stamp(path, roots, package)
 
 
 def cache_folder(py_file: str | os.PathLike) -> Path:
