@@ -1,5 +1,6 @@
-"""The Givens-updated dual active set (gi_solve_factored) against DAQP, the explicit-inverse core
-and its own factorization invariants (J = L⁻ᵀQ: JᵀHJ = I, JᵀN = [R; 0])."""
+"""The Givens-updated core of the dual active set (gi_solve with compressed rows) against DAQP,
+the explicit-inverse core and its own factorization invariants (J = L⁻ᵀQ: JᵀHJ = I,
+JᵀN = [R; 0])."""
 
 from __future__ import annotations
 
@@ -8,9 +9,8 @@ import qpsolvers
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from flexarm.pipeline.optim.qp import (OPTIMAL, box_rows, gi_solve, gi_solve_factored,
-                                       make_factored_workspace, make_workspace, solve_qp,
-                                       spd_inverse)
+from flexarm.pipeline.optim.qp import (OPTIMAL, box_rows, compressed_rows, gi_solve,
+                                       inverse_factor, make_workspace, solve_qp, spd_inverse)
 
 
 def random_qp(seed: int, n: int, k: int, psd: bool = False):
@@ -22,6 +22,13 @@ def random_qp(seed: int, n: int, k: int, psd: bool = False):
     A = rng.normal(size=(k, n))
     b = np.abs(rng.normal(size=k))
     return H, f, A, b, -np.ones(n), np.ones(n)
+
+
+def factored(H, f, C, d, n_eq, x, lam, work, warm=False):
+    """The factored core on (H, f, C, d): (status, iterations); ``work`` keeps its state."""
+    JT = np.empty_like(H)
+    assert inverse_factor(H, JT)
+    return gi_solve(H, JT, f, C, d, n_eq, x, lam, 0, 1e-10, work, compressed_rows(C), warm)
 
 
 def daqp(H, f, A, b, lb, ub):
@@ -54,10 +61,10 @@ def test_same_solution_as_explicit_inverse_core(seed, n, k):
     Hinv = np.empty((n, n))
     assert spd_inverse(H, Hinv)
     x1, lam1 = np.zeros(n), np.zeros(C.shape[0])
-    s1, _ = gi_solve(H, Hinv, f, C, d, n_eq, x1, lam1, 0, 1e-10, make_workspace(n, C.shape[0]))
+    s1, _ = gi_solve(H, Hinv, f, C, d, n_eq, x1, lam1, 0, 1e-10, make_workspace(n, C.shape[0]),
+                     None, False)
     x2, lam2 = np.zeros(n), np.zeros(C.shape[0])
-    s2, _ = gi_solve_factored(H, f, C, d, n_eq, x2, lam2, 0, 1e-10,
-                              make_factored_workspace(n, C.shape[0]), False)
+    s2, _ = factored(H, f, C, d, n_eq, x2, lam2, make_workspace(n, C.shape[0]))
     assert s1 == s2 == OPTIMAL
     np.testing.assert_allclose(x2, x1, atol=1e-9)
     np.testing.assert_allclose(lam2, lam1, atol=1e-7 * max(1.0, np.abs(lam1).max()))
@@ -68,10 +75,13 @@ def test_factorization_invariants_and_warm_start():
     n = len(f)
     A_eq = np.random.default_rng(4).normal(size=(3, n))
     C, d, n_eq = box_rows(lb, ub, A, b, A_eq, A_eq @ np.full(n, 0.1))
-    state = make_factored_workspace(n, C.shape[0])
+    work = make_workspace(n, C.shape[0])
+    JT = np.empty_like(H)
+    assert inverse_factor(H, JT)
+    rows = compressed_rows(C)
     x, lam = np.zeros(n), np.zeros(C.shape[0])
-    assert gi_solve_factored(H, f, C, d, n_eq, x, lam, 0, 1e-10, state, False)[0] == OPTIMAL
-    JT, R, active, _, is_active, _, size = state
+    assert gi_solve(H, JT, f, C, d, n_eq, x, lam, 0, 1e-10, work, rows, False)[0] == OPTIMAL
+    _, active, _, is_active, _, _, _, R, _, _, size = work
     k = size[0]
     assert k > n_eq   # some inequalities are active, so rows were added (and maybe dropped)
     np.testing.assert_allclose(JT @ H @ JT.T, np.eye(n), atol=1e-9)
@@ -82,9 +92,8 @@ def test_factorization_invariants_and_warm_start():
     # a changed linear term: the warm start (previous working set) reaches the cold solution
     f2 = f + np.random.default_rng(5).normal(size=n)
     xw, lw = np.zeros(n), np.zeros(C.shape[0])
-    assert gi_solve_factored(H, f2, C, d, n_eq, xw, lw, 0, 1e-10, state, True)[0] == OPTIMAL
+    assert gi_solve(H, JT, f2, C, d, n_eq, xw, lw, 0, 1e-10, work, rows, True)[0] == OPTIMAL
     xc, lc = np.zeros(n), np.zeros(C.shape[0])
-    cold = make_factored_workspace(n, C.shape[0])
-    assert gi_solve_factored(H, f2, C, d, n_eq, xc, lc, 0, 1e-10, cold, False)[0] == OPTIMAL
+    assert factored(H, f2, C, d, n_eq, xc, lc, make_workspace(n, C.shape[0]))[0] == OPTIMAL
     np.testing.assert_allclose(xw, xc, atol=1e-9)
     np.testing.assert_allclose(lw, lc, atol=1e-7 * max(1.0, np.abs(lc).max()))

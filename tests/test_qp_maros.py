@@ -11,8 +11,8 @@ import qpsolvers
 from benchmarks._maros import REFERENCE, load, size
 from flexarm.pipeline.optim.certificate import TOL
 from flexarm.pipeline.optim.certificate import certify_qp
-from flexarm.pipeline.optim.qp import (NOT_CONVEX, OPTIMAL, auto_prox, box_rows, gi_solve_factored,
-                                       make_factored_workspace, solve_qp)
+from flexarm.pipeline.optim.qp import (NOT_CONVEX, OPTIMAL, auto_prox, box_rows, compressed_rows,
+                                       gi_solve, inverse_factor, make_workspace, solve_qp)
 
 def _case(name: str):
     marks = [pytest.mark.slow] if size(name) > 200 else []
@@ -76,8 +76,10 @@ def test_dependent_row_violated_by_round_off_does_not_cycle():
     Hr = H + auto_prox(H) * np.eye(n)
     C, d, n_eq = box_rows(lb, ub, G, h, A, b)
     x, lam = np.zeros(n), np.zeros(C.shape[0])
-    status, _ = gi_solve_factored(Hr, q, C, d, n_eq, x, lam, np.int64(0), 1e-10,
-                                  make_factored_workspace(n, C.shape[0]), False)
+    JT = np.empty_like(Hr)
+    assert inverse_factor(Hr, JT)
+    status, _ = gi_solve(Hr, JT, q, C, d, n_eq, x, lam, np.int64(0), 1e-10,
+                         make_workspace(n, C.shape[0]), compressed_rows(C), False)
     assert status == OPTIMAL
     cert = certify_qp(Hr, q, x, G, h, A, b, lb, ub)   # duals recovered independently
     assert cert.passed, cert.detail

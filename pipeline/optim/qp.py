@@ -17,10 +17,11 @@ dozen rows every step is a few hundred flops (explicit H⁻¹, small Cholesky of
 rounds of iterative refinement of the final KKT system (residuals with H itself) remove the
 round-off that the explicit inverse brings for ill-conditioned H.
 
-For more unknowns :func:`gi_solve_factored` keeps instead the factorization J = L⁻ᵀQ of
-Goldfarb & Idnani (JᵀHJ = I, JᵀN = [R; 0]), updated by a Householder reflection when a row joins
-and Givens rotations when one leaves — O(n²) per step — and reuses its working set between
-proximal rounds; :func:`qp_solve` chooses the core by size. No kernel calls BLAS or LAPACK, so
+For more unknowns the factored core keeps instead the factorization J = L⁻ᵀQ of Goldfarb &
+Idnani (JᵀHJ = I, JᵀN = [R; 0]), updated by a Householder reflection when a row joins and
+Givens rotations when one leaves — O(n²) per step — and reuses its working set between
+proximal rounds; :func:`qp_solve` chooses the core by size. Both cores run the one add/drop
+driver :func:`gi_solve`, compiled once per core. No kernel calls BLAS or LAPACK, so
 the iterates do not depend on the BLAS thread count.
 
 H must be positive definite for the core. :func:`solve_qp` also accepts positive
@@ -49,7 +50,7 @@ STATUS_NAMES = ("optimal", "iteration_limit", "infeasible", "not_convex", "unbou
                 "numerical")
 
 _TOL_DEP = 1e-12   # n_pᵀz below this fraction of n_pᵀH⁻¹n_p: n_p depends on the working set
-_FACTORED_N = 10   # unknowns above which qp_solve uses gi_solve_factored (Givens updates)
+_FACTORED_N = 10   # unknowns above which qp_solve uses the factored core (Givens updates)
 _FACTORED_ROWS = 6  # … or, with proximal rounds, rows per unknown above which it does
 
 # Compile time: integer starts and constant arguments are np.int64 values, not literals — a
@@ -98,15 +99,7 @@ def spd_inverse(H, Hinv):
     return True
 
 
-# --------------------------------------------------------------------------- the dual active set
-@njit(cache=True)
-def make_workspace(n, mc):
-    """Scratch arrays of :func:`gi_solve` for n unknowns and mc rows (allocate once, reuse)."""
-    return (np.empty(mc), np.empty(n, dtype=np.int64), np.zeros(n + 1), np.empty((n, n)),
-            np.empty((n, n)), np.empty(n), np.empty(n), np.zeros(mc, dtype=np.bool_),
-            np.zeros(n), np.zeros(mc, dtype=np.bool_))
-
-
+# --------------------------------------------------------------------------- explicit core: H⁻¹
 @njit(cache=True)
 def _working_set_system(Hinv, C, active, k, HiN, S, no_tol):
     """HiN ← H⁻¹N and S ← chol(NᵀH⁻¹N) of the working set N = C[active[:k]]ᵀ.
@@ -254,144 +247,9 @@ def _write_ray(lam, active, k, r, cand, sign):
         lam[active[a]] = -sign * r[a]
 
 
-@njit(cache=True)
-def gi_solve(H, Hinv, f, C, d, n_eq, x, lam, max_iter, tol, work):
-    """Goldfarb–Idnani dual active-set core.
-
-    Args:
-        H: (n, n) the positive-definite Hessian (for the final refinement).
-        Hinv: (n, n) its inverse.
-        f: (n,) linear term.
-        C: (mc, n) constraint rows; rows 0…n_eq−1 are equalities ``C x = d``, the rest ``C x ≤ d``.
-        d: (mc,) right-hand sides.
-        n_eq: number of leading equality rows.
-        x: (n,) output: the solution (the last iterate if not optimal).
-        lam: (mc,) output: multipliers (≥ 0 for inequalities; 0 for inactive rows); on
-            INFEASIBLE the Farkas ray of :func:`_write_ray` instead.
-        max_iter: limit on added/dropped rows (≤ 0: automatic, 10·(mc + n) + 50).
-        tol: feasibility tolerance, relative to 1 + |d_i| and the row norm.
-        work: scratch arrays from :func:`make_workspace` (n, mc).
-
-    Returns:
-        (status, iterations): status OPTIMAL, ITERATION_LIMIT or INFEASIBLE.
-    """
-    n = Hinv.shape[0]
-    mc = C.shape[0]
-    if max_iter <= 0:
-        max_iter = 10 * (mc + n) + 50
-    scale, active, u, HiN, S, z, r, is_active, no_tol, skipped = work
-    # x = −H⁻¹ f
-    for i in range(n):
-        s = 0.0
-        for j in range(n):
-            s -= Hinv[i, j] * f[j]
-        x[i] = s
-    lam[:] = 0.0
-    is_active[:] = False
-    skipped[:] = False
-    n_skipped = 0
-    for i in range(mc):
-        nrm = 0.0
-        for j in range(n):
-            nrm = max(nrm, abs(C[i, j]))
-        scale[i] = tol * max(1.0, abs(d[i])) * max(1.0, nrm)
-    k = np.int64(0)
-    it = 0
-    status = OPTIMAL
-    p = 0
-    while True:
-        # ---- choose the row to add: equalities first (in order), then the most violated
-        if p < n_eq:   # (with k == n the row is dependent: skipped if consistent, else a ray)
-            cand = p
-            p += 1
-        else:
-            cand = np.int64(-1)
-            worst = 0.0
-            for i in range(n_eq, mc):
-                if is_active[i] or skipped[i]:
-                    continue
-                s = 0.0
-                for j in range(n):
-                    s += C[i, j] * x[j]
-                v = (s - d[i]) / (scale[i] / tol)
-                if s - d[i] > scale[i] and v > worst:
-                    worst = v
-                    cand = i
-            if cand < 0:
-                status = OPTIMAL
-                break
-        is_eq = cand < n_eq
-        u_p = 0.0
-        # ---- add cand, dropping working rows until it becomes active
-        while True:
-            it += 1
-            if it > max_iter:
-                status = ITERATION_LIMIT
-                break
-            npHnp = 0.0
-            for i in range(n):
-                s = 0.0
-                for j in range(n):
-                    s += Hinv[i, j] * C[cand, j]
-                z[i] = s
-                npHnp += s * C[cand, i]
-            # HiN, S = chol(NᵀH⁻¹N), r = S⁻¹ NᵀH⁻¹n_p, z = H⁻¹n_p − HiN r
-            _working_set_system(Hinv, C, active, k, HiN, S, no_tol)
-            r[:k] = 0.0
-            _schur_step(C, active, k, HiN, S, z, r)
-            zn = 0.0
-            viol = -d[cand]
-            for j in range(n):
-                zn += z[j] * C[cand, j]
-                viol += C[cand, j] * x[j]
-            # dual step limit: an active inequality multiplier reaching zero
-            sign = 1.0
-            if is_eq and viol < 0.0:
-                sign = -1.0   # an equality may need the opposite direction
-            t1, drop = _dual_step_limit(active, k, n_eq, r, u, sign)
-            dependent = k == n or zn <= _TOL_DEP * npHnp
-            t2 = np.inf
-            if dependent:
-                if _consistent_dependent(active, k, d, r, viol, scale[cand], tol):
-                    if not is_eq:   # not a candidate again until a row leaves
-                        skipped[cand] = True
-                        n_skipped += 1
-                    break   # a redundant row: skip it
-                if drop < 0:
-                    status = INFEASIBLE
-                    _write_ray(lam, active, k, r, cand, sign)
-                    break
-                t = t1
-            else:
-                t2 = abs(viol) / zn
-                t = min(t1, t2)
-            _take_step(x, z, u, r, k, sign * t)
-            u_p += sign * t
-            if not dependent and t2 <= t1:
-                active[k] = cand
-                u[k] = u_p
-                is_active[cand] = True
-                k += 1
-                break
-            # partial step: drop the blocking row and retry cand (rows skipped as dependent
-            # may be independent of the smaller working set)
-            if n_skipped > 0:
-                skipped[:] = False
-                n_skipped = 0
-            k = _drop_working_row(active, u, is_active, drop, k)
-        if status != OPTIMAL:
-            break
-    if status == OPTIMAL:
-        refine_kkt(H, Hinv, f, C, d, active, k, x, u, HiN, S, no_tol, np.int64(2))
-    if status != INFEASIBLE:
-        for a in range(k):
-            lam[active[a]] = u[a]
-    return status, it
-
-
 # --------------------------------------------------------------------------- medium size: J = L⁻ᵀQ
 @njit(cache=True)
-def _csr(C):
+def compressed_rows(C):
     """Compressed rows of a dense (mc, n) matrix: (start (mc+1,), col (nnz,), value (nnz,))."""
     mc, n = C.shape
     nnz = 0
@@ -450,7 +308,7 @@ def profile_cholesky(L):
 
 
 @njit(cache=True)
-def _inverse_factor(H, JT):
+def inverse_factor(H, JT):
     """JT ← L⁻¹ with H = L Lᵀ (so that J = L⁻ᵀ and J Jᵀ = H⁻¹); False if H is not PD."""
     n = H.shape[0]
     L = H.copy()
@@ -672,74 +530,152 @@ def _restart_working_set(H, JT, R, f, C, d, n_eq, active, k, x, u, is_active):
         k -= 1
 
 
+# --------------------------------------------------------------------------- the add/drop driver
 @njit(cache=True)
-def make_factored_workspace(n, mc):
-    """State of :func:`gi_solve_factored` for n unknowns and mc rows: (JT, R, active, u,
-    is_active, scale, size) — keep it between calls with the same H and rows to warm-start."""
-    return (np.empty((n, n)), np.zeros((n, n)), np.empty(n, dtype=np.int64), np.zeros(n + 1),
-            np.zeros(mc, dtype=np.bool_), np.empty(mc), np.zeros(1, dtype=np.int64))
+def make_workspace(n, mc):
+    """State of :func:`gi_solve` for n unknowns and mc rows (allocate once; keep it between calls
+    on the same H and rows to warm-start the factored core): (scale (mc,) the rows' feasibility
+    tolerances, active (n,) working rows, u (n + 1,) their multipliers, is_active (mc,),
+    skipped (mc,) rows set aside as dependent, z (n,) and r (n,) the step, T (n, n) chol(NᵀH⁻¹N)
+    or the triangle R of JᵀN = [R; 0], HiN (n, n) H⁻¹N, no_tol (n,) zeros, size (1,) the
+    working-set size)."""
+    return (np.empty(mc), np.empty(n, dtype=np.int64), np.zeros(n + 1),
+            np.zeros(mc, dtype=np.bool_), np.zeros(mc, dtype=np.bool_), np.empty(n),
+            np.empty(n), np.zeros((n, n)), np.empty((n, n)), np.zeros(n),
+            np.zeros(1, dtype=np.int64))
+
+
+@njit(cache=True, inline="always")
+def _step_explicit(Hinv, C, d, active, k, cand, x, z, r, HiN, S, no_tol):
+    """Explicit core: z ← H⁻¹n_p − H⁻¹N r, r[:k] ← S⁻¹NᵀH⁻¹n_p with H⁻¹N and S = chol(NᵀH⁻¹N)
+    rebuilt; returns (n_pᵀH⁻¹n_p, zᵀn_p, c_pᵀx − d_p)."""
+    n = Hinv.shape[0]
+    npHnp = 0.0
+    for i in range(n):
+        s = 0.0
+        for j in range(n):
+            s += Hinv[i, j] * C[cand, j]
+        z[i] = s
+        npHnp += s * C[cand, i]
+    _working_set_system(Hinv, C, active, k, HiN, S, no_tol)
+    r[:k] = 0.0
+    _schur_step(C, active, k, HiN, S, z, r)
+    zn = 0.0
+    viol = -d[cand]
+    for j in range(n):
+        zn += z[j] * C[cand, j]
+        viol += C[cand, j] * x[j]
+    return npHnp, zn, viol
+
+
+@njit(cache=True, inline="always")
+def _step_factored(JT, R, start, col, val, d, k, cand, x, z, r, dv):
+    """Factored core: dv ← Jᵀn_p, r[:k] ← R⁻¹dv[:k], z ← J[:, k:]dv[k:] (rows by their
+    nonzeros); returns (n_pᵀH⁻¹n_p, zᵀn_p, c_pᵀx − d_p)."""
+    n = JT.shape[0]
+    _jt_times_row(JT, start, col, val, cand, dv)
+    npHnp = 0.0
+    zn = 0.0
+    for i in range(n):
+        npHnp += dv[i] * dv[i]
+        r[i] = dv[i]
+        if i >= k:
+            zn += dv[i] * dv[i]
+    z[:] = 0.0
+    for i in range(k, n):
+        di = dv[i]
+        if di != 0.0:
+            for j in range(n):
+                z[j] += di * JT[i, j]
+    _solve_upper(R, k, r)
+    viol = -d[cand]
+    for q in range(start[cand], start[cand + 1]):
+        viol += val[q] * x[col[q]]
+    return npHnp, zn, viol
 
 
 @njit(cache=True)
-def gi_solve_factored(H, f, C, d, n_eq, x, lam, max_iter, tol, state, warm):
-    """Goldfarb–Idnani dual active set with the factorization J = L⁻ᵀQ, JᵀN = [R; 0].
+def gi_solve(H, F, f, C, d, n_eq, x, lam, max_iter, tol, work, rows, warm):
+    """Goldfarb–Idnani dual active-set core, written once for two ways to solve the working
+    set's KKT systems; ``rows`` chooses the way, and numba compiles one specialisation per
+    choice (``rows is None`` branches are pruned at compile time), so neither pays for the other:
 
-    The variant of :func:`gi_solve` for medium sizes: each added or dropped row updates J and
-    the triangle R by Givens rotations (O(n²) instead of rebuilding NᵀH⁻¹N), constraint rows are
-    used through their nonzeros, and the working set of a previous call can be reused.
+    - ``rows`` None (robot-sized QPs): F = H⁻¹ explicit; every step rebuilds H⁻¹N and
+      chol(NᵀH⁻¹N) (a few hundred flops for n ≤ 10); every call starts from −H⁻¹f.
+    - ``rows`` = :func:`compressed_rows` (C) (medium sizes): F = Jᵀ with J = L⁻ᵀQ (JᵀHJ = I,
+      JᵀN = [R; 0], from :func:`inverse_factor`), updated by a Householder reflection when a row
+      joins and Givens rotations when one leaves (O(n²) per step); rows used through their
+      nonzeros; with ``warm`` the call starts from the previous call's working set in ``work``
+      (same H, C, d; only f changed) after dropping rows whose multipliers turn negative, and a
+      dependent row that seems inconsistent first restarts from the working set's exact KKT
+      point (round-off in x can fake a violation).
+
+    A candidate that depends on the working set and is violated by no more than round-off
+    (:func:`_consistent_dependent`) is skipped until a row leaves.
 
     Args:
-        H, f, C, d, n_eq, x, lam, max_iter, tol: as for :func:`gi_solve` (H positive definite).
-        state: from :func:`make_factored_workspace`; on entry with ``warm`` it holds the
-            factorization of H (JT) and of the working set of the previous call on the same H,
-            C, d; on return it holds this call's.
-        warm: reuse ``state`` (only f changed): start from the KKT point of the previous working
-            set after dropping rows whose multipliers turn negative. False: factor H and start
-            from the unconstrained minimum.
+        H: (n, n) the positive-definite Hessian (for the final refinement).
+        F: (n, n) H⁻¹ or Jᵀ (see above).
+        f: (n,) linear term.
+        C: (mc, n) constraint rows; rows 0…n_eq−1 are equalities ``C x = d``, the rest ``C x ≤ d``.
+        d: (mc,) right-hand sides.
+        n_eq: number of leading equality rows.
+        x: (n,) output: the solution (the last iterate if not optimal).
+        lam: (mc,) output: multipliers (≥ 0 for inequalities; 0 for inactive rows); on
+            INFEASIBLE the Farkas ray of :func:`_write_ray` instead.
+        max_iter: limit on added/dropped rows (≤ 0: automatic, 10·(mc + n) + 50).
+        tol: feasibility tolerance, relative to 1 + |d_i| and the row norm.
+        work: from :func:`make_workspace` (n, mc).
+        rows: None or :func:`compressed_rows` (C).
+        warm: reuse the working set in ``work`` (factored core only).
 
     Returns:
-        (status, iterations): OPTIMAL, ITERATION_LIMIT, INFEASIBLE or NOT_CONVEX (H not PD).
+        (status, iterations): status OPTIMAL, ITERATION_LIMIT or INFEASIBLE.
     """
     n = H.shape[0]
     mc = C.shape[0]
     if max_iter <= 0:
         max_iter = 10 * (mc + n) + 50
-    JT, R, active, u, is_active, scale, size = state
-    cstart, ccol, cval = _csr(C)
-    dv = np.empty(n)
-    z = np.empty(n)
-    r = np.empty(n + 1)
+    scale, active, u, is_active, skipped, z, r, T, HiN, no_tol, size = work
+    if rows is not None:
+        start, col, val = rows
+        dv = np.empty(n)
     it = 0
-    if not warm:
-        if not _inverse_factor(H, JT):
-            return NOT_CONVEX, 0
-        for i in range(mc):
-            nrm = 0.0
-            for q in range(cstart[i], cstart[i + 1]):
-                nrm = max(nrm, abs(cval[q]))
-            scale[i] = tol * max(1.0, abs(d[i])) * max(1.0, nrm)
-        is_active[:] = False
-        k = np.int64(0)
-        for i in range(n):   # x = −H⁻¹f = −J Jᵀ f
-            s = 0.0
-            for j in range(n):
-                s += JT[i, j] * f[j]
-            dv[i] = s
-        x[:] = 0.0
-        for i in range(n):
-            for j in range(n):
-                x[j] -= dv[i] * JT[i, j]
-        p = 0
-    else:
-        k, drops = _restart_working_set(H, JT, R, f, C, d, n_eq, active, size[0], x, u,
+    if rows is not None and warm:
+        k, drops = _restart_working_set(H, F, T, f, C, d, n_eq, active, size[0], x, u,
                                         is_active)
         it += drops
         p = n_eq
+    else:
+        if rows is None:   # x = −H⁻¹f
+            for i in range(n):
+                s = 0.0
+                for j in range(n):
+                    s -= F[i, j] * f[j]
+                x[i] = s
+        else:              # x = −J Jᵀf
+            for i in range(n):
+                s = 0.0
+                for j in range(n):
+                    s += F[i, j] * f[j]
+                dv[i] = s
+            x[:] = 0.0
+            for i in range(n):
+                for j in range(n):
+                    x[j] -= dv[i] * F[i, j]
+        is_active[:] = False
+        for i in range(mc):
+            nrm = 0.0
+            for j in range(n):
+                nrm = max(nrm, abs(C[i, j]))
+            scale[i] = tol * max(1.0, abs(d[i])) * max(1.0, nrm)
+        k = np.int64(0)
+        p = 0
     lam[:] = 0.0
+    skipped[:] = False
+    n_skipped = 0
     status = OPTIMAL
     restarted = False
-    skipped = np.zeros(mc, dtype=np.bool_)   # inequalities found dependent and consistent
-    n_skipped = 0
     while True:
         # ---- choose the row to add: equalities first (in order), then the most violated
         if p < n_eq:   # (with k == n the row is dependent: skipped if consistent, else a ray)
@@ -751,9 +687,15 @@ def gi_solve_factored(H, f, C, d, n_eq, x, lam, max_iter, tol, state, warm):
             for i in range(n_eq, mc):
                 if is_active[i] or skipped[i]:
                     continue
-                s = -d[i]
-                for q in range(cstart[i], cstart[i + 1]):
-                    s += cval[q] * x[ccol[q]]
+                if rows is None:
+                    s = 0.0
+                    for j in range(n):
+                        s += C[i, j] * x[j]
+                    s -= d[i]
+                else:
+                    s = -d[i]
+                    for q in range(start[i], start[i + 1]):
+                        s += val[q] * x[col[q]]
                 v = s / (scale[i] / tol)
                 if s > scale[i] and v > worst:
                     worst = v
@@ -768,29 +710,16 @@ def gi_solve_factored(H, f, C, d, n_eq, x, lam, max_iter, tol, state, warm):
             if it > max_iter:
                 status = ITERATION_LIMIT
                 break
-            _jt_times_row(JT, cstart, ccol, cval, cand, dv)
-            npHnp = 0.0
-            zn = 0.0
-            for i in range(n):
-                npHnp += dv[i] * dv[i]
-                r[i] = dv[i]
-                if i >= k:
-                    zn += dv[i] * dv[i]
-            z[:] = 0.0
-            for i in range(k, n):
-                di = dv[i]
-                if di != 0.0:
-                    for j in range(n):
-                        z[j] += di * JT[i, j]
-            _solve_upper(R, k, r)   # r = R⁻¹ (Jᵀn_p)[:k]
-            viol = -d[cand]
-            for q in range(cstart[cand], cstart[cand + 1]):
-                viol += cval[q] * x[ccol[q]]
+            if rows is None:
+                npHnp, zn, viol = _step_explicit(F, C, d, active, k, cand, x, z, r, HiN, T,
+                                                 no_tol)
+            else:
+                npHnp, zn, viol = _step_factored(F, T, start, col, val, d, k, cand, x, z, r, dv)
             sign = 1.0
             if is_eq and viol < 0.0:
                 sign = -1.0   # an equality may need the opposite direction
             t1, drop = _dual_step_limit(active, k, n_eq, r, u, sign)
-            dependent = zn <= _TOL_DEP * npHnp
+            dependent = k == n or zn <= _TOL_DEP * npHnp
             t2 = np.inf
             if dependent:
                 if _consistent_dependent(active, k, d, r, viol, scale[cand], tol):
@@ -798,10 +727,8 @@ def gi_solve_factored(H, f, C, d, n_eq, x, lam, max_iter, tol, state, warm):
                         skipped[cand] = True
                         n_skipped += 1
                     break   # a redundant row: skip it
-                if drop < 0 and not restarted:
-                    # round-off in x can fake a violation: restart cand from the exact KKT
-                    # point of the working set before declaring the rows inconsistent
-                    k, drops = _restart_working_set(H, JT, R, f, C, d, n_eq, active, k, x, u,
+                if drop < 0 and rows is not None and not restarted:
+                    k, drops = _restart_working_set(H, F, T, f, C, d, n_eq, active, k, x, u,
                                                     is_active)
                     it += drops
                     restarted = True
@@ -821,7 +748,8 @@ def gi_solve_factored(H, f, C, d, n_eq, x, lam, max_iter, tol, state, warm):
             _take_step(x, z, u, r, k, sign * t)
             u_p += sign * t
             if not dependent and t2 <= t1:
-                _add_to_factor(JT, R, k, dv, z)
+                if rows is not None:
+                    _add_to_factor(F, T, k, dv, z)
                 active[k] = cand
                 u[k] = u_p
                 is_active[cand] = True
@@ -833,13 +761,17 @@ def gi_solve_factored(H, f, C, d, n_eq, x, lam, max_iter, tol, state, warm):
             if n_skipped > 0:
                 skipped[:] = False
                 n_skipped = 0
-            _drop_from_factor(JT, R, k, drop)
+            if rows is not None:
+                _drop_from_factor(F, T, k, drop)
             k = _drop_working_row(active, u, is_active, drop, k)
         if status != OPTIMAL:
             break
     size[0] = k
     if status == OPTIMAL:
-        _kkt_point(H, JT, R, f, C, d, active, k, x, u, np.int64(-2))
+        if rows is None:
+            refine_kkt(H, F, f, C, d, active, k, x, u, HiN, T, no_tol, np.int64(2))
+        else:
+            _kkt_point(H, F, T, f, C, d, active, k, x, u, np.int64(-2))
     if status != INFEASIBLE:
         for a in range(k):
             lam[active[a]] = u[a]
@@ -898,8 +830,8 @@ def qp_solve_certified(H, f, A_ub, b_ub, A_eq, b_eq, lb, ub, prox, max_outer, ma
     x_k ← solution) for PSD H, at most ``max_outer``, until the step (or the error predicted
     from the observed contraction) is below ~1e-14·max(1, |x|);
     ``prox`` = 0 requires H positive definite (one solve, ``x0`` unused).
-    Robot-sized problems use :func:`gi_solve` (explicit H⁻¹); more than ``_FACTORED_N`` unknowns,
-    or proximal rounds over more than ``_FACTORED_ROWS``·n rows, use :func:`gi_solve_factored`,
+    Robot-sized problems use :func:`gi_solve`'s explicit core (H⁻¹); more than ``_FACTORED_N``
+    unknowns, or proximal rounds over more than ``_FACTORED_ROWS``·n rows, its factored core,
     whose later rounds start from the previous working set.
 
     Status: OPTIMAL only when the KKT certificate of x on (H, f) and the original rows passes
@@ -931,12 +863,12 @@ def qp_solve_certified(H, f, A_ub, b_ub, A_eq, b_eq, lb, ub, prox, max_outer, ma
     # working set carries over between rounds); the explicit inverse for robot-sized QPs
     factored = n > _FACTORED_N or (prox > 0.0 and C.shape[0] > _FACTORED_ROWS * n)
     rounds = max(1, max_outer) if prox > 0.0 else 1
-    if factored:
-        status, total, converged = _rounds_factored(Hr, f, C, d, n_eq, prox, rounds, max_iter,
-                                                    tol, x0, x, lam)
+    if factored:   # (two calls: each compiles its own core, see gi_solve)
+        status, total, converged = _proximal_rounds(Hr, f, C, d, n_eq, prox, rounds, max_iter,
+                                                    tol, x0, x, lam, compressed_rows(C))
     else:
-        status, total, converged = _rounds_inverse(Hr, f, C, d, n_eq, prox, rounds, max_iter,
-                                                   tol, x0, x, lam)
+        status, total, converged = _proximal_rounds(Hr, f, C, d, n_eq, prox, rounds, max_iter,
+                                                    tol, x0, x, lam, None)
     primal, dual, gap = kkt_residuals(H, f, A_ub, b_ub, A_eq, b_eq, lb, ub, x, lam)
     if status == INFEASIBLE or status == NOT_CONVEX:
         return status, x, lam, total, primal, np.nan, np.nan, False
@@ -957,41 +889,22 @@ def qp_solve_certified(H, f, A_ub, b_ub, A_eq, b_eq, lb, ub, prox, max_outer, ma
 
 
 @njit(cache=True)
-def _rounds_inverse(Hr, f, C, d, n_eq, prox, rounds, max_iter, tol, x0, x, lam):
-    """Proximal rounds of :func:`qp_solve` with :func:`gi_solve` (each round from scratch).
+def _proximal_rounds(Hr, f, C, d, n_eq, prox, rounds, max_iter, tol, x0, x, lam, rows):
+    """Proximal rounds of :func:`qp_solve_certified` with :func:`gi_solve` (``rows``: its core;
+    the factored core starts every round after the first from the previous working set).
 
     Returns (status of the last round, iterations, converged): converged is False when the
     rounds ran out before :func:`proximal_converged` (always True without rounds, prox = 0).
     """
     n = Hr.shape[0]
-    Hinv = np.empty((n, n))
-    if not spd_inverse(Hr, Hinv):
+    F = np.empty((n, n))
+    if rows is None:
+        ok = spd_inverse(Hr, F)
+    else:
+        ok = inverse_factor(Hr, F)
+    if not ok:
         return NOT_CONVEX, 0, False
     work = make_workspace(n, C.shape[0])
-    fk = f.copy()
-    xk = x0.copy()
-    total = 0
-    last_step = np.inf
-    for _ in range(rounds):
-        for i in range(n):
-            fk[i] = f[i] - prox * xk[i]
-        status, it = gi_solve(Hr, Hinv, fk, C, d, n_eq, x, lam, max_iter, tol, work)
-        total += it
-        if status != OPTIMAL:
-            return status, total, False
-        done, last_step = proximal_converged(x, xk, last_step)
-        if done:
-            return OPTIMAL, total, True
-    return OPTIMAL, total, prox == 0.0
-
-
-@njit(cache=True)
-def _rounds_factored(Hr, f, C, d, n_eq, prox, rounds, max_iter, tol, x0, x, lam):
-    """Proximal rounds of :func:`qp_solve` with :func:`gi_solve_factored`; every round after
-    the first starts from the previous round's working set. Returns as
-    :func:`_rounds_inverse`."""
-    n = Hr.shape[0]
-    state = make_factored_workspace(n, C.shape[0])
     fk = f.copy()
     xk = x0.copy()
     total = 0
@@ -999,8 +912,8 @@ def _rounds_factored(Hr, f, C, d, n_eq, prox, rounds, max_iter, tol, x0, x, lam)
     for outer in range(rounds):
         for i in range(n):
             fk[i] = f[i] - prox * xk[i]
-        status, it = gi_solve_factored(Hr, fk, C, d, n_eq, x, lam, max_iter, tol, state,
-                                       outer > 0)
+        status, it = gi_solve(Hr, F, fk, C, d, n_eq, x, lam, max_iter, tol, work, rows,
+                              outer > 0)
         total += it
         if status != OPTIMAL:
             return status, total, False
@@ -1064,7 +977,7 @@ def polish_active_set(H, f, C, d, n_eq, x, z, tol):
     Hinv = np.empty((n, n))
     if not spd_inverse(H, Hinv):
         return False, x, z
-    scale, active, u, HiN, S, _, _, is_active, no_tol, _ = make_workspace(n, mc)
+    scale, active, u, is_active, _, _, _, S, HiN, no_tol, _ = make_workspace(n, mc)
     h = 0.0
     for i in range(n):
         s = 0.0
