@@ -7,8 +7,10 @@ import numpy as np
 import pytest
 
 from flexarm.pipeline.ik.sla_core import newton_step
+from flexarm.pipeline.ik.so3 import so3_log
 from flexarm.pipeline.protocols import PoseTarget
 from flexarm.pipeline.robot import kinematics
+from flexarm.pipeline.robot.build import robot_from_config
 from flexarm.pipeline.tasks.samples import TaskSamples
 from flexarm.plugins.ik.sla import SLA
 
@@ -115,3 +117,25 @@ def test_prepare_refuses_what_has_no_compiled_path_and_bad_shapes(robots):
         prepared.solve_batch(np.zeros((2, 3)), np.zeros((2, 3, 3)), np.zeros((2, robot.n + 1)))
     with pytest.raises(ValueError, match="2 targets but 3 starts"):
         prepared.solve_batch(np.zeros((2, 3)), np.zeros((2, 3, 3)), np.zeros((3, robot.n)))
+
+
+def test_square_newton_watchdog_beside_a_wrist_singularity():
+    """A UR5 target with q5 = π + 0.003 (axes 4 and 6 nearly aligned) from a start 0.1 rad
+    away along the near-null direction (1.3e-4 m off; near where the LM phase stops): the
+    first Newton step raises θ on its way into the quadratic basin (the filter alone rejects it
+    and LP steps crawl: 23 iterations); with the watchdog the local solve ends in a few Newton
+    steps (4) at the same root, checked by FK."""
+    robot = robot_from_config({"kind": "urdf", "source": "example_robot_data:ur5"})
+    q_true = np.array([6.203, -3.736, -2.828, 0.787, np.pi + 0.003, 4.024])
+    kin = kinematics.make_data(robot)
+    T = kinematics.tool_pose(robot, kin, q_true)
+    start = np.array([6.2024, -3.774, -2.814, 0.8936, 3.1442, 4.1065])
+    T0 = kinematics.tool_pose(robot, kin, start)
+    assert np.linalg.norm(T0[:3, 3] - T[:3, 3]) < 1e-3  # beside the solution, not at it
+    one = SLA(restarts=0).prepare(robot).solve(T[:3, 3], T[:3, :3], start)
+    assert one.success[0] and one.iterations[0] <= 8, one.iterations
+    q = one.q[0]
+    T1 = kinematics.tool_pose(robot, kin, q)
+    assert np.linalg.norm(T1[:3, 3] - T[:3, 3]) < 1e-10
+    assert np.linalg.norm(so3_log(np.ascontiguousarray(T1[:3, :3] @ T[:3, :3].T))) < 1e-10
+    np.testing.assert_allclose(q, q_true, atol=1e-6)  # the root beside the start

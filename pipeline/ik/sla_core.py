@@ -11,7 +11,11 @@ with the two-phase simplex the LP (variables Δq = x⁺ − x⁻ of the active j
 Without extra constraints, an iteration whose Newton step — the optimum of the quadratic
 counterpart min ½‖q* + Δq − q⁰‖²_W s.t. J_F Δq = −F (:func:`newton_step`) — fits the limits and
 move limits takes it instead of the LP (quadratic convergence for a square task; no line search
-needed), and stops when the task is met and that step is below ``step_tol``. When the LP is
+needed), and stops when the task is met and that step is below ``step_tol``. A square task's
+Newton step that the filter rejects is kept when the next Newton step from it lands below the
+merit (a watchdog: beside a singular configuration the way into the quadratic basin can first
+raise θ; without it the LP steps crawl along the near-null direction, 80 iterations instead
+of 16 on a UR5 target with q5 ≈ π). When the LP is
 infeasible (the Newton step does not fit the move limits, or a joint limit
 blocks it), the elastic LP min ‖F + J_F Δq‖₁ + 10·(violations) (+ a tie-break on ‖Δq‖₁) over the
 same box.
@@ -340,11 +344,9 @@ def _gram_cholesky(Ja, shift=0.0):
 
 
 @njit(cache=True)
-def _row_space_step(Ja, L, b):
-    """x (k,) = Jaᵀ (Ja Jaᵀ)⁻¹ b from the Cholesky factor L of Ja Jaᵀ: the minimum-norm solution
-    of Ja x = b."""
-    m, k = Ja.shape
-    y = b.copy()
+def _gram_solve(L, y):
+    """y ← (L Lᵀ)⁻¹ y in place (forward and back substitution with the Cholesky factor L)."""
+    m = L.shape[0]
     for i in range(m):
         for r in range(i):
             y[i] -= L[i, r] * y[r]
@@ -353,10 +355,26 @@ def _row_space_step(Ja, L, b):
         for r in range(i + 1, m):
             y[i] -= L[r, i] * y[r]
         y[i] /= L[i, i]
-    x = np.zeros(k)
-    for a in range(k):
-        for i in range(m):
-            x[a] += Ja[i, a] * y[i]
+
+
+@njit(cache=True)
+def _times_columns(Ja, y, a):
+    """(Jaᵀ y)_a: column ``a`` of Ja (m, k) times y (m,)."""
+    acc = 0.0
+    for i in range(Ja.shape[0]):
+        acc += Ja[i, a] * y[i]
+    return acc
+
+
+@njit(cache=True)
+def _row_space_step(Ja, L, b):
+    """x (k,) = Jaᵀ (Ja Jaᵀ)⁻¹ b from the Cholesky factor L of Ja Jaᵀ: the minimum-norm solution
+    of Ja x = b."""
+    y = b.copy()
+    _gram_solve(L, y)
+    x = np.empty(Ja.shape[1])
+    for a in range(Ja.shape[1]):
+        x[a] = _times_columns(Ja, y, a)
     return x
 
 
@@ -399,35 +417,37 @@ def newton_step(e, weights, F, JF, dlo, dhi, active):
     if k < m:
         return False, d
     scale = np.empty(k)  # W^(-1/2) of the active joints
+    Js = np.empty((m, k))  # J W^(-1/2) over the active joints
     for a in range(k):
         w = weights[active[a]]
         if not w > 0.0:
             return False, d
         scale[a] = 1.0 / np.sqrt(w)
-    Js = _active_columns(JF, active)
-    for a in range(k):
         for i in range(m):
-            Js[i, a] *= scale[a]
+            Js[i, a] = JF[i, active[a]] * scale[a]
     L, ratio = _gram_cholesky(Js, 0.0)
     if ratio < 1e-12:
         return False, d
-    b = -F.copy()  # J e − F, with J e = Js (W^(1/2) e)
+    y = np.empty(m)  # J e − F, with J e = Js (W^(1/2) e)
     for i in range(m):
+        y[i] = -F[i]
         for a in range(k):
-            b[i] += JF[i, active[a]] * e[active[a]]
-    u = _row_space_step(Js, L, b)  # u = W^(1/2) (Δq + e)
+            y[i] += JF[i, active[a]] * e[active[a]]
+    _gram_solve(L, y)
+    u = np.empty(k)  # W^(1/2) (Δq + e) = Jsᵀ y, then Δq
     for a in range(k):
-        u[a] = u[a] * scale[a] - e[active[a]]  # Δq
-    r = F.copy()  # refinement: the residual of the linearised task, removed in the W-norm
-    for i in range(m):
+        u[a] = _times_columns(Js, y, a) * scale[a] - e[active[a]]
+    for i in range(m):  # refinement: the residual of the linearised task, removed in the W-norm
+        y[i] = F[i]
         for a in range(k):
-            r[i] += JF[i, active[a]] * u[a]
-    c = _row_space_step(Js, L, r)
+            y[i] += JF[i, active[a]] * u[a]
+    _gram_solve(L, y)
     for a in range(k):
         j = active[a]
-        v = u[a] - c[a] * scale[a]
+        v = u[a] - _times_columns(Js, y, a) * scale[a]
         if not dlo[j] <= v <= dhi[j]:
-            return False, np.zeros(n)
+            d[:] = 0.0
+            return False, d
         d[j] = v
     return True, d
 
@@ -507,6 +527,26 @@ def _lp_full_closed(grad, F, JF, dlo, dhi, active, rho):
     return OPTIMAL, d
 
 
+@njit(cache=True)
+def _weighted_square(w, e):
+    """‖e‖²_W = Σ w_j e_j² of (n,) vectors (a loop: no temporaries in the hot loop)."""
+    acc = 0.0
+    for j in range(e.shape[0]):
+        acc += w[j] * e[j] * e[j]
+    return acc
+
+
+@njit(cache=True)
+def _max_abs(d):
+    """max_j |d_j| of an (n,) vector (0 for n = 0; NaN when an entry is NaN, as np.max)."""
+    big = 0.0
+    for j in range(d.shape[0]):
+        a = abs(d[j])
+        if a > big or a != a:
+            big = a
+    return big
+
+
 def sla_loop(params, q_start, q_prev, lower, upper, active, weights, rows, opts):
     """Run SLA iterations from ``q_start`` (inside the limits).
 
@@ -537,7 +577,7 @@ def sla_loop(params, q_start, q_prev, lower, upper, active, weights, rows, opts)
     theta = task_norm(F, rows)
     viol = violation(C, ceq)
     e = q - q_prev
-    u2 = np.sum(weights * e * e)
+    u2 = _weighted_square(weights, e)
     last_step = np.inf
     perturbs = 0
     it = 0
@@ -560,7 +600,7 @@ def sla_loop(params, q_start, q_prev, lower, upper, active, weights, rows, opts)
             theta = task_norm(F, rows)
             viol = violation(C, ceq)
             e = q - q_prev
-            u2 = np.sum(weights * e * e)
+            u2 = _weighted_square(weights, e)
             ref_merit = theta + viol
             crawl = 0
         feasible = theta < tol and viol < tol
@@ -576,7 +616,7 @@ def sla_loop(params, q_start, q_prev, lower, upper, active, weights, rows, opts)
         if C.shape[0] == 0:  # no extra constraints: the Newton step when no bound binds
             newton, d = newton_step(e, weights, F, JF, dlo, dhi, active)
         if newton:
-            if feasible and np.max(np.abs(d)) < step_tol:
+            if feasible and _max_abs(d) < step_tol:
                 # the task is met and the minimum-movement step is below its tolerance
                 return q, CONVERGED, it, theta, viol, perturbs
             status, s = OPTIMAL, 1.0
@@ -593,7 +633,7 @@ def sla_loop(params, q_start, q_prev, lower, upper, active, weights, rows, opts)
             # (the minimum-norm Newton step) is always taken in full
             d_task = min_norm_correction(F, JF, active, 0.0)
             d_null = d - d_task
-            nn = np.sum(weights * d_null * d_null)
+            nn = _weighted_square(weights, d_null)
             t_null = 1.0
             if nn > 0.0:
                 t_null = min(1.0, max(0.0, -np.sum(weights * (e + d_task) * d_null) / nn))
@@ -601,7 +641,7 @@ def sla_loop(params, q_start, q_prev, lower, upper, active, weights, rows, opts)
             t = 1.0 if t_null == 1.0 else t_null
         else:
             t = 1.0
-        step = np.max(np.abs(d))
+        step = _max_abs(d)
         if step == 0.0:
             if feasible:
                 return q, CONVERGED, it, theta, viol, perturbs
@@ -633,7 +673,7 @@ def sla_loop(params, q_start, q_prev, lower, upper, active, weights, rows, opts)
             q_new, F2, JF2, C2, JC2, ceq2, theta2 = q_c, F3, JF3, C3, JC3, ceq3, theta3
         viol2 = violation(C2, ceq2)
         e2 = q_new - q_prev
-        u2_new = np.sum(weights * e2 * e2)
+        u2_new = _weighted_square(weights, e2)
         merit2 = theta2 + viol2
         if not full:
             # a partial (elastic ℓ₁) step is judged by the ℓ₁ merit it minimises
@@ -642,6 +682,28 @@ def sla_loop(params, q_start, q_prev, lower, upper, active, weights, rows, opts)
         # filter: the task residual falls, or it does not grow (beyond tol) and U2 falls
         accept = merit2 <= (1.0 - 1e-4) * merit or (
             merit2 <= max(merit, tol) and u2_new < u2)
+        if not accept and newton and not redundant and it < max_iter:
+            # watchdog: beside a singular configuration (a UR wrist at q5 ≈ π) the full Newton
+            # step of a square task can raise θ on its way into the quadratic basin; it is
+            # kept when the Newton step from it lands below (1 − 10⁻⁴)·merit (one iteration)
+            for j in range(n):
+                dlo[j] = max(lower[j] - q_new[j], -delta)
+                dhi[j] = min(upper[j] - q_new[j], delta)
+            ahead, d2 = newton_step(e2, weights, F2, JF2, dlo, dhi, active)
+            if ahead:
+                it += 1
+                q_w = q_new + d2
+                for j in range(n):
+                    q_w[j] = min(upper[j], max(lower[j], q_w[j]))
+                F3, JF3, C3, JC3, ceq3 = evaluate(params, q_w)
+                theta3 = task_norm(F3, rows)
+                if theta3 <= (1.0 - 1e-4) * merit:
+                    q_new, F2, JF2, C2, JC2, ceq2, theta2 = q_w, F3, JF3, C3, JC3, ceq3, theta3
+                    viol2 = 0.0  # no extra constraints on the Newton path
+                    e2 = q_new - q_prev
+                    u2_new = _weighted_square(weights, e2)
+                    step = _max_abs(d2)
+                    accept = True
         if accept:
             q, F, JF, C, JC, ceq = q_new, F2, JF2, C2, JC2, ceq2
             theta, viol, e, u2 = theta2, viol2, e2, u2_new
