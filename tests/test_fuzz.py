@@ -293,6 +293,7 @@ def test_fuzz_counts_are_as_declared():
               "the plan check")
 
 
+@pytest.mark.e2e   # the CLI in a subprocess (through test_mistakes): not in make test-fast
 def test_random_command_lines_exit_0_2_or_3_and_leave_no_run_folder_on_2(tmp_path, bases):
     """A handful of random ``key=value`` command lines through the real entry point (one
     driver process, a fork per case, tests/test_mistakes.run_cases): exit 0, 2 or 3 only, and
