@@ -36,7 +36,7 @@ MEASURED = set(CORPUS[:CORPUS.index("stair") + 1]) | {
     "standata", "standgub", "scorpion", "scsd8", "etamacro", "ship04l", "ship04s", "d6cube",
     "grow22", "degen2", "standmps", "scagr25", "agg", "scrs8", "finnis", "seba", "agg2", "agg3",
     "fffff800", "shell", "gfrd-pnc", "perold", "fit1p", "scfxm2", "modszk1", "ship08s",
-    "maros"}
+    "maros", "bnl1", "pilotnov"}
 #: corpus problems Karmarkar does not certify yet, with the measured reason (strict xfail)
 UNCERTIFIED: dict[str, str] = {
     "forplan": "certified, but after 90 long steps (> 80)",
@@ -50,6 +50,7 @@ UNCERTIFIED: dict[str, str] = {
     "scrs8": "numerical_error: x at the optimum (9e-10), dual residual 0.91 (as standmps)",
     "finnis": "numerical_error: error 5.8e-7, dual residual 0.76 (as standmps)",
     "fffff800": "numerical_error: error 8.4e-8, dual residual 0.99 (as standmps)",
+    "bnl1": "numerical_error: error 2.4e-10, dual residual 0.42 (as standmps)",
 }
 
 
@@ -108,12 +109,12 @@ def equivalent_form(lp: LPArrays, form: str, x_opt: np.ndarray, seed: int = 0) -
     raise ValueError(form)
 
 
-def solve_and_certify(lp: LPArrays):
-    """``linprog(method="karmarkar")`` on ``lp`` (presolve, standard form, Karmarkar's method,
-    postsolve); its x and duals checked again here on ``lp`` itself. Returns (result, x,
-    certificate on lp)."""
+def solve_and_certify(lp: LPArrays, **options):
+    """``linprog(method="karmarkar", **options)`` on ``lp`` (presolve, standard form,
+    Karmarkar's method, postsolve); its x and duals checked again here on ``lp`` itself.
+    Returns (result, x, certificate on lp)."""
     r = linprog(lp.c, lp.A_ub, lp.b_ub, lp.A_eq, lp.b_eq, np.column_stack([lp.lb, lp.ub]),
-                method="karmarkar")
+                method="karmarkar", **options)
     # the answer is Karmarkar's own (solved again without linprog's scaling at most)
     assert r.crossover == "" and r.polished in ("", "without_scaling")
     y_ub = np.zeros(lp.b_ub.size) if r.y_ub is None else r.y_ub
@@ -193,13 +194,8 @@ CHOLESKY_CASES = ["share1b", "bandm", "capri", "scfxm1", "stair", "scorpion", "s
 @pytest.mark.parametrize("name", CHOLESKY_CASES)
 def test_karmarkar_cholesky_certified_optimum(name):
     lp, offset = netlib(name)
-    r = linprog(lp.c, lp.A_ub, lp.b_ub, lp.A_eq, lp.b_eq, np.column_stack([lp.lb, lp.ub]),
-                method="karmarkar", factorization="cholesky")
-    assert r.status == OPTIMAL and r.crossover == "", (r.message, r.stop_reason)
-    y_ub = np.zeros(lp.b_ub.size) if r.y_ub is None else r.y_ub
-    y_eq = np.zeros(lp.b_eq.size) if r.y_eq is None else r.y_eq
-    cert = check_optimal(lp.c, r.x, lp.A_ub, lp.b_ub, lp.A_eq, lp.b_eq, lp.lb, lp.ub, y_ub, y_eq,
-                         float(lp.c @ r.x))
+    r, x, cert = solve_and_certify(lp, factorization="cholesky")
+    assert r.status == OPTIMAL, (r.message, r.stop_reason)
     assert cert.passed, cert.detail
     assert r.iterations <= MAX_ITERATIONS, r.iterations
-    assert float(lp.c @ r.x) + offset == pytest.approx(TARGET[name], rel=1e-6)
+    assert float(lp.c @ x) + offset == pytest.approx(TARGET[name], rel=1e-6)
