@@ -160,11 +160,9 @@ def test_karmarkar_itself_certified_without_presolve():
     assert float(lp.c @ x) + offset == pytest.approx(PUBLISHED["sc105"], rel=1e-6)
 
 
-# forms Karmarkar does not certify yet: strict, so a fix shows as XPASS
-UNCERTIFIED_FORMS: dict[tuple[str, str], str] = {
-    ("lotfi", "free_boxed"): "numerical_error: x at the optimum, dual residual 0.48 (no "
-                             "purified dual estimate certifies the free variables' split)",
-    ("sc205", "free_boxed"): "numerical_error: dual residual 2.6e-3, gap 3.3e-3 (the same)"}
+# forms Karmarkar does not certify yet: strict, so a fix shows as XPASS (lotfi and sc205
+# free_boxed are certified since the polish also ranks columns by the basic indicator)
+UNCERTIFIED_FORMS: dict[tuple[str, str], str] = {}
 
 
 @pytest.mark.slow
