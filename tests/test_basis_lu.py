@@ -1,6 +1,6 @@
 """The simplex's basis factorization (pipeline/optim/basis_lu.py) against dense NumPy solves:
-B x = a and Bᵀy = c after a factorization and after eta updates, and the dependent columns of
-a singular basis."""
+B x = a and Bᵀy = c after a factorization and after updates (eta file or explicit inverse), and
+the dependent columns of a singular basis."""
 
 from __future__ import annotations
 
@@ -31,8 +31,9 @@ def _check_solves(fac, start, row, val, B, rng):
     assert np.abs(B.T @ y - c).max() <= 1e-10 * (1 + np.abs(c).max())
 
 
+@pytest.mark.parametrize("dense_inverse", [False, True])
 @pytest.mark.parametrize("seed", range(4))
-def test_solves_after_factor_and_updates(seed):
+def test_solves_after_factor_and_updates(seed, dense_inverse):
     m = 15
     full = _columns(m, seed)
     start, row, val = _csc(full)
@@ -40,7 +41,7 @@ def test_solves_after_factor_and_updates(seed):
     # a mixed basis: some structurals, slacks and negative artificials
     basis = np.array([j if j % 3 else m + j if j % 2 else 2 * m + j for j in range(m)],
                      dtype=np.int64)
-    fac = new_factor(m, 20)
+    fac = new_factor(m, 20, dense_inverse)
     drop_pos, drop_row = np.empty(m, np.int64), np.empty(m, np.int64)
     assert factor(fac, start, row, val, basis, 1e-10, drop_pos, drop_row) == 0
     _check_solves(fac, start, row, val, full[:, basis], rng)
@@ -57,13 +58,14 @@ def test_solves_after_factor_and_updates(seed):
     assert n_updates(fac) > 0
 
 
-def test_singular_basis_reports_dependent_columns():
+@pytest.mark.parametrize("dense_inverse", [False, True])
+def test_singular_basis_reports_dependent_columns(dense_inverse):
     m = 6
     full = _columns(m, 7)
     full[:, 2] = full[:, 0] + 2.0 * full[:, 1]   # column 2 depends on columns 0 and 1
     start, row, val = _csc(full)
     basis = np.array([0, 1, 2, m + 3, m + 4, m + 5], dtype=np.int64)
-    fac = new_factor(m, 5)
+    fac = new_factor(m, 5, dense_inverse)
     drop_pos, drop_row = np.empty(m, np.int64), np.empty(m, np.int64)
     d = factor(fac, start, row, val, basis, 1e-10, drop_pos, drop_row)
     assert d == 1

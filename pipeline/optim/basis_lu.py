@@ -3,16 +3,24 @@
 The basis B (m, m) has columns taken from compressed columns (start, row, val) of [A | I | ±I]
 by ``basis`` (position → column). Unit columns (slacks, artificials: one nonzero) cover their
 rows directly; the remaining "kernel" columns restricted to the uncovered rows form a square
-matrix K (nk, nk) that is factored densely with partial pivoting, P K = L U. A pivot of the
-simplex appends a product-form eta E (the entering column's B⁻¹a and its position) instead of
-changing the factors; the caller refactors after ``max_eta`` updates or when its accuracy
-checks fail. Columns of K without an acceptable pivot (|pivot| ≤ ``tol``·max|column|; B is
-numerically singular) are reported with the uncovered rows they leave, so the caller can put
-unit columns there and refactor (rank-safe).
+matrix K (nk, nk) that is factored densely with partial pivoting, P K = L U. Columns of K
+without an acceptable pivot (|pivot| ≤ ``tol``·max|column|; B is numerically singular) are
+reported with the uncovered rows they leave, so the caller can put unit columns there and
+refactor (rank-safe).
 
-The state is one tuple ``fac`` made by :func:`new_factor`; every kernel is ``@njit`` and calls no
-BLAS, so results do not depend on the BLAS thread count. Cost: factor O(nk·nnz) with
-sparse updates, :func:`ftran` O(nk·nnz(x) + nnz(B) + etas), :func:`btran` O(nk² + etas).
+Two update forms, chosen by :func:`new_factor`: a pivot of the simplex appends a product-form
+eta E (the entering column's B⁻¹a and its position) to the LU (large bases), or — for small
+bases, where the fixed cost of the LU and eta passes dominates — the same product-form step is
+applied to an explicit B⁻¹ formed from the LU at each factorization (cost m·nnz(B⁻¹a)). The
+caller refactors after ``max_eta`` updates or when its accuracy checks fail.
+
+The state ``fac`` made by :func:`new_factor` is four arrays (a call passes each array's
+descriptor, so fewer arrays make every call cheaper — it matters for the 6-row LPs the IK
+solves thousands of times): ``(LUt (m, m), inv (m, m) or (0, 0), fw, iw)``, the float and
+integer vectors holding the named parts listed in :func:`_parts`. Every kernel is ``@njit``
+and calls no BLAS, so results do not depend on the BLAS thread count. Cost: factor
+O(nk·nnz) with sparse updates (plus O(m·nk²) forming B⁻¹), :func:`ftran` O(nk·nnz(x) + nnz(B)
++ etas) or O(m·nnz(rhs)), :func:`btran` O(nk² + etas) or O(m·nnz(rhs)).
 """
 
 from __future__ import annotations
@@ -20,41 +28,68 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-# indices into fac
-_LUT, _KROW, _KPOS, _POSK, _ROWK, _UROW, _UVAL, _META, _EPOS, _ESTART, _EIDX, _EVAL, _W1, _W2, _B0 = \
-    range(15)
+_N_META = 4   # meta = [nk, updates since the factorization, eta nnz, max_eta]
 
 
 @njit(cache=True)
-def new_factor(m, max_eta):
-    """Empty factor state for m rows and up to ``max_eta`` eta updates between refactorizations.
+def new_factor(m, max_eta, dense_inverse):
+    """Empty factor state for m rows and up to ``max_eta`` updates between refactorizations;
+    ``dense_inverse`` (bool) keeps an explicit B⁻¹ updated in product form instead of etas."""
+    cap = 0 if dense_inverse else max_eta * (m + 1)
+    n_eta = 0 if dense_inverse else max_eta
+    fw = np.zeros(3 * m + cap)
+    fw[:m] = 1.0
+    iw = np.zeros(6 * m + _N_META + 2 * n_eta + 1 + cap, dtype=np.int64)
+    iw[6 * m] = -1   # not factored yet
+    iw[6 * m + 3] = max_eta
+    k = m if dense_inverse else 0
+    return np.zeros((m, m)), np.zeros((k, k)), fw, iw
 
-    Tuple (LUt (m, m) kernel factors stored by column (LUt[j, i] = (L\\U)[i, j]),
-    krow (m,) original row of kernel row t in pivot order, kpos (m,) basis position of kernel
-    column t, pos_k (m,) position → kernel column or −1, row_k (m,) row → kernel row or −1,
-    unit_row (m,) position → its row or −1, unit_val (m,), meta (3,) [nk, n_eta, eta nnz],
-    eta_pos (max_eta,), eta_start (max_eta + 1,), eta_idx, eta_val (max_eta·(m+1),), two (m,)
-    scratch vectors, b0 (m,) the columns of B₀ by position).
+
+@njit(cache=True, inline='always')
+def _parts(fac):
+    """Views of the named parts of ``fac`` (kernels index 2-D arrays as A[i, j]: a row view
+    taken in a loop costs reference counting per pass).
+
+    (LUt (m, m) kernel factors stored by column (LUt[j, i] = (L\\U)[i, j]), invT (m, m):
+    (B⁻¹)ᵀ — invT[i, k] = B⁻¹[k, i] — or (0, 0), krow (m,) original row of kernel row t in
+    pivot order, kpos (m,) basis position of kernel column t, pos_k (m,) position → kernel
+    column or −1, row_k (m,) row → kernel row or −1, unit_row (m,) position → its row or −1,
+    unit_val (m,), meta (4,), eta_pos (max_eta,), eta_start (max_eta + 1,), eta_idx, eta_val
+    (max_eta·(m+1),), w1, w2 (m,) scratch vectors, b0 (m,) the columns of B₀ by position).
     """
-    cap = max_eta * (m + 1)
-    return (np.zeros((m, m)), np.zeros(m, dtype=np.int64), np.zeros(m, dtype=np.int64),
-            np.zeros(m, dtype=np.int64), np.zeros(m, dtype=np.int64),
-            np.zeros(m, dtype=np.int64), np.ones(m), np.zeros(3, dtype=np.int64),
-            np.zeros(max_eta, dtype=np.int64), np.zeros(max_eta + 1, dtype=np.int64),
-            np.zeros(cap, dtype=np.int64), np.zeros(cap), np.zeros(m), np.zeros(m),
-            np.zeros(m, dtype=np.int64))
+    LUt, invT, fw, iw = fac
+    m = LUt.shape[0]
+    meta = iw[6 * m:6 * m + _N_META]
+    e0 = 6 * m + _N_META
+    ne = meta[3] if invT.shape[0] == 0 else 0
+    eta_pos = iw[e0:e0 + ne]
+    eta_start = iw[e0 + ne:e0 + 2 * ne + 1]
+    eta_idx = iw[e0 + 2 * ne + 1:]
+    return (LUt, invT, iw[:m], iw[m:2 * m], iw[2 * m:3 * m], iw[3 * m:4 * m], iw[4 * m:5 * m],
+            fw[:m], meta, eta_pos, eta_start, eta_idx, fw[3 * m:], fw[m:2 * m], fw[2 * m:3 * m],
+            iw[5 * m:6 * m])
 
 
 @njit(cache=True)
 def eta_room(fac):
-    """True while another eta update fits (else the caller must refactor)."""
-    return fac[_META][1] < fac[_EPOS].shape[0]
+    """True while another update fits (else the caller must refactor)."""
+    iw = fac[3]
+    k = 6 * fac[0].shape[0]
+    return iw[k + 1] < iw[k + 3]
+
+
+@njit(cache=True)
+def kept_inverse(fac):
+    """True when ``fac`` holds an explicit B⁻¹ of a factored basis (a caller may keep it across
+    phases instead of refactoring; with etas, a fresh LU is cheap against the solves)."""
+    return fac[1].shape[0] > 0 and fac[3][6 * fac[0].shape[0]] >= 0
 
 
 @njit(cache=True)
 def n_updates(fac):
-    """Eta updates since the last factorization."""
-    return fac[_META][1]
+    """Updates since the last factorization."""
+    return fac[3][6 * fac[0].shape[0] + 1]
 
 
 @njit(cache=True)
@@ -64,11 +99,12 @@ def factor(fac, start, row, val, basis, tol, drop_pos, drop_row):
     Returns the number d of dependent kernel columns: their positions in drop_pos[:d] and d
     rows no column covers in drop_row[:d]; B is singular when d > 0 and the factors then
     describe only the independent part (the caller replaces those positions and refactors).
+    ``drop_pos`` is also the pivot-search scratch.
     """
-    LUt, krow, kpos, pos_k, row_k, unit_row, unit_val, meta = fac[:8]
-    cmax = fac[_W1]
+    LUt, invT, krow, kpos, pos_k, row_k, unit_row, unit_val, meta, _, _, _, _, cmax, _, _ = \
+        _parts(fac)
     m = basis.shape[0]
-    fac[_B0][:] = basis
+    fac[3][5 * m:6 * m] = basis
     row_k[:] = -1
     nk = 0
     for p in range(m):
@@ -93,31 +129,30 @@ def factor(fac, start, row, val, basis, tol, drop_pos, drop_row):
             row_k[i] = t
             t += 1
     for j in range(nk):
-        col = LUt[j]
-        col[:nk] = 0.0
+        for i in range(nk):
+            LUt[j, i] = 0.0
         big = 0.0
         jj = basis[kpos[j]]
         for q in range(start[jj], start[jj + 1]):
             big = max(big, abs(val[q]))
             i = row_k[row[q]]
             if i >= 0:
-                col[i] = val[q]
+                LUt[j, i] = val[q]
         cmax[j] = big
-    nz = np.empty(nk, dtype=np.int64)
+    nz = drop_row   # nonzero rows of the pivot column (scratch until the end)
     last = nk
     t = 0
     while t < last:
-        col = LUt[t]
         best = 0.0
         piv_row = -1
         for i in range(t, nk):
-            if abs(col[i]) > best:
-                best = abs(col[i])
+            if abs(LUt[t, i]) > best:
+                best = abs(LUt[t, i])
                 piv_row = i
         if best <= tol * max(cmax[t], 1.0):
             last -= 1   # dependent on the columns factored so far: move it behind the rest
             for i in range(nk):
-                col[i], LUt[last, i] = LUt[last, i], col[i]
+                LUt[t, i], LUt[last, i] = LUt[last, i], LUt[t, i]
             kpos[t], kpos[last] = kpos[last], kpos[t]
             cmax[t], cmax[last] = cmax[last], cmax[t]
             continue
@@ -125,21 +160,20 @@ def factor(fac, start, row, val, basis, tol, drop_pos, drop_row):
             for j in range(nk):
                 LUt[j, t], LUt[j, piv_row] = LUt[j, piv_row], LUt[j, t]
             krow[t], krow[piv_row] = krow[piv_row], krow[t]
-        piv = col[t]
+        piv = LUt[t, t]
         nnz = 0
         for i in range(t + 1, nk):
-            if col[i] != 0.0:
-                col[i] /= piv
+            if LUt[t, i] != 0.0:
+                LUt[t, i] /= piv
                 nz[nnz] = i
                 nnz += 1
         if nnz > 0:
             for j in range(t + 1, last):
-                other = LUt[j]
-                f = other[t]
+                f = LUt[j, t]
                 if f != 0.0:
                     for s in range(nnz):
                         i = nz[s]
-                        other[i] -= f * col[i]
+                        LUt[j, i] -= f * LUt[t, i]
         t += 1
     for t in range(nk):
         pos_k[kpos[t]] = t
@@ -151,44 +185,119 @@ def factor(fac, start, row, val, basis, tol, drop_pos, drop_row):
     meta[0] = nk
     meta[1] = 0
     meta[2] = 0
+    if invT.shape[0] > 0 and d == 0:
+        _form_inverse(fac, start, row, val)
     return d
+
+
+@njit(cache=True)
+def _form_inverse(fac, start, row, val):
+    """invT ← (B₀⁻¹)ᵀ from the LU: row i of invT is B₀⁻¹e_i (m solves of O(nk² + nnz(B)));
+    a basis of unit columns only directly."""
+    invT, iw = fac[1], fac[3]
+    m = invT.shape[0]
+    if iw[6 * m] > 0:
+        _lu_solve(fac, start, row, val, np.eye(m), invT)
+        return
+    for i in range(m):
+        for k in range(m):
+            invT[i, k] = 0.0
+    for p in range(m):   # unit column p covers row unit_row[p] = iw[4m + p]
+        invT[iw[4 * m + p], p] = 1.0 / fac[2][p]
+
+
+@njit(cache=True)
+def _lu_solve(fac, start, row, val, rhs, x):
+    """x[s] ← B₀⁻¹ rhs[s] for each row s of rhs (k, m) (by row) into x (k, m) (by position),
+    with the LU of the last factorization (no updates)."""
+    LUt, _, krow, kpos, _, row_k, unit_row, unit_val, meta, _, _, _, _, v, r2, basis = _parts(fac)
+    m = basis.shape[0]
+    nk = meta[0]
+    for s in range(rhs.shape[0]):
+        for t in range(nk):
+            v[t] = rhs[s, krow[t]]
+        for t in range(nk):
+            vt = v[t]
+            if vt != 0.0:
+                for i in range(t + 1, nk):
+                    v[i] -= vt * LUt[t, i]
+        for t in range(nk - 1, -1, -1):
+            vt = v[t]
+            if vt != 0.0:
+                vt /= LUt[t, t]
+                v[t] = vt
+                for i in range(t):
+                    v[i] -= vt * LUt[t, i]
+        for i in range(m):
+            r2[i] = rhs[s, i]
+        for t in range(nk):
+            vt = v[t]
+            x[s, kpos[t]] = vt
+            if vt != 0.0:
+                j = basis[kpos[t]]
+                for q in range(start[j], start[j + 1]):
+                    if row_k[row[q]] < 0:
+                        r2[row[q]] -= val[q] * vt
+        for p in range(m):
+            if unit_row[p] >= 0:
+                x[s, p] = r2[unit_row[p]] / unit_val[p]
 
 
 @njit(cache=True)
 def ftran(fac, start, row, val, rhs, x):
     """x ← B⁻¹ rhs: rhs (m,) indexed by row, x (m,) by basis position (rhs is kept)."""
-    LUt, krow, kpos, pos_k, row_k, unit_row, unit_val, meta, eta_pos, eta_start, eta_idx, \
-        eta_val, v, r2, basis = fac
-    m = basis.shape[0]
-    nk = meta[0]
-    for t in range(nk):
-        v[t] = rhs[krow[t]]
-    for t in range(nk):
-        vt = v[t]
-        if vt != 0.0:
-            col = LUt[t]
-            for i in range(t + 1, nk):
-                v[i] -= vt * col[i]
-    for t in range(nk - 1, -1, -1):
-        vt = v[t]
-        if vt != 0.0:
-            col = LUt[t]
-            vt /= col[t]
-            v[t] = vt
-            for i in range(t):
-                v[i] -= vt * col[i]
-    r2[:] = rhs
-    for t in range(nk):
-        vt = v[t]
-        x[kpos[t]] = vt
-        if vt != 0.0:
-            j = basis[kpos[t]]
-            for q in range(start[j], start[j + 1]):
-                if row_k[row[q]] < 0:
-                    r2[row[q]] -= val[q] * vt
-    for p in range(m):
-        if unit_row[p] >= 0:
-            x[p] = r2[unit_row[p]] / unit_val[p]
+    if fac[1].shape[0] > 0:
+        _inverse_apply(fac[1], rhs, x, False)
+    else:
+        _eta_ftran(fac, start, row, val, rhs, x)
+
+
+@njit(cache=True)
+def ftran_column(fac, start, row, val, j, dense, x):
+    """x ← B⁻¹a_j for the compressed column j (``dense`` (m,) zero scratch, left zero)."""
+    invT = fac[1]
+    if invT.shape[0] > 0:
+        m = x.shape[0]
+        for k in range(m):
+            x[k] = 0.0
+        for q in range(start[j], start[j + 1]):
+            i = row[q]
+            a = val[q]
+            for k in range(m):
+                x[k] += invT[i, k] * a
+        return
+    for q in range(start[j], start[j + 1]):
+        dense[row[q]] = val[q]
+    _eta_ftran(fac, start, row, val, dense, x)
+    for q in range(start[j], start[j + 1]):
+        dense[row[q]] = 0.0
+
+
+@njit(cache=True)
+def _inverse_apply(invT, rhs, out, transpose):
+    """out ← B⁻¹ rhs (rhs by row, out by position) or with ``transpose`` B⁻ᵀ rhs (rhs by
+    position, out by row), from the explicit inverse; zero entries of rhs are skipped (a pivot
+    row's e_r costs m)."""
+    m = out.shape[0]
+    for t in range(m):
+        out[t] = 0.0
+    for s in range(m):
+        rs = rhs[s]
+        if rs != 0.0:
+            if transpose:
+                for t in range(m):
+                    out[t] += invT[t, s] * rs
+            else:
+                for t in range(m):
+                    out[t] += invT[s, t] * rs
+
+
+@njit(cache=True)
+def _eta_ftran(fac, start, row, val, rhs, x):
+    """x ← B⁻¹ rhs with the LU and the eta file."""
+    m = x.shape[0]
+    _lu_solve(fac, start, row, val, rhs.reshape((1, m)), x.reshape((1, m)))
+    meta, eta_pos, eta_start, eta_idx, eta_val = _parts(fac)[8:13]
     for e in range(meta[1]):
         r = eta_pos[e]
         xr = x[r]
@@ -202,8 +311,17 @@ def ftran(fac, start, row, val, rhs, x):
 @njit(cache=True)
 def btran(fac, start, row, val, rhs, y):
     """y ← B⁻ᵀ rhs: rhs (m,) indexed by basis position (overwritten), y (m,) by row."""
-    LUt, krow, kpos, pos_k, row_k, unit_row, unit_val, meta, eta_pos, eta_start, eta_idx, \
-        eta_val, z, _, basis = fac
+    if fac[1].shape[0] > 0:
+        _inverse_apply(fac[1], rhs, y, True)
+    else:
+        _eta_btran(fac, start, row, val, rhs, y)
+
+
+@njit(cache=True)
+def _eta_btran(fac, start, row, val, rhs, y):
+    """y ← B⁻ᵀ rhs with the eta file and the LU (rhs overwritten)."""
+    LUt, _, krow, kpos, _, row_k, unit_row, unit_val, meta, eta_pos, eta_start, eta_idx, \
+        eta_val, z, _, basis = _parts(fac)
     m = basis.shape[0]
     nk = meta[0]
     for e in range(meta[1] - 1, -1, -1):
@@ -225,16 +343,14 @@ def btran(fac, start, row, val, rhs, y):
                 s -= val[q] * y[row[q]]
         z[t] = s
     for t in range(nk):          # Uᵀ z = w
-        col = LUt[t]
         s = z[t]
         for i in range(t):
-            s -= col[i] * z[i]
-        z[t] = s / col[t]
+            s -= LUt[t, i] * z[i]
+        z[t] = s / LUt[t, t]
     for t in range(nk - 2, -1, -1):   # Lᵀ z = z
-        col = LUt[t]
         s = z[t]
         for i in range(t + 1, nk):
-            s -= col[i] * z[i]
+            s -= LUt[t, i] * z[i]
         z[t] = s
     for t in range(nk):
         y[krow[t]] = z[t]
@@ -242,18 +358,42 @@ def btran(fac, start, row, val, rhs, y):
 
 @njit(cache=True)
 def update(fac, alpha, r):
-    """Record the basis change at position r by the column with B⁻¹a = alpha (m,) (an eta)."""
-    meta, eta_pos, eta_start, eta_idx, eta_val = fac[_META], fac[_EPOS], fac[_ESTART], \
-        fac[_EIDX], fac[_EVAL]
+    """Record the basis change at position r by the column with B⁻¹a = alpha (m,): an eta, or
+    the product-form step on the explicit B⁻¹."""
+    if fac[1].shape[0] > 0:
+        _inverse_update(fac[1], alpha, r)
+        fac[3][6 * alpha.shape[0] + 1] += 1
+    else:
+        _eta_update(fac, alpha, r)
+
+
+@njit(cache=True)
+def _inverse_update(invT, alpha, r):
+    """B⁻¹ ← E B⁻¹: row r divided by α_r, α_k × (new row r) taken from the rows k with α_k ≠ 0."""
+    m = alpha.shape[0]
+    piv = alpha[r]
+    for i in range(m):
+        br = invT[i, r] / piv
+        if br != 0.0:
+            for k in range(m):
+                invT[i, k] -= alpha[k] * br
+        invT[i, r] = br
+
+
+@njit(cache=True)
+def _eta_update(fac, alpha, r):
+    """Append the eta of the basis change at position r (α = B⁻¹a of the entering column)."""
+    meta, eta_pos, eta_start, eta_idx, eta_val = _parts(fac)[8:13]
+    m = alpha.shape[0]
+    piv = alpha[r]
     e = meta[1]
     q = meta[2]
-    piv = alpha[r]
     eta_pos[e] = r
     eta_start[e] = q
     eta_idx[q] = r
     eta_val[q] = 1.0 / piv
     q += 1
-    for i in range(alpha.shape[0]):
+    for i in range(m):
         if i != r and alpha[i] != 0.0:
             eta_idx[q] = i
             eta_val[q] = -alpha[i] / piv

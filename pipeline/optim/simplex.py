@@ -13,8 +13,11 @@ The columns of [A | I | ±I] are kept compressed (nonzeros only). The basis is f
 :mod:`.basis_lu` (unit columns directly, a dense LU with partial pivoting of the rest) with
 product-form eta updates, refactored every ``_REFACTOR`` updates and whenever the pivot α_r of
 B⁻¹a_q disagrees with the pivot row (B⁻ᵀe_r)ᵀa_q or is small against max|α|; a numerically
-dependent basis column is replaced by the artificial of an uncovered row (rank-safe). Reduced
-costs are updated from the pivot row and recomputed before optimality is declared. Pricing is
+dependent basis column is replaced by the artificial of an uncovered row (rank-safe). Bases of
+up to ``_DENSE_INVERSE`` rows (the SLA and rate LPs) keep an explicit B⁻¹ formed from the same
+LU and updated in product form instead, kept across the phases. Reduced costs are updated from
+the pivot row (in phase 1 too, while the phase-1 costs of the basic variables stay the same)
+and recomputed before optimality is declared. Pricing is
 Dantzig's (largest |d_j|) on small LPs (rows + columns ≤ ``_DEVEX_SIZE``, the SLA and rate LPs)
 and Devex (largest d_j²/w_j) on larger ones, with a Harris two-pass ratio test; the LP is solved
 as given (``lp.linprog`` equilibrates it first: :mod:`.scaling`). Against
@@ -38,7 +41,8 @@ import numpy as np
 from numba import njit
 
 from .certificate import certify_lp_status
-from .basis_lu import btran, eta_room, factor, ftran, n_updates, new_factor, update
+from .basis_lu import (btran, eta_room, factor, ftran, ftran_column, kept_inverse, n_updates,
+                       new_factor, update)
 from .common import SolverStatus
 from .standard_form import LPArrays
 
@@ -58,6 +62,7 @@ _ROUNDS = 8           # phase 1 / phase 2 rounds (after bound shifts, lost feasi
 _TOL_INFEAS = 1e-9    # a basic value this far (× (1 + |bound|)) outside a bound is infeasible
 _SHIFT = 1e-7         # bound shift against degeneracy (× (1 + |bound|))
 _DEVEX_SIZE = 60      # rows + columns above which pricing uses Devex weights (else Dantzig)
+_DENSE_INVERSE = 40   # rows up to which the basis is an explicit B⁻¹ (:mod:`.basis_lu`)
 
 
 @dataclass
@@ -114,16 +119,6 @@ def _csc(A):
 
 
 @njit(cache=True)
-def _ftran_column(start, row, val, fac, basis, j, dense, alpha):
-    """alpha ← B⁻¹a_j for the sparse column j (``dense`` (m,) zero scratch, left zero)."""
-    for p in range(start[j], start[j + 1]):
-        dense[row[p]] = val[p]
-    ftran(fac, start, row, val, dense, alpha)
-    for p in range(start[j], start[j + 1]):
-        dense[row[p]] = 0.0
-
-
-@njit(cache=True)
 def _refactor(start, row, val, basis, is_basic, fac, x, b, n_art0):
     """Factor the basis afresh and recompute x_B = B⁻¹(b − N x_N).
 
@@ -169,12 +164,14 @@ def _basic_values(start, row, val, basis, is_basic, fac, x, b):
 
 
 @njit(cache=True)
-def _infeasibility(v, x, lo, hi, tol):
-    """How far x_v lies outside [lo_v, hi_v] beyond tol·(1 + |bound|) (−: below, +: above, else 0)."""
-    if x[v] < lo[v] - tol * (1.0 + abs(lo[v])):
-        return x[v] - lo[v]
-    if x[v] > hi[v] + tol * (1.0 + abs(hi[v])):
-        return x[v] - hi[v]
+def _infeasibility(xv, lov, hiv, tol):
+    """How far a value xv lies outside [lov, hiv] beyond tol·(1 + |bound|) (−: below, +: above,
+    else 0). Scalars only: the ratio test calls it per basic variable, and array arguments
+    would cost reference counting per call."""
+    if xv < lov - tol * (1.0 + abs(lov)):
+        return xv - lov
+    if xv > hiv + tol * (1.0 + abs(hiv)):
+        return xv - hiv
     return 0.0
 
 
@@ -259,7 +256,8 @@ def _phase(start, row, val, b, cost, lo, hi, basis, is_basic, fac, x, max_iter, 
     return from phase 1.
 
     A is given by compressed columns (start, row, val); ``fac`` is the basis factorization
-    (:mod:`.basis_lu`), rebuilt when the eta file is full and when an accuracy check fails:
+    (:mod:`.basis_lu`), rebuilt at the start (an explicit B⁻¹ is kept), when the eta file is
+    full and when an accuracy check fails:
     the pivot α_r of B⁻¹a_q against the pivot row (B⁻ᵀe_r)ᵀa_q, or a pivot below
     ``_TOL_PIV_SMALL``·max|α| (the iteration is then repeated on fresh factors). ``devex``
     (np.int64 flag): price by d_j²/w_j with Devex reference weights w_j, else by |d_j|
@@ -281,7 +279,13 @@ def _phase(start, row, val, b, cost, lo, hi, basis, is_basic, fac, x, max_iter, 
     bland = False
     alpha, rho, d, w, dense, erow = work
     w[:] = 1.0
-    refactor = True
+    # an explicit B⁻¹ from the last phase is kept (small bases: a factorization costs more
+    # than the pivots of a phase); else the phase starts on fresh factors
+    refactor = not kept_inverse(fac)
+    if not refactor:
+        _basic_values(start, row, val, basis, is_basic, fac, x, b)
+    check = True   # x_B was recomputed: phase 2 checks that the basis is feasible
+    stale = True   # d must be recomputed (new factors, changed phase-1 costs of basic variables)
     fresh = True   # d was recomputed since the last pivot
     while True:
         if it >= max_iter:
@@ -289,24 +293,34 @@ def _phase(start, row, val, b, cost, lo, hi, basis, is_basic, fac, x, max_iter, 
         if refactor or not eta_room(fac):
             _refactor(start, row, val, basis, is_basic, fac, x, b, n_art0)
             refactor = False
-            if not phase1:
-                for k in range(m):
-                    if _infeasibility(basis[k], x, lo, hi, 10.0 * _TOL_INFEAS) != 0.0:
-                        return INFEASIBLE, it
-                _reduced_costs(start, row, val, cost, basis, is_basic, fac, d)
-                fresh = True
+            stale = True
+            check = True
+            if phase1:
+                cost[:] = 0.0   # a dependent column the repair dropped is nonbasic now
+        if check and not phase1:
+            for k in range(m):
+                v = basis[k]
+                if _infeasibility(x[v], lo[v], hi[v], 10.0 * _TOL_INFEAS) != 0.0:
+                    return INFEASIBLE, it
+        check = False
         if phase1:
-            cost[:] = 0.0
+            # the phase-1 costs of the basic variables (nonbasic ones are 0); d is recomputed
+            # only when one of them changed (else the pivot-row update kept it right)
             infeasible = False
             for k in range(m):
                 v = basis[k]
-                e = _infeasibility(v, x, lo, hi, _TOL_INFEAS)
-                if e != 0.0:
-                    cost[v] = 1.0 if e > 0.0 else -1.0
+                e = _infeasibility(x[v], lo[v], hi[v], _TOL_INFEAS)
+                cv = 0.0 if e == 0.0 else (1.0 if e > 0.0 else -1.0)
+                if cv != 0.0:
                     infeasible = True
+                if cost[v] != cv:
+                    cost[v] = cv
+                    stale = True
             if not infeasible:
                 return OPTIMAL, it
+        if stale:
             _reduced_costs(start, row, val, cost, basis, is_basic, fac, d)
+            stale = False
             fresh = True
         # ---- pricing
         enter = -1
@@ -333,8 +347,8 @@ def _phase(start, row, val, b, cost, lo, hi, basis, is_basic, fac, x, max_iter, 
                 enter = j
                 direction = dj
         if enter < 0:
-            if n_updates(fac) > 0:
-                refactor = True   # decide on fresh factors
+            if n_updates(fac) > 0 and not kept_inverse(fac):
+                refactor = True   # decide on fresh factors (an explicit B⁻¹: on fresh d below)
                 continue
             if phase1:
                 return INFEASIBLE, it
@@ -343,7 +357,7 @@ def _phase(start, row, val, b, cost, lo, hi, basis, is_basic, fac, x, max_iter, 
             _reduced_costs(start, row, val, cost, basis, is_basic, fac, d)
             fresh = True
             continue
-        _ftran_column(start, row, val, fac, basis, enter, dense, alpha)
+        ftran_column(fac, start, row, val, enter, dense, alpha)
         # ---- ratio test (Harris two-pass; basic x_k moves by -direction*alpha_k per unit
         # step between the bounds it may reach: its own, or in phase 1 the one it violates)
         amax = 0.0
@@ -356,7 +370,7 @@ def _phase(start, row, val, b, cost, lo, hi, basis, is_basic, fac, x, max_iter, 
             if abs(delta) <= tol_piv:
                 continue
             v = basis[k]
-            le, he = _reach(v, x, lo, hi, phase1)
+            le, he = _reach(x[v], lo[v], hi[v], phase1)
             if delta < 0.0 and le > -np.inf:
                 t = (x[v] - le + _TOL_FEAS) / -delta
                 if t < t_max:
@@ -378,7 +392,7 @@ def _phase(start, row, val, b, cost, lo, hi, basis, is_basic, fac, x, max_iter, 
                 if abs(delta) <= tol_piv:
                     continue
                 v = basis[k]
-                le, he = _reach(v, x, lo, hi, phase1)
+                le, he = _reach(x[v], lo[v], hi[v], phase1)
                 t = np.inf
                 if delta < 0.0 and le > -np.inf:
                     t = (x[v] - le) / -delta
@@ -460,6 +474,9 @@ def _phase(start, row, val, b, cost, lo, hi, basis, is_basic, fac, x, max_iter, 
                             w[j] = wj
             d[enter] = 0.0
             d[v] = -theta
+            if phase1 and cost[v] != 0.0:
+                d[v] -= cost[v]   # v leaves: its phase-1 cost becomes 0 (y does not change)
+                cost[v] = 0.0
             w[v] = max(wq / (piv * piv), 1.0)
             is_basic[v] = False
             is_basic[enter] = True
@@ -470,16 +487,17 @@ def _phase(start, row, val, b, cost, lo, hi, basis, is_basic, fac, x, max_iter, 
 
 
 @njit(cache=True)
-def _reach(v, x, lo, hi, phase1):
-    """(lowest, highest) value basic x_v may take in the ratio test: its bounds, or in phase 1
-    for a violated bound the interval from −inf (+inf) up (down) to the bound it violates."""
+def _reach(xv, lov, hiv, phase1):
+    """(lowest, highest) value a basic variable at xv with bounds [lov, hiv] may take in the
+    ratio test: its bounds, or in phase 1 for a violated bound the interval from −inf (+inf)
+    up (down) to the bound it violates."""
     if phase1:
-        e = _infeasibility(v, x, lo, hi, _TOL_INFEAS)
+        e = _infeasibility(xv, lov, hiv, _TOL_INFEAS)
         if e < 0.0:
-            return -np.inf, lo[v]
+            return -np.inf, lov
         if e > 0.0:
-            return hi[v], np.inf
-    return lo[v], hi[v]
+            return hiv, np.inf
+    return lov, hiv
 
 
 @njit(cache=True)
@@ -574,7 +592,7 @@ def _two_phase(c, A_ub, b_ub, A_eq, b_eq, lb, ub, max_iter, with_duals):
         is_basic[basis[i]] = True
     devex = np.int64(m + n > _DEVEX_SIZE)
     start, row, val = _csc(A)
-    fac = new_factor(m, _REFACTOR)
+    fac = new_factor(m, _REFACTOR, m <= _DENSE_INVERSE)
     work = (np.empty(m), np.empty(m), np.empty(ntot), np.empty(ntot), np.zeros(m), np.empty(m))
     info = np.zeros(2, dtype=np.int64)
     y = np.zeros(m if with_duals else 0)
