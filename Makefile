@@ -9,20 +9,21 @@ WARM_STAMP  := $(VENV)/.numba-warm
 ARGS   ?=
 SHELL  := /bin/bash
 
-.PHONY: install warm warm-all wheel run test test-fast test-all bench bench-quick verify tables figures report clean clean-numba help
+.PHONY: install warm warm-all wheel run test test-fast test-all test-corpus bench bench-quick verify tables figures report clean clean-numba help
 
 help:
 	@echo "make install  set up .venv, install flexarm and compile its numba kernels ahead (once)"
 	@echo "make run      set up .venv and run the default job (T3R3 on the plate task)"
 	@echo "make test     set up .venv and run the test suite (what CI runs)"
-	@echo "make test-fast  unit and conformance tests only (no CLI subprocesses, no slow tests; < 2 min)"
+	@echo "make test-fast  unit and conformance tests only (no CLI subprocesses, no slow tests, no corpora)"
+	@echo "make test-corpus  the large NETLIB cases make test leaves out (minutes of CPU; make test-all runs all)"
 	@echo "make bench    run every benchmark (figures in runs/bench/*.json)"
 	@echo "make verify   FE verification suite (closed forms, Newmark checks)"
 	@echo "make tables / figures   regenerate the reference study's tables / figures into runs/report/"
 	@echo "make warm-all compile the kernels of every built-in robot/task/plugin config too"
 	@echo "make wheel    build dist/flexarm-*.whl shipping those compiled kernels (its first runs compile nothing)"
 	@echo "make clean    remove build files, Python caches and run outputs (keeps .venv and numba's compiled kernels)"
-	@echo "make clean-numba   drop numba's compiled caches (after editing a kernel another module calls)"
+	@echo "make clean-numba   drop numba's compiled caches (to measure a cold start; edits recompile on their own)"
 
 $(BIN)/python:
 	$(PYTHON) -m venv $(VENV)
@@ -73,6 +74,9 @@ test-fast: install
 
 test-all: install
 	$(PYTEST) -m "" $(ARGS)
+
+test-corpus: install   # the large public-test-set cases `make test` leaves out (marker corpus)
+	$(PYTEST) -m corpus $(ARGS)
 
 bench: $(BENCH_STAMP)
 	@for b in benchmarks/bench_*.py; do \

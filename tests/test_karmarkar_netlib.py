@@ -24,11 +24,11 @@ from flexarm.pipeline.optim.standard_form import LPArrays, lp_arrays, to_standar
 
 MAX_ITERATIONS = 80          # issue 18: long steps, every problem and form
 FORMS = ["permuted", "scaled", "dependent", "free_boxed"]
-#: every corpus problem of up to 2 000 rows, smallest first; above SLOW_ROWS (or in SLOW)
-#: marked slow
+#: every corpus problem of up to 2 000 rows, smallest first; all are slow (out of
+#: ``make test-fast``: 140 CPU s for those up to 250 rows), and those above CORPUS_ROWS are
+#: ``corpus`` (out of ``make test``: about 8 CPU min; ``make test-corpus`` / ``make test-all``)
 CORPUS = sorted((n for n in ROWS if ROWS[n] <= 2000), key=ROWS.get)
-SLOW_ROWS = 250
-SLOW = {"fit1d", "forplan", "wood1p"}
+CORPUS_ROWS = 356
 #: corpus problems run to the end once with this version on the shared 2-core machine (issue 18;
 #: those above stair by benchmarks/run_karmarkar_corpus.py, a 200 CPU-s guard per problem);
 #: the others are skipped as not measured, not claimed
@@ -125,7 +125,7 @@ def solve_and_certify(lp: LPArrays, **options):
 
 
 def _corpus_case(name: str):
-    marks = [pytest.mark.slow] if ROWS[name] > SLOW_ROWS or name in SLOW else []
+    marks = [pytest.mark.slow] + ([pytest.mark.corpus] if ROWS[name] > CORPUS_ROWS else [])
     if name not in MEASURED:
         marks.append(pytest.mark.skip(reason="not run to the end yet (see MEASURED)"))
     elif name in UNCERTIFIED:
