@@ -457,7 +457,7 @@ def parse_kind(schemas: Mapping[str, type], node: Any, where: str, default: str 
         raise ConfigError(f"{where}: expected a mapping with {key}: "
                           f"{' | '.join(schemas)}, got {node!r}.")
     kind = node.get(key, default)
-    if kind not in schemas:
+    if not isinstance(kind, str) or kind not in schemas:
         raise ConfigError(f"{where}.{key}: unknown {key} {kind!r}; accepted: {', '.join(schemas)}"
                           f"{did_you_mean(kind, schemas)}.")
     return parse(schemas[kind], node, where)

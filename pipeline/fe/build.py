@@ -55,7 +55,7 @@ def structure_from_config(cfg: Mapping, robot: RobotModel | None = None,
         if not isinstance(cfg, Mapping):
             raise ConfigError(f"structure: expected a mapping, got {type(cfg).__name__}.")
         kind = cfg.get("kind", "frame")
-        if kind not in BUILDERS:
+        if not isinstance(kind, str) or kind not in BUILDERS:
             raise ConfigError(f"structure.kind: unknown kind {kind!r}; accepted: "
                               f"{', '.join(BUILDERS)}{did_you_mean(kind, BUILDERS)}.")
         build, needs_robot = BUILDERS[kind]
