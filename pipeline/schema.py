@@ -456,11 +456,18 @@ def parse_kind(schemas: Mapping[str, type], node: Any, where: str, default: str 
     if not isinstance(node, Mapping):
         raise ConfigError(f"{where}: expected a mapping with {key}: "
                           f"{' | '.join(schemas)}, got {node!r}.")
+    return parse(schemas[known_kind(node, schemas, where, default, key)], node, where)
+
+
+def known_kind(node: Mapping, accepted: Iterable[str], where: str, default: str | None = None,
+               key: str = "kind") -> str:
+    """``node[key]`` (``default`` when absent) if it is one of ``accepted``; anything else (an
+    unknown name, a list, a number) is refused with the accepted ones and a "did you mean"."""
     kind = node.get(key, default)
-    if not isinstance(kind, str) or kind not in schemas:
-        raise ConfigError(f"{where}.{key}: unknown {key} {kind!r}; accepted: {', '.join(schemas)}"
-                          f"{did_you_mean(kind, schemas)}.")
-    return parse(schemas[kind], node, where)
+    if not isinstance(kind, str) or kind not in accepted:
+        raise ConfigError(f"{where}.{key}: unknown {key} {kind!r}; accepted: "
+                          f"{', '.join(accepted)}{did_you_mean(kind, accepted)}.")
+    return kind
 
 
 @contextlib.contextmanager

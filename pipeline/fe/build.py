@@ -19,7 +19,7 @@ from typing import Any
 
 from ..errors import ConfigError
 from ..robot.model import RobotModel
-from ..schema import config_file, did_you_mean
+from ..schema import config_file, known_kind
 from .generated import generated_structure_from_config
 from .lattice import lattice_structure_from_config
 from .robot_structure import robot_structure_from_config
@@ -54,10 +54,7 @@ def structure_from_config(cfg: Mapping, robot: RobotModel | None = None,
     with config_file(file, "structure"):
         if not isinstance(cfg, Mapping):
             raise ConfigError(f"structure: expected a mapping, got {type(cfg).__name__}.")
-        kind = cfg.get("kind", "frame")
-        if not isinstance(kind, str) or kind not in BUILDERS:
-            raise ConfigError(f"structure.kind: unknown kind {kind!r}; accepted: "
-                              f"{', '.join(BUILDERS)}{did_you_mean(kind, BUILDERS)}.")
+        kind = known_kind(cfg, BUILDERS, "structure", "frame")
         build, needs_robot = BUILDERS[kind]
         if needs_robot and robot is None:
             raise ConfigError(f"structure {cfg.get('name', '')!r} is kind: {kind}; it needs the "
