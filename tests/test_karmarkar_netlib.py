@@ -23,10 +23,10 @@ from flexarm.pipeline.optim.karmarkar import OPTIMAL, karmarkar
 from flexarm.pipeline.optim.standard_form import LPArrays, lp_arrays, to_standard
 
 MAX_ITERATIONS = 80          # issue 18: long steps, every problem and form
-#: problems measured above MAX_ITERATIONS on some BLAS thread count, with their measured most:
-#: forplan takes 74 long steps with multithreaded OpenBLAS and 90 with one thread (round-off
-#: in the normal equations decides)
-MORE_ITERATIONS = {"forplan": 90}
+#: problems measured above MAX_ITERATIONS on some BLAS thread count, with their measured most
+#: (none since the crossover at a relative gap of 1e-6: forplan took 74 long steps with
+#: multithreaded OpenBLAS and 90 with one thread before, 69 now)
+MORE_ITERATIONS: dict[str, int] = {}
 FORMS = ["permuted", "scaled", "dependent", "free_boxed"]
 #: every corpus problem of up to 2 000 rows, smallest first; all are slow (out of
 #: ``make test-fast``: 140 CPU s for those up to 250 rows), and those above CORPUS_ROWS are
@@ -45,18 +45,11 @@ MEASURED = set(CORPUS[:CORPUS.index("stair") + 1]) | {
     "fffff800", "shell", "gfrd-pnc", "perold", "fit1p", "scfxm2", "modszk1", "ship08s",
     "maros", "bnl1", "pilotnov"}
 #: corpus problems Karmarkar does not certify yet, with the measured reason (strict xfail)
+#: (since the crossover degen2, scrs8, finnis, fffff800, bnl1 — duals off before —, wood1p — gap
+#: 2.4e-7 — and boeing1 — 438 steps — are certified within the bound)
 UNCERTIFIED: dict[str, str] = {
-    "wood1p": "numerical_error after 85 steps: gap 2.4e-7 > 1e-7 (error to target 2.6e-7)",
-    "boeing1": "numerical_error after 438 steps (σ/M restarts): dual residual 1.1e-7, gap "
-               "1.6e-6",
-    "degen2": "numerical_error: x at the optimum (error 2e-16), dual residual 3.3e-6 (degenerate "
-              "dual; neither the purified duals nor a polished vertex's certify)",
-    "standmps": "numerical_error after 103 steps: x at the optimum, dual residual 0.94 (the "
-                "complementary duals' BVLS is off above m·n = 2.5e5)",
-    "scrs8": "numerical_error: x at the optimum (9e-10), dual residual 0.91 (as standmps)",
-    "finnis": "numerical_error: error 5.8e-7, dual residual 0.76 (as standmps)",
-    "fffff800": "numerical_error: error 8.4e-8, dual residual 0.99 (as standmps)",
-    "bnl1": "numerical_error: error 2.4e-10, dual residual 0.42 (as standmps)",
+    "standmps": "certified (crossover), but after 93 long steps: the gap falls slowly from "
+                "1e-1 at step 49 to 1e-4 at step 88, the objective rising on some steps",
 }
 
 

@@ -54,7 +54,17 @@ steps). ``polish`` then picks a basis from the largest components (a pivoted
 QR), or — a degenerate vertex needs columns at zero — from the largest values of the basic
 indicator x_j/(x_j + d_j), completed to full rank by the columns next in that order, and keeps
 its vertex when the same check passes on it and it is no worse (an exact answer
-instead of an interior point; ``polished`` says so). A point whose certificate fails on both is
+instead of an interior point; ``polished`` says so).
+
+Crossover (:mod:`.crossover`, with ``polish``): each time the relative gap falls below the next
+of ``_CROSS_GAPS`` (1e-6, 1e-8) with the artificial gone, or stops falling (below 1e-4 and not
+halved in 5 steps: the projection's round-off, not the method, then decides the steps), at most
+``_CROSSINGS`` times, and once more after the iteration when nothing certified, the columns with a large basic indicator form a restricted LP that the own
+simplex solves; columns that price out against its duals join it, and its vertex, checked by
+the same ``certify``, ends the method (``polished``; the stop reason says "crossed over" with
+the simplex solves and pivots). This is the scalable end game: the dual recovery of the
+purification is dense (BVLS up to m·n = ``_BVLS_SIZE``), the restricted LP's duals are exact
+B⁻ᵀc_B of a sparse basis factorisation. A point whose certificate fails on all of these is
 returned as ``numerical_error`` with its measured residuals (``certificate``).
 
 Infeasible: the bound rises above every point without the artificial, also after σ and M grow
@@ -89,9 +99,15 @@ _ACCURACY = 1e-10   # relative accuracy of a normal-equations projection before 
 _BVLS_SIZE = 250_000  # m·n up to which purification tries the complementary (BVLS) duals
 _QR_GAP = 1e-6      # normal equations: the last iterations (relative gap below this) by QR
 _STALL = 3          # steps after the gap test passed while the certificate still fails
+_CROSS_GAPS = (1e-6, 1e-8)   # relative gaps at which a crossover is tried during the iteration
+_STAGNANT = (5, 0.5, 1e-4)   # a crossover also when the gap (≤ 1e-4) has not halved in 5 steps
+_CROSSINGS = 4               # crossovers tried during one run of the iteration at most
 
 #: certify(x (n,), y (m,)) → Certificate of a standard-form point and its row duals
 Certify = Callable[[np.ndarray, np.ndarray], Certificate]
+#: cross(w (N,), u (m,), u_alt (m,)) → (the certified vertex of a crossover from the iterate w
+#: with the multipliers u or u_alt, or None; what was done, in words)
+Cross = Callable[[np.ndarray, np.ndarray, np.ndarray], "tuple[_Checked | None, str]"]
 
 
 @dataclass
@@ -110,8 +126,8 @@ class KarmarkarResult:
         gap: last relative gap (c̃ᵀw − z)/(1 + |c̃ᵀw|) in objective units.
         certificate: the check of (x, y) by ``certify`` — measured ``primal_residual``,
             ``dual_residual`` and ``gap`` (``None`` when no point was checked, e.g. infeasible).
-        stop_reason: why it stopped, in words; polished: x is the polished vertex (and its
-            certificate passed).
+        stop_reason: why it stopped, in words; polished: x is a certified vertex of the polish
+            or of the crossover (the stop reason says which: "polished", "crossed over").
         restarts: how often σ or M were enlarged; sigma: the last σ.
         ray: (n,) the checked primal ray when UNBOUNDED (else None); when INFEASIBLE, y is the
             checked Farkas ray (Aᵀy ≤ 0, bᵀy > 0) and ``certificate`` its check.
@@ -394,12 +410,16 @@ class _Outcome:
     reason: str
     converged: bool         # the gap test passed (or the bound proved infeasibility)
     checked: _Checked | None   # the best checked candidate
+    crossed: bool = False   # checked is the certified vertex of a crossover
 
 
 def _iterate(can: _Canonical, alpha: float, step: str, tol: float, max_iter: int,
-             fscale: float, check: Callable[[np.ndarray, np.ndarray], _Checked]) -> _Outcome:
+             fscale: float, check: Callable[[np.ndarray, np.ndarray], _Checked],
+             cross: Cross | None = None) -> _Outcome:
     """Projective iterations from the centre until a certified point (see the module
-    docstring); ``check(w, u)`` certifies the iterate w with multipliers u."""
+    docstring); ``check(w, u)`` certifies the iterate w with multipliers u; ``cross(w, u,
+    u_alt)`` (None: no crossover) tries a crossover from it, each time the relative gap falls
+    below the next of _CROSS_GAPS or stagnates (_STAGNANT), at most _CROSSINGS times."""
     N, m = can.N, can.m
     w = np.full(N, 1.0 / N)
     z = float(can.cost.min())           # Todd–Burrell: any u gives min_j(c̃ − Ãᵀu)_j ≤ optimum
@@ -408,6 +428,9 @@ def _iterate(can: _Canonical, alpha: float, step: str, tol: float, max_iter: int
     z_feasible = max(0.0, float(can.cost[:-1].max()))
     z_feasible += 1e-9 * (1.0 + abs(z_feasible))
     gap, best, stalls, u_z, obj_prev = np.inf, None, 0, np.zeros(m), np.inf
+    cross_levels = list(_CROSS_GAPS)
+    gaps: list[float] = []              # the relative gap of every iterate
+    crossings, crossed_at = (0 if cross is not None else _CROSSINGS), -_STAGNANT[0]
 
     def out(it: int, reason: str, converged: bool) -> _Outcome:
         return _Outcome(w, u_z, it, gap, reason, converged, best)
@@ -431,7 +454,21 @@ def _iterate(can: _Canonical, alpha: float, step: str, tol: float, max_iter: int
         # long steps only (short ones move little by design): no progress, e.g. a poor bound z
         stalled = step == "long" and abs(obj - obj_prev) <= tol * abs(obj)
         obj_prev = obj
-        if (gap <= tol or stalled) and w[-1] <= tol * 1e-2 / (can.n + 1):
+        artificial_gone = w[-1] <= tol * 1e-2 / (can.n + 1)
+        gaps.append(gap)
+        window, factor, below = _STAGNANT
+        level = bool(cross_levels) and gap <= cross_levels[0]
+        stagnant = (gap <= below and it - crossed_at >= window and len(gaps) > window
+                    and gap > factor * gaps[-1 - window])
+        if crossings < _CROSSINGS and artificial_gone and (level or stagnant):
+            while cross_levels and gap <= cross_levels[0]:
+                cross_levels.pop(0)
+            crossings, crossed_at = crossings + 1, it
+            crossed, note = cross(w, u_z, u[:m, 0] - obj * u[:m, 1])
+            if crossed is not None:
+                best = crossed
+                return _Outcome(w, u_z, it - 1, gap, note, True, best, crossed=True)
+        if (gap <= tol or stalled) and artificial_gone:
             # the multipliers again by QR (the normal equations' u is exact only up to the
             # condition of Ã D² Ãᵀ in the directions the projection does not see), at the bound
             # z and at the objective (when z lags, those at the objective are nearer the duals)
@@ -513,6 +550,27 @@ def _polish(As: sp.csr_matrix, A: sp.csr_matrix, b: np.ndarray, c: np.ndarray,
     x = np.maximum(x, 0.0)
     y = lu.solve(c[basis], trans="T")
     return (x, y) if np.all(np.isfinite(y)) else None
+
+
+def _cross_over(c: np.ndarray, A: sp.csr_matrix, b: np.ndarray, indicator: np.ndarray,
+                certify: Certify) -> tuple[_Checked | None, str]:
+    """(the vertex :func:`.crossover.crossover` reaches from the basic indicator (n,) when
+    ``certify`` passes it, else ``None``; what was done, in words)."""
+    from .crossover import crossover
+
+    certs: list[Certificate] = []
+
+    def accept(x: np.ndarray, y: np.ndarray) -> bool:
+        certs.append(certify(x, y))
+        return certs[-1].passed
+
+    crossed = crossover(c, A, b, indicator, accept)
+    if crossed is None:
+        why = f"last vertex: {certs[-1].detail}" if certs else "no restricted LP solved"
+        return None, f"no certified crossover ({why})"
+    return _Checked(crossed.x, crossed.y, certs[-1]), (
+        f"crossed over to a certified vertex ({crossed.solves} simplex solves, "
+        f"{crossed.pivots} pivots, {crossed.columns.size} of {c.size} columns)")
 
 
 def _complete_basis(As: sp.csr_matrix, basis: np.ndarray, order: np.ndarray
@@ -658,7 +716,16 @@ def karmarkar(c, A, b, alpha: float = 0.99, step: str = "long", sigma: float | N
         def check(w: np.ndarray, u: np.ndarray, u_alt: np.ndarray, can=can) -> _Checked:
             return _check_point(certify, scaling, As, bs, cn, can.x_of(w), u, pairs, u_alt)
 
-        res = _iterate(can, alpha, step, tol, max_iter, sigma / n, check)
+        def cross(w: np.ndarray, u: np.ndarray, u_alt: np.ndarray, can=can
+                  ) -> tuple[_Checked | None, str]:
+            # the reduced costs of the less dual-infeasible multipliers (at the bound z or at
+            # the objective: when z lags, those at the objective are nearer the duals)
+            d = min((cn - As.T @ v for v in (u, u_alt)),
+                    key=lambda d: float(np.maximum(-d, 0.0).sum()))
+            return _cross_over(c, A, b, basic_indicator(can.x_of(w), d), certify)
+
+        res = _iterate(can, alpha, step, tol, max_iter, sigma / n, check,
+                       cross if polish else None)
         total_it += res.iterations
         reason, w = res.reason, res.w
         xs = can.x_of(w)
@@ -694,8 +761,8 @@ def karmarkar(c, A, b, alpha: float = 0.99, step: str = "long", sigma: float | N
         x, y, cert = res.checked.x, res.checked.y, res.checked.certificate
     else:
         x, y, cert = scaling.x(xs), scaling.y(res.u), None
-    polished = False
-    if polish and status in (OPTIMAL, NUMERICAL, ITERATION_LIMIT):
+    polished = res.crossed
+    if polish and not polished and status in (OPTIMAL, NUMERICAL, ITERATION_LIMIT):
         # the basis by the size of x, else (degenerate vertices) by the basic indicator of
         # x and the reduced costs of the best duals seen
         u_s = res.u if res.checked is None else res.checked.y / (cmax * rs)
@@ -714,6 +781,12 @@ def karmarkar(c, A, b, alpha: float = 0.99, step: str = "long", sigma: float | N
                 reason += ", polished to a certified vertex"
             if v_cert.passed:
                 break
+        if status != OPTIMAL and art <= 1e-7:
+            crossed, done = _cross_over(c, A, b, indicator(), certify)
+            if crossed is not None:
+                x, y, cert = crossed.x, crossed.y, crossed.certificate
+                polished, status = True, OPTIMAL
+            reason += f", {done}"
     ray = None
     options = dict(alpha=alpha, step=step, tol=tol, max_iter=max_iter, scale=scale,
                    factorization=factorization)
