@@ -1,7 +1,8 @@
 """Karmarkar benchmark: the iteration table of issue 18 on every NETLIB LP of tests/data/netlib of
 up to 500 rows.
 
-Run: ``.venv/bin/python -m benchmarks.bench_karmarkar [--quick] [--max-rows R]`` (default 500).
+Run: ``.venv/bin/python -m benchmarks.bench_karmarkar [--quick] [--max-rows R] [--only a,b]``
+(default: every problem of up to 500 rows; ``--only`` a comma-separated subset).
 
 Per problem: rows (as read), long-step iterations, status of ``linprog(method="karmarkar")``
 (presolve, standard form, certificate on the LP as read) and whether the vertex polish finished
@@ -12,8 +13,9 @@ measure relative to its tolerance, and the median process CPU time of
 its status and iterations too) beside ``linprog(method="highs", solver="ipm")`` on the same
 arguments (all with their conversions and certificates), measured in the same run, in the same
 process, in interleaved rounds (one call of each per round); goals: ≤ 80 iterations, Karmarkar / HiGHS IPM ≤ 10× up
-to 500 rows. The last line gives the median and the worst ratio. Figures go to
-runs/bench/karmarkar.json. BLAS runs single-threaded (the machine is shared).
+to 500 rows. The last line gives the median and the worst ratio and the machine's load average
+at the start and the end (the machine is shared). Figures go to runs/bench/karmarkar.json. BLAS
+runs single-threaded.
 """
 
 from __future__ import annotations
@@ -77,8 +79,19 @@ def main(argv: list[str] | None = None) -> None:
         i = argv.index("--max-rows")
         max_rows = int(argv[i + 1])
         del argv[i:i + 2]
+    only = None
+    if "--only" in argv:
+        i = argv.index("--only")
+        only = argv[i + 1].split(",")
+        del argv[i:i + 2]
     quick, repeats, _ = bench_settings(__doc__, argv)
     names = QUICK if quick else sorted((n for n in ROWS if ROWS[n] <= max_rows), key=ROWS.get)
+    if only is not None:
+        unknown = sorted(set(only) - set(ROWS))
+        if unknown:
+            raise SystemExit(f"bench_karmarkar: unknown problems {unknown}")
+        names = sorted(only, key=ROWS.get)
+    load = [os.getloadavg()[0]]
     results, rows = {}, []
     for name in names:
         res = problem(name, min(repeats, 3))
@@ -94,6 +107,7 @@ def main(argv: list[str] | None = None) -> None:
                 ["problem", "rows", "iterations", "status", "rel.err", "cert/tol",
                  "Karmarkar", "HiGHS IPM", "ratio", "cholesky: status it", "time", "ratio"],
                 rows)
+    load.append(os.getloadavg()[0])
     ratios = np.array([r["ratio"] for r in results.values()])
     chol = np.array([r["cholesky_ratio"] for r in results.values()])
     its = [r["iterations"] for r in results.values()]
@@ -105,12 +119,14 @@ def main(argv: list[str] | None = None) -> None:
                "cholesky_optimal": sum(r["cholesky_status"] == "optimal"
                                        for r in results.values()),
                "cholesky_median_ratio": float(np.median(chol)),
-               "cholesky_worst_ratio": float(chol.max())}
+               "cholesky_worst_ratio": float(chol.max()),
+               "cholesky_within_10x": int(np.sum(chol <= 10.0)), "load": load}
     print(f"\n{optimal}/{len(results)} certified optimal, ≤ {max(its)} iterations; ratio to "
           f"HiGHS IPM: median {summary['median_ratio']:.1f}×, worst {summary['worst_ratio']:.1f}× "
           f"({worst}), {summary['within_10x']} within 10×; factorization='cholesky': "
           f"{summary['cholesky_optimal']} optimal, ratio median "
-          f"{summary['cholesky_median_ratio']:.1f}×, worst {summary['cholesky_worst_ratio']:.1f}×")
+          f"{summary['cholesky_median_ratio']:.1f}×, worst {summary['cholesky_worst_ratio']:.1f}×, "
+          f"{summary['cholesky_within_10x']} within 10×; load {load[0]:.1f} → {load[1]:.1f}")
     path = write_results("karmarkar", {"openblas_threads": os.environ.get("OPENBLAS_NUM_THREADS"),
                                        "summary": summary, "problems": results})
     print(f"\nwrote {path}")

@@ -20,16 +20,31 @@ of Mᵀ — without forming MᵀM:
    closed form s = t + Gᵀ(I + GGᵀ)⁻¹(g − G t), t = Qᵀf; I + GGᵀ is k × k with eigenvalues ≥ 1.
 3. The dense column: the residual is affine in its multiplier μ (variable projection): solve for
    F and for the column, then μ = ⟨r_c, r_F⟩/⟨r_c, r_c⟩.
+
+When a block is large (a single block of more than ``block_cholesky.LARGE_ROWS`` rows), dense
+Householder QR of it costs O(n_k m_k²) per iterate; instead the whole M is solved by LSQR
+(:mod:`.krylov_ls`) preconditioned on the right by P = diag(R_k, ‖column‖), R_kᵀR_k the blocks'
+normal matrices (:mod:`.block_cholesky`: sparse Cholesky, ordering and symbolic analysis once
+per list of groups). M P⁻¹ is orthonormal up to the rank-k dense rows and the dense column, so
+LSQR needs a handful of iterations (5–12 measured on NETLIB). The answer is checked on M
+(``_KRYLOV_TOL``); when it misses, that factorisation switches to the QR above.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 import scipy.linalg as sla
 
+from .block_cholesky import BlockCholesky, BlockFactor
+from .krylov_ls import lsqr_columns
+
 _RANK_TOL = 1e-12
+_KRYLOV_TOL = 1e-10   # preconditioned LSQR accepted when |m_iᵀr| ≤ this·‖m_i‖‖f‖ for every column
+_KRYLOV_ITER = 40     # LSQR iterations per pass
+_KRYLOV_PASSES = 3    # LSQR restarted on the residual (the preconditioner is inexact when the
+                      # weights span many decades)
 
 
 @dataclass
@@ -40,6 +55,8 @@ class BlockGroup:
     var: np.ndarray
     con: np.ndarray
     A: np.ndarray
+    #: symbolic work on the list of groups this one heads (:func:`_block_cholesky`)
+    cache: dict = field(default_factory=dict, init=False, repr=False, compare=False)
 
     def __post_init__(self) -> None:
         self.At = np.ascontiguousarray(np.swapaxes(self.A, 1, 2))   # (K, n_k, m_k)
@@ -59,8 +76,22 @@ class BorderedLS:
                  M_db: np.ndarray, m_bc: np.ndarray, m_dc: np.ndarray) -> None:
         self.groups, self.m, self.w = groups, m, w_blocks
         self.M_db, self.m_bc, self.m_dc = M_db, m_bc, m_dc
-        self.factors = [self._factor(g) for g in groups]
         self.dense = None
+        self.krylov: BlockFactor | None = None
+        #: LSQR iterations of the last solve (0: solved by the QR factors)
+        self.iterations = 0
+        sym = _block_cholesky(groups, m, w_blocks.size)
+        if sym is not None:
+            self.sym = sym
+            self.krylov = sym.factor(w_blocks ** 2)
+            return
+        self._factor_qr()
+
+    def _factor_qr(self) -> None:
+        """The Householder QR factors of the blocks and the border (steps 1–2 of the module
+        docstring), or the dense fallback."""
+        m, M_db = self.m, self.M_db
+        self.factors = [self._factor(g) for g in self.groups]
         if any(f is None for f in self.factors):
             self.dense = self._dense()
             return
@@ -128,6 +159,13 @@ class BorderedLS:
         """(u (m + 1, p), residual F − M u (n + k, p)) of min ‖M u − F‖ for F (n + k, p)."""
         n = self.w.size
         F = np.asarray(F, float).reshape(F.shape[0], -1)
+        if self.krylov is not None:
+            u, r = self._solve_krylov(F)
+            if u is not None:
+                return u, r
+            self.krylov = None                # not accurate enough here: QR from now on
+            self._factor_qr()
+        self.iterations = 0
         if self.dense is not None:
             u = sla.lstsq(self.dense, F, lapack_driver="gelsy")[0]
             return u, F - self.dense @ u
@@ -138,6 +176,68 @@ class BorderedLS:
         mu = (rc @ r[:, :-1]) / den if den > 0 else np.zeros(F.shape[1])
         res = r[:, :-1] - np.outer(rc, mu)
         return np.vstack([u[:, :-1] - np.outer(u[:, -1], mu), mu[None, :]]), res
+
+    # -- preconditioned LSQR (a large block) ---------------------------------------------------
+    def _times(self, u: np.ndarray) -> np.ndarray:
+        """M u for u (m + 1, p) → (n + k, p)."""
+        m = self.m
+        top = self.w[:, None] * (self.sym.AT @ u[:m]) + np.outer(self.m_bc, u[m])
+        return np.vstack([top, self.M_db @ u[:m] + np.outer(self.m_dc, u[m])])
+
+    def _times_t(self, r: np.ndarray) -> np.ndarray:
+        """Mᵀ r for r (n + k, p) → (m + 1, p)."""
+        n = self.w.size
+        top = self.sym.A @ (self.w[:, None] * r[:n]) + self.M_db.T @ r[n:]
+        return np.vstack([top, (self.m_bc @ r[:n] + self.m_dc @ r[n:])[None]])
+
+    def _solve_krylov(self, F: np.ndarray) -> tuple[np.ndarray | None, np.ndarray | None]:
+        """(u, r) by LSQR on M P⁻¹ (P: the blocks' Cholesky factors R, and the dense column's
+        norm), or (None, None) when the result misses ``_KRYLOV_TOL`` (checked on M itself:
+        |m_iᵀr| ≤ tol·‖m_i‖‖f‖ for every column m_i of M and f of F; measured on NETLIB
+        iterates: 1e-16–1e-10, as Householder QR's, which near the end reaches 1e-8–1e-2)."""
+        m, fac = self.m, self.krylov
+        c_norm = float(np.sqrt(self.m_bc @ self.m_bc + self.m_dc @ self.m_dc)) or 1.0
+
+        def pre(z: np.ndarray) -> np.ndarray:           # P⁻¹ z
+            return np.vstack([fac.solve_r(z[:m]), z[m:] / c_norm])
+
+        def pre_t(v: np.ndarray) -> np.ndarray:         # P⁻ᵀ v
+            return np.vstack([fac.solve_rt(v[:m]), v[m:] / c_norm])
+
+        col = np.sqrt(np.concatenate([self.sym.A2 @ self.w ** 2
+                                      + np.einsum("ij,ij->j", self.M_db, self.M_db),
+                                      [c_norm ** 2]]))
+        bound = np.maximum(_KRYLOV_TOL * np.outer(col, np.sqrt(np.einsum("ij,ij->j", F, F))),
+                           1e-300)
+        u, r, worst, self.iterations = np.zeros((m + 1, F.shape[1])), F, np.inf, 0
+        for _ in range(_KRYLOV_PASSES):     # restarted on the residual while it improves
+            z, it = lsqr_columns(lambda z: self._times(pre(z)),
+                                 lambda v: pre_t(self._times_t(v)), r, atol=1e-15,
+                                 max_iter=_KRYLOV_ITER)
+            self.iterations += it
+            u_new = u + pre(z)
+            r_new = F - self._times(u_new)
+            excess = float(np.max(np.abs(self._times_t(r_new)) / bound, initial=0.0))
+            if not excess < worst:           # no better (or not finite)
+                break
+            u, r, worst = u_new, r_new, excess
+            if worst <= 1.0:
+                return u, r
+        return None, None
+
+
+def _block_cholesky(groups: list[BlockGroup], m: int, n: int) -> BlockCholesky | None:
+    """The symbolic block Cholesky of the groups, computed once per list of groups (kept on
+    its first group), or None when no block is large (batched QR is fast then)."""
+    if not groups:
+        return None
+    key = (tuple(id(g) for g in groups), m, n)
+    hit = groups[0].cache.get("block_cholesky")
+    if hit is None or hit[0] != key:
+        sym = BlockCholesky(groups, m, n)
+        hit = (key, sym if sym.has_large else None)
+        groups[0].cache["block_cholesky"] = hit
+    return hit[1]
 
 
 def block_groups(A) -> list[BlockGroup]:

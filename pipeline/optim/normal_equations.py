@@ -21,10 +21,11 @@ D̃²_j = w_j² γ² w_k² / (α² w_j² + γ² w_k²) — an upper bound costs 
 The blocks of A_R D̃² A_Rᵀ (independent row/column groups, from
 :func:`.bordered_ls.block_groups`) are factorised by dense Cholesky — small equal-shape blocks
 in one batched call, large blocks from their sparse product — or, when its factor stays sparse
-(at most ``_SPARSE_FILL`` of a dense one), by the sparse Cholesky of :mod:`.sparse_cholesky`
+(at most ``SPARSE_FILL`` of a dense one), by the sparse Cholesky of :mod:`.sparse_cholesky`
 (minimum-degree ordering and symbolic analysis once, dependent rows' pivots replaced). Safeguard for the near-singular
 pivots of a degenerate vertex or of dependent rows: every block is scaled to unit diagonal
-(Jacobi) and gets the regularisation ``_REG``·I (raised ×10³ while the factorisation fails),
+(Jacobi) and gets a regularisation 1e-14·I (raised ×10³ while the factorisation fails,
+:func:`.block_cholesky.jacobi_cholesky`),
 and the solution is refined on the exact operator (iterative refinement, at most ``_REFINE``
 passes, while ‖Ã D r‖ falls). :attr:`NormalProjector.accuracy` reports what the refined
 projection achieved, so that the caller can fall back to QR (:mod:`.bordered_ls`) where it is
@@ -40,14 +41,11 @@ import numpy as np
 import scipy.linalg as sla
 import scipy.sparse as sp
 
+from .block_cholesky import LARGE_ROWS, SPARSE_FILL, jacobi_cholesky
 from .bordered_ls import block_groups
 from .sparse_cholesky import CholeskyFactor, NormalCholesky
 
-_REG = 1e-14        # relative regularisation of each block's pivots
-_REG_MAX = 1e-6     # give up raising it beyond this (the caller sees a non-finite result)
 _REFINE = 3         # iterative-refinement passes per solve
-_SPARSE_ROWS = 48   # blocks with more rows are formed from their sparse product
-_SPARSE_FILL = 0.3  # ... and factorised sparse when L has at most this fraction of a dense one
 
 
 @dataclass
@@ -103,10 +101,10 @@ class NormalStructure:
         self.groups: list[_Group] = []
         for g in block_groups(self.A_R):
             K, mk = g.con.shape
-            if K == 1 and mk > _SPARSE_ROWS:
+            if K == 1 and mk > LARGE_ROWS:
                 sub = self.A_R[g.con[0]][:, g.var[0]].tocsr()
                 chol = NormalCholesky(sub)
-                dense = chol.fill > _SPARSE_FILL * mk * (mk + 1) / 2
+                dense = chol.fill > SPARSE_FILL * mk * (mk + 1) / 2
                 self.groups.append(_Group(g.con, g.var, None, sub, None if dense else chol))
             else:
                 self.groups.append(_Group(g.con, g.var, g.A, None))
@@ -168,21 +166,7 @@ class NormalProjector:
             Kb = (g.sparse.multiply(d) @ g.sparse.T).toarray()[None]
         else:
             Kb = np.einsum("kij,kj,klj->kil", g.A, wy2[g.var], g.A, optimize=True)
-        mk = Kb.shape[1]
-        # Jacobi scaling: unit diagonal, so that δ is relative to every pivot's own size
-        diag = np.einsum("kii->ki", Kb)
-        s = 1.0 / np.sqrt(np.maximum(diag, 1e-300 * np.maximum(diag.max(axis=1,
-                                                                         keepdims=True), 1.0)))
-        Ks = s[:, :, None] * Kb * s[:, None, :]
-        reg = _REG
-        eye = np.eye(mk)
-        while True:
-            try:
-                return s, np.linalg.cholesky(Ks + reg * eye)
-            except np.linalg.LinAlgError:
-                if reg > _REG_MAX:
-                    return s, np.linalg.cholesky(Ks + 1e3 * reg * eye)
-                reg *= 1e3
+        return jacobi_cholesky(Kb)
 
     def _block_solve(self, G: np.ndarray) -> np.ndarray:
         """(A D_y² Aᵀ + δ)⁻¹ G for G (m, p); rows in no block get 0."""

@@ -145,10 +145,10 @@ def _factor(Cp, Ci, Cx, parent, Lp, Li, Lx, tiny):
 
 
 @njit(cache=True)
-def _solve(Lp, Li, Lx, B):
-    """L Lᵀ X = B in place for B (m, p)."""
+def _forward(Lp, Li, Lx, B):
+    """L Y = B in place for B (m, p) (L by columns, diagonal first)."""
     m, q = B.shape
-    for j in range(m):                       # L y = b (columns of L)
+    for j in range(m):
         piv = Lx[Lp[j]]
         for c in range(q):
             B[j, c] /= piv
@@ -156,7 +156,13 @@ def _solve(Lp, Li, Lx, B):
             i = Li[p]
             for c in range(q):
                 B[i, c] -= Lx[p] * B[j, c]
-    for j in range(m - 1, -1, -1):           # Lᵀ x = y
+
+
+@njit(cache=True)
+def _backward(Lp, Li, Lx, B):
+    """Lᵀ X = B in place for B (m, p)."""
+    m, q = B.shape
+    for j in range(m - 1, -1, -1):
         for p in range(Lp[j] + 1, Lp[j + 1]):
             i = Li[p]
             for c in range(q):
@@ -164,6 +170,13 @@ def _solve(Lp, Li, Lx, B):
         piv = Lx[Lp[j]]
         for c in range(q):
             B[j, c] /= piv
+
+
+@njit(cache=True)
+def _solve(Lp, Li, Lx, B):
+    """L Lᵀ X = B in place for B (m, p)."""
+    _forward(Lp, Li, Lx, B)
+    _backward(Lp, Li, Lx, B)
 
 
 class NormalCholesky:
@@ -250,3 +263,21 @@ class CholeskyFactor:
         out[sym.perm] = X
         out *= self.scale[:, None]
         return out[:, 0] if vec else out
+
+    def solve_rt(self, B: np.ndarray) -> np.ndarray:
+        """R⁻ᵀ B for B (m, p), K = RᵀR with R = Lᵀ P S⁻¹ (half of :meth:`solve`: a
+        preconditioner's transpose)."""
+        sym = self.sym
+        X = np.ascontiguousarray((B * self.scale[:, None])[sym.perm])
+        _forward(sym.Lp, sym.Li, self.Lx, X)
+        return X
+
+    def solve_r(self, B: np.ndarray) -> np.ndarray:
+        """R⁻¹ B for B (m, p) (the other half: ``solve(B) = solve_r(solve_rt(B))``)."""
+        sym = self.sym
+        X = np.array(B, dtype=float, order="C")
+        _backward(sym.Lp, sym.Li, self.Lx, X)
+        out = np.empty_like(X)
+        out[sym.perm] = X
+        out *= self.scale[:, None]
+        return out

@@ -1,0 +1,109 @@
+"""Preconditioned LSQR for the bordered least squares of Karmarkar's method (a large block):
+:func:`.krylov_ls.lsqr_columns` against LAPACK, the block Cholesky factors R (RᵀR = A D² Aᵀ)
+against the dense product, and :class:`.bordered_ls.BorderedLS` on a large sparse block (its
+LSQR path, with dependent rows and weights over many decades) against LAPACK's least squares of
+the assembled matrix, and its fallback to QR when LSQR misses the tolerance."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import scipy.sparse as sp
+
+from flexarm.pipeline.optim import bordered_ls
+from flexarm.pipeline.optim.block_cholesky import BlockCholesky
+from flexarm.pipeline.optim.bordered_ls import BorderedLS, block_groups
+from flexarm.pipeline.optim.krylov_ls import lsqr_columns
+from flexarm.pipeline.optim.sparse_cholesky import NormalCholesky
+
+
+def _staircase(m: int, rng) -> np.ndarray:
+    """(m, 2m + 2): each row couples two stages, one block whose factor stays sparse."""
+    A = np.zeros((m, 2 * m + 2))
+    for i in range(m):
+        A[i, 2 * i:2 * i + 4] = rng.normal(size=4)
+    return A
+
+
+def test_lsqr_columns_match_lapack():
+    rng = np.random.default_rng(0)
+    M = rng.normal(size=(40, 12)) @ np.diag(10.0 ** rng.uniform(-1, 1, 12))
+    F = np.column_stack([rng.normal(size=40), np.zeros(40), M @ rng.normal(size=12)])
+    z, it = lsqr_columns(lambda Z: M @ Z, lambda R: M.T @ R, F, atol=1e-15, max_iter=100)
+    ref = np.linalg.lstsq(M, F, rcond=None)[0]
+    np.testing.assert_allclose(z, ref, rtol=1e-9, atol=1e-12)
+    assert np.all(z[:, 1] == 0.0)               # a zero right-hand side stays zero
+    assert 0 < it <= 100
+
+
+def test_cholesky_halves_compose_to_the_solve():
+    rng = np.random.default_rng(1)
+    A = sp.csc_matrix(_staircase(70, rng))
+    d = rng.uniform(0.5, 2.0, A.shape[1])
+    f = NormalCholesky(A).factor(d)
+    B = rng.normal(size=(70, 2))
+    np.testing.assert_allclose(f.solve_r(f.solve_rt(B)), f.solve(B), rtol=1e-12, atol=1e-12)
+
+
+@pytest.mark.parametrize("kind", ["small blocks", "sparse block", "dense block"])
+def test_block_factors_whiten_the_normal_matrix(kind):
+    """R⁻ᵀ (A D² Aᵀ) R⁻¹ = I for every kind of block (batched, sparse, LAPACK)."""
+    rng = np.random.default_rng(2)
+    if kind == "small blocks":
+        A = sp.block_diag([rng.normal(size=(3, 6)) for _ in range(4)]).toarray()
+    elif kind == "sparse block":
+        A = _staircase(60, rng)
+    else:
+        A = rng.normal(size=(60, 90))
+    m, n = A.shape
+    sym = BlockCholesky(block_groups(sp.csr_matrix(A)), m, n)
+    assert sym.has_large == (kind != "small blocks")
+    assert (sym.chol[0] is not None) == (kind == "sparse block")
+    d = 10.0 ** rng.uniform(-4, 0, n)
+    K = (A * d) @ A.T
+    f = sym.factor(d)
+    W = f.solve_rt(f.solve_rt(K).T)              # R⁻ᵀ (R⁻ᵀ K)ᵀ = R⁻ᵀ K R⁻¹
+    np.testing.assert_allclose(W, np.eye(m), atol=1e-8)
+
+
+def _bordered(A: np.ndarray, w: np.ndarray, rng):
+    m, n = A.shape
+    beta = A @ rng.uniform(0.0, 2.0, n)          # dense rows as Karmarkar's: dependent rows of
+    rho = A @ np.ones(n) - beta                  # A stay dependent in M
+    M_db = np.vstack([np.zeros(m), -0.3 * beta, -0.2 * rho])
+    m_bc, m_dc = w.copy(), np.array([0.1, -n * 0.3, -0.2])
+    M = np.block([[np.diag(w) @ A.T, m_bc[:, None]], [M_db, m_dc[:, None]]])
+    return BorderedLS(block_groups(sp.csr_matrix(A)), m, w, M_db, m_bc, m_dc), M
+
+
+@pytest.mark.parametrize("spread", [0.0, 8.0])
+@pytest.mark.parametrize("dependent", [False, True])
+def test_large_block_by_lsqr_matches_lapack(spread, dependent):
+    rng = np.random.default_rng(3)
+    A = _staircase(80, rng)
+    A[:, ::7] += rng.normal(size=(80, 1)) * (rng.uniform(size=(80, 1)) < 0.1)
+    if dependent:
+        A[9] = A[8] - 2.0 * A[10]
+    n = A.shape[1]
+    w = rng.uniform(0.1, 1.0, n) * 10.0 ** (-spread * rng.uniform(0, 1, n))
+    ls, M = _bordered(A, w, rng)
+    F = rng.normal(size=(n + 3, 2))
+    u, r = ls.solve(F)
+    assert ls.krylov is not None and ls.iterations > 0        # the LSQR path answered
+    ref = F - M @ np.linalg.lstsq(M, F, rcond=None)[0]
+    np.testing.assert_allclose(r, ref, atol=1e-9 * np.abs(F).max())
+    size = (np.abs(F) + np.abs(M) @ np.abs(u)).max()       # round-off of F − M u itself
+    np.testing.assert_allclose(r, F - M @ u, atol=1e-13 * size)
+
+
+def test_lsqr_short_of_tolerance_falls_back_to_qr(monkeypatch):
+    monkeypatch.setattr(bordered_ls, "_KRYLOV_ITER", 1)
+    rng = np.random.default_rng(4)
+    A = _staircase(80, rng)
+    n = A.shape[1]
+    ls, M = _bordered(A, rng.uniform(0.1, 1.0, n), rng)
+    F = rng.normal(size=(n + 3, 2))
+    u, r = ls.solve(F)
+    assert ls.krylov is None and ls.iterations == 0           # one step is not enough: QR
+    ref = F - M @ np.linalg.lstsq(M, F, rcond=None)[0]
+    np.testing.assert_allclose(r, ref, atol=1e-12 * np.abs(F).max())
