@@ -57,7 +57,7 @@ def test_block_factors_whiten_the_normal_matrix(kind):
         A = rng.normal(size=(60, 90))
     m, n = A.shape
     sym = BlockCholesky(block_groups(sp.csr_matrix(A)), m, n)
-    assert sym.has_large == (kind != "small blocks")
+    assert (sym.sparse[0] is not None) == (kind != "small blocks")
     assert (sym.chol[0] is not None) == (kind == "sparse block")
     d = 10.0 ** rng.uniform(-4, 0, n)
     K = (A * d) @ A.T
@@ -76,9 +76,17 @@ def _bordered(A: np.ndarray, w: np.ndarray, rng):
     return BorderedLS(block_groups(sp.csr_matrix(A)), m, w, M_db, m_bc, m_dc), M
 
 
+def test_cheap_block_stays_qr():
+    rng = np.random.default_rng(5)
+    A = _staircase(80, rng)                      # n·m² = 1e6: dense QR is the faster
+    ls, _ = _bordered(A, rng.uniform(0.1, 1.0, A.shape[1]), rng)
+    assert ls.krylov is None
+
+
 @pytest.mark.parametrize("spread", [0.0, 8.0])
 @pytest.mark.parametrize("dependent", [False, True])
-def test_large_block_by_lsqr_matches_lapack(spread, dependent):
+def test_large_block_by_lsqr_matches_lapack(spread, dependent, monkeypatch):
+    monkeypatch.setattr(bordered_ls, "_KRYLOV_FLOPS", 0.0)     # this block by LSQR too
     rng = np.random.default_rng(3)
     A = _staircase(80, rng)
     A[:, ::7] += rng.normal(size=(80, 1)) * (rng.uniform(size=(80, 1)) < 0.1)
@@ -97,12 +105,14 @@ def test_large_block_by_lsqr_matches_lapack(spread, dependent):
 
 
 def test_lsqr_short_of_tolerance_falls_back_to_qr(monkeypatch):
+    monkeypatch.setattr(bordered_ls, "_KRYLOV_FLOPS", 0.0)
     monkeypatch.setattr(bordered_ls, "_KRYLOV_ITER", 1)
     rng = np.random.default_rng(4)
     A = _staircase(80, rng)
     n = A.shape[1]
     ls, M = _bordered(A, rng.uniform(0.1, 1.0, n), rng)
     F = rng.normal(size=(n + 3, 2))
+    assert ls.krylov is not None
     u, r = ls.solve(F)
     assert ls.krylov is None and ls.iterations == 0           # one step is not enough: QR
     ref = F - M @ np.linalg.lstsq(M, F, rcond=None)[0]

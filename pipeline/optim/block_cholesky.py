@@ -78,11 +78,6 @@ class BlockCholesky:
         self.AT = self.A.T.tocsr()
         self.A2 = self.A.multiply(self.A).tocsr()     # squared entries: column norms of D Aᵀ
 
-    @property
-    def has_large(self) -> bool:
-        """Whether some block is large (the case preconditioning pays for)."""
-        return any(s is not None for s in self.sparse)
-
     def factor(self, d: np.ndarray) -> "BlockFactor":
         """The factors of every block for the weights d (n,) ≥ 0."""
         parts = []
@@ -112,30 +107,29 @@ class BlockFactor:
 
     def solve_rt(self, B: np.ndarray) -> np.ndarray:
         """R⁻ᵀ B for B (m, p)."""
-        out = np.zeros_like(B)
-        for g, part in zip(self.sym.groups, self.parts):
-            if isinstance(part, CholeskyFactor):
-                out[g.con[0]] = part.solve_rt(B[g.con[0]])
-                continue
-            s, L = part
-            if L.ndim == 2:                  # one large block, LAPACK factor L
-                out[g.con[0]] = sla.solve_triangular(L, s[0][:, None] * B[g.con[0]],
-                                                     lower=True, check_finite=False)
-            else:                            # L⁻¹ (K, m_k, m_k)
-                out[g.con] = L @ (s[:, :, None] * B[g.con])
-        return out
+        return self._apply(B, transpose=True)
 
     def solve_r(self, B: np.ndarray) -> np.ndarray:
         """R⁻¹ B for B (m, p)."""
+        return self._apply(B, transpose=False)
+
+    def _apply(self, B: np.ndarray, transpose: bool) -> np.ndarray:
+        """R⁻ᵀ B (``transpose``: R⁻ᵀ = L⁻¹ S) or R⁻¹ B (= S L⁻ᵀ), block by block."""
         out = np.zeros_like(B)
         for g, part in zip(self.sym.groups, self.parts):
             if isinstance(part, CholeskyFactor):
-                out[g.con[0]] = part.solve_r(B[g.con[0]])
+                rows = g.con[0]
+                out[rows] = part.solve_rt(B[rows]) if transpose else part.solve_r(B[rows])
                 continue
             s, L = part
-            if L.ndim == 2:
-                out[g.con[0]] = s[0][:, None] * sla.solve_triangular(
-                    L, B[g.con[0]], lower=True, trans="T", check_finite=False)
-            else:
-                out[g.con] = s[:, :, None] * (np.swapaxes(L, 1, 2) @ B[g.con])
+            if L.ndim == 2:                  # one large block, LAPACK factor L
+                rows, s = g.con[0], s[0][:, None]
+                out[rows] = (sla.solve_triangular(L, s * B[rows], lower=True, check_finite=False)
+                             if transpose else
+                             s * sla.solve_triangular(L, B[rows], lower=True, trans="T",
+                                                      check_finite=False))
+            else:                            # L⁻¹ (K, m_k, m_k)
+                s = s[:, :, None]
+                out[g.con] = (L @ (s * B[g.con]) if transpose
+                              else s * (np.swapaxes(L, 1, 2) @ B[g.con]))
         return out

@@ -21,8 +21,9 @@ of Mᵀ — without forming MᵀM:
 3. The dense column: the residual is affine in its multiplier μ (variable projection): solve for
    F and for the column, then μ = ⟨r_c, r_F⟩/⟨r_c, r_c⟩.
 
-When a block is large (a single block of more than ``block_cholesky.LARGE_ROWS`` rows), dense
-Householder QR of it costs O(n_k m_k²) per iterate; instead the whole M is solved by LSQR
+When a block is large (a single block of more than ``block_cholesky.LARGE_ROWS`` rows and
+n_k m_k² above ``_KRYLOV_FLOPS``), dense Householder QR of it costs O(n_k m_k²) per iterate;
+instead the whole M is solved by LSQR
 (:mod:`.krylov_ls`) preconditioned on the right by P = diag(R_k, ‖column‖), R_kᵀR_k the blocks'
 normal matrices (:mod:`.block_cholesky`: sparse Cholesky, ordering and symbolic analysis once
 per list of groups). M P⁻¹ is orthonormal up to the rank-k dense rows and the dense column, so
@@ -37,11 +38,13 @@ from dataclasses import dataclass, field
 import numpy as np
 import scipy.linalg as sla
 
-from .block_cholesky import BlockCholesky, BlockFactor
+from .block_cholesky import LARGE_ROWS, BlockCholesky, BlockFactor
 from .krylov_ls import lsqr_columns
 
 _RANK_TOL = 1e-12
 _KRYLOV_TOL = 1e-10   # preconditioned LSQR accepted when |m_iᵀr| ≤ this·‖m_i‖‖f‖ for every column
+_KRYLOV_FLOPS = 3e6   # LSQR when a large block's QR costs more than this n_k·m_k² (measured
+                      # on NETLIB: below, dense QR is faster than LSQR's per-iteration overhead)
 _KRYLOV_ITER = 40     # LSQR iterations per pass
 _KRYLOV_PASSES = 3    # LSQR restarted on the residual (the preconditioner is inexact when the
                       # weights span many decades)
@@ -228,14 +231,16 @@ class BorderedLS:
 
 def _block_cholesky(groups: list[BlockGroup], m: int, n: int) -> BlockCholesky | None:
     """The symbolic block Cholesky of the groups, computed once per list of groups (kept on
-    its first group), or None when no block is large (batched QR is fast then)."""
+    its first group), or None when no block is large or its dense QR is cheap
+    (n_k·m_k² ≤ ``_KRYLOV_FLOPS``)."""
     if not groups:
         return None
     key = (tuple(id(g) for g in groups), m, n)
     hit = groups[0].cache.get("block_cholesky")
     if hit is None or hit[0] != key:
-        sym = BlockCholesky(groups, m, n)
-        hit = (key, sym if sym.has_large else None)
+        costly = any(g.con.shape[0] == 1 and g.con.shape[1] > LARGE_ROWS
+                     and g.var.shape[1] * g.con.shape[1] ** 2 > _KRYLOV_FLOPS for g in groups)
+        hit = (key, BlockCholesky(groups, m, n) if costly else None)
         groups[0].cache["block_cholesky"] = hit
     return hit[1]
 
