@@ -52,6 +52,28 @@ def _pairs(indptr, indices, data, inv):
 
 
 @njit(cache=True)
+def _form(pos, val, col, d, Cp, Ci):
+    """(C scaled to unit diagonal, s) for C = P A diag(d) Aᵀ Pᵀ: every pair product
+    val[t]·d[col[t]] added into its slot pos[t] of C's fixed pattern (Cp, Ci; the diagonal last
+    in each column), then C_ab·s_a·s_b with s = diag(C)^-½ (a zero diagonal taken as 1e-300 of
+    the largest)."""
+    m = Cp.size - 1
+    Cx = np.zeros(Ci.size)
+    for t in range(pos.size):
+        Cx[pos[t]] += val[t] * d[col[t]]
+    big = 1e-300
+    for j in range(m):
+        big = max(big, Cx[Cp[j + 1] - 1])
+    s = np.empty(m)
+    for j in range(m):
+        s[j] = 1.0 / np.sqrt(max(Cx[Cp[j + 1] - 1], 1e-300 * big))
+    for j in range(m):
+        for p in range(Cp[j], Cp[j + 1]):
+            Cx[p] = Cx[p] * s[Ci[p]] * s[j]
+    return Cx, s
+
+
+@njit(cache=True)
 def _etree(Cp: np.ndarray, Ci: np.ndarray, m: int) -> np.ndarray:
     """Elimination tree of the symmetric matrix whose upper triangle is the CSC (Cp, Ci)."""
     parent = np.full(m, -1, np.int64)
@@ -217,7 +239,6 @@ class NormalCholesky:
         self._col, self._val = col, val
         self.Ci = (uniq % m).astype(np.int64)
         self.Cp = np.searchsorted(uniq // m, np.arange(m + 1)).astype(np.int64)
-        self._diag = self.Cp[1:] - 1            # the diagonal is the last entry of each column
         self.parent = _etree(self.Cp, self.Ci, m)
         counts = _column_counts(self.Cp, self.Ci, self.parent)
         self.Lp = np.concatenate([[0], np.cumsum(counts)]).astype(np.int64)
@@ -231,14 +252,9 @@ class NormalCholesky:
     def factor(self, d: np.ndarray) -> "CholeskyFactor":
         """The factor P (S K S) Pᵀ = L Lᵀ for the weights d (n,) ≥ 0, S = diag(K)^-½
         (Jacobi)."""
-        Cx = np.bincount(self._pos, weights=self._val * d[self._col],
-                         minlength=self.Ci.size)
-        diag = Cx[self._diag]
-        big = max(float(diag.max(initial=0.0)), 1e-300)
-        s = 1.0 / np.sqrt(np.maximum(diag, 1e-300 * big))
+        Cx, s = _form(self._pos, self._val, self._col, np.asarray(d, float), self.Cp, self.Ci)
         Lx = np.empty(self.Lp[-1])
-        dropped = _factor(self.Cp, self.Ci, Cx * s[self.Ci] * np.repeat(s, np.diff(self.Cp)),
-                          self.parent, self.Lp, self.Li, Lx, self.tiny)
+        dropped = _factor(self.Cp, self.Ci, Cx, self.parent, self.Lp, self.Li, Lx, self.tiny)
         scale = np.empty(self.m)
         scale[self.perm] = s
         return CholeskyFactor(self, Lx, scale, int(dropped))
