@@ -26,7 +26,7 @@ from .rates.problem import RateOptions
 from .registry import available, instantiate_plugin
 from .robot.build import robot_from_config
 from .robot.model import RobotModel
-from .schema import check_keys, parse
+from .schema import at_least, check_keys, expects, parse
 from .stage import StageFacts, resolve_stages, uses
 from .stages import STAGES
 from .tasks.samples import TaskSamples
@@ -161,17 +161,23 @@ def _check_transient_mass(structure: Structure, linsolver: LinearSolver,
             "kinematics, modal]: the modal stage leaves massless motions out).") from None
 
 
+@dataclass(frozen=True)
+class ReductionSizes:
+    """The ``reduction.n_retained`` of a run: one size, a list of sizes (one reduction plugin
+    each) or null (the plugin's own default); the other keys are the plugin's arguments."""
+
+    n_retained: int | tuple[int, ...] | None = field(default=None, metadata={
+        **at_least(1), **expects(lambda _: "a positive integer, a list of them or null")})
+
+
 def _reductions(cfg: Mapping[str, Any], name: str) -> Reductions:
     """One reduction plugin per requested size (``reduction.n_retained`` may be a list)."""
-    sizes = cfg.get("n_retained")
-    sizes = list(sizes) if isinstance(sizes, (list, tuple)) else [sizes]
-    plugins = []
-    for n in sizes:
-        if n is not None and (not isinstance(n, int) or isinstance(n, bool) or n < 1):
-            raise ConfigError(f"reduction.n_retained: expected positive integers, got {n!r}.")
-        node = dict(cfg) if n is None else {**cfg, "n_retained": n}
-        plugins.append(instantiate_plugin("reduction", node))
-    return Reductions(name, tuple(n or 0 for n in sizes), tuple(plugins))
+    sizes = parse(ReductionSizes, {"n_retained": cfg.get("n_retained")}, "reduction").n_retained
+    plugins = tuple(instantiate_plugin("reduction", dict(cfg) if n is None else
+                                       {**cfg, "n_retained": n})
+                    for n in (sizes if isinstance(sizes, tuple) else (sizes,)))
+    counts = sizes if isinstance(sizes, tuple) else (sizes or 0,)
+    return Reductions(name, counts, plugins)
 
 
 def _structure(cfg: Mapping[str, Any], robot: RobotModel, max_dofs: int) -> Structure | None:

@@ -33,7 +33,7 @@ from hydra.core.config_store import ConfigStore
 
 from .errors import ConfigError, PluginNotFound
 from .protocols import PLUGIN_KINDS
-from .schema import check_keys, checked_value, did_you_mean
+from .schema import did_you_mean, parse, schema_type
 
 ENTRY_POINT_GROUP = "flexarm.plugins"
 PLUGIN_GROUPS = tuple(PLUGIN_KINDS)
@@ -213,40 +213,74 @@ def _plugin_class(group: str, target: str) -> type:
     return cls if issubclass(cls, defaults) else type(cls.__name__, (cls, defaults), {})
 
 
-def _constructor_signature(cls: type) -> tuple[dict[str, Any], bool]:
-    """Keyword arguments of ``cls``'s constructor → their type hints (``Any`` when unknown),
-    following ``**kwargs`` passed on to base classes; the flag says whether some ``__init__``
-    takes arbitrary keywords of its own (then names cannot be checked)."""
-    params: dict[str, Any] = {}
+class Parameter(typing.NamedTuple):
+    """A constructor keyword: its type hint (``Any`` when unknown), its default
+    (``inspect.Parameter.empty``: required) and, for a dataclass field, its metadata (range,
+    unit: :mod:`pipeline.schema`)."""
+
+    hint: Any
+    default: Any
+    metadata: Mapping[str, Any]
+
+
+def _field_default(f: dataclasses.Field) -> Any:
+    if f.default is not dataclasses.MISSING:
+        return f.default
+    if f.default_factory is not dataclasses.MISSING:
+        return f.default_factory()
+    return inspect.Parameter.empty
+
+
+def constructor_parameters(cls: type) -> tuple[dict[str, Parameter], bool]:
+    """The keyword parameters of ``cls``'s constructor, following ``**kwargs`` passed on to
+    base classes; the flag says whether some ``__init__`` takes arbitrary keywords of its own
+    (then names cannot be checked)."""
+    params: dict[str, Parameter] = {}
     for klass in cls.__mro__:
         init = vars(klass).get("__init__")
         if init is None or klass is object:
             continue
+        fields = {f.name: f for f in dataclasses.fields(klass)} \
+            if dataclasses.is_dataclass(klass) else {}
         try:  # dataclass constructors: the fields' hints
-            hints = typing.get_type_hints(klass if dataclasses.is_dataclass(klass) else init)
+            hints = typing.get_type_hints(klass if fields else init, include_extras=True)
         except Exception:  # unresolvable annotations: check names only
             hints = {}
         signature = inspect.signature(init).parameters
         for name, p in signature.items():
-            if name != "self" and p.kind in (p.KEYWORD_ONLY, p.POSITIONAL_OR_KEYWORD):
-                params.setdefault(name, hints.get(name, Any))
+            if name == "self" or p.kind not in (p.KEYWORD_ONLY, p.POSITIONAL_OR_KEYWORD):
+                continue
+            f = fields.get(name)
+            params.setdefault(name, Parameter(
+                hints.get(name, Any), p.default if f is None else _field_default(f),
+                {} if f is None else f.metadata))
         if not any(p.kind is p.VAR_KEYWORD for p in signature.values()):
             return params, False
     return params, True
 
 
+@functools.cache
+def _arguments_schema(cls: type) -> tuple[type, bool]:
+    """The schema (:func:`pipeline.schema.parse`) of ``cls``'s constructor keywords: each
+    parameter's :func:`~pipeline.schema.schema_type`, required when it has no default, with a
+    dataclass field's range; and whether the constructor takes arbitrary keywords too."""
+    params, open_ended = constructor_parameters(cls)
+    specs = [(name, schema_type(p.hint), dataclasses.field(
+        metadata=p.metadata, **({} if p.default is inspect.Parameter.empty else {"default": None})))
+        for name, p in params.items()]
+    return dataclasses.make_dataclass(f"{cls.__name__}Arguments", specs, frozen=True,
+                                      kw_only=True), open_ended
+
+
 def _checked_arguments(group: str, cls: type, kwargs: Mapping[str, Any]) -> dict[str, Any]:
-    """``kwargs`` checked against the constructor: unknown names refused (with a "did you
-    mean"), values of simply typed parameters (bool, int, float, str, X | None, …) checked."""
-    params, open_ended = _constructor_signature(cls)
-    if not open_ended:
-        check_keys(kwargs, params, group)
-    out = {}
-    for key, value in kwargs.items():
-        hint = params.get(key, Any)
-        out[key] = value if value is None and hint is Any else \
-            checked_value(hint, value, f"{group}.{key}")
-    return out
+    """``kwargs`` parsed by the schema of ``cls``'s constructor (:func:`_arguments_schema`):
+    unknown names refused with a "did you mean" (unless the constructor takes any keyword),
+    required ones demanded, values checked against their types and declared ranges."""
+    schema, open_ended = _arguments_schema(cls)
+    known = {f.name for f in dataclasses.fields(schema)}
+    parsed = parse(schema, {k: v for k, v in kwargs.items() if k in known or not open_ended},
+                   group)
+    return {k: getattr(parsed, k) if k in known else v for k, v in kwargs.items()}
 
 
 def instantiate_plugin(group: str, cfg: Mapping[str, Any], protocol: type | None = None,
@@ -256,7 +290,8 @@ def instantiate_plugin(group: str, cfg: Mapping[str, Any], protocol: type | None
 
     ``_target_`` must be a registered class of ``group`` (:func:`registered_targets`); it is
     refused before anything is imported or called otherwise. The other keys of the node are the
-    constructor's keyword arguments (except ``reserved`` ones, options read by the caller).
+    constructor's keyword arguments; ``reserved`` ones are options the caller reads from the
+    node itself, passed on only to a constructor that declares them.
 
     Raises:
         PluginNotFound: ``_target_`` missing, not registered or not importable.
@@ -272,8 +307,10 @@ def instantiate_plugin(group: str, cfg: Mapping[str, Any], protocol: type | None
     if not target:
         raise PluginNotFound(f"{group}: the selected config has no _target_; available "
                              f"{group} plugins: {', '.join(available(group))}.")
-    kwargs = {k: v for k, v in node.items() if not k.startswith("_") and k not in reserved}
     cls = _plugin_class(group, str(target))
+    declared = constructor_parameters(cls)[0] if reserved else {}
+    kwargs = {k: v for k, v in node.items()
+              if not k.startswith("_") and (k not in reserved or k in declared)}
     kwargs = _checked_arguments(group, cls, kwargs)
     try:
         plugin = cls(**kwargs)

@@ -40,7 +40,7 @@ import functools
 import math
 import types
 import typing
-from collections.abc import Callable, Iterable, Iterator, Mapping
+from collections.abc import Callable, Iterable, Iterator, Mapping, Sequence
 from typing import Annotated, Any, Literal, TypeVar, Union
 
 import numpy as np
@@ -84,6 +84,12 @@ def expects(describe: Callable[[Mapping[str, Any]], str]) -> dict[str, Any]:
 def unit(name: str) -> dict[str, Any]:
     """Field metadata: the value's unit only (e.g. ``"m"``, ``"deg for R joints, m for P"``)."""
     return {"unit": name}
+
+
+def per_joint(meta: Mapping[str, Any] | None = None) -> dict[str, Any]:
+    """Field metadata: one entry per robot joint (counted by the builder that knows the robot,
+    e.g. :func:`pipeline.ik.config.build_ik`), besides ``meta`` (a range, a unit)."""
+    return {**(meta or {}), "per_joint": True}
 
 
 def range_text(meta: Mapping[str, Any]) -> str:
@@ -190,72 +196,143 @@ def _bad(where: str, value: Any, tp: Any) -> ConfigError:
     return ConfigError(f"{where}: expected {_describe(tp)}, got {value!r}.")
 
 
+Converter = Callable[[Any, str], Any]
+
+
 def _value(tp: Any, value: Any, where: str) -> Any:
     """``value`` checked and converted to the field type ``tp``."""
+    return _converter(tp)(value, where)
+
+
+def _converter(tp: Any) -> Converter:
+    """The check-and-convert function ``(value, where) -> value`` of the field type ``tp``,
+    built once per type (a lattice parses thousands of members of the same schema)."""
+    try:
+        return _cached_converter(tp)
+    except TypeError:   # an unhashable type hint: built for this call
+        return _build_converter(tp)
+
+
+@functools.lru_cache(maxsize=None)
+def _cached_converter(tp: Any) -> Converter:
+    return _build_converter(tp)
+
+
+def _build_converter(tp: Any) -> Converter:  # noqa: C901 - one branch per kind of type
     if tp is Any:
-        return value
+        return lambda value, where: value
     origin = typing.get_origin(tp)
     if origin is Annotated:
-        return _annotated(tp, value, where)
+        return _annotated_converter(tp)
     if origin in (Union, types.UnionType):
-        args = typing.get_args(tp)
-        if value is None and type(None) in args:
-            return None
-        options = [a for a in args if a is not type(None)]
-        if len(options) == 1:  # X | None: X's own message is the most precise
-            return _value(options[0], value, where)
-        errors = []
-        for arg in options:
-            try:
-                return _value(arg, value, where)
-            except ConfigError as exc:
-                errors.append((arg, exc))
-        # the message of the option of the value's own kind (a list for a list) says most
-        same_kind = [exc for arg, exc in errors if _is_list_type(arg) == _is_list(value)
-                     and (not _is_simple(arg) or typing.get_origin(arg) is Literal)]
-        raise same_kind[0] if len(same_kind) == 1 else _bad(where, value, tp)
+        return _union_converter(tp)
     if origin is Literal:
         choices = typing.get_args(tp)
-        if value in choices:
-            return value
-        raise ConfigError(f"{where}: unknown value {value!r}; accepted: {list(choices)}"
-                          f"{did_you_mean(value, map(str, choices))}.")
+
+        def literal(value: Any, where: str) -> Any:
+            if value in choices:
+                return value
+            raise ConfigError(f"{where}: unknown value {value!r}; accepted: {list(choices)}"
+                              f"{did_you_mean(value, map(str, choices))}.")
+        return literal
     if origin in (tuple, list):
+        return _sequence_converter(tp)
+    if origin is dict:
+        item = _converter(typing.get_args(tp)[1])
+
+        def mapping(value: Any, where: str) -> Any:
+            if not isinstance(value, Mapping):
+                raise _bad(where, value, tp)
+            return {str(k): item(v, f"{where}.{k}") for k, v in value.items()}
+        return mapping
+    if dataclasses.is_dataclass(tp):
+        return lambda value, where: parse(tp, value, where)
+    return _scalar_converter(tp)
+
+
+def _union_converter(tp: Any) -> Converter:
+    args = typing.get_args(tp)
+    nullable = type(None) in args
+    options = [a for a in args if a is not type(None)]
+    if len(options) == 1:  # X | None: X's own message is the most precise
+        only = _converter(options[0])
+        return lambda value, where: None if value is None and nullable else only(value, where)
+    tries = [(_converter(a), _is_list_type(a), _is_simple(a) and typing.get_origin(a) is not Literal)
+             for a in options]
+
+    def union(value: Any, where: str) -> Any:
+        if value is None and nullable:
+            return None
+        errors = []
+        for convert, list_type, simple in tries:
+            try:
+                return convert(value, where)
+            except ConfigError as exc:
+                errors.append((list_type, simple, exc))
+        # the message of the option of the value's own kind (a list for a list) says most
+        same_kind = [exc for list_type, simple, exc in errors
+                     if list_type == _is_list(value) and not simple]
+        raise same_kind[0] if len(same_kind) == 1 else _bad(where, value, tp)
+    return union
+
+
+def _sequence_converter(tp: Any) -> Converter:
+    args = typing.get_args(tp)
+    if len(args) == 2 and args[1] is Ellipsis:
+        item, item_tp = _converter(args[0]), args[0]
+        label = getattr(item_tp, "LABEL_KEY", None) if dataclasses.is_dataclass(item_tp) else None
+
+        def entry(where: str, k: int, value: Any) -> str:
+            if label and isinstance(value, Mapping) and value.get(label) is not None:
+                return f"{where}[{k}] ({value[label]})"
+            return f"{where}[{k}]"
+
+        def variadic(value: Any, where: str) -> Any:
+            if isinstance(value, (str, bytes, Mapping)) or not isinstance(value, Iterable):
+                raise _bad(where, value, tp)
+            return tuple(item(v, entry(where, k, v)) for k, v in enumerate(value))
+        return variadic
+    items = [_converter(a) for a in args]
+
+    def fixed(value: Any, where: str) -> Any:
         if isinstance(value, (str, bytes, Mapping)) or not isinstance(value, Iterable):
             raise _bad(where, value, tp)
-        args = typing.get_args(tp)
-        if len(args) == 2 and args[1] is Ellipsis:
-            return tuple(_value(args[0], v, _entry(where, k, args[0], v))
-                         for k, v in enumerate(value))
         value = list(value)
-        if len(value) != len(args):
+        if len(value) != len(items):
             raise _bad(where, value, tp)
-        return tuple(_value(a, v, f"{where}[{k}]") for k, (a, v) in enumerate(zip(args, value)))
-    if origin is dict:
-        if not isinstance(value, Mapping):
-            raise _bad(where, value, tp)
-        item = typing.get_args(tp)[1]
-        return {str(k): _value(item, v, f"{where}.{k}") for k, v in value.items()}
-    if dataclasses.is_dataclass(tp):
-        return parse(tp, value, where)
+        return tuple(c(v, f"{where}[{k}]") for k, (c, v) in enumerate(zip(items, value)))
+    return fixed
+
+
+def _scalar_converter(tp: Any) -> Converter:
     if tp is bool:
-        if isinstance(value, bool):
-            return value
+        def accept(value: Any) -> Any:
+            return value if isinstance(value, bool) else _REFUSED
     elif tp is int:
-        if isinstance(value, int) and not isinstance(value, bool):
-            return value
+        def accept(value: Any) -> Any:
+            return value if isinstance(value, int) and not isinstance(value, bool) else _REFUSED
     elif tp is float:
-        if isinstance(value, (int, float)) and not isinstance(value, bool):
-            return float(value)
-        number = _number_text(value)
-        if number is not None:
-            return number
+        def accept(value: Any) -> Any:
+            if isinstance(value, (int, float)) and not isinstance(value, bool):
+                return float(value)
+            number = _number_text(value)
+            return _REFUSED if number is None else number
     elif tp is str:
-        if isinstance(value, str):
-            return value
-    elif isinstance(value, tp):
-        return value
-    raise _bad(where, value, tp)
+        def accept(value: Any) -> Any:
+            return value if isinstance(value, str) else _REFUSED
+    else:
+        def accept(value: Any) -> Any:
+            return value if isinstance(value, tp) else _REFUSED
+
+    def scalar(value: Any, where: str) -> Any:
+        out = accept(value)
+        if out is _REFUSED:
+            raise _bad(where, value, tp)
+        return out
+    return scalar
+
+
+_REFUSED = object()
 
 
 def _number_text(value: Any) -> float | None:
@@ -266,15 +343,6 @@ def _number_text(value: Any) -> float | None:
         return float(value)
     except ValueError:
         return None
-
-
-def _entry(where: str, k: int, tp: Any, value: Any) -> str:
-    """The key path of list entry ``k``: ``where[k]``, with the entry's name when its schema
-    declares ``LABEL_KEY`` (``structure.members[0] (upper_arm)``)."""
-    label = getattr(tp, "LABEL_KEY", None) if dataclasses.is_dataclass(tp) else None
-    if label and isinstance(value, Mapping) and value.get(label) is not None:
-        return f"{where}[{k}] ({value[label]})"
-    return f"{where}[{k}]"
 
 
 def _is_list(value: Any) -> bool:
@@ -290,18 +358,20 @@ def _is_list_type(tp: Any) -> bool:
     return origin in (tuple, list)
 
 
-def _annotated(tp: Any, value: Any, where: str) -> Any:
+def _annotated_converter(tp: Any) -> Converter:
     """An ``Annotated`` field: a finite float array of its :class:`Shape`, then its checks."""
     base, *extras = typing.get_args(tp)
     shape = next((a for a in extras if isinstance(a, Shape)), None)
-    if shape is None:
-        value = _value(base, value, where)
-    else:
-        value = _float_array(value, shape, where)
-    for check in extras:
-        if callable(check) and not isinstance(check, Shape):
+    checks = [c for c in extras if callable(c) and not isinstance(c, Shape)]
+    first = _converter(base) if shape is None else \
+        (lambda value, where: _float_array(value, shape, where))
+
+    def annotated(value: Any, where: str) -> Any:
+        value = first(value, where)
+        for check in checks:
             value = check(value, where)
-    return value
+        return value
+    return annotated
 
 
 def _float_array(value: Any, shape: Shape, where: str) -> np.ndarray:
@@ -310,7 +380,7 @@ def _float_array(value: Any, shape: Shape, where: str) -> np.ndarray:
         raise ConfigError(f"{where}: expected {shape.describe()}, got {value!r}.")
     try:
         arr = np.array(value, dtype=float)
-        if any(isinstance(v, bool) for v in np.asarray(value, dtype=object).ravel()):
+        if _has_bool(value):
             raise ValueError("not a number")
     except (TypeError, ValueError):
         raise ConfigError(f"{where}: expected {shape.describe()}, got {value!r} (entries must be "
@@ -319,9 +389,19 @@ def _float_array(value: Any, shape: Shape, where: str) -> np.ndarray:
                                           for d, n in zip(shape.dims, arr.shape)):
         raise ConfigError(f"{where}: expected {shape.describe()}, got {value!r} (shape "
                           f"{'×'.join(map(str, arr.shape)) or 'scalar'}).")
-    if not np.all(np.isfinite(arr)):
+    if not np.isfinite(arr).all():
         raise ConfigError(f"{where}: NaN or infinite value in {value!r}; give finite numbers.")
     return arr
+
+
+def _has_bool(value: Any) -> bool:
+    """Whether a (nested) list or array holds a ``bool`` (``true`` is not the number 1)."""
+    if isinstance(value, (list, tuple)):
+        return any(type(v) not in (float, int) and _has_bool(v) for v in value)
+    if isinstance(value, np.ndarray):
+        return value.dtype.kind == "b" or (value.dtype.kind == "O"
+                                           and any(map(_has_bool, value.ravel())))
+    return isinstance(value, bool)
 
 
 SIMPLE_TYPES = (bool, int, float, str)
@@ -338,6 +418,24 @@ def checked_value(tp: Any, value: Any, where: str) -> Any:
     """``value`` checked against a type hint when it is a simple one (bool, int, float, str,
     Literal, their unions with None); any other hint passes the value through unchanged."""
     return _value(tp, value, where) if _is_simple(tp) else value
+
+
+def schema_type(tp: Any) -> Any:
+    """The type :func:`parse` checks a value of the type hint ``tp`` against (e.g. a plugin
+    constructor's parameter): ``tp`` when parse supports it, ``Sequence[X]`` as
+    ``tuple[X, ...]``, any other hint (a class, a protocol) as ``Any`` (passed through)."""
+    origin = typing.get_origin(tp)
+    if origin in (Union, types.UnionType):
+        args = tuple(schema_type(a) for a in typing.get_args(tp))
+        return Any if Any in args else Union[args]
+    if origin in (Sequence, list) or (origin is tuple and typing.get_args(tp)[-1:] == (...,)):
+        return tuple[schema_type(typing.get_args(tp)[0]), ...]  # type: ignore[misc]
+    if origin is dict and typing.get_args(tp)[0] is str:
+        return dict[str, schema_type(typing.get_args(tp)[1])]  # type: ignore[misc]
+    if (tp is Any or tp is type(None) or _is_simple(tp) or origin in (Annotated, tuple)
+            or dataclasses.is_dataclass(tp)):
+        return tp
+    return Any
 
 
 def check_range(value: Any, meta: Mapping[str, Any], where: str) -> None:
@@ -388,31 +486,67 @@ def parse(cls: type[T], node: Mapping[str, Any] | None, where: str) -> T:
     node = {} if node is None else node
     if not isinstance(node, Mapping):
         raise _bad(where, node, cls)
-    fields = {f.metadata.get("key", f.name): f for f in dataclasses.fields(cls) if f.init}
+    plan = _plan(cls)
+    if any(key not in plan.accepted for key in node):   # a key to refuse, or Hydra's _keys
+        check_keys(node, plan.accepted, where, plan.refused)
     prefix = f"{where}." if where else ""
-    check_keys(node, fields, where, getattr(cls, "REFUSED_KEYS", None))
-    hints = _hints(cls)
     values = {}
-    for name, f in fields.items():   # name: the config key (metadata "key", else the field's)
-        key = f"{prefix}{name}"
-        required = f.default is dataclasses.MISSING and f.default_factory is dataclasses.MISSING
-        if name not in node or (required and node[name] is None and not _nullable(hints[f.name])):
-            if required:
-                unit_ = f", {f.metadata['unit']}" if f.metadata.get("unit") else ""
+    for f in plan.fields:
+        if f.key not in node or (f.required and node[f.key] is None and not f.nullable):
+            if f.required:
+                key = f"{prefix}{f.key}"
+                unit_ = f", {f.field.metadata['unit']}" if f.field.metadata.get("unit") else ""
                 raise ConfigError(f"{key}: required key missing or null "
-                                  f"({_describe(hints[f.name])}{unit_}); set it in "
+                                  f"({_describe(f.type)}{unit_}); set it in "
                                   f"the config file or on the command line ({key}=...).")
             continue
+        key, value = f"{prefix}{f.key}", node[f.key]
         try:
-            values[f.name] = _value(hints[f.name], node[name], key)
+            values[f.field.name] = f.convert(value, key)
         except ConfigError as exc:
-            raise _with_range(exc, f, hints[f.name], key, node[name], values) from None
-        check_range(values[f.name], f.metadata, key)
+            raise _with_range(exc, f.field, f.type, key, value, values) from None
+        if f.ranged:
+            check_range(values[f.field.name], f.field.metadata, key)
     out = cls(**values)
-    check = getattr(out, "check", None)
-    if callable(check):
-        check(where)
+    if plan.check:
+        out.check(where)  # type: ignore[attr-defined]
     return out
+
+
+class _Field(typing.NamedTuple):
+    key: str                  # the config key (metadata "key", else the field's name)
+    field: dataclasses.Field
+    type: Any
+    convert: Converter
+    required: bool
+    nullable: bool
+    ranged: bool              # metadata declares a range or finiteness
+
+
+class _Plan(typing.NamedTuple):
+    fields: tuple[_Field, ...]
+    accepted: frozenset[str]
+    refused: Mapping[str, str] | None
+    check: bool
+
+
+@functools.lru_cache(maxsize=None)
+def _plan(cls: type) -> _Plan:
+    """What :func:`parse` needs of the schema ``cls``, worked out once per class (a lattice
+    parses thousands of members)."""
+    hints = typing.get_type_hints(cls, include_extras=True)
+    fields = []
+    for f in dataclasses.fields(cls):
+        if not f.init:
+            continue
+        meta = f.metadata
+        fields.append(_Field(
+            meta.get("key", f.name), f, hints[f.name], _converter(hints[f.name]),
+            f.default is dataclasses.MISSING and f.default_factory is dataclasses.MISSING,
+            _nullable(hints[f.name]),
+            meta.get("min") is not None or meta.get("max") is not None or bool(meta.get("finite"))))
+    return _Plan(tuple(fields), frozenset(f.key for f in fields),
+                 getattr(cls, "REFUSED_KEYS", None), callable(getattr(cls, "check", None)))
 
 
 def _with_range(exc: ConfigError, f: dataclasses.Field, tp: Any, key: str, value: Any,
@@ -436,13 +570,6 @@ def _plain_number(tp: Any) -> Any:
     """``int`` or ``float`` when ``tp`` is one of them (or it or None), else None."""
     args = [a for a in typing.get_args(tp) if a is not type(None)] if _nullable(tp) else [tp]
     return args[0] if len(args) == 1 and args[0] in (int, float) else None
-
-
-@functools.lru_cache(maxsize=None)
-def _hints(cls: type) -> dict[str, Any]:
-    """The evaluated field types of the schema ``cls`` (once per class: a lattice parses
-    thousands of members)."""
-    return typing.get_type_hints(cls, include_extras=True)
 
 
 def _nullable(tp: Any) -> bool:

@@ -42,6 +42,9 @@ def _refused(overrides: list[str], fragment: str) -> str:
     (["structure.sections.forearm.A=-1"], "structure"),
     # reduction options
     (["reduction=guyan", "reduction.n_retained=0"], "reduction.n_retained"),
+    (["reduction=guyan", "reduction.n_retained=[8,-1]"], "reduction.n_retained[1]: must be ≥ 1"),
+    (["reduction=guyan", "reduction.n_retained=abc"], "reduction.n_retained: expected a positive "
+                                                      "integer, a list of them or null"),
     (["reduction=guyan", "reduction.selection=best"], "reduction.selection"),
     (["reduction=cms", "reduction.n_modes=-2"], "reduction.n_modes"),
     (["reduction=guyan", "+reduction.n_retaind=8"], "did you mean 'n_retained'"),

@@ -15,14 +15,13 @@ All lengths in m, areas in m², moments in m⁴. A section can also be given exp
 from __future__ import annotations
 
 from collections.abc import Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, field, make_dataclass
 from typing import Any
 
 import numpy as np
 
 from ..errors import ConfigError
-from ..validate import as_float_array, as_positive
-from ..schema import check_keys
+from ..schema import at_least, greater_than, known_kind, parse
 
 
 @dataclass(frozen=True)
@@ -104,40 +103,57 @@ SHAPES = {
     "i_section": (i_section, ("h", "b", "tf", "tw")),
 }
 
+#: the explicit section values (each overrides the one computed from a shape) → unit
+EXPLICIT = {"A": "m²", "Iy": "m⁴", "Iz": "m⁴", "J": "m⁴", "Ip": "m⁴"}
+
+
+class _Explicit:
+    """The cross-field check of a section given without a shape: A, Iy, Iz and J all given."""
+
+    shape: str | None
+
+    def check(self, where: str) -> None:
+        """Refuse a section without a shape that misses one of A, Iy, Iz, J."""
+        missing = [n for n in ("A", "Iy", "Iz", "J") if getattr(self, n) is None]
+        if self.shape is None and missing:
+            raise ConfigError(f"{where}: section needs A, Iy, Iz, J (m², m⁴) or a shape "
+                              f"({sorted(SHAPES)}) with its dimensions; missing {missing}.")
+
+
+def _schema(shape: str | None) -> type:
+    """The schema of a section config: ``shape``, the shape's dimensions (m, required; an
+    ``inner`` dimension may be 0) and the optional explicit values of :data:`EXPLICIT`."""
+    dims = SHAPES[shape][1] if shape else ()
+    fields = [("shape", str | None, field(default=None)),
+              *((d, float, field(metadata=(at_least if d == "inner" else greater_than)(
+                  0.0, unit="m"))) for d in dims),
+              *((n, float | None, field(default=None, metadata=greater_than(0.0, unit=u)))
+                for n, u in EXPLICIT.items())]
+    name = "".join(p.title() for p in (shape or "explicit").split("_")) + "Section"
+    return make_dataclass(name, fields, bases=(_Explicit,), frozen=True, kw_only=True)
+
+
+#: shape name (None: explicit values only) → the schema of its section config
+SCHEMAS = {shape: _schema(shape) for shape in (None, *SHAPES)}
+
 
 def section_from_config(cfg: Mapping[str, Any], key: str) -> Section:
-    """A :class:`Section` from ``{shape: <name>, <dims>}`` or explicit ``{A, Iy, Iz, J}``.
+    """A :class:`Section` from ``{shape: <name>, <dims>}`` or explicit ``{A, Iy, Iz, J}``,
+    parsed by the schema of its shape (:data:`SCHEMAS`).
 
     Explicit values override the computed ones (e.g. a shape plus ``J``).
     """
     if not isinstance(cfg, Mapping):
         raise ConfigError(f"{key}: a section must be a mapping, got {cfg!r}.")
+    shape = None if cfg.get("shape") is None else known_kind(cfg, SHAPES, key, key="shape")
+    spec = parse(SCHEMAS[shape], cfg, key)
     values: dict[str, float] = {}
-    shape = cfg.get("shape")
-    explicit = ("A", "Iy", "Iz", "J", "Ip")
     if shape is not None:
-        if not isinstance(shape, str) or shape not in SHAPES:
-            raise ConfigError(f"{key}.shape: unknown shape {shape!r}; use one of {sorted(SHAPES)}.")
         fn, dims = SHAPES[shape]
-        check_keys(cfg, ("shape", *dims, *explicit), key)
-        missing = [d for d in dims if d not in cfg]
-        if missing:
-            raise ConfigError(f"{key}: shape {shape} needs dimensions {list(dims)} (m); "
-                              f"missing {missing}.")
-        args = [as_positive(cfg[d], f"{key}.{d}") if d != "inner"
-                else float(as_float_array(cfg[d], f"{key}.inner", ())) for d in dims]
         try:
-            sec = fn(*args)
+            sec = fn(*(getattr(spec, d) for d in dims))
         except ConfigError as exc:
             raise ConfigError(f"{key}: {exc}") from None
         values = {"A": sec.A, "Iy": sec.Iy, "Iz": sec.Iz, "J": sec.J}
-    else:
-        check_keys(cfg, ("shape", *explicit), key)
-    for name in explicit:
-        if name in cfg:
-            values[name] = as_positive(cfg[name], f"{key}.{name}")
-    missing = [n for n in ("A", "Iy", "Iz", "J") if n not in values]
-    if missing:
-        raise ConfigError(f"{key}: section needs A, Iy, Iz, J (m², m⁴) or a shape "
-                          f"({sorted(SHAPES)}) with its dimensions; missing {missing}.")
+    values.update({n: getattr(spec, n) for n in EXPLICIT if getattr(spec, n) is not None})
     return Section(**values)

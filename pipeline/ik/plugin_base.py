@@ -34,6 +34,7 @@ import numpy as np
 
 from ..protocols import IKResult, PoseTarget, PositionIKDefaults
 from ..robot.model import RobotModel
+from ..schema import at_least, greater_than
 from ..tasks.samples import TaskSamples
 from .constraints import ConstraintSet, parse_constraints
 from .data import IKData, ik_data
@@ -62,12 +63,12 @@ class IKPlugin(PositionIKDefaults):
             sample fails from the seed or lands far from the reference.
     """
 
-    tol: float = 1e-10
+    tol: float = field(default=1e-10, metadata=greater_than(0.0, unit="m, rad"))
     orientation: bool = True
     constraints: Any = field(default_factory=list)
-    restarts: int = 0
-    time_budget_s: float | None = None
-    restart_seed: int = 0
+    restarts: int = field(default=0, metadata=at_least(0))
+    time_budget_s: float | None = field(default=None, metadata=greater_than(0.0, unit="s"))
+    restart_seed: int = field(default=0, metadata=at_least(0))
     seed: Sequence[float] | None = None
     previous: Sequence[float] | None = None
     stop_on_failure: bool = False

@@ -27,6 +27,7 @@ import numpy as np
 
 from ..errors import FlexarmError
 from ..store.hdf5 import RESULT_NAME
+from ..store.result_schema import TIMING
 
 SIDE_CAR = "report_run.json"
 #: result statuses a report can draw from: ``partial`` runs (some samples failed) keep every
@@ -37,7 +38,7 @@ USABLE = ("complete", "partial")
 def _timing(result: Path) -> dict[str, float]:
     """The numeric ``/timing`` attributes (s, and machine counts) of a stored result."""
     with h5py.File(result, "r") as f:
-        return {k: float(v) for k, v in f["/timing"].attrs.items()
+        return {k: float(v) for k, v in f[TIMING].attrs.items()
                 if np.issubdtype(np.asarray(v).dtype, np.number)}
 
 

@@ -10,7 +10,7 @@ residual can reach the tolerance (the minimum-movement term only breaks ties).
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -19,6 +19,7 @@ from flexarm.pipeline.ik.plugin_base import RestartingIKPlugin
 from flexarm.pipeline.ik.problem import IKProblem, finish
 from flexarm.pipeline.ik.sla_core import task_norm, violation
 from flexarm.pipeline.protocols import IKResult
+from flexarm.pipeline.schema import at_least, greater_than
 
 
 @dataclass(kw_only=True, eq=False)
@@ -35,10 +36,10 @@ class Complex(RestartingIKPlugin):
     """
 
     multistart: int = 0
-    max_evals: int = 200000
-    alpha: float = 1.3
-    radius_deg: float = 5.0
-    movement_weight: float = 1e-24
+    max_evals: int = field(default=200000, metadata=at_least(1))
+    alpha: float = field(default=1.3, metadata=greater_than(0.0))
+    radius_deg: float = field(default=5.0, metadata=greater_than(0.0, unit="deg"))
+    movement_weight: float = field(default=1e-24, metadata=at_least(0.0))
     seed_random: int = 0
 
     def _solve(self, problem: IKProblem) -> IKResult:

@@ -12,7 +12,7 @@ not reduce ‖F‖. No minimum-movement term (the damping keeps steps short inst
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -20,6 +20,7 @@ from flexarm.pipeline.ik.global_search import LMOptions
 from flexarm.pipeline.ik.plugin_base import RestartingIKPlugin
 from flexarm.pipeline.ik.problem import IKProblem, finish
 from flexarm.pipeline.protocols import IKResult
+from flexarm.pipeline.schema import at_least
 
 #: smallest and largest damping weight w (λ = w·½‖F‖²): the descent stops above the largest
 DAMPING_MIN, DAMPING_MAX = 1e-3, 1e12
@@ -37,9 +38,9 @@ class LSM(RestartingIKPlugin):
         restarts: extra starts of a failed solve (points of the restart sequence).
     """
 
-    restarts: int = 20
-    max_iter: int = 200
-    damping: float = 1.0
+    restarts: int = field(default=20, metadata=at_least(0))
+    max_iter: int = field(default=200, metadata=at_least(1))
+    damping: float = field(default=1.0, metadata=at_least(0.0))
 
     def _solve(self, problem: IKProblem) -> IKResult:
         """Levenberg–Marquardt from ``problem.q_start``, inside the limits."""

@@ -17,7 +17,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -29,6 +29,7 @@ from flexarm.pipeline.ik.prepared import PreparedIK
 from flexarm.pipeline.ik.sla_core import CONVERGED, MAX_ITER, STALLED, sla_options
 from flexarm.pipeline.protocols import IKResult, PoseTarget
 from flexarm.pipeline.robot.model import RobotModel
+from flexarm.pipeline.schema import at_least, greater_than, per_joint
 from flexarm.pipeline.tasks.samples import TaskSamples
 
 _STATUS_TEXT = {CONVERGED: "converged", MAX_ITER: "iteration limit reached",
@@ -55,14 +56,14 @@ class SLA(IKPlugin):
         restarts: extra starts of a failed solve (default 100: cold starts, docs/ik.md).
     """
 
-    restarts: int = 100
-    step_tol: float = 1e-9
-    move_limit_deg: float = 11.5
-    max_move_deg: float = 23.0
-    max_iter: int = 200
+    restarts: int = field(default=100, metadata=at_least(0))
+    step_tol: float = field(default=1e-9, metadata=greater_than(0.0))
+    move_limit_deg: float = field(default=11.5, metadata=greater_than(0.0, unit="deg"))
+    max_move_deg: float = field(default=23.0, metadata=greater_than(0.0, unit="deg"))
+    max_iter: int = field(default=200, metadata=at_least(1))
     decoupled: bool = False
     position_joints: int | None = None
-    weights: Sequence[float] | None = None
+    weights: Sequence[float] | None = field(default=None, metadata=per_joint(greater_than(0.0)))
 
     def _options(self) -> np.ndarray:
         """The loop's options vector (built once per set of option values)."""
