@@ -72,3 +72,16 @@ def test_projection_matches_lapack(name, spread):
     np.testing.assert_allclose(r, ref, atol=1e-8 * scale)
     np.testing.assert_allclose(r, F - M @ u, atol=1e-8 * scale)      # r is the residual of u
     assert proj.accuracy < 1e-9
+
+
+def test_choose_factorization_by_size():
+    """"auto" picks block QR for a small LP (dense QR cheaper than the normal matrix) and the
+    normal equations above; an explicit choice (or an unknown one, refused by the caller) is
+    kept."""
+    from flexarm.pipeline.optim.normal_equations import choose_factorization
+
+    assert choose_factorization(sp.csr_matrix((27, 51))) == "qr"          # afiro's size
+    assert choose_factorization(sp.csr_matrix((300, 600))) == "cholesky"
+    assert choose_factorization(sp.csr_matrix((300, 600)), "qr") == "qr"
+    assert choose_factorization(sp.csr_matrix((27, 51)), "cholesky") == "cholesky"
+    assert choose_factorization(sp.csr_matrix((27, 51)), "lu") == "lu"
