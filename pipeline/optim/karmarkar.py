@@ -86,7 +86,7 @@ from scipy.sparse.linalg import lsqr
 
 from ..errors import ConfigError
 from .bordered_ls import BorderedLS, block_groups
-from .normal_equations import NormalProjector, NormalStructure
+from .normal_equations import NormalProjector, NormalStructure, choose_factorization
 from .certificate import TOL, Certificate, check_optimal
 from .purify import (complementary_duals, nearest_support_duals, project_primal, support_duals,
                      zero_set)
@@ -647,7 +647,7 @@ def karmarkar(c, A, b, alpha: float = 0.99, step: str = "long", sigma: float | N
               big_m: float | None = None, tol: float = 1e-9, max_iter: int = 500,
               scale: bool = True, polish: bool = True, restarts: int = 4,
               certify: Certify | None = None,
-              factorization: str = "qr", rays: bool = True) -> KarmarkarResult:
+              factorization: str = "auto", rays: bool = True) -> KarmarkarResult:
     """Solve min cᵀx s.t. A x = b, x ≥ 0 by Karmarkar's projective method.
 
     Args:
@@ -704,6 +704,7 @@ def karmarkar(c, A, b, alpha: float = 0.99, step: str = "long", sigma: float | N
             raise ConfigError(f"karmarkar sigma must be > 0 (a plausible bound on Σx), got "
                               f"{sigma}.")
     weight = 1e4 * n if big_m is None else float(big_m)
+    factorization = choose_factorization(As, factorization)   # "auto": by size
     if factorization not in FACTORIZATIONS:
         raise ConfigError(f"karmarkar factorization must be one of {list(FACTORIZATIONS)}, got "
                           f"{factorization!r}.")
