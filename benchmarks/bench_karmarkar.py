@@ -9,7 +9,8 @@ Per problem: rows (as read), long-step iterations, status of ``linprog(method="k
 it, relative error to the target optimum (benchmarks/_netlib.py TARGET), the certificate's worst
 measure relative to its tolerance, and the median process CPU time of
 ``linprog(method="karmarkar")``
-(block QR projections, the default) and with ``factorization="cholesky"`` (normal equations,
+(the default ``factorization="auto"``: block QR for small LPs, the normal equations above,
+``normal_equations.choose_factorization``) and with ``factorization="qr"`` (block QR everywhere,
 its status and iterations too) beside ``linprog(method="highs", solver="ipm")`` on the same
 arguments (all with their conversions and certificates), measured in the same run, in the same
 process, in interleaved rounds (one call of each per round); goals: ≤ 80 iterations, Karmarkar / HiGHS IPM ≤ 10× up
@@ -49,25 +50,25 @@ def problem(name: str, repeats: int) -> dict:
     rounds (the machine is shared: a load change hits all three alike), medians."""
     kw, offset = read_lp(DATA / f"{name}.mps")
     r = linprog(**kw, method="karmarkar")
-    chol = linprog(**kw, method="karmarkar", factorization="cholesky")
+    qr = linprog(**kw, method="karmarkar", factorization="qr")
     linprog(**kw, method="highs", solver="ipm")
     worst = max(r.primal_residual / TOL["primal"], r.dual_residual / TOL["dual"],
                 r.gap / TOL["gap"])
-    runs: dict[str, list[float]] = {"qr": [], "cholesky": [], "ipm": []}
+    runs: dict[str, list[float]] = {"auto": [], "qr": [], "ipm": []}
     for _ in range(repeats):
-        runs["qr"].append(_cpu_s(lambda: linprog(**kw, method="karmarkar")))
-        runs["cholesky"].append(_cpu_s(lambda: linprog(**kw, method="karmarkar",
-                                                       factorization="cholesky")))
+        runs["auto"].append(_cpu_s(lambda: linprog(**kw, method="karmarkar")))
+        runs["qr"].append(_cpu_s(lambda: linprog(**kw, method="karmarkar",
+                                                 factorization="qr")))
         runs["ipm"].append(_cpu_s(lambda: linprog(**kw, method="highs", solver="ipm")))
-    own, own_chol, ipm = (float(np.median(runs[k])) for k in ("qr", "cholesky", "ipm"))
+    own, own_qr, ipm = (float(np.median(runs[k])) for k in ("auto", "qr", "ipm"))
     return {"rows": ROWS[name], "cols": int(np.size(kw["c"])), "iterations": r.iterations,
             "status": r.status_name, "polished": bool(r.extra.get("polished")),
             "relerr": abs(r.fun + offset - TARGET[name]) / abs(TARGET[name]),
             "primal_residual": r.primal_residual, "dual_residual": r.dual_residual,
             "gap": r.gap, "worst_over_tol": worst,
             "karmarkar_s": own, "highs_ipm_s": ipm, "ratio": own / ipm,
-            "cholesky_status": chol.status_name, "cholesky_iterations": chol.iterations,
-            "cholesky_s": own_chol, "cholesky_ratio": own_chol / ipm}
+            "qr_status": qr.status_name, "qr_iterations": qr.iterations,
+            "qr_s": own_qr, "qr_ratio": own_qr / ipm}
 
 
 def main(argv: list[str] | None = None) -> None:
@@ -100,33 +101,31 @@ def main(argv: list[str] | None = None) -> None:
                      + (" (polished)" if res["polished"] else ""), f"{res['relerr']:.0e}",
                      f"{res['worst_over_tol']:.0e}", fmt_time(res["karmarkar_s"]),
                      fmt_time(res["highs_ipm_s"]), f"{res['ratio']:.1f}×",
-                     f"{res['cholesky_status']} {res['cholesky_iterations']}",
-                     fmt_time(res["cholesky_s"]), f"{res['cholesky_ratio']:.1f}×"])
+                     f"{res['qr_status']} {res['qr_iterations']}",
+                     fmt_time(res["qr_s"]), f"{res['qr_ratio']:.1f}×"])
     print_table("NETLIB: Karmarkar (long steps α=0.99) vs HiGHS IPM, median CPU time of "
                 "linprog, process CPU (goals: ≤ 80 iterations, ≤ 10× up to 500 rows)",
                 ["problem", "rows", "iterations", "status", "rel.err", "cert/tol",
-                 "Karmarkar", "HiGHS IPM", "ratio", "cholesky: status it", "time", "ratio"],
+                 "Karmarkar", "HiGHS IPM", "ratio", "qr: status it", "time", "ratio"],
                 rows)
     load.append(os.getloadavg()[0])
     ratios = np.array([r["ratio"] for r in results.values()])
-    chol = np.array([r["cholesky_ratio"] for r in results.values()])
+    qr = np.array([r["qr_ratio"] for r in results.values()])
     its = [r["iterations"] for r in results.values()]
     optimal = sum(r["status"] == "optimal" for r in results.values())
     worst = max(results, key=lambda k: results[k]["ratio"])
     summary = {"problems": len(results), "optimal": optimal, "max_iterations": max(its),
                "median_ratio": float(np.median(ratios)), "worst_ratio": float(ratios.max()),
                "worst_problem": worst, "within_10x": int(np.sum(ratios <= 10.0)),
-               "cholesky_optimal": sum(r["cholesky_status"] == "optimal"
-                                       for r in results.values()),
-               "cholesky_median_ratio": float(np.median(chol)),
-               "cholesky_worst_ratio": float(chol.max()),
-               "cholesky_within_10x": int(np.sum(chol <= 10.0)), "load": load}
+               "qr_optimal": sum(r["qr_status"] == "optimal" for r in results.values()),
+               "qr_median_ratio": float(np.median(qr)), "qr_worst_ratio": float(qr.max()),
+               "qr_within_10x": int(np.sum(qr <= 10.0)), "load": load}
     print(f"\n{optimal}/{len(results)} certified optimal, ≤ {max(its)} iterations; ratio to "
           f"HiGHS IPM: median {summary['median_ratio']:.1f}×, worst {summary['worst_ratio']:.1f}× "
-          f"({worst}), {summary['within_10x']} within 10×; factorization='cholesky': "
-          f"{summary['cholesky_optimal']} optimal, ratio median "
-          f"{summary['cholesky_median_ratio']:.1f}×, worst {summary['cholesky_worst_ratio']:.1f}×, "
-          f"{summary['cholesky_within_10x']} within 10×; load {load[0]:.1f} → {load[1]:.1f}")
+          f"({worst}), {summary['within_10x']} within 10×; factorization='qr': "
+          f"{summary['qr_optimal']} optimal, ratio median "
+          f"{summary['qr_median_ratio']:.1f}×, worst {summary['qr_worst_ratio']:.1f}×, "
+          f"{summary['qr_within_10x']} within 10×; load {load[0]:.1f} → {load[1]:.1f}")
     path = write_results("karmarkar", {"openblas_threads": os.environ.get("OPENBLAS_NUM_THREADS"),
                                        "summary": summary, "problems": results})
     print(f"\nwrote {path}")
