@@ -28,10 +28,12 @@ from numba import njit
 
 from ..robot.dh_numba import dh_frames, frames_point_jacobian, rigid_mul
 from ..robot.model import RobotModel
-from .chain import chain_frames, chain_point_jacobian
+from . import record
+from .chain import ChainArrays, chain_frames, chain_point_jacobian
 from .constraints import (LINEAR, ConstraintSet, PackedConstraints, evaluate_python,
                           geometric_value)
-from .global_search import global_loop, limit_repair, lm_phase, unpack_search
+from .data import DHArrays
+from .global_search import global_loop, limit_repair, lm_descent, lm_phase, unpack_search
 from .sla_core import bind, bind_loop
 from .so3 import task_residual
 
@@ -134,88 +136,135 @@ def chain_evaluate(params, q):
     return F, JF, C, JC, equality
 
 
-#: the SLA loop compiled on :func:`chain_evaluate` (URDF robots without Python hooks)
-sla_solve_chain = njit(cache=True)(bind_loop(chain_evaluate, "sla_solve_chain"))
+#: the SLA loop compiled on :func:`chain_evaluate` (URDF robots without Python hooks), and
+#: the same loop from an evaluated start (:func:`pipeline.ik.sla_core.sla_loop_from`)
+sla_solve_chain, sla_from_chain = bind_loop(chain_evaluate, "sla_solve_chain", njit(cache=True))
 
 #: the SLA loop (:func:`pipeline.ik.sla_core.sla_loop`) compiled on :func:`dh_evaluate`
-sla_solve_dh = njit(cache=True)(bind_loop(dh_evaluate, "sla_solve_dh"))
+sla_solve_dh, sla_from_dh = bind_loop(dh_evaluate, "sla_solve_dh", njit(cache=True))
 
 
-def _bind_global(evaluator, sla_solve, suffix: str, compile_: bool):
-    """(lm_phase, global_loop) of :mod:`pipeline.ik.global_search` bound to ``evaluator``."""
+def _bind_global(evaluator, sla_from, suffix: str, compile_: bool):
+    """(lm_phase, global_loop) of :mod:`pipeline.ik.global_search` bound to ``evaluator``
+    (``sla_from``: its :func:`~pipeline.ik.sla_core.sla_loop_from`)."""
     # inlined into their one caller at numba IR level: each compiled function of its own would
     # re-optimise the SLA loop and the simplex linked into it (tens of seconds per first run)
     wrap = njit(cache=True, inline="always") if compile_ else (lambda f: f)
-    lm = wrap(bind(lm_phase, f"lm_phase_{suffix}", evaluate=evaluator))
+    descent = wrap(bind(lm_descent, f"lm_descent_{suffix}", evaluate=evaluator))
+    lm = wrap(bind(lm_phase, f"lm_phase_{suffix}", evaluate=evaluator, lm_descent=descent))
     repair = wrap(bind(limit_repair, f"limit_repair_{suffix}", evaluate=evaluator))
     glob = wrap(bind(global_loop, f"global_solve_{suffix}", evaluate=evaluator,
-                     sla_solve=sla_solve, lm_phase=lm, limit_repair=repair))
+                     sla_solve_from=sla_from, lm_descent=descent, limit_repair=repair))
     return lm, glob
 
 
 #: LM first phase and the restart loop (cold-start SLA), compiled per evaluator
-lm_phase_dh, global_solve_dh = _bind_global(dh_evaluate, sla_solve_dh, "dh", True)
-lm_phase_chain, global_solve_chain = _bind_global(chain_evaluate, sla_solve_chain, "chain", True)
+lm_phase_dh, global_solve_dh = _bind_global(dh_evaluate, sla_from_dh, "dh", True)
+lm_phase_chain, global_solve_chain = _bind_global(chain_evaluate, sla_from_chain, "chain", True)
 
 
-def track(flat, positions, rotations, q_start, q_prev, lower, upper, period, active, weights,
-          rows, opts, gopts, first, count):
+def track(rec, positions, rotations, q_start, q_prev, first, count, Q, codes, values):
     """The restart loop over a sequence of targets in one compiled call: tracking (each target
-    from the last converged solution), a batch of independent solves, or one solve.
+    from the last converged solution), a batch of independent solves, or one solve; results
+    written into the caller's arrays.
 
-    ``search`` (the restart loop of :mod:`pipeline.ik.global_search`) and ``unpack`` are
-    globals of the function: use a copy bound to one evaluator (:func:`track_entry_dh`,
+    ``search`` (the restart loop of :mod:`pipeline.ik.global_search`) and ``unpack_record``
+    are globals of the function: use a copy bound to one evaluator (:func:`track_entry_dh`,
     :func:`track_entry_chain`). One compiled entry serves every case: every entry numba
     compiles re-optimises the whole restart loop linked into it, so a second one would double
     the first run's compile time.
 
     Args:
-        flat: :meth:`EvalParams.flat` of the first target (its kinematics, tool, rows and
-            constraints are used for every target; its own target is not).
+        rec: :func:`prepared_record` of the robot, tool, constraints, limits and options.
         positions: (N, 3), rotations: (N, 3, 3) targets.
         q_start, q_prev: (S, n) starts (clipped into the limits) and movement references.
-            S = 1: tracking — the first target from row 0, each later target from (and referring to) the last converged
-            solution; S = N: independent solves, target k from row k.
-        period: (n,) 2π for revolute, 0 for prismatic joints.
-        opts: the SLA loop's options vector; gopts: :meth:`~pipeline.ik.global_search.
-            SearchOptions.vector` of the restart loop's options; ``first``, ``count``: the
-            starts tried per target (``0, 1`` = the local solve only, with ``far`` = inf).
-
-    Returns:
-        (Q (N, n), status (N,), iterations (N,), θ (N,), violation (N,), index of the start of
-        each solution (N,)).
+            S = 1: tracking — the first target from row 0, each later target from (and
+            referring to) the last converged solution; S = N: independent solves, target k
+            from row k.
+        first, count: the starts tried per target (``0, 1`` = the local solve only, with
+            ``far`` = inf).
+        Q: (N, n) out: solutions (the best iterate where none converged).
+        codes: (N, 3) int64 out: status, iterations, index of the start of each solution.
+        values: (N, 2) out: θ and violation of each solution.
     """
-    params = unpack(flat)
+    (kin, tool, cons, lower, upper, period, active, weights, rows, opts,
+     gopts) = unpack_record(rec)
     search_opts = unpack_search(gopts)
     N = positions.shape[0]
-    n = q_start.shape[1]
     chained = q_start.shape[0] == 1
-    Q = np.empty((N, n))
-    status = np.empty(N, np.int64)
-    iters = np.empty(N, np.int64)
-    theta = np.empty(N)
-    viol = np.empty(N)
-    start = np.empty(N, np.int64)
     qs = np.minimum(np.maximum(q_start[0], lower), upper)  # starts inside the limits
     qp = q_prev[0].copy()
     for k in range(N):
         if not chained:
             qs = np.minimum(np.maximum(q_start[k], lower), upper)
             qp = q_prev[k].copy()
-        pk = EvalParams(params.kin, params.tool, np.ascontiguousarray(positions[k]),
-                        np.ascontiguousarray(rotations[k]), rows, params.cons)
+        pk = EvalParams(kin, tool, np.ascontiguousarray(positions[k]),
+                        np.ascontiguousarray(rotations[k]), rows, cons)
         q, st, it, th, vi, r = search(pk, qs, qp, lower, upper, period, active, weights, rows,
                                       opts, search_opts, first, count)
         Q[k] = q
-        status[k] = st
-        iters[k] = it
-        theta[k] = th
-        viol[k] = vi
-        start[k] = r
+        codes[k, 0] = st
+        codes[k, 1] = it
+        codes[k, 2] = r
+        values[k, 0] = th
+        values[k, 1] = vi
         if chained and st == 0:
             qs = q.copy()
             qp = q.copy()
-    return Q, status, iters, theta, viol, start
+
+
+#: :func:`record.pack` kinds of the fields after the kinematics: tool, the 7 packed
+#: constraint arrays, lower, upper, period, active, weights, rows, opts, gopts
+_RECORD_KINDS = ("f2", "i1", "i1", "f2", "f2", "f1", "f2", "f1", "f1", "f1", "f1", "i1", "f1",
+                 "i1", "f1", "f1")
+#: kinds of the kinematics fields: DHArrays (modified is a bool scalar), ChainArrays
+_DH_KINDS = ("b1", "f2", "b1", "f2")
+_CHAIN_KINDS = ("f3", "f2", "b1", "f3")
+
+
+def prepared_record(flat: tuple, lower: np.ndarray, upper: np.ndarray, period: np.ndarray,
+                    active: np.ndarray, weights: np.ndarray, rows: int, opts: np.ndarray,
+                    gopts: np.ndarray) -> np.ndarray:
+    """The one-array record (:mod:`pipeline.ik.record`) that :func:`track` takes: the
+    kinematics, tool and constraints of :meth:`EvalParams.flat` ``flat`` (its target is not
+    used; DH kinematics start with the bool ``modified``, a chain's with its placements), the
+    limits, wrapping periods, moving joints (int64), movement weights (n,), task rows and the
+    two options vectors."""
+    kinds = _DH_KINDS if isinstance(flat[0], (bool, np.bool_)) else _CHAIN_KINDS
+    fields = [*(np.atleast_1d(a) for a in flat[:4]), flat[4], *flat[8:15], lower, upper,
+              period, active, weights, np.array([rows], np.int64), opts, gopts]
+    return record.pack(fields, kinds + _RECORD_KINDS)
+
+
+def unpack_record(rec):
+    """(kinematics, tool, constraints, lower, upper, period, active, weights, rows, opts,
+    gopts) of :func:`prepared_record` (inside compiled code; views of ``rec``, typed as the
+    arrays of :meth:`EvalParams.flat`). ``read_kin`` is a global of the function: use a copy
+    made by :func:`bind`."""
+    cons = PackedConstraints(record.i64_1(rec, 5), record.i64_1(rec, 6), record.f64_2(rec, 7),
+                             record.f64_2(rec, 8), record.f64_1(rec, 9), record.f64_2(rec, 10),
+                             record.f64_1(rec, 11))
+    return (read_kin(rec), record.f64_2(rec, 4), cons, record.f64_1(rec, 12),
+            record.f64_1(rec, 13), record.f64_1(rec, 14), record.i64_1(rec, 15),
+            record.f64_1(rec, 16), record.i64_1(rec, 17)[0], record.f64_1(rec, 18),
+            record.f64_1(rec, 19))
+
+
+@njit(cache=True, inline="always")
+def _dh_kin(rec):
+    """The DHArrays of a prepared record."""
+    return DHArrays(record.bool_1(rec, 0)[0], record.f64_2(rec, 1), record.bool_1(rec, 2),
+                    record.f64_2(rec, 3))
+
+
+@njit(cache=True, inline="always")
+def _chain_kin(rec):
+    """The ChainArrays of a prepared record."""
+    return ChainArrays(record.f64_3(rec, 0), record.f64_2(rec, 1), record.bool_1(rec, 2),
+                       record.f64_3(rec, 3))
+
+
+read_kin = None  # the kinematics reader of unpack_record; bound per copy
 
 
 search = None  # the restart loop of track; bound per copy
@@ -260,24 +309,32 @@ class Kernels(NamedTuple):
 def _search_through(track_entry):
     """``search_entry(flat, q_start, q_prev, lower, upper, period, active, weights, rows,
     opts, gopts, first, count)`` — the restart loop for the one target in ``flat`` — as the
-    one-target case of the compiled ``track_entry`` (no second compiled entry)."""
+    one-target case of the compiled ``track_entry`` (no second compiled entry). Returns (q (n,),
+    status, iterations, θ, violation, index of the start of q)."""
 
     def search_entry(flat, q_start, q_prev, lower, upper, period, active, weights, rows, opts,
                      gopts, first, count):
-        Q, status, iters, theta, viol, start = track_entry(
-            flat, flat[5][None], flat[6][None], q_start[None], q_prev[None], lower, upper,
-            period, active, weights, rows, opts, gopts, first, count)
-        return (Q[0], int(status[0]), int(iters[0]), float(theta[0]), float(viol[0]),
-                int(start[0]))
+        rec = prepared_record(flat, lower, upper, period, active, weights, rows, opts, gopts)
+        Q = np.empty((1, q_start.shape[0]))
+        codes = np.empty((1, 3), np.int64)
+        values = np.empty((1, 2))
+        track_entry(rec, flat[5][None], flat[6][None], q_start[None], q_prev[None], first,
+                    count, Q, codes, values)
+        status, iters, start = codes[0].tolist()
+        theta, viol = values[0].tolist()
+        return Q[0], status, iters, theta, viol, start
 
     return search_entry
 
 
 def _compiled_kernels(evaluate, sla, lm, search, kin_type, suffix: str) -> Kernels:
     unpack_ = njit(cache=True, inline="always")(bind(unpack, f"unpack_{suffix}", KIN=kin_type))
+    read = _dh_kin if kin_type is DHArrays else _chain_kin
+    unpack_rec = njit(cache=True, inline="always")(bind(unpack_record, f"unpack_record_{suffix}",
+                                                        read_kin=read))
     sla_entry = njit(cache=True)(bind(entry, f"sla_entry_{suffix}", kernel=sla, unpack=unpack_))
     track_entry = njit(cache=True)(bind(track, f"track_entry_{suffix}", search=search,
-                                        unpack=unpack_))
+                                        unpack_record=unpack_rec))
     return Kernels(evaluate, sla, lm, search, EvalParams.flat, sla_entry,
                    _search_through(track_entry), track_entry)
 
@@ -340,8 +397,8 @@ def python_evaluate(params: PythonParams, q: np.ndarray):
 
 
 #: the SLA loop in plain Python on :func:`python_evaluate` (Pinocchio, constraint hooks)
-sla_solve_python = bind_loop(python_evaluate, "sla_solve_python")
-lm_phase_python, global_solve_python = _bind_global(python_evaluate, sla_solve_python, "python",
+sla_solve_python, sla_from_python = bind_loop(python_evaluate, "sla_solve_python")
+lm_phase_python, global_solve_python = _bind_global(python_evaluate, sla_from_python, "python",
                                                     False)
 
 
@@ -358,9 +415,6 @@ PYTHON_KERNELS = Kernels(python_evaluate, sla_solve_python, lm_phase_python, glo
 
 
 def _kernels_of_compiled():
-    from .chain import ChainArrays
-    from .data import DHArrays
-
     return (_compiled_kernels(dh_evaluate, sla_solve_dh, lm_phase_dh, global_solve_dh,
                               DHArrays, "dh"),
             _compiled_kernels(chain_evaluate, sla_solve_chain, lm_phase_chain,

@@ -37,6 +37,7 @@ The best iterate (lowest residual + violation) is returned when no start converg
 
 from __future__ import annotations
 
+import math
 from typing import NamedTuple
 
 import numpy as np
@@ -232,8 +233,15 @@ def lm_phase(params, q_start, lower, upper, active, rows, lm):
     Returns:
         (q (n,), θ, steps taken).
     """
+    F, JF, C, JC, ceq = evaluate(params, q_start)
+    return lm_descent(params, q_start, F, JF, C, JC, ceq, lower, upper, active, rows, lm)[:3]
+
+
+def lm_descent(params, q_start, F, JF, C, JC, ceq, lower, upper, active, rows, lm):
+    """:func:`lm_phase` from ``q_start`` (not modified) whose kinematics ``evaluate(params,
+    q_start)`` = (F, JF, C, JC, ceq) the caller has already evaluated. Returns (q, θ, steps, and
+    the kinematics (F, JF, C, JC, ceq) at q: what the SLA loop that follows starts from)."""
     q = q_start.copy()
-    F, JF, C, JC, ceq = evaluate(params, q)
     E = 0.5 * np.sum(F * F)
     theta = task_norm(F, rows)
     theta_ref = theta  # θ at the last halving
@@ -252,7 +260,7 @@ def lm_phase(params, q_start, lower, upper, active, rows, lm):
             ok = E2 < E and (lm.violation_tol == np.inf or
                              violation(C2, ceq2) < lm.violation_tol)
         if ok:
-            q, F, JF, E = q_new, F2, JF2, E2
+            q, F, JF, C, JC, ceq, E = q_new, F2, JF2, C2, JC2, ceq2, E2
             theta = task_norm(F, rows)
             w = max(w * 0.1, lm.damping_min)
             if theta <= 0.5 * theta_ref:
@@ -261,7 +269,17 @@ def lm_phase(params, q_start, lower, upper, active, rows, lm):
             w *= 10.0
             if w > lm.damping_max:
                 break
-    return q, theta, it
+    return q, theta, it, F, JF, C, JC, ceq
+
+
+@njit(cache=True)
+def same_point(a, b):
+    """Whether the configurations ``a`` and ``b`` (n,) are the same numbers, joint by joint
+    (the sign of a zero too; NaN never): the kinematics evaluated at one hold for the other."""
+    for j in range(a.shape[0]):
+        if a[j] != b[j] or math.copysign(1.0, a[j]) != math.copysign(1.0, b[j]):
+            return False
+    return True
 
 
 @njit(cache=True)
@@ -322,8 +340,12 @@ def global_loop(params, q_start, q_prev, lower, upper, period, active, weights, 
     options vector, :func:`~pipeline.ik.sla_core.sla_options`; ``gopts``: the
     :class:`SearchOptions`).
 
-    ``evaluate``, ``lm_phase``, ``limit_repair`` and ``sla_solve`` are globals of the function:
-    use a copy made by :func:`~pipeline.ik.sla_core.bind`.
+    Each point's kinematics are evaluated once: the start's serve its distance test, local
+    solve, LM phase and fold escapes; an LM solution's serve the SLA loop that finishes it.
+
+    ``evaluate``, ``lm_descent``, ``limit_repair`` and ``sla_solve_from``
+    (:func:`~pipeline.ik.sla_core.sla_loop_from`) are globals of the function: use a copy made
+    by :func:`~pipeline.ik.sla_core.bind`.
 
     Returns:
         (q (n,), status, iterations (LM + SLA, all starts), θ, violation, index of the start of
@@ -354,23 +376,30 @@ def global_loop(params, q_start, q_prev, lower, upper, period, active, weights, 
         # some twenty iterations) are left to the LM fallbacks
         local = opts.copy()
         local[MAX_PERTURB] = min(opts[MAX_PERTURB], gopts.finish_perturb)
-    JF = np.zeros((1, n))  # J at the caller's start, evaluated only when a fold escape needs it
     for r in range(first, first + count):
         if r == 0:
             start[:] = q_start
         else:
             halton_start(r, lower, upper, seed, start)
         lm_starts = 1
+        # (F, JF, C, JC, ceq): the kinematics at start, evaluated once for whichever of the
+        # distance test, the local solve, the LM phase and the fold escapes needs it first
+        at_start = False
         near = False
         if r == 0:  # far = inf: every caller's start is near, no evaluation needed to know it
             near = far == np.inf
             if not near:
-                F, JF, C, _, ceq = evaluate(params, start)
+                F, JF, C, JC, ceq = evaluate(params, start)
+                at_start = True
                 near = task_norm(F, rows) + violation(C, ceq) < far
         if near:
             # a near start (tracking: the previous solution): the plain local solve first
-            q, status, it, theta, viol, _ = sla_solve(params, start, q_prev, lower, upper, active,
-                                                      weights, rows, local)
+            if not at_start:
+                F, JF, C, JC, ceq = evaluate(params, start)
+                at_start = True
+            q, status, it, theta, viol, _ = sla_solve_from(params, start.copy(), F, JF, C, JC,
+                                                           ceq, q_prev, lower, upper, active,
+                                                           weights, rows, local)
             total += it
             if status == CONVERGED:
                 return q, status, total, theta, viol, r
@@ -383,31 +412,43 @@ def global_loop(params, q_start, q_prev, lower, upper, period, active, weights, 
             # failed (typically beyond a singular fold of the previous solution's branch): LM
             # from the start itself and from both sides of it along J's worst-conditioned
             # direction (where the other branch of the fold lies), before the far restarts
-            JF = evaluate(params, start)[1]
             lm_starts = 1 + 2 * FOLD_SIZES.shape[0]
         for c in range(lm_starts):
-            lm_from = start if c == 0 else fold_escape(start, JF, lower, upper, active,
-                                                        FOLD_SIZES[(c - 1) // 2], c)
-            q0, theta, its = lm_phase(params, lm_from, lower, upper, active, rows, lm)
+            if c == 0:
+                if not at_start:
+                    F, JF, C, JC, ceq = evaluate(params, start)
+                    at_start = True
+                lm_from, F0, JF0, C0, JC0, ceq0 = start, F, JF, C, JC, ceq
+            else:
+                lm_from = fold_escape(start, JF, lower, upper, active, FOLD_SIZES[(c - 1) // 2], c)
+                F0, JF0, C0, JC0, ceq0 = evaluate(params, lm_from)
+            q_lm, theta, its, F0, JF0, C0, JC0, ceq0 = lm_descent(
+                params, lm_from, F0, JF0, C0, JC0, ceq0, lower, upper, active, rows, lm)
             total += its
-            q0, excess = wrap_into_limits(q0, lower, upper, period, q_prev, np.bool_(False))
+            q0, excess = wrap_into_limits(q_lm, lower, upper, period, q_prev, np.bool_(False))
             if (r >= gopts.repair_from and theta < switch and
                     gopts.clip_tol < excess <= gopts.repair_max):
                 # outside the limits: slide along the self-motion into them, if possible
                 q0, theta = limit_repair(params, q0, lower, upper, active, rows,
                                          gopts.repair_iters, gopts.clip_tol)
             q0, excess = wrap_into_limits(q0, lower, upper, period, q_prev, np.bool_(True))
+            # the LM's kinematics hold for q0 unless the wrap, repair or clip moved it
+            moved = not same_point(q0, q_lm)
             if theta >= switch or excess > gopts.clip_tol:
                 if theta < best_merit:
-                    F, _, C, _, ceq = evaluate(params, q0)
+                    if moved:
+                        F0, JF0, C0, JC0, ceq0 = evaluate(params, q0)
                     best_q, best_status, best_theta = q0, STALLED, theta
-                    best_viol = violation(C, ceq)
+                    best_viol = violation(C0, ceq0)
                     best_merit = theta + best_viol
                     best_start = r
                 continue
+            if moved:
+                F0, JF0, C0, JC0, ceq0 = evaluate(params, q0)
             ref = q_prev if gopts.move_from_start else q0
-            q, status, it, theta, viol, _ = sla_solve(params, q0, ref, lower, upper, active,
-                                                      weights, rows, finish)
+            q, status, it, theta, viol, _ = sla_solve_from(params, q0, F0, JF0, C0, JC0, ceq0,
+                                                           ref, lower, upper, active, weights,
+                                                           rows, finish)
             total += it
             if status == CONVERGED:
                 # the same pose without a needless full turn away from the reference
@@ -421,4 +462,4 @@ def global_loop(params, q_start, q_prev, lower, upper, period, active, weights, 
 
 
 evaluate = None  # the kinematics evaluator; bound per copy by bind
-sla_solve = None  # the SLA loop bound to the same evaluator
+sla_solve_from = None  # sla_core.sla_loop_from bound to the same evaluator

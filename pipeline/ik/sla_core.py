@@ -562,6 +562,17 @@ def sla_loop(params, q_start, q_prev, lower, upper, active, weights, rows, opts)
     Returns:
         (q (n,), status, iterations, θ, violation, perturbations used).
     """
+    q = q_start.copy()
+    F, JF, C, JC, ceq = evaluate(params, q)
+    return sla_loop_from(params, q, F, JF, C, JC, ceq, q_prev, lower, upper, active, weights,
+                         rows, opts)
+
+
+def sla_loop_from(params, q, F, JF, C, JC, ceq, q_prev, lower, upper, active, weights, rows,
+                  opts):
+    """:func:`sla_loop` from ``q`` (n,; not modified) whose kinematics ``evaluate(params, q)``
+    = (F, JF, C, JC, ceq) the caller has already evaluated (the restart loop after its LM phase:
+    no second evaluation at the same point). ``evaluate`` is a global, as in sla_loop."""
     tol = opts[TOL]
     step_tol = opts[STEP_TOL]
     delta = opts[DELTA0]
@@ -570,9 +581,7 @@ def sla_loop(params, q_start, q_prev, lower, upper, active, weights, rows, opts)
     max_iter = int(opts[MAX_ITERS])
     max_perturb = int(opts[MAX_PERTURB])
     crawl_iters = int(opts[CRAWL_ITERS])
-    n = q_start.shape[0]
-    q = q_start.copy()
-    F, JF, C, JC, ceq = evaluate(params, q)
+    n = q.shape[0]
     redundant = effective_joints(JF, JC, active) > _count_equalities(F.shape[0], ceq)
     theta = task_norm(F, rows)
     viol = violation(C, ceq)
@@ -758,6 +767,10 @@ def bind(template, name: str, **globals_):
     return fn
 
 
-def bind_loop(evaluator, name: str):
-    """A copy of :func:`sla_loop` whose global ``evaluate`` is ``evaluator`` (see :func:`bind`)."""
-    return bind(sla_loop, name, evaluate=evaluator)
+def bind_loop(evaluator, name: str, wrap=None):
+    """Copies of (:func:`sla_loop`, :func:`sla_loop_from`) whose global ``evaluate`` is
+    ``evaluator`` (see :func:`bind`), each wrapped in ``wrap`` (e.g. ``njit(cache=True)``; None:
+    plain Python); the loop calls that copy of sla_loop_from."""
+    wrap = wrap or (lambda f: f)
+    start = wrap(bind(sla_loop_from, f"{name}_from", evaluate=evaluator))
+    return wrap(bind(sla_loop, name, evaluate=evaluator, sla_loop_from=start)), start
