@@ -7,8 +7,9 @@ uses the interior point only to guess which columns matter and lets a simplex fi
 1. the restricted LP keeps the columns an optimal basis is likely to use — those with a large
    basic indicator x_j/(x_j + d_j) (near 1 on an optimal basis, also on the degenerate columns
    at zero that it needs; near 0 on the nonbasic ones) — and fixes the others at zero;
-2. the own simplex solves it (``linprog(method="simplex")``: presolve, scaling, sparse-aware
-   basis LU, certified on the restricted LP), giving a vertex and exact row duals y = B⁻ᵀc_B;
+2. the own simplex solves it (``linprog(method="simplex")``: presolve, scaling, the compiled
+   dense two-phase simplex on the m × k restricted rows, certified on the restricted LP), giving
+   a vertex and exact row duals y = B⁻ᵀc_B;
 3. the columns left out are priced, d = c − Aᵀy: those with a negative reduced cost (relative
    to their size 1 + |c_j| + (|A|ᵀ|y|)_j, the certificate's measure) join the restricted LP
    and it is solved again (column generation), until none prices out or ``rounds`` end.
