@@ -52,9 +52,7 @@ class Requirement(NamedTuple):
 #: what a stage may require of a run (:attr:`Stage.requires` names these keys)
 REQUIREMENTS: dict[str, Requirement] = {
     "structure": Requirement("a structure", lambda f: f.has_structure, lambda: _structure_hint()),
-    "timed_task": Requirement("a timed task", lambda f: f.timed,
-                              lambda: "a timed task (task=plate, stepped_shaft or waypoints: "
-                                      "samples with times)"),
+    "timed_task": Requirement("a timed task", lambda f: f.timed, lambda: _timed_hint()),
 }
 
 
@@ -62,6 +60,14 @@ def _structure_hint() -> str:
     from .registry import available
 
     return f"a structure config (structure=NAME; available: {', '.join(available('structure'))})"
+
+
+def _timed_hint() -> str:
+    from .tasks.build import TIMED_TASKS
+
+    *others, last = TIMED_TASKS
+    names = f"{', '.join(others)} or {last}" if others else last
+    return f"a timed task (task={names}: samples with times)"
 
 
 def _always(facts: StageFacts) -> bool:

@@ -9,7 +9,9 @@ import pytest
 import yaml
 
 from flexarm.pipeline.errors import ConfigError
-from flexarm.pipeline.tasks.build import TASK_NAMES, TASK_STAGES, supported_stages, task_from_config
+from flexarm.pipeline.stage import StageFacts, resolve_stages
+from flexarm.pipeline.stages import STAGES
+from flexarm.pipeline.tasks.build import TASK_NAMES, TIMED_TASKS, task_from_config
 
 CONFIGS = Path(__file__).resolve().parents[1] / "configs"
 ROBOTS = sorted(p.stem for p in (CONFIGS / "robot").glob("*.yaml"))
@@ -22,12 +24,19 @@ def task_yaml(name: str) -> dict:
 
 
 def test_names_and_stages():
+    """The timed tasks (read from their schemas) are the ones whose samples have times, and the
+    stages' own declarations give each task its stages (no per-task stage table)."""
     assert set(TASK_NAMES) == {"plate", "stepped_shaft", "pose", "grid", "waypoints"}
-    assert set(TASK_STAGES) == set(TASK_NAMES)
+    assert set(TIMED_TASKS) == {"plate", "stepped_shaft", "waypoints"}
+    workpieces = yaml.safe_load((CONFIGS / "robot" / "t3r3.yaml").read_text())["workpieces"]
     for name in TASK_NAMES:
-        assert supported_stages(name)[0] == "task" and "kinematics" in supported_stages(name)
-    assert "transient" in supported_stages("plate") and "transient" not in supported_stages("pose")
-    assert supported_stages({"name": "grid", "x": [1]}) == TASK_STAGES["grid"]
+        assert task_from_config(task_yaml(name), workpieces).timed == (name in TIMED_TASKS)
+    supported = {name: resolve_stages(STAGES, None, StageFacts(name, name in TIMED_TASKS, True))
+                 for name in TASK_NAMES}
+    assert supported["plate"] == ("task", "kinematics", "modal", "transient")
+    assert supported["pose"] == supported["grid"] == ("task", "kinematics", "modal")
+    with pytest.raises(ConfigError, match="timed task .task=plate, stepped_shaft or waypoints"):
+        resolve_stages(STAGES, ("transient",), StageFacts("pose", False, True))
 
 
 @pytest.mark.parametrize("name", ["plate", "stepped_shaft", "pose", "grid", "waypoints"])
@@ -65,8 +74,6 @@ def test_unknown_task_lists_the_known_ones():
         task_from_config({"position": [1, 2, 3]})
     with pytest.raises(ConfigError, match="mapping"):
         task_from_config("plate")
-    with pytest.raises(ConfigError, match="known tasks"):
-        supported_stages("welding")
 
 
 BAD = [

@@ -14,7 +14,7 @@ from typing import Any
 
 from ..errors import ConfigError
 from ..schema import config_file, parse
-from .config_values import plain
+from .config_values import Timed, plain
 from .general import GridTask, PoseTask, WaypointsTask, grid_task, pose_task, waypoints_task
 from .plate import PlateTask, plate_task
 from .samples import TaskSamples
@@ -34,18 +34,11 @@ TASK_BUILDERS: dict[str, tuple[type, TaskBuilder]] = {
 #: The task names (the options of the ``task`` config group).
 TASK_NAMES: tuple[str, ...] = tuple(TASK_BUILDERS)
 
-_TIMED_STAGES = ("task", "kinematics", "modal", "reduction", "transient", "constrained")
-_STATIC_STAGES = ("task", "kinematics", "modal", "reduction")
-
-#: Stages each task supports, in pipeline order. Untimed tasks (pose, grid) have no motion,
-#: hence no transient response and no stacked velocity system (``constrained``).
-TASK_STAGES: dict[str, tuple[str, ...]] = {
-    "plate": _TIMED_STAGES,
-    "stepped_shaft": _TIMED_STAGES,
-    "waypoints": _TIMED_STAGES,
-    "pose": _STATIC_STAGES,
-    "grid": _STATIC_STAGES,
-}
+#: The timed tasks (samples with times, so joint rates and the Newmark stages): those whose
+#: schema derives from :class:`~.config_values.Timed`. Which stages a task supports is the
+#: stages' own declaration (``Stage.requires``, pipeline/stages.py), read with these facts.
+TIMED_TASKS: tuple[str, ...] = tuple(name for name, (schema, _) in TASK_BUILDERS.items()
+                                     if issubclass(schema, Timed))
 
 
 def _task_name(cfg: Mapping[str, Any]) -> str:
@@ -56,12 +49,6 @@ def _task_name(cfg: Mapping[str, Any]) -> str:
             f"(select one with task=<name>)."
         )
     return str(name)
-
-
-def supported_stages(cfg_or_name: Mapping[str, Any] | str) -> tuple[str, ...]:
-    """The stages (pipeline order) a task supports, from its name or its config."""
-    name = cfg_or_name if isinstance(cfg_or_name, str) else _task_name(plain(cfg_or_name))
-    return TASK_STAGES[_task_name({"name": name})]
 
 
 def task_from_config(cfg: Mapping[str, Any], workpieces: Mapping[str, Any] | None = None,
