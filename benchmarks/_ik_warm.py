@@ -6,7 +6,10 @@ round, which a loaded shared machine disturbs far less than wall time; wall medi
 - tracking per point: the seed tasks (T3R3 plate, PUMA-560 and Stanford stepped shaft; position
   only), every point from the previous solution. sla: the prepared compiled path
   (:meth:`~plugins.ik.sla.SLA.prepare`, one call for the whole task, minimum movement from
-  the previous point) and ``track()`` (what a run stores, ``/kinematics/solve_time_s``);
+  the previous point) and ``track()`` (per point of the whole call, whose first sample is
+  solved from the seed with the multi-start search; ``stored_median_us``: the median a run
+  stores in ``/kinematics/solve_time_s`` for samples 1…, wall time; ``first_sample_us``: the
+  stored time of sample 0);
   ik_LM: one call per point, ``q0`` = its previous solution, position mask.
 - warm full-pose solves on URDF arms: targets = FK of random q inside the limits, seeds =
   q + N(0, 0.1 rad) clipped into the limits; sla as configured (configs/ik/sla.yaml) through
@@ -129,14 +132,17 @@ def tracking_vs_rtb(name: str, task: str, sla, repeats: int) -> dict:
             sols.append(sol)
         last["rtb"] = sols
 
-    def stored():
-        last["track"] = float(np.median(track(robot, sla, samples, seed, data=data)
-                                        .solve_time_s[1:]))
+    stored_times: list[float] = []  # median stored time of samples 1… per track() call
+    first_times: list[float] = []  # stored time of sample 0 (from the seed, multi-start)
 
-    stored_times: list[float] = []
+    def stored():
+        times_s = track(robot, sla, samples, seed, data=data).solve_time_s
+        stored_times.append(float(np.median(times_s[1:])))
+        first_times.append(float(times_s[0]))
+
     times = interleaved({
         "sla_prepared": lambda: last.__setitem__("sla", prepared.track(pos, rot, q0)),
-        "sla_track": lambda: (stored(), stored_times.append(last["track"])),
+        "sla_track": stored,
         "rtb_ik_LM_cpp": rtb_track}, repeats)
     kin = kinematics.make_data(robot)
     n = len(goals)
@@ -150,7 +156,8 @@ def tracking_vs_rtb(name: str, task: str, sla, repeats: int) -> dict:
             "sla_prepared": {**per["sla_prepared"], "success": ok_sla / n,
                              "iterations": float(np.mean(last["sla"].iterations))},
             "sla_track": {**per["sla_track"],
-                          "stored_median_us": 1e6 * float(np.median(stored_times))},
+                          "stored_median_us": 1e6 * float(np.median(stored_times)),
+                          "first_sample_us": 1e6 * float(np.median(first_times))},
             "rtb_ik_LM_cpp": {**per["rtb_ik_LM_cpp"], "success": ok_rtb / n,
                               "iterations": float(np.mean([s.iterations for s in last["rtb"]]))}}
 
