@@ -62,7 +62,7 @@ run: install
 
 # pytest-xdist: one worker process per core (TEST_JOBS=0: no workers, the suite in one process);
 # a test file's tests stay on one worker, so a module fixture (a built wheel, the documented
-# commands) is made once
+# commands) is made once (not --dist loadgroup: it groups nothing under pytest 9.2, xdist #1386)
 TEST_JOBS ?= auto
 PYTEST := $(BIN)/python -m pytest -n $(TEST_JOBS) --dist loadfile
 
@@ -70,7 +70,7 @@ test: install
 	$(PYTEST) $(ARGS)
 
 test-fast: install
-	$(PYTEST) -m "not slow and not bench and not e2e" $(ARGS)
+	$(PYTEST) -m "not slow and not bench and not e2e and not corpus" $(ARGS)
 
 test-all: install
 	$(PYTEST) -m "" $(ARGS)

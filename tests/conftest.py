@@ -4,16 +4,30 @@
 from __future__ import annotations
 
 import fcntl
+import json
 import os
+import resource
 import subprocess
+import sys
+import time
 from pathlib import Path
 
-import numpy as np
-import pytest
-import yaml
-from hypothesis import settings
+#: BLAS on one thread unless the caller chose (read when numpy loads, so before it; pytest-xdist
+#: workers inherit it): the CLI's own default (pipeline/cli.py), and on 2 cores two workers with
+#: multithreaded OpenBLAS each burn 5-7x the CPU on the suite's small problems (Karmarkar on
+#: recipe/lotfi/share1b/scsd1: 5.5 CPU s vs 0.8). Results that must not depend on the count
+#: are checked at 1, 2 and 4 threads in fresh interpreters (tests/test_simplex_threads.py).
+BLAS_THREAD_VARIABLES = ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS")
+if "numpy" not in sys.modules:
+    for _var in BLAS_THREAD_VARIABLES:
+        os.environ.setdefault(_var, "1")
 
-from flexarm.pipeline.robot.build import robot_from_config
+import numpy as np  # noqa: E402
+import pytest  # noqa: E402
+import yaml  # noqa: E402
+from hypothesis import settings  # noqa: E402
+
+from flexarm.pipeline.robot.build import robot_from_config  # noqa: E402
 
 # Property tests draw the same examples on every run (a CI verdict never depends on luck);
 # `HYPOTHESIS_PROFILE=explore pytest …` draws new random ones to hunt for counterexamples.
@@ -101,3 +115,30 @@ def warm_numba_cache(tmp_path_factory):
             done.write_text(str(warm_up()))
         failed = int(done.read_text())
     assert failed == 0, "the warm-up jobs failed (their stderr is in the first worker's output)"
+
+
+#: ``FLEXARM_TEST_CPU=<file>``: append one JSON line per test (node id, CPU seconds of the test
+#: process and of its finished subprocesses over setup + call + teardown, wall seconds) — how
+#: the lanes' idle times in README.md are estimated on a busy machine; off by default
+_CPU_LOG = os.environ.get("FLEXARM_TEST_CPU")
+
+
+def _cpu_s() -> tuple[float, float]:
+    own = resource.getrusage(resource.RUSAGE_SELF)
+    kids = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return own.ru_utime + own.ru_stime, kids.ru_utime + kids.ru_stime
+
+
+@pytest.hookimpl(hookwrapper=True)
+def pytest_runtest_protocol(item, nextitem):
+    """Record the CPU time of each test (with its fixtures) when ``FLEXARM_TEST_CPU`` is set."""
+    if not _CPU_LOG:
+        yield
+        return
+    (own0, kids0), wall0 = _cpu_s(), time.perf_counter()
+    yield
+    (own1, kids1), wall1 = _cpu_s(), time.perf_counter()
+    row = {"id": item.nodeid, "own_s": own1 - own0, "children_s": kids1 - kids0,
+           "wall_s": wall1 - wall0, "worker": os.environ.get("PYTEST_XDIST_WORKER", "")}
+    with open(_CPU_LOG, "a") as log:
+        log.write(json.dumps(row) + "\n")

@@ -179,10 +179,14 @@ def resolve_placeholders(words: list[str], cwd: Path) -> list[str]:
     return out
 
 
+#: what an enclosing ``make`` (``make test ARGS=…``) passes its sub-makes: cleared, so that a
+#: documented ``make run`` gets its own ``ARGS`` and flags, as a reader's shell would
+MAKE_VARIABLES = ("MAKEFLAGS", "MFLAGS", "MAKELEVEL", "MAKEOVERRIDES")
+
+
 def _env() -> dict[str, str]:
-    env = dict(os.environ)
+    env = {k: v for k, v in os.environ.items() if k not in MAKE_VARIABLES}
     env["PATH"] = os.pathsep.join([str(Path(sys.executable).parent), env.get("PATH", "")])
-    env.pop("MAKEFLAGS", None)
     return env
 
 
@@ -314,3 +318,17 @@ def test_placeholders(tmp_path: Path) -> None:
         "runs/multirun/2026-01-02/09-00-00/0", "x"]
     with pytest.raises(AssertionError, match="no directory"):
         resolve_placeholders(["runs/<date>/<time>"], tmp_path / "runs/multirun/2026-01-01")
+
+
+def test_an_enclosing_make_does_not_leak_into_documented_commands(monkeypatch, tmp_path):
+    """Under ``make test ARGS=-x`` pytest inherits make's variables; a documented ``make``
+    must not: its child sees no ``ARGS`` from outside (its own default, empty)."""
+    monkeypatch.setenv("MAKEFLAGS", " -- ARGS=-x")
+    monkeypatch.setenv("MFLAGS", "-s")
+    monkeypatch.setenv("MAKELEVEL", "1")
+    env = _env()
+    assert not set(MAKE_VARIABLES) & set(env)
+    (tmp_path / "Makefile").write_text("ARGS ?=\nshow:\n\t@echo \"[$(ARGS)] $(MAKELEVEL)\"\n")
+    res = subprocess.run(["make", "-s", "show"], cwd=tmp_path, env=env, capture_output=True,
+                         text=True, timeout=HANG_GUARD_S)
+    assert res.stdout.strip() == "[] 0", res.stdout + res.stderr
