@@ -69,9 +69,10 @@ the base rotates the whole model.
 
 from __future__ import annotations
 
+import functools
 import logging
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass, field, fields, replace
+from dataclasses import dataclass, field, fields, make_dataclass, replace
 from typing import Any, Literal
 
 import numpy as np
@@ -79,7 +80,7 @@ import numpy as np
 from ..errors import ConfigError
 from ..robot import kinematics as kin
 from ..robot.model import RobotModel
-from ..schema import at_least, check_keys, greater_than, parse, unparse
+from ..schema import at_least, greater_than, parse, unparse
 from .coupling import CouplingSpec
 from .link_inertia import about_origin, beam_inertias, split_inertial
 from .robot_structure import robot_structure_from_config
@@ -361,10 +362,20 @@ def _resolve(name: str, aliases: Mapping[str, str]) -> str:
     return name
 
 
+@functools.lru_cache(maxsize=None)
+def links_schema(n: int) -> type:
+    """The schema of ``links`` for a robot of ``n`` joints: keys ``default`` and ``link0`` …
+    ``link<n>``, each a partial :class:`LinkMesh` mapping (merged key by key over ``default``,
+    then parsed as a :class:`LinkMesh` under its link's key path)."""
+    names = ["default", *(f"link{k}" for k in range(n + 1))]
+    return make_dataclass(f"Links{n}", [(k, dict[str, Any], field(default_factory=dict))
+                                        for k in names], frozen=True)
+
+
 def _link_spec(spec: GeneratedSpec, i: int, n: int) -> LinkMesh:
     """Section, material and mesh of link i (``links.link<i>`` over ``links.default``)."""
-    check_keys(spec.links, ["default", *(f"link{k}" for k in range(n + 1))], "structure.links")
-    merged = {**_DEFAULT_LINK, **spec.links.get("default", {}), **spec.links.get(f"link{i}", {})}
+    links = parse(links_schema(n), spec.links, "structure.links")
+    merged = {**_DEFAULT_LINK, **links.default, **getattr(links, f"link{i}")}
     return parse(LinkMesh, merged, f"structure.links.link{i}")
 
 
