@@ -84,9 +84,10 @@ def run_kinematics(plan: Plan, ctx: RunContext, data: ResultData) -> None:
 
     opts, samples, robot = plan.tracking, plan.samples, plan.robot
     # An untimed track over the first samples, so that loading/compiling the JIT kernels is
-    # not counted in the solve times.
+    # not counted in the solve times; one multi-start point loads what all of them use (the
+    # first sample's search over every point cost a quarter of the stage on the PUMA shaft).
     track(robot, plan.ik, samples.head(8), seed=opts.seed, previous=opts.previous,
-          multistart=opts.multistart, data=plan.ik_data)
+          multistart=min(opts.multistart, 1), data=plan.ik_data)
     with progress_bar("kinematics: position IK", ctx.progress) as cb:
         ik = track(robot, plan.ik, samples, seed=opts.seed, previous=opts.previous,
                    stop_on_failure=opts.stop_on_failure, progress=cb, multistart=opts.multistart,
