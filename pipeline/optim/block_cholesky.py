@@ -88,7 +88,7 @@ class BlockCholesky:
             if sub is not None:
                 Kb = (sub.multiply(d[g.var[0]]) @ sub.T).toarray()[None]
             else:
-                Kb = np.einsum("kij,kj,klj->kil", g.A, d[g.var], g.A, optimize=True)
+                Kb = (g.A * d[g.var][:, None, :]) @ np.swapaxes(g.A, 1, 2)   # batched
             s, L = jacobi_cholesky(Kb)
             if sub is not None:
                 parts.append((s, L[0]))

@@ -19,13 +19,12 @@ The box rows α z_j + γ s_k = b_i (a boxed variable's upper bound, s_k in no ot
 eliminated first: their block of S is diagonal, so the rest R sees A_R D̃² A_Rᵀ with
 D̃²_j = w_j² γ² w_k² / (α² w_j² + γ² w_k²) — an upper bound costs no row in the factorisation.
 The blocks of A_R D̃² A_Rᵀ (independent row/column groups, from
-:func:`.bordered_ls.block_groups`) are factorised by dense Cholesky — small equal-shape blocks
-in one batched call, large blocks from their sparse product — or, when its factor stays sparse
-(at most ``SPARSE_FILL`` of a dense one), by the sparse Cholesky of :mod:`.sparse_cholesky`
-(minimum-degree ordering and symbolic analysis once, dependent rows' pivots replaced). Safeguard for the near-singular
-pivots of a degenerate vertex or of dependent rows: every block is scaled to unit diagonal
-(Jacobi) and gets a regularisation 1e-14·I (raised ×10³ while the factorisation fails,
-:func:`.block_cholesky.jacobi_cholesky`),
+:func:`.bordered_ls.block_groups`) are factorised by :mod:`.block_cholesky`: small equal-shape
+blocks by one batched dense Cholesky, a large block by the sparse Cholesky of
+:mod:`.sparse_cholesky` (minimum-degree ordering and symbolic analysis once, dependent rows'
+pivots replaced) while its factor stays sparse, else by LAPACK. Safeguard for the
+near-singular pivots of a degenerate vertex or of dependent rows: every block is scaled to unit
+diagonal (Jacobi) and gets a regularisation 1e-14·I (raised ×10³ while the factorisation fails),
 and the solution is refined on the exact operator (iterative refinement, at most ``_REFINE``
 passes, while ‖Ã D r‖ falls). :attr:`NormalProjector.accuracy` reports what the refined
 projection achieved, so that the caller can fall back to QR (:mod:`.bordered_ls`) where it is
@@ -35,15 +34,12 @@ computed once per problem (:class:`NormalStructure`); each iterate refactors the
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import numpy as np
 import scipy.linalg as sla
 import scipy.sparse as sp
 
-from .block_cholesky import LARGE_ROWS, SPARSE_FILL, jacobi_cholesky
+from .block_cholesky import BlockCholesky
 from .bordered_ls import block_groups
-from .sparse_cholesky import CholeskyFactor, NormalCholesky
 
 _REFINE = 3         # iterative-refinement passes per solve
 _QR_FLOPS = 1e6     # "auto": block QR for LPs whose dense QR costs at most n·m² = this
@@ -60,19 +56,6 @@ def choose_factorization(A, factorization: str = "auto") -> str:
         return factorization
     m, n = A.shape
     return "qr" if n * m * m <= _QR_FLOPS else "cholesky"
-
-
-@dataclass
-class _Group:
-    """Equal-shape blocks: ``con`` (K, m_k) row indices, ``var`` (K, n_k) column indices and
-    either the dense blocks ``A`` (K, m_k, n_k) or, for one large block, its CSR matrix and,
-    when its factor is sparse enough, the symbolic sparse Cholesky of its normal matrix."""
-
-    con: np.ndarray
-    var: np.ndarray
-    A: np.ndarray | None
-    sparse: sp.csr_matrix | None
-    chol: NormalCholesky | None = None
 
 
 def _box_rows(A: sp.csr_matrix) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray,
@@ -101,7 +84,7 @@ def _box_rows(A: sp.csr_matrix) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.
 class NormalStructure:
     """The symbolic part of the factorisation of A (m, n) CSR, computed once: the box rows
     (:func:`_box_rows`, eliminated by their diagonal Schur complement) and the blocks of the
-    other rows R (their A_R D̃² A_Rᵀ gets the dense Cholesky)."""
+    other rows R (their A_R D̃² A_Rᵀ factorised by :class:`.block_cholesky.BlockCholesky`)."""
 
     def __init__(self, A: sp.csr_matrix) -> None:
         self.A = sp.csr_matrix(A)
@@ -112,16 +95,7 @@ class NormalStructure:
         self.rest = np.setdiff1d(np.arange(self.m), self.box)
         self.A_R = self.A[self.rest].tocsr()
         self.AT_R = self.A_R.T.tocsr()
-        self.groups: list[_Group] = []
-        for g in block_groups(self.A_R):
-            K, mk = g.con.shape
-            if K == 1 and mk > LARGE_ROWS:
-                sub = self.A_R[g.con[0]][:, g.var[0]].tocsr()
-                chol = NormalCholesky(sub)
-                dense = chol.fill > SPARSE_FILL * mk * (mk + 1) / 2
-                self.groups.append(_Group(g.con, g.var, None, sub, None if dense else chol))
-            else:
-                self.groups.append(_Group(g.con, g.var, g.A, None))
+        self.blocks = BlockCholesky(block_groups(self.A_R), self.rest.size, self.n)
 
 
 class NormalProjector:
@@ -147,7 +121,7 @@ class NormalProjector:
         d_rr, v_rs = wy2.copy(), wy2.copy()
         d_rr[st.bj] = wj2 * ga ** 2 * wk2 / self.h
         v_rs[st.bj] = wj2 * ga * wk2 * (ga - al) / self.h
-        self.factors = [self._factor(g, d_rr) for g in st.groups]
+        self.factor = st.blocks.factor(d_rr)
         # σ-row border of S': k0 = A_R v, κ0 = Σ w_y² + w_s² − Σ e²/h; Schur complement s
         self.k0 = st.A_R @ v_rs
         self.t2 = self._block_solve(self.k0[:, None])[:, 0]
@@ -167,35 +141,9 @@ class NormalProjector:
                                 + abs(rho_sigma) * w[n + 2]))
         self.accuracy = 0.0
 
-    # -- factorisation -------------------------------------------------------------------------
-    def _factor(self, g: _Group, wy2: np.ndarray):
-        """(s (K, m_k), Cholesky factors L (K, m_k, m_k)) of the group's blocks:
-        diag(s) A_k D² A_kᵀ diag(s) + δ I = L Lᵀ (s the inverse square roots of the diagonal);
-        (None, the sparse factor) for a block with a sparse Cholesky (dependent rows' pivots
-        replaced, :mod:`.sparse_cholesky`)."""
-        if g.chol is not None:
-            return None, g.chol.factor(wy2[g.var[0]])
-        if g.sparse is not None:
-            d = wy2[g.var[0]]
-            Kb = (g.sparse.multiply(d) @ g.sparse.T).toarray()[None]
-        else:
-            Kb = np.einsum("kij,kj,klj->kil", g.A, wy2[g.var], g.A, optimize=True)
-        return jacobi_cholesky(Kb)
-
     def _block_solve(self, G: np.ndarray) -> np.ndarray:
-        """(A D_y² Aᵀ + δ)⁻¹ G for G (m, p); rows in no block get 0."""
-        out = np.zeros_like(G)
-        for g, (s, L) in zip(self.st.groups, self.factors):
-            if isinstance(L, CholeskyFactor):
-                out[g.con[0]] = L.solve(G[g.con[0]])
-                continue
-            rhs = s[:, :, None] * G[g.con]                          # (K, m_k, p)
-            if L.shape[0] == 1:
-                y = sla.cho_solve((L[0], True), rhs[0], check_finite=False)[None]
-            else:
-                y = np.linalg.solve(np.swapaxes(L, 1, 2), np.linalg.solve(L, rhs))
-            out[g.con] = s[:, :, None] * y
-        return out
+        """(A_R D̃² A_Rᵀ + δ)⁻¹ G = R⁻¹R⁻ᵀ G for G (m_R, p); rows in no block get 0."""
+        return self.factor.solve_r(self.factor.solve_rt(G))
 
     def _s_solve(self, G: np.ndarray) -> np.ndarray:
         """S⁻¹ G for G (m + 1, p): the box rows eliminated, then the σ row by its Schur
