@@ -48,8 +48,9 @@ MEASURED = set(CORPUS[:CORPUS.index("stair") + 1]) | {
 #: (since the crossover degen2, scrs8, finnis, fffff800, bnl1 — duals off before —, wood1p — gap
 #: 2.4e-7 — and boeing1 — 438 steps — are certified within the bound)
 UNCERTIFIED: dict[str, str] = {
-    "standmps": "certified (crossover), but after 93 long steps: the gap falls slowly from "
-                "1e-1 at step 49 to 1e-4 at step 88, the objective rising on some steps",
+    "standmps": "certified (crossover), but after 82 long steps (93 with the QR-only "
+                "projection): the gap falls slowly, 1e-1 to 1e-4 in 40 steps, the objective "
+                "rising on some of them",
 }
 
 
