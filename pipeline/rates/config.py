@@ -1,11 +1,11 @@
 """Build the rate solver and its :class:`~pipeline.rates.problem.RateOptions` from the config.
 
 The ``rates`` group node holds the plugin (``_target_`` plus its keyword arguments); the
-problem options below are keyword arguments of every rate plugin
-(:class:`~pipeline.rates.plugin_base.RatePlugin`; units SI, since rows and norms mix joints of
-both types):
+problem options are keyword arguments of every rate plugin
+(:class:`~pipeline.rates.plugin_base.RatePlugin`) and the schema :class:`RateConfig` (types,
+units and ranges beside its fields; SI units, since rows and norms mix joints of both types):
 
-- ``use_rate_limits`` (bool, default true), ``use_position_limits`` (bool, default true);
+- ``use_rate_limits``, ``use_position_limits``: bool, default true;
 - ``dt``: s, step for the position-derived bounds (null: the task's sample spacing);
 - ``linear_rows``: list of ``{a: [n numbers], b: number, applies_to: velocity|acceleration|both}``
   meaning a · x ≤ b;
@@ -16,76 +16,67 @@ both types):
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
-from typing import Any
+from collections.abc import Mapping
+from dataclasses import dataclass, field, fields
+from typing import Any, Literal
+
+import numpy as np
 
 from ..errors import ConfigError
 from ..protocols import RateSolver
 from ..registry import instantiate_plugin
 from ..robot.model import RobotModel
-from ..validate import as_float_array, as_positive
-from .problem import APPLIES_TO, SECONDARY, LinearRow, RateOptions
-
-OPTION_KEYS = ("use_rate_limits", "use_position_limits", "dt", "linear_rows", "secondary",
-               "secondary_gain", "speed_limit", "speed_limit_joints")
+from ..schema import array, at_least, finite, greater_than, parse
+from .problem import LinearRow, RateOptions
 
 
-def _bool(cfg: Mapping[str, Any], key: str, default: bool) -> bool:
-    value = cfg.get(key, default)
-    if not isinstance(value, bool):
-        raise ConfigError(f"rates.{key}: expected true or false, got {value!r}.")
-    return value
+@dataclass(frozen=True)
+class LinearRowConfig:
+    """One ``linear_rows`` entry: a · x ≤ b (``a``: one number per joint, SI units of x)."""
+
+    a: array(None)                                            # type: ignore[valid-type]
+    b: float = field(metadata=finite())
+    applies_to: Literal["velocity", "acceleration", "both"] = "velocity"
 
 
-def _linear_rows(raw: Any, n: int) -> tuple[LinearRow, ...]:
-    if raw is None:
-        return ()
-    if not isinstance(raw, Sequence) or isinstance(raw, str):
-        raise ConfigError("rates.linear_rows: expected a list of {a: [...], b: number, "
-                          f"applies_to: velocity|acceleration|both}}, got {raw!r}.")
-    rows = []
-    for k, row in enumerate(raw):
-        if not isinstance(row, Mapping) or "a" not in row or "b" not in row:
-            raise ConfigError(f"rates.linear_rows[{k}]: expected {{a: [{n} numbers], b: number, "
-                              f"applies_to: velocity|acceleration|both}}, got {row!r}.")
-        a = as_float_array(row["a"], f"rates.linear_rows[{k}].a", (n,))
-        b = float(as_float_array(row["b"], f"rates.linear_rows[{k}].b", ()))
-        applies = str(row.get("applies_to", "velocity"))
-        if applies not in APPLIES_TO:
-            raise ConfigError(f"rates.linear_rows[{k}].applies_to: {applies!r} is not one of "
-                              f"{list(APPLIES_TO)}.")
-        rows.append(LinearRow(a, b, applies))
-    return tuple(rows)
+@dataclass(frozen=True)
+class RateConfig:
+    """The problem options of a ``rates`` node (see the module docstring), checked once; the
+    sizes that depend on the robot are checked by :func:`rate_options`."""
+
+    use_rate_limits: bool = True
+    use_position_limits: bool = True
+    dt: float | None = field(default=None, metadata=greater_than(0.0, finite=True, unit="s"))
+    linear_rows: tuple[LinearRowConfig, ...] | None = None
+    secondary: Literal["none", "mid_range"] = "none"
+    secondary_gain: float = field(default=1.0, metadata=finite(unit="1/s"))
+    speed_limit: float | None = field(default=None, metadata=greater_than(
+        0.0, finite=True, unit="rad/s or m/s"))
+    speed_limit_joints: tuple[int, ...] | None = field(default=None, metadata=at_least(0))
+
+
+#: the problem-option keys of every rate plugin
+OPTION_KEYS = tuple(f.name for f in fields(RateConfig))
 
 
 def rate_options(cfg: Mapping[str, Any], robot: RobotModel) -> RateOptions:
-    """The checked :class:`RateOptions` of a ``rates`` node; raises :class:`ConfigError`."""
-    dt = cfg.get("dt")
-    secondary = str(cfg.get("secondary", "none"))
-    if secondary not in SECONDARY:
-        raise ConfigError(f"rates.secondary: {secondary!r} is not one of {list(SECONDARY)}.")
-    limit = cfg.get("speed_limit")
-    joints = cfg.get("speed_limit_joints")
-    if joints is not None:
-        try:
-            joints = tuple(int(j) for j in joints)
-        except (TypeError, ValueError):
-            raise ConfigError(f"rates.speed_limit_joints: expected a list of joint indices, got "
-                              f"{joints!r}.") from None
-        if not joints or any(j < 0 or j >= robot.n for j in joints):
-            raise ConfigError(f"rates.speed_limit_joints: indices must be in 0…{robot.n - 1} "
-                              f"(0-based), got {list(joints)}.")
+    """The checked :class:`RateOptions` of a ``rates`` node for ``robot``; raises
+    :class:`ConfigError` (key path, value, what is accepted)."""
+    c = parse(RateConfig, {k: cfg[k] for k in OPTION_KEYS if k in cfg}, "rates")
+    for k, row in enumerate(c.linear_rows or ()):
+        if row.a.shape != (robot.n,):
+            raise ConfigError(f"rates.linear_rows[{k}].a: expected {robot.n} numbers (one per "
+                              f"joint), got {row.a.tolist()}.")
+    joints = c.speed_limit_joints
+    if joints is not None and (not joints or max(joints) >= robot.n):
+        raise ConfigError(f"rates.speed_limit_joints: indices must be in 0…{robot.n - 1} "
+                          f"(0-based), got {list(joints)}.")
     return RateOptions(
-        use_rate_limits=_bool(cfg, "use_rate_limits", True),
-        use_position_limits=_bool(cfg, "use_position_limits", True),
-        dt=None if dt is None else as_positive(dt, "rates.dt"),
-        linear_rows=_linear_rows(cfg.get("linear_rows"), robot.n),
-        secondary=secondary,
-        secondary_gain=float(as_float_array(cfg.get("secondary_gain", 1.0),
-                                            "rates.secondary_gain", ())),
-        speed_limit=None if limit is None else as_positive(limit, "rates.speed_limit"),
-        speed_limit_joints=joints,
-    )
+        use_rate_limits=c.use_rate_limits, use_position_limits=c.use_position_limits, dt=c.dt,
+        linear_rows=tuple(LinearRow(np.asarray(r.a, dtype=float), float(r.b), r.applies_to)
+                          for r in c.linear_rows or ()),
+        secondary=c.secondary, secondary_gain=float(c.secondary_gain),
+        speed_limit=c.speed_limit, speed_limit_joints=joints)
 
 
 def build_rates(cfg: Mapping[str, Any], robot: RobotModel) -> tuple[RateSolver, RateOptions]:
