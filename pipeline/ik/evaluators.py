@@ -310,11 +310,24 @@ def _search_through(track_entry):
     """``search_entry(flat, q_start, q_prev, lower, upper, period, active, weights, rows,
     opts, gopts, first, count)`` — the restart loop for the one target in ``flat`` — as the
     one-target case of the compiled ``track_entry`` (no second compiled entry). Returns (q (n,),
-    status, iterations, θ, violation, index of the start of q)."""
+    status, iterations, θ, violation, index of the start of q).
+
+    The records are kept by the identity of the arrays they hold (robot, IKData, constraint set
+    and plugin options are built once and not changed in place): packing them anew per solve
+    would cost more than the call saves (~50 µs on the loaded 2-core EPYC)."""
+    records: dict = {}  # ids of the packed objects -> (those objects, kept alive; the record)
 
     def search_entry(flat, q_start, q_prev, lower, upper, period, active, weights, rows, opts,
                      gopts, first, count):
-        rec = prepared_record(flat, lower, upper, period, active, weights, rows, opts, gopts)
+        packed = (*flat[:5], *flat[7:15], lower, upper, period, active, weights, opts, gopts)
+        key = tuple(map(id, packed))
+        hit = records.get(key)
+        if hit is None:
+            if len(records) >= 16:
+                records.clear()
+            hit = records[key] = (packed, prepared_record(flat, lower, upper, period, active,
+                                                          weights, rows, opts, gopts))
+        rec = hit[1]
         Q = np.empty((1, q_start.shape[0]))
         codes = np.empty((1, 3), np.int64)
         values = np.empty((1, 2))
