@@ -142,3 +142,14 @@ def pytest_runtest_protocol(item, nextitem):
            "wall_s": wall1 - wall0, "worker": os.environ.get("PYTEST_XDIST_WORKER", "")}
     with open(_CPU_LOG, "a") as log:
         log.write(json.dumps(row) + "\n")
+
+
+def pytest_sessionfinish(session):
+    """With ``FLEXARM_TEST_CPU``: one more line, this process's whole CPU (imports, collection
+    and every test; a worker's, under pytest-xdist)."""
+    if _CPU_LOG:
+        own, kids = _cpu_s()
+        row = {"id": "<process>", "own_s": own, "children_s": kids, "wall_s": 0.0,
+               "worker": os.environ.get("PYTEST_XDIST_WORKER", "")}
+        with open(_CPU_LOG, "a") as log:
+            log.write(json.dumps(row) + "\n")
