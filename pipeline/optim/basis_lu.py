@@ -72,14 +72,6 @@ def _parts(fac):
 
 
 @njit(cache=True)
-def eta_room(fac):
-    """True while another update fits (else the caller must refactor)."""
-    iw = fac[3]
-    k = 6 * fac[0].shape[0]
-    return iw[k + 1] < iw[k + 3]
-
-
-@njit(cache=True)
 def kept_inverse(fac):
     """True when ``fac`` holds an explicit B⁻¹ of a factored basis (a caller may keep it across
     phases instead of refactoring; with etas, a fresh LU is cheap against the solves)."""
@@ -90,6 +82,13 @@ def kept_inverse(fac):
 def n_updates(fac):
     """Updates since the last factorization."""
     return fac[3][6 * fac[0].shape[0] + 1]
+
+
+@njit(cache=True)
+def set_updates(fac, k):
+    """Record that the explicit B⁻¹ of ``fac`` had k updates since its factorization (a caller
+    that applies :func:`inverse_update` to ``fac[1]`` itself, without :func:`update`'s call)."""
+    fac[3][6 * fac[0].shape[0] + 1] = k
 
 
 @njit(cache=True)
@@ -255,22 +254,27 @@ def ftran(fac, start, row, val, rhs, x):
 @njit(cache=True)
 def ftran_column(fac, start, row, val, j, dense, x):
     """x ← B⁻¹a_j for the compressed column j (``dense`` (m,) zero scratch, left zero)."""
-    invT = fac[1]
-    if invT.shape[0] > 0:
-        m = x.shape[0]
-        for k in range(m):
-            x[k] = 0.0
-        for q in range(start[j], start[j + 1]):
-            i = row[q]
-            a = val[q]
-            for k in range(m):
-                x[k] += invT[i, k] * a
+    if fac[1].shape[0] > 0:
+        inverse_column(fac[1], start, row, val, j, x)
         return
     for q in range(start[j], start[j + 1]):
         dense[row[q]] = val[q]
     _eta_ftran(fac, start, row, val, dense, x)
     for q in range(start[j], start[j + 1]):
         dense[row[q]] = 0.0
+
+
+@njit(cache=True, inline='always')   # inlined: the simplex calls it once per pivot
+def inverse_column(invT, start, row, val, j, x):
+    """x ← B⁻¹a_j (m,) for the compressed column j from the explicit inverse invT = (B⁻¹)ᵀ."""
+    m = x.shape[0]
+    for k in range(m):
+        x[k] = 0.0
+    for q in range(start[j], start[j + 1]):
+        i = row[q]
+        a = val[q]
+        for k in range(m):
+            x[k] += invT[i, k] * a
 
 
 @njit(cache=True)
@@ -361,14 +365,14 @@ def update(fac, alpha, r):
     """Record the basis change at position r by the column with B⁻¹a = alpha (m,): an eta, or
     the product-form step on the explicit B⁻¹."""
     if fac[1].shape[0] > 0:
-        _inverse_update(fac[1], alpha, r)
+        inverse_update(fac[1], alpha, r)
         fac[3][6 * alpha.shape[0] + 1] += 1
     else:
         _eta_update(fac, alpha, r)
 
 
 @njit(cache=True)
-def _inverse_update(invT, alpha, r):
+def inverse_update(invT, alpha, r):
     """B⁻¹ ← E B⁻¹: row r divided by α_r, α_k × (new row r) taken from the rows k with α_k ≠ 0."""
     m = alpha.shape[0]
     piv = alpha[r]

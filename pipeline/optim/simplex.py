@@ -15,7 +15,9 @@ product-form eta updates, refactored every ``_REFACTOR`` updates and whenever th
 B⁻¹a_q disagrees with the pivot row (B⁻ᵀe_r)ᵀa_q or is small against max|α|; a numerically
 dependent basis column is replaced by the artificial of an uncovered row (rank-safe). Bases of
 up to ``_DENSE_INVERSE`` rows (the SLA and rate LPs) keep an explicit B⁻¹ formed from the same
-LU and updated in product form instead, kept across the phases. Reduced costs are updated from
+LU and updated in product form instead, kept across the phases; :func:`_phase` applies it
+inline (a call with array arguments costs reference counting per array — the fixed cost of
+the 6-row IK LPs) and the vectors of a solve share two allocations. Reduced costs are updated from
 the pivot row (in phase 1 too, while the phase-1 costs of the basic variables stay the same)
 and recomputed before optimality is declared. Pricing is
 Dantzig's (largest |d_j|) on small LPs (rows + columns ≤ ``_DEVEX_SIZE``, the SLA and rate LPs)
@@ -41,8 +43,8 @@ import numpy as np
 from numba import njit
 
 from .certificate import certify_lp_status
-from .basis_lu import (btran, eta_room, factor, ftran, ftran_column, kept_inverse, n_updates,
-                       new_factor, update)
+from .basis_lu import (btran, factor, ftran, ftran_column, inverse_column, inverse_update,
+                       kept_inverse, n_updates, new_factor, set_updates, update)
 from .common import SolverStatus
 from .standard_form import LPArrays
 
@@ -119,16 +121,16 @@ def _csc(A):
 
 
 @njit(cache=True)
-def _refactor(start, row, val, basis, is_basic, fac, x, b, n_art0):
+def _refactor(start, row, val, basis, is_basic, fac, x, b, n_art0, scratch, drop):
     """Factor the basis afresh and recompute x_B = B⁻¹(b − N x_N).
 
     A column the LU finds dependent on the others (a numerically singular basis) leaves the
     basis — nonbasic at its current value — and the artificial (index ``n_art0`` + row) of a
-    row no column covers takes its position; then the basis is factored again.
+    row no column covers takes its position; then the basis is factored again. scratch
+    (2, m) float and drop (2, m) int are work arrays.
     """
-    m = basis.shape[0]
-    drop_pos = np.empty(m, dtype=np.int64)
-    drop_row = np.empty(m, dtype=np.int64)
+    drop_pos = drop[0]
+    drop_row = drop[1]
     while True:
         d = factor(fac, start, row, val, basis, _TOL_SINGULAR, drop_pos, drop_row)
         if d == 0:
@@ -138,7 +140,7 @@ def _refactor(start, row, val, basis, is_basic, fac, x, b, n_art0):
             a = n_art0 + drop_row[s]
             basis[drop_pos[s]] = a
             is_basic[a] = True
-    _basic_values(start, row, val, basis, is_basic, fac, x, b)
+    _basic_values(start, row, val, basis, is_basic, fac, x, b, scratch)
 
 
 @njit(cache=True)
@@ -152,11 +154,11 @@ def _residual(start, row, val, skip_basic, is_basic, x, b, r):
 
 
 @njit(cache=True)
-def _basic_values(start, row, val, basis, is_basic, fac, x, b):
-    """x_B = B⁻¹(b − N x_N) with the current factors."""
+def _basic_values(start, row, val, basis, is_basic, fac, x, b, scratch):
+    """x_B = B⁻¹(b − N x_N) with the current factors (``scratch`` (2, m) work array)."""
     m = basis.shape[0]
-    r = np.empty(m)
-    xb = np.empty(m)
+    r = scratch[0]
+    xb = scratch[1]
     _residual(start, row, val, True, is_basic, x, b, r)
     ftran(fac, start, row, val, r, xb)
     for k in range(m):
@@ -218,20 +220,20 @@ def _refine(start, row, val, basis, is_basic, fac, x, b, cost, y, rounds):
 
 
 @njit(cache=True)
-def _row_duals(start, row, val, cost, basis, fac, y):
-    """y ← B⁻ᵀ c_B (m,) of the current basis."""
+def _row_duals(start, row, val, cost, basis, fac, y, cb):
+    """y ← B⁻ᵀ c_B (m,) of the current basis (``cb`` (m,) work array)."""
     m = basis.shape[0]
-    cb = np.empty(m)
     for k in range(m):
         cb[k] = cost[basis[k]]
     btran(fac, start, row, val, cb, y)
 
 
 @njit(cache=True)
-def _reduced_costs(start, row, val, cost, basis, is_basic, fac, d):
-    """d_j = c_j − yᵀa_j for the nonbasic j (0 for basic ones), y = B⁻ᵀc_B."""
-    y = np.empty(basis.shape[0])
-    _row_duals(start, row, val, cost, basis, fac, y)
+def _reduced_costs(start, row, val, cost, basis, is_basic, fac, d, scratch):
+    """d_j = c_j − yᵀa_j for the nonbasic j (0 for basic ones), y = B⁻ᵀc_B (``scratch``
+    (2, m) work array)."""
+    y = scratch[0]
+    _row_duals(start, row, val, cost, basis, fac, y, scratch[1])
     for j in range(start.shape[0] - 1):
         if is_basic[j]:
             d[j] = 0.0
@@ -244,7 +246,7 @@ def _reduced_costs(start, row, val, cost, basis, is_basic, fac, d):
 
 @njit(cache=True)
 def _phase(start, row, val, b, cost, lo, hi, basis, is_basic, fac, x, max_iter, it0, n_art0,
-           phase1, shift, devex, work, info):
+           phase1, shift, devex, work, drop, info):
     """Run simplex iterations on A x = b from the current basis (factored afresh first).
 
     ``phase1`` (np.int64 flag) 1: minimise the sum of the bound violations of the basic
@@ -265,7 +267,8 @@ def _phase(start, row, val, b, cost, lo, hi, basis, is_basic, fac, x, max_iter, 
     degenerate pivots in a row, ``shift`` (np.int64 flag) 1 moves the bounds that the basic
     variables sit on outward by a small random amount (bound shifting; the caller undoes it
     with :func:`_restore_bounds`), 0 switches to Bland's rule until the objective moves.
-    ``work`` = (alpha (m,), rho (m,), d (ntot,), w (ntot,), dense (m,) zeros, erow (m,)).
+    ``work`` = (alpha (m,), rho (m,), d (ntot,), w (ntot,), dense (m,) zeros, erow (m,),
+    scratch (2, m)); ``drop`` (2, m) int work array of :func:`_refactor`.
 
     Returns (status, iterations so far): OPTIMAL (phase 1: feasible), INFEASIBLE (phase 1:
     no feasible point found; phase 2: the basis is infeasible), UNBOUNDED or ITERATION_LIMIT.
@@ -277,21 +280,27 @@ def _phase(start, row, val, b, cost, lo, hi, basis, is_basic, fac, x, max_iter, 
     it = it0
     degenerate_run = 0
     bland = False
-    alpha, rho, d, w, dense, erow = work
+    alpha, rho, d, w, dense, erow, scratch = work
     w[:] = 1.0
+    invT = fac[1]   # the explicit (B⁻¹)ᵀ of a small basis (else (0, 0)): used inline below
+    explicit = invT.shape[0] > 0
+    updates = n_updates(fac)
     # an explicit B⁻¹ from the last phase is kept (small bases: a factorization costs more
     # than the pivots of a phase); else the phase starts on fresh factors
     refactor = not kept_inverse(fac)
     if not refactor:
-        _basic_values(start, row, val, basis, is_basic, fac, x, b)
+        _basic_values(start, row, val, basis, is_basic, fac, x, b, scratch)
     check = True   # x_B was recomputed: phase 2 checks that the basis is feasible
     stale = True   # d must be recomputed (new factors, changed phase-1 costs of basic variables)
     fresh = True   # d was recomputed since the last pivot
+    status = OPTIMAL
     while True:
         if it >= max_iter:
-            return ITERATION_LIMIT, it
-        if refactor or not eta_room(fac):
-            _refactor(start, row, val, basis, is_basic, fac, x, b, n_art0)
+            status = ITERATION_LIMIT
+            break
+        if refactor or updates >= _REFACTOR:
+            _refactor(start, row, val, basis, is_basic, fac, x, b, n_art0, scratch, drop)
+            updates = 0
             refactor = False
             stale = True
             check = True
@@ -301,7 +310,9 @@ def _phase(start, row, val, b, cost, lo, hi, basis, is_basic, fac, x, max_iter, 
             for k in range(m):
                 v = basis[k]
                 if _infeasibility(x[v], lo[v], hi[v], 10.0 * _TOL_INFEAS) != 0.0:
-                    return INFEASIBLE, it
+                    status = INFEASIBLE
+            if status == INFEASIBLE:
+                break
         check = False
         if phase1:
             # the phase-1 costs of the basic variables (nonbasic ones are 0); d is recomputed
@@ -317,9 +328,10 @@ def _phase(start, row, val, b, cost, lo, hi, basis, is_basic, fac, x, max_iter, 
                     cost[v] = cv
                     stale = True
             if not infeasible:
-                return OPTIMAL, it
+                status = OPTIMAL
+                break
         if stale:
-            _reduced_costs(start, row, val, cost, basis, is_basic, fac, d)
+            _reduced_costs(start, row, val, cost, basis, is_basic, fac, d, scratch)
             stale = False
             fresh = True
         # ---- pricing
@@ -347,17 +359,22 @@ def _phase(start, row, val, b, cost, lo, hi, basis, is_basic, fac, x, max_iter, 
                 enter = j
                 direction = dj
         if enter < 0:
-            if n_updates(fac) > 0 and not kept_inverse(fac):
+            if updates > 0 and not explicit:
                 refactor = True   # decide on fresh factors (an explicit B⁻¹: on fresh d below)
                 continue
             if phase1:
-                return INFEASIBLE, it
+                status = INFEASIBLE
+                break
             if fresh:
-                return OPTIMAL, it
-            _reduced_costs(start, row, val, cost, basis, is_basic, fac, d)
+                status = OPTIMAL
+                break
+            _reduced_costs(start, row, val, cost, basis, is_basic, fac, d, scratch)
             fresh = True
             continue
-        ftran_column(fac, start, row, val, enter, dense, alpha)
+        if explicit:
+            inverse_column(invT, start, row, val, enter, alpha)
+        else:
+            ftran_column(fac, start, row, val, enter, dense, alpha)
         # ---- ratio test (Harris two-pass; basic x_k moves by -direction*alpha_k per unit
         # step between the bounds it may reach: its own, or in phase 1 the one it violates)
         amax = 0.0
@@ -418,22 +435,27 @@ def _phase(start, row, val, b, cost, lo, hi, basis, is_basic, fac, x, max_iter, 
             t_step = flip
             leave = -1
         if t_step == np.inf:
-            if n_updates(fac) > 0:
+            if updates > 0:
                 refactor = True   # confirm on fresh factors
                 continue
             info[0] = enter
             info[1] = direction
-            return UNBOUNDED, it
+            status = UNBOUNDED
+            break
         if leave >= 0:
             # ---- pivot row ρ = B⁻ᵀe_r and the accuracy check of α_r against ρᵀa_q
-            erow[:] = 0.0
-            erow[leave] = 1.0
-            btran(fac, start, row, val, erow, rho)
+            if explicit:
+                for i in range(m):
+                    rho[i] = invT[i, leave]
+            else:
+                erow[:] = 0.0
+                erow[leave] = 1.0
+                btran(fac, start, row, val, erow, rho)
             piv = alpha[leave]
             piv_row = 0.0
             for p in range(start[enter], start[enter + 1]):
                 piv_row += rho[row[p]] * val[p]
-            if n_updates(fac) > 0 and (abs(piv - piv_row) > _TOL_ACCURACY * (1.0 + abs(piv))
+            if updates > 0 and (abs(piv - piv_row) > _TOL_ACCURACY * (1.0 + abs(piv))
                                        or abs(piv) < _TOL_PIV_SMALL * amax):
                 refactor = True
                 continue
@@ -481,9 +503,16 @@ def _phase(start, row, val, b, cost, lo, hi, basis, is_basic, fac, x, max_iter, 
             is_basic[v] = False
             is_basic[enter] = True
             basis[leave] = enter
-            update(fac, alpha, leave)
+            if explicit:
+                inverse_update(invT, alpha, leave)
+            else:
+                update(fac, alpha, leave)
+            updates += 1
             fresh = False
         it += 1
+    if explicit:
+        set_updates(fac, updates)
+    return status, it
 
 
 @njit(cache=True)
@@ -547,14 +576,19 @@ def _two_phase(c, A_ub, b_ub, A_eq, b_eq, lb, ub, max_iter, with_duals):
                 np.zeros(n if with_duals else 0)
     ntot = n + p + m  # structurals, slacks, artificials
     A = np.zeros((m, ntot))
-    b = np.empty(m)
+    # the vectors live in two blocks (one allocation each: a tiny LP's solve time is mostly
+    # fixed cost): ntot-vectors lo, hi, x, cost, phase-1 cost, lo0, hi0, d, w; m-vectors b,
+    # alpha, rho, dense (zeros), erow, scratch (2)
+    vn = np.zeros((9, ntot))
+    vm = np.zeros((7, m))
+    b = vm[0]
     A[:p, :n] = A_ub
     A[p:, :n] = A_eq
     b[:p] = b_ub
     b[p:] = b_eq
-    lo = np.empty(ntot)
-    hi = np.empty(ntot)
-    x = np.zeros(ntot)
+    lo = vn[0]
+    hi = vn[1]
+    x = vn[2]
     lo[:n] = lb
     hi[:n] = ub
     for j in range(n):
@@ -566,13 +600,15 @@ def _two_phase(c, A_ub, b_ub, A_eq, b_eq, lb, ub, max_iter, with_duals):
         A[i, n + i] = 1.0
         lo[n + i] = 0.0
         hi[n + i] = np.inf
-    r = b.copy()
+    r = vm[1]   # b − A x (alpha's storage before the phases)
+    r[:] = b
     for i in range(m):
         s = 0.0
         for j in range(n):
             s += A[i, j] * x[j]
         r[i] -= s
-    basis = np.empty(m, dtype=np.int64)
+    iw = np.empty((3, m), dtype=np.int64)   # basis, drop (2, m): :func:`_refactor`'s
+    basis = iw[0]
     is_basic = np.zeros(ntot, dtype=np.bool_)
     need_phase1 = False
     for i in range(m):
@@ -593,33 +629,37 @@ def _two_phase(c, A_ub, b_ub, A_eq, b_eq, lb, ub, max_iter, with_duals):
     devex = np.int64(m + n > _DEVEX_SIZE)
     start, row, val = _csc(A)
     fac = new_factor(m, _REFACTOR, m <= _DENSE_INVERSE)
-    work = (np.empty(m), np.empty(m), np.empty(ntot), np.empty(ntot), np.zeros(m), np.empty(m))
+    work = (vm[1], vm[2], vn[7], vn[8], vm[3], vm[4], vm[5:7])
+    drop = iw[1:3]
     info = np.zeros(2, dtype=np.int64)
     y = np.zeros(m if with_duals else 0)
-    ray = np.zeros(n if with_duals else 0)
+    ray = np.zeros(n) if with_duals else y
     it = 0
-    cost = np.zeros(ntot)
+    cost = vn[3]
     cost[:n] = c
-    phase1_cost = np.zeros(ntot)
-    lo0 = lo.copy()
-    hi0 = hi.copy()
+    phase1_cost = vn[4]
+    lo0 = vn[5]
+    hi0 = vn[6]
+    lo0[:] = lo
+    hi0[:] = hi
     status = OPTIMAL
     for attempt in range(_ROUNDS):
         shift = np.int64(attempt < _ROUNDS - 2)   # the last rounds: Bland's rule, no shifts
         if need_phase1:
             status, it = _phase(start, row, val, b, phase1_cost, lo, hi, basis, is_basic, fac,
-                                x, max_iter, it, n + p, np.int64(1), shift, devex, work, info)
+                                x, max_iter, it, n + p, np.int64(1), shift, devex, work, drop,
+                                info)
             if _restore_bounds(lo, hi, lo0, hi0, x, is_basic) and status != ITERATION_LIMIT:
                 continue   # phase 1 again on the true bounds (its basis is kept)
             if status != OPTIMAL:
                 if status == UNBOUNDED:
                     status = NUMERICAL   # the phase-1 objective is bounded: round-off
                 if with_duals:
-                    _row_duals(start, row, val, phase1_cost, basis, fac, y)
+                    _row_duals(start, row, val, phase1_cost, basis, fac, y, work[5])
                 xs = x[:n].copy()
                 return status, xs, _dot(c, xs), it, y, ray
         status, it = _phase(start, row, val, b, cost, lo, hi, basis, is_basic, fac, x,
-                            max_iter, it, n + p, np.int64(0), shift, devex, work, info)
+                            max_iter, it, n + p, np.int64(0), shift, devex, work, drop, info)
         shifted = _restore_bounds(lo, hi, lo0, hi0, x, is_basic)
         need_phase1 = status == INFEASIBLE
         if status == ITERATION_LIMIT or not (shifted or need_phase1):
@@ -627,7 +667,7 @@ def _two_phase(c, A_ub, b_ub, A_eq, b_eq, lb, ub, max_iter, with_duals):
     if status == INFEASIBLE:
         status = NUMERICAL   # phase 2 kept losing feasibility
     if with_duals:
-        _row_duals(start, row, val, cost, basis, fac, y)
+        _row_duals(start, row, val, cost, basis, fac, y, work[5])
         if status == UNBOUNDED:
             alpha = work[0]
             if info[0] < n:
@@ -640,7 +680,7 @@ def _two_phase(c, A_ub, b_ub, A_eq, b_eq, lb, ub, max_iter, with_duals):
                     ray[basis[k]] = -info[1] * alpha[k]
     if it > 0:
         # basic values that satisfy the rows to round-off
-        _basic_values(start, row, val, basis, is_basic, fac, x, b)
+        _basic_values(start, row, val, basis, is_basic, fac, x, b, work[6])
         if with_duals:
             _refine(start, row, val, basis, is_basic, fac, x, b, cost, y, 2)
     xs = x[:n].copy()
