@@ -13,12 +13,13 @@ from flexarm.pipeline.ik.constraints import empty_constraints
 from flexarm.pipeline.ik.evaluators import (PythonParams, _bind_global, prepared_record,
                                             python_evaluate)
 from flexarm.pipeline.ik.global_search import search_options
+from flexarm.pipeline.protocols import PoseTarget
 from flexarm.pipeline.ik.sla_core import CONVERGED, bind_loop, sla_options
 from flexarm.pipeline.robot import kinematics
 from flexarm.pipeline.robot.build import robot_from_config
 from flexarm.plugins.ik.sla import SLA
 
-from .conftest import random_q
+from .conftest import random_q, robot_config
 
 
 @njit(cache=False)
@@ -114,3 +115,23 @@ def test_restart_loop_evaluates_each_point_once(far):
         if far == 1e-2:  # the configured warm solve: the compiled loop's answer (round-off)
             np.testing.assert_allclose(prepared.solve(T[:3, 3], T[:3, :3], start).q[0], q,
                                        atol=1e-8)
+
+
+
+
+def test_one_call_solve_follows_limits_changed_in_place():
+    """SLA.solve keeps its packed record between calls; a robot whose joint limits are changed
+    in place is then solved within the new ones, not with the record of the old."""
+    robot = robot_from_config(robot_config("puma560"))
+    kin = kinematics.make_data(robot)
+    sla = SLA(restarts=0)
+    q_goal = np.array([0.3, -0.4, 0.5, 0.2, 0.6, -0.3])
+    pose = kinematics.tool_pose(robot, kin, q_goal)
+    target = PoseTarget(position=pose[:3, 3].copy(), rotation=pose[:3, :3].copy())
+    start = q_goal + 0.05
+    assert sla.solve(robot, target, start).success
+    robot.lower[2] = 0.52          # the goal's q3 = 0.5 is now outside
+    blocked = sla.solve(robot, target, start)
+    assert blocked.q[2] >= 0.52 - 1e-12 and not blocked.success
+    robot.lower[2] = -np.pi
+    assert sla.solve(robot, target, start).success

@@ -312,22 +312,26 @@ def _search_through(track_entry):
     one-target case of the compiled ``track_entry`` (no second compiled entry). Returns (q (n,),
     status, iterations, θ, violation, index of the start of q).
 
-    The records are kept by the identity of the arrays they hold (robot, IKData, constraint set
-    and plugin options are built once and not changed in place): packing them anew per solve
-    would cost more than the call saves (~50 µs on the loaded 2-core EPYC)."""
-    records: dict = {}  # ids of the packed objects -> (those objects, kept alive; the record)
+    The records are kept by the identity of the arrays they hold (IKData, constraint set and
+    plugin options are built once and not changed in place): packing them anew per solve would
+    cost more than the call saves (~50 µs on the loaded 2-core EPYC). The robot's joint limits,
+    which a user may change in place (its kinematics and tool are fixed when it is built), are
+    compared by content on every call (~1 µs)."""
+    records: dict = {}  # ids of the packed objects -> (those objects, kept alive; stamp; record)
 
     def search_entry(flat, q_start, q_prev, lower, upper, period, active, weights, rows, opts,
                      gopts, first, count):
         packed = (*flat[:5], *flat[7:15], lower, upper, period, active, weights, opts, gopts)
         key = tuple(map(id, packed))
+        stamp = lower.tobytes() + upper.tobytes()
         hit = records.get(key)
-        if hit is None:
+        if hit is None or hit[1] != stamp:
             if len(records) >= 16:
                 records.clear()
-            hit = records[key] = (packed, prepared_record(flat, lower, upper, period, active,
-                                                          weights, rows, opts, gopts))
-        rec = hit[1]
+            hit = records[key] = (packed, stamp, prepared_record(flat, lower, upper, period,
+                                                                 active, weights, rows, opts,
+                                                                 gopts))
+        rec = hit[2]
         Q = np.empty((1, q_start.shape[0]))
         codes = np.empty((1, 3), np.int64)
         values = np.empty((1, 2))
