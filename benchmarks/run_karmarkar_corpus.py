@@ -3,7 +3,7 @@ subprocess with a CPU-time limit, and log one JSON line per problem (status, ite
 error to the target optimum, residuals, thread-CPU seconds, stop reason).
 
 Run: ``.venv/bin/python -m benchmarks.run_karmarkar_corpus [--min-rows R] [--max-rows R]
-[--cpu-limit S] [--limit S] [--factorization qr|cholesky] [--reverse] [--out FILE] [names ...]``.
+[--cpu-limit S] [--limit S] [--factorization auto|qr|cholesky] [--reverse] [--out FILE] [names ...]``.
 The per-problem limits (CPU seconds of the subprocess, logged as ``cpu_limit``; wall seconds,
 ``timeout``) are guards, not verdicts.
 """
@@ -46,7 +46,7 @@ def main() -> None:
     p.add_argument("--limit", type=float, default=3600.0)
     p.add_argument("--cpu-limit", type=int, default=300)
     p.add_argument("--reverse", action="store_true")
-    p.add_argument("--factorization", default="qr")
+    p.add_argument("--factorization", default="auto")
     p.add_argument("--out", default="-")
     p.add_argument("--one", action="store_true", help=argparse.SUPPRESS)
     a = p.parse_args()

@@ -15,7 +15,8 @@ by max|c|.
 Each iteration (D = diag(w), centre e/N after the projective transformation y ↦ D⁻¹y/eᵀD⁻¹y):
 the projection of D(c̃ − z e) onto the null space of [ÃD; eᵀ] is the residual of the least-
 squares problem min ‖DÃᵀu − D(c̃ − z e)‖ (Eqs. 3.60–3.63), minus its mean. It is solved by
-Householder QR block by block (:mod:`.bordered_ls`, the default ``factorization="qr"``), or by a Cholesky factorisation of the normal equations
+Householder QR block by block (:mod:`.bordered_ls`, ``factorization="qr"``), or by a Cholesky
+factorisation of the normal equations
 Ã D² Ãᵀ u = Ã D² (c̃ − z e) (``"cholesky"``, :mod:`.normal_equations`: box rows eliminated,
 dense columns by Woodbury, regularised pivots, iterative refinement), with QR for an iterate
 where the refined projection misses the null space by more than ``_ACCURACY`` (relative), for
@@ -664,10 +665,11 @@ def karmarkar(c, A, b, alpha: float = 0.99, step: str = "long", sigma: float | N
         certify: ``certify(x (n,), y (m,)) → Certificate`` deciding OPTIMAL (default
             :func:`standard_certify`; :func:`.lp.linprog` passes the check on the user's
             problem).
-        factorization: ``"qr"`` (block Householder QR, :mod:`.bordered_ls`; the default: the
-            one certified on the whole corpus) or ``"cholesky"`` (normal equations,
-            :mod:`.normal_equations`, faster on large problems, with QR for the iterates where
-            it loses accuracy and for the last ones, relative gap below ``_QR_GAP``).
+        factorization: ``"auto"`` (the default: chosen by size,
+            :func:`.normal_equations.choose_factorization`), ``"qr"`` (block Householder QR,
+            :mod:`.bordered_ls`) or ``"cholesky"`` (normal equations, :mod:`.normal_equations`,
+            faster on large problems, with QR for the iterates where it loses accuracy and for
+            the last ones, relative gap below ``_QR_GAP``).
         rays: prove INFEASIBLE / UNBOUNDED by a checked ray from an auxiliary LP
             (:mod:`.karmarkar_rays`); without one (or with ``rays=False``) the status is
             NUMERICAL.
