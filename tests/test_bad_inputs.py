@@ -148,7 +148,11 @@ URDF_SWAPPED = """<robot name="swapped"><link name="base"/><link name="l1"/><lin
 <axis xyz="0 0 1"/><limit lower="1.0" upper="-1.0" effort="10" velocity="1"/></joint>
 <joint name="j2" type="revolute"><parent link="l1"/><child link="l2"/><origin xyz="0 0 0.5"/>
 <axis xyz="0 1 0"/><limit lower="-1.0" upper="1.0" effort="10" velocity="1"/></joint></robot>"""
-URDFS = {"nomove.urdf": URDF_NO_JOINT, "single.urdf": URDF_ONE_LINK, "swapped.urdf": URDF_SWAPPED}
+URDF_ZERO_AXIS = URDF_SWAPPED.replace('lower="1.0" upper="-1.0"', 'lower="-1.0" upper="1.0"')
+URDFS = {"nomove.urdf": URDF_NO_JOINT, "single.urdf": URDF_ONE_LINK, "swapped.urdf": URDF_SWAPPED,
+         **{f"zero_{kind}.urdf": URDF_ZERO_AXIS.replace('type="revolute"', f'type="{kind}"', 1)
+            .replace('<axis xyz="0 0 1"/>', '<axis xyz="0 0 0"/>')
+            for kind in ("revolute", "continuous", "prismatic")}}
 URDF_POSE = ["task=pose", "task.position=[0.5,0,0.5]", "stages=[task,kinematics]"]
 
 ISSUE_19 = {
@@ -190,6 +194,10 @@ ISSUE_19 = {
     "lsm-max-iter-zero": (["ik=lsm", "ik.max_iter=0"], ["ik.max_iter", "≥ 1"]),
     "urdf-lower-above-upper": (["robot=urdf", "robot.source={urdf}/swapped.urdf", *URDF_POSE],
                                ["swapped.urdf", "'j1'", "lower limit 1 > upper limit -1"]),
+    # a joint that would never move, accepted silently before (a continuous one: a NaN axis)
+    **{f"urdf-zero-axis-{kind}": (["robot=urdf", f"robot.source={{urdf}}/zero_{kind}.urdf",
+                                   *URDF_POSE], [f"zero_{kind}.urdf", "'j1'", "zero <axis>"])
+       for kind in ("revolute", "continuous", "prismatic")},
     # a model the transient cannot start (massless joint coordinates of the wrist springs)
     "stated-stiffness-singular-mass": (
         ["structure=generated", "structure.joint_stiffness=stated"],

@@ -96,6 +96,18 @@ def _revolute_model(axis: np.ndarray) -> Any:
     return pin.JointModelRevoluteUnaligned(np.asarray(axis, float))
 
 
+def _motionless_joint(model: Any) -> str | None:
+    """The name of the first joint of ``model`` whose motion subspace is zero (a URDF joint with
+    ``<axis xyz="0 0 0"/>``: Pinocchio accepts it as an unaligned joint that never moves), or
+    None."""
+    data = model.createData()
+    pin.forwardKinematics(model, data, pin.neutral(model))
+    for j in range(1, model.njoints):
+        if not np.any(np.asarray(data.joints[j].S, float)):
+            return str(model.names[j])
+    return None
+
+
 def bounded_model(model: Any) -> Any:
     """``model`` with its unbounded (continuous) revolute joints replaced by revolute joints
     about the same axis without position limits (±inf), so that every joint has one
@@ -152,6 +164,11 @@ def urdf_robot_from_spec(spec: URDFRobotSpec) -> RobotModel:
         raise ModelError(f"URDF {path.name}: mimic joint(s) {', '.join(mimic)} move "
                          f"robot.tool_frame {tool_name!r}; flexarm needs independent chain "
                          "joints (choose a tool_frame before them, or remove the <mimic>).")
+    still = _motionless_joint(model)
+    if still is not None:
+        raise ConfigError(f"robot.source: URDF {path.name} joint {still!r} has a zero <axis> "
+                          "(xyz=\"0 0 0\": it would not move); give its direction, e.g. "
+                          "<axis xyz=\"0 0 1\"/>.")
     model = bounded_model(model)
     names = tuple(model.names[1:])
     types = "".join(_joint_type(model.joints[j], names[j - 1]) for j in range(1, model.njoints))
