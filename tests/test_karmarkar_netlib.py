@@ -51,6 +51,12 @@ UNCERTIFIED: dict[str, str] = {
     "standmps": "certified (crossover), but after 82 long steps (93 with the QR-only "
                 "projection): the gap falls slowly, 1e-1 to 1e-4 in 40 steps, the objective "
                 "rising on some of them",
+    # measured at e9ca9cb (the LSQR projection of large blocks and factorization='auto'), one
+    # BLAS thread; both were certified within the bound with 90ed690's block QR
+    "d6cube": "numerical_error after 118-142 long steps with 'qr' or 'auto': x is optimal "
+              "(relative error 1e-11) but the duals miss by 0.33 and the crossover's restricted "
+              "LP gives none certified (dual residual 0.2)",
+    "perold": "certified (crossover), but after 83 long steps with 'auto' (76 with 'qr')",
 }
 
 
