@@ -33,9 +33,6 @@ FORMS = ["permuted", "scaled", "dependent", "free_boxed"]
 #: ``corpus`` (out of ``make test``: about 8 CPU min; ``make test-corpus`` / ``make test-all``)
 CORPUS = sorted((n for n in ROWS if ROWS[n] <= 2000), key=ROWS.get)
 CORPUS_ROWS = 356
-#: smaller problems as long as the large ones (seconds of CPU per case in the two-worker suite
-#: on 2 cores beside another suite: wood1p 543, boeing1 384, forplan 263, fit1d 124): corpus too
-LONG = {"wood1p", "boeing1", "forplan", "fit1d"}
 #: corpus problems run to the end once with this version on the shared 2-core machine (issue 18;
 #: those above stair by benchmarks/run_karmarkar_corpus.py, a 200 CPU-s guard per problem);
 #: the others are skipped as not measured, not claimed
@@ -131,7 +128,7 @@ def solve_and_certify(lp: LPArrays, **options):
 
 
 def _corpus_case(name: str):
-    long = ROWS[name] > CORPUS_ROWS or name in LONG
+    long = ROWS[name] > CORPUS_ROWS
     marks = [pytest.mark.slow] + ([pytest.mark.corpus] if long else [])
     if name not in MEASURED:
         marks.append(pytest.mark.skip(reason="not run to the end yet (see MEASURED)"))
