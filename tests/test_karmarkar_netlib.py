@@ -40,7 +40,7 @@ MEASURED = set(CORPUS[:CORPUS.index("stair") + 1]) | {
     "standata", "standgub", "scorpion", "scsd8", "etamacro", "ship04l", "ship04s", "d6cube",
     "grow22", "degen2", "standmps", "scagr25", "agg", "scrs8", "finnis", "seba", "agg2", "agg3",
     "fffff800", "shell", "gfrd-pnc", "perold", "fit1p", "scfxm2", "modszk1", "ship08s",
-    "maros", "bnl1", "pilotnov"}
+    "maros", "bnl1", "pilotnov", "pilot4"}
 #: corpus problems Karmarkar does not certify yet, with the measured reason (strict xfail)
 #: (since the crossover degen2, scrs8, finnis, fffff800, bnl1 — duals off before —, wood1p — gap
 #: 2.4e-7 — and boeing1 — 438 steps — are certified within the bound)
