@@ -60,8 +60,8 @@ instead of an interior point; ``polished`` says so).
 Crossover (:mod:`.crossover`, with ``polish``): each time the relative gap falls below the next
 of ``_CROSS_GAPS`` (1e-6, 1e-8) with the artificial gone, or stops falling (below 1e-4 and not
 halved in 5 steps: the projection's round-off, not the method, then decides the steps), at most
-``_CROSSINGS`` times, and once more after the iteration when nothing certified, the columns with a large basic indicator form a restricted LP that the own
-simplex solves; columns that price out against its duals join it, and its vertex, checked by
+``_CROSSINGS`` times, and once more after the iteration when nothing certified, the columns
+with a large basic indicator form a restricted LP that the own simplex solves; columns that price out against its duals join it, and its vertex, checked by
 the same ``certify``, ends the method (``polished``; the stop reason says "crossed over" with
 the simplex solves and pivots). This is the scalable end game: the dual recovery of the
 purification is dense (BVLS up to m·n = ``_BVLS_SIZE``), the restricted LP's duals are exact
