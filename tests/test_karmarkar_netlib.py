@@ -49,10 +49,9 @@ UNCERTIFIED: dict[str, str] = {
                 "projection): the gap falls slowly, 1e-1 to 1e-4 in 40 steps, the objective "
                 "rising on some of them",
     # measured at e9ca9cb (the LSQR projection of large blocks and factorization='auto'), one
-    # BLAS thread; both were certified within the bound with 90ed690's block QR
-    "d6cube": "numerical_error after 118-142 long steps with 'qr' or 'auto': x is optimal "
-              "(relative error 1e-11) but the duals miss by 0.33 and the crossover's restricted "
-              "LP gives none certified (dual residual 0.2)",
+    # BLAS thread; certified within the bound with 90ed690's block QR. (d6cube, numerical_error
+    # there after 118 steps — the crossover's 20 column generation rounds ran out —, is
+    # certified in 64 since each round also grows the restricted LP, crossover.GROWTH)
     "perold": "certified (crossover), but after 83 long steps with 'auto' (76 with 'qr')",
 }
 

@@ -12,7 +12,10 @@ uses the interior point only to guess which columns matter and lets a simplex fi
    a vertex and exact row duals y = B⁻ᵀc_B;
 3. the columns left out are priced, d = c − Aᵀy: those with a negative reduced cost (relative
    to their size 1 + |c_j| + (|A|ᵀ|y|)_j, the certificate's measure) join the restricted LP
-   and it is solved again (column generation), until none prices out or ``rounds`` end.
+   and it is solved again (column generation), until none prices out or ``rounds`` end; each
+   such round also grows the restricted LP by the indicator's order to :data:`GROWTH` times its
+   size, so the rounds reach the whole LP at worst (d6cube: its dual-degenerate optimum priced
+   out 30–60 columns per round, 20 rounds did not reach a certified vertex).
 
 The restricted LP is feasible when it holds the support of x (a subset of the feasible set
 otherwise: more columns are added by the indicator's order), and bounded because the LP is.
@@ -32,6 +35,9 @@ import scipy.sparse as sp
 PRICE_TOL = 1e-9
 #: basic indicator above which a column is kept in the first restricted LP
 KEEP = 1e-3
+#: a round that adds priced-out columns also grows the restricted LP to this many times its
+#: size by the indicator's order
+GROWTH = 1.25
 
 
 @dataclass
@@ -113,5 +119,9 @@ def crossover(c: np.ndarray, A: sp.csr_matrix, b: np.ndarray, indicator: np.ndar
         if not enter.size:
             return None
         enter = enter[np.argsort(-viol[enter], kind="stable")[:max_add]]
-        cols = np.union1d(cols, enter)
+        # and the next columns by the indicator, GROWTH times the restricted LP at least: the
+        # rounds end on the whole LP at worst (a dual-degenerate optimum can price out a few
+        # columns per round for many rounds)
+        grow = order[:min(n, int(GROWTH * cols.size))]
+        cols = np.union1d(np.union1d(cols, enter), grow)
     return None
