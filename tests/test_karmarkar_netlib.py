@@ -52,6 +52,8 @@ UNCERTIFIED: dict[str, str] = {
     # BLAS thread; certified within the bound with 90ed690's block QR. (d6cube, numerical_error
     # there after 118 steps — the crossover's 20 column generation rounds ran out —, is
     # certified in 64 since each round also grows the restricted LP, crossover.GROWTH)
+    "d6cube": "certified (crossover, d87436f), but after 124 long steps with one BLAS thread "
+              "(the test processes' setting; 64 with multithreaded OpenBLAS): round-off decides",
     "perold": "certified (crossover), but after 83 long steps with 'auto' (76 with 'qr')",
 }
 
