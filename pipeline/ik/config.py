@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import inspect
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, fields
 from typing import Any
 
 import numpy as np
@@ -27,8 +27,6 @@ from ..robot.model import RobotModel
 from ..validate import as_float_array
 from .constraints import parse_constraints
 from .tracking import TrackingOptions
-
-OPTION_KEYS = ("seed", "previous", "stop_on_failure", "multistart", "constraints")
 
 _JOINT_UNITS = per_joint(unit("deg for R joints, m for P"))
 
@@ -44,6 +42,10 @@ class TrackingConfig:
     multistart: int = field(default=8, metadata=at_least(0))
     constraints: tuple[Any, ...] | None = field(default=None, metadata=expects(
         lambda _: "a list of constraint entries ({type: plane, …}) or null"))
+
+
+#: the tracking keys of an ``ik`` node (not passed to a plugin that does not declare them)
+OPTION_KEYS = tuple(f.name for f in fields(TrackingConfig))
 
 
 def _joint_vector(value: Sequence[float] | None, key: str, robot: RobotModel
