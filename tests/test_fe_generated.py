@@ -366,7 +366,10 @@ def test_structure_generated_composes_for_every_robot(robot_name):
      "structure.motor_masses[1]: must be finite and ≥ 0.0, got -2.0."),
     ({"motor_masses": [1.0, 2.0]}, "structure.motor_masses: expected 6 masses"),
     ({"rigid_links": "yes"}, "structure.rigid_links: expected true or false, got 'yes'."),
-    ({"links": {"default": {"n_elements": 0}}}, "structure.links.link0.n_elements: must be ≥ 1"),
+    ({"links": {"default": {"n_elements": 0}}}, "structure.links.default.n_elements: must be ≥ 1"),
+    ({"links": {"link2": {"n_elements": 0}}}, "structure.links.link2.n_elements: must be ≥ 1"),
+    ({"links": {"default": {"secton": "tube"}}},
+     "structure.links.default.secton: unknown key (did you mean 'section'?)"),
     ({"refine": 0}, "structure.refine: must be ≥ 1, got 0."),
 ])
 def test_generated_config_mistakes_name_the_key(robots, keys, message):

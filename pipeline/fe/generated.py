@@ -375,6 +375,8 @@ def links_schema(n: int) -> type:
 def _link_spec(spec: GeneratedSpec, i: int, n: int) -> LinkMesh:
     """Section, material and mesh of link i (``links.link<i>`` over ``links.default``)."""
     links = parse(links_schema(n), spec.links, "structure.links")
+    # ``default`` checked under its own key path first: a bad value there is named where it is
+    parse(LinkMesh, {**_DEFAULT_LINK, **links.default}, "structure.links.default")
     merged = {**_DEFAULT_LINK, **links.default, **getattr(links, f"link{i}")}
     return parse(LinkMesh, merged, f"structure.links.link{i}")
 
