@@ -100,3 +100,47 @@ def test_farkas_ray_maps_back():
     cert = check_infeasible(lp.A_ub, lp.b_ub, lp.A_eq, lp.b_eq, lp.lb, lp.ub, y_ub, y_eq)
     assert cert.passed, cert.detail
     np.testing.assert_allclose(y_ub, [-1.0, -1.0])
+
+
+def _sparse_rows(rng, k: int, n: int, density: float, dependent: int):
+    """(k + dependent, n) CSR: k sparse random rows (each with at least one entry), then
+    ``dependent`` rows that are combinations of two of them."""
+    import scipy.sparse as sp
+
+    M = rng.normal(size=(k, n)) * (rng.random((k, n)) < density)
+    M[np.arange(k), rng.integers(n, size=k)] = 1.0 + rng.random(k)
+    pick = rng.integers(k, size=(dependent, 2))
+    extra = M[pick[:, 0]] - 0.5 * M[pick[:, 1]]
+    return sp.csr_matrix(np.vstack([M, extra]))
+
+
+@pytest.mark.parametrize("seed", range(20))
+def test_peeled_rows_keep_the_rank(seed):
+    # the rows peeled off (alone in a column) are independent of the rest: rank M = peeled +
+    # rank of the core, by numpy's SVD rank; an empty core means full row rank
+    from flexarm.pipeline.optim.presolve import _core_rows
+
+    rng = np.random.default_rng(seed)
+    k, n = int(rng.integers(5, 40)), int(rng.integers(20, 80))
+    M = _sparse_rows(rng, k, n, density=rng.uniform(0.02, 0.2), dependent=int(seed % 3))
+    core = _core_rows(M)
+    D = M.toarray()
+    rank_core = np.linalg.matrix_rank(D[core]) if core.size else 0
+    assert np.linalg.matrix_rank(D) == M.shape[0] - core.size + rank_core
+    if seed % 3:                                 # planted dependencies stay in the core
+        assert core.size >= 2
+
+
+def test_dependent_rows_found_with_and_without_a_core():
+    from flexarm.pipeline.optim.presolve import _core_rows, _dependent_rows
+
+    rng = np.random.default_rng(7)
+    M = _sparse_rows(rng, 30, 60, 0.05, dependent=2)
+    dep, consistent = _dependent_rows(M, M @ rng.random(60))
+    assert dep.size == 2 and consistent
+    keep = np.setdiff1d(np.arange(M.shape[0]), dep)
+    assert np.linalg.matrix_rank(M.toarray()[keep]) == keep.size
+    # a standard form's slack columns (an identity block) leave no core: no QR, no dependency
+    import scipy.sparse as sp
+    S = sp.hstack([M[:30], sp.identity(30)]).tocsr()
+    assert _core_rows(S).size == 0 and _dependent_rows(S, np.ones(30))[0].size == 0

@@ -9,9 +9,13 @@ lb ≤ x ≤ ub). :func:`presolve` repeats, until nothing changes:
 - empty columns go to the bound their cost points at (kept when that bound is infinite, so the
   solver reports the LP unbounded with a ray);
 
-then drops the linearly dependent equality rows (rank-revealing QR with column pivoting of the
-remaining A_eqᵀ; a dependent row whose b is not the same combination of the others' b makes the
-LP infeasible).
+then drops the linearly dependent equality rows. A row alone in one of its columns is independent
+of the others; peeling such rows off repeatedly (removing one can leave another alone in a
+column) leaves the core, which holds every dependency. An empty core proves the rows independent
+at sparse cost — the slack and box columns of a standard form make most cores empty (the
+restricted LP of grow22's crossover: 1320 × 1826, a dense QR of 0.77 s before) — otherwise a
+rank-revealing QR with column pivoting of the remaining A_eqᵀ picks the dependent rows (a
+dependent row whose b is not the same combination of the others' b makes the LP infeasible).
 
 :meth:`Presolved.postsolve` maps the reduced problem's primal x and duals (y_ub ≤ 0, y_eq, the
 sign convention of :mod:`.certificate`) back to the original problem: removed columns get their
@@ -108,7 +112,38 @@ def _row_ok(value: float, is_eq: bool) -> bool:
     return abs(value) <= tol if is_eq else value >= -tol
 
 
-def _dependent_rows(M: np.ndarray, b: np.ndarray) -> tuple[np.ndarray, bool]:
+def _core_rows(M: sp.csr_matrix) -> np.ndarray:
+    """Indices of the rows of M (k, n) left after repeatedly removing a row that is the only
+    (remaining) row with an entry in some column. Such a row is in no linear dependency (every
+    vanishing combination of the rows has weight 0 on it), so the removed rows are independent
+    of the others and the dependencies of M are those of its core."""
+    R, C = sp.csr_matrix(M), sp.csc_matrix(M)
+    alive = np.ones(M.shape[0], bool)
+    count = np.diff(C.indptr)
+    stack = list(np.flatnonzero(count == 1))
+    while stack:
+        j = stack.pop()
+        if count[j] != 1:
+            continue
+        rows = C.indices[C.indptr[j]:C.indptr[j + 1]]
+        i = rows[alive[rows]][0]
+        alive[i] = False
+        cols = R.indices[R.indptr[i]:R.indptr[i + 1]]
+        count[cols] -= 1
+        stack.extend(cols[count[cols] == 1])
+    return np.flatnonzero(alive)
+
+
+def _dependent_rows(M: sp.csr_matrix, b: np.ndarray) -> tuple[np.ndarray, bool]:
+    """(indices of dependent rows of M (k, n) sparse, consistent?): none when the core
+    (:func:`_core_rows`) is empty, else those of :func:`_dependent_dense` on all of M (the
+    rows it picks, and so the reduced LP, are then the same as without the peeling)."""
+    if _core_rows(M).size == 0:
+        return np.zeros(0, dtype=int), True
+    return _dependent_dense(M.toarray(), b)
+
+
+def _dependent_dense(M: np.ndarray, b: np.ndarray) -> tuple[np.ndarray, bool]:
     """(indices of dependent rows of M (k, n), consistent?) by QR with pivoting of Mᵀ."""
     if M.shape[0] == 0:
         return np.zeros(0, dtype=int), True
@@ -204,8 +239,7 @@ def presolve(lp: LPArrays) -> Presolved:
                 changed = True
     cols = np.flatnonzero(col_on)
     eq_live = np.flatnonzero(row_on & is_eq)
-    M = A[eq_live][:, cols].toarray()
-    dep, consistent = _dependent_rows(M, b[eq_live])
+    dep, consistent = _dependent_rows(A[eq_live][:, cols].tocsr(), b[eq_live])
     if not consistent:
         return fail(f"{dep.size} dependent equality rows with inconsistent right-hand sides")
     row_on[eq_live[dep]] = False
