@@ -117,3 +117,28 @@ def test_lsqr_short_of_tolerance_falls_back_to_qr(monkeypatch):
     assert ls.krylov is None and ls.iterations == 0           # one step is not enough: QR
     ref = F - M @ np.linalg.lstsq(M, F, rcond=None)[0]
     np.testing.assert_allclose(r, ref, atol=1e-12 * np.abs(F).max())
+
+
+def _orthogonality(M: np.ndarray, r: np.ndarray, F: np.ndarray) -> float:
+    """max |m_iᵀr_c| / (‖m_i‖ ‖f_c‖): the measure of bordered_ls's LSQR test, computed here."""
+    return float(np.max(np.abs(M.T @ r) / np.outer(np.linalg.norm(M, axis=0),
+                                                   np.linalg.norm(F, axis=0))))
+
+
+@pytest.mark.parametrize("accept", [1e-7, 1e-30])
+def test_lsqr_short_of_target_kept_within_acceptance(accept, monkeypatch):
+    # an unreachable target: LSQR's best pass is kept when it meets _KRYLOV_ACCEPT (measured
+    # here on the assembled M), else the factorisation falls back to QR
+    monkeypatch.setattr(bordered_ls, "_KRYLOV_FLOPS", 0.0)
+    monkeypatch.setattr(bordered_ls, "_KRYLOV_TOL", 1e-30)
+    monkeypatch.setattr(bordered_ls, "_KRYLOV_ACCEPT", accept)
+    rng = np.random.default_rng(5)
+    A = _staircase(80, rng)
+    n = A.shape[1]
+    ls, M = _bordered(A, rng.uniform(0.1, 1.0, n) * 10.0 ** (-4 * rng.uniform(0, 1, n)), rng)
+    F = rng.normal(size=(n + 3, 2))
+    u, r = ls.solve(F)
+    assert (ls.krylov is not None) == (accept > 1e-30)
+    assert _orthogonality(M, r, F) <= max(accept, 1e-12)
+    ref = F - M @ np.linalg.lstsq(M, F, rcond=None)[0]
+    np.testing.assert_allclose(r, ref, atol=1e-9 * np.abs(F).max())

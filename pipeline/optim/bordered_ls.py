@@ -27,8 +27,11 @@ instead the whole M is solved by LSQR
 (:mod:`.krylov_ls`) preconditioned on the right by P = diag(R_k, ‖column‖), R_kᵀR_k the blocks'
 normal matrices (:mod:`.block_cholesky`: sparse Cholesky, ordering and symbolic analysis once
 per list of groups). M P⁻¹ is orthonormal up to the rank-k dense rows and the dense column, so
-LSQR needs a handful of iterations (5–12 measured on NETLIB). The answer is checked on M
-(``_KRYLOV_TOL``); when it misses, that factorisation switches to the QR above.
+LSQR needs a handful of iterations (5–12 measured on NETLIB). The answer is checked on M:
+passes restart on the residual until it meets ``_KRYLOV_TOL``; the best pass is still kept
+when it meets ``_KRYLOV_ACCEPT`` (near the end Householder QR itself measures 1e-8–1e-2 there on
+NETLIB, while its dense QR of the block cost 0.3–0.5 s per iterate on boeing1 and pilot4);
+otherwise that factorisation switches to the QR above.
 """
 
 from __future__ import annotations
@@ -42,7 +45,9 @@ from .block_cholesky import LARGE_ROWS, BlockCholesky, BlockFactor
 from .krylov_ls import lsqr_columns
 
 _RANK_TOL = 1e-12
-_KRYLOV_TOL = 1e-10   # preconditioned LSQR accepted when |m_iᵀr| ≤ this·‖m_i‖‖f‖ for every column
+_KRYLOV_TOL = 1e-10   # preconditioned LSQR's target: |m_iᵀr| ≤ this·‖m_i‖‖f‖ for every column
+_KRYLOV_ACCEPT = 1e-7  # ... and its best pass still kept up to this (Householder QR's own
+                       # measure near the end is 1e-8–1e-2 on NETLIB: no better than LSQR's)
 _KRYLOV_FLOPS = 3e6   # LSQR when a large block's QR costs more than this n_k·m_k² (measured
                       # on NETLIB: below, dense QR is faster than LSQR's per-iteration overhead)
 _KRYLOV_ITER = 40     # LSQR iterations per pass
@@ -195,7 +200,7 @@ class BorderedLS:
 
     def _solve_krylov(self, F: np.ndarray) -> tuple[np.ndarray | None, np.ndarray | None]:
         """(u, r) by LSQR on M P⁻¹ (P: the blocks' Cholesky factors R, and the dense column's
-        norm), or (None, None) when the result misses ``_KRYLOV_TOL`` (checked on M itself:
+        norm), or (None, None) when the best pass misses ``_KRYLOV_ACCEPT`` (checked on M:
         |m_iᵀr| ≤ tol·‖m_i‖‖f‖ for every column m_i of M and f of F; measured on NETLIB
         iterates: 1e-16–1e-10, as Householder QR's, which near the end reaches 1e-8–1e-2)."""
         m, fac = self.m, self.krylov
@@ -226,6 +231,8 @@ class BorderedLS:
             u, r, worst = u_new, r_new, excess
             if worst <= 1.0:
                 return u, r
+        if worst <= _KRYLOV_ACCEPT / _KRYLOV_TOL:
+            return u, r
         return None, None
 
 

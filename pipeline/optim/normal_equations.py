@@ -18,28 +18,27 @@ dense columns y_d, y_a (Sherman–Morrison–Woodbury with the 2 × 2 capacitanc
 The box rows α z_j + γ s_k = b_i (a boxed variable's upper bound, s_k in no other row) are
 eliminated first: their block of S is diagonal, so the rest R sees A_R D̃² A_Rᵀ with
 D̃²_j = w_j² γ² w_k² / (α² w_j² + γ² w_k²) — an upper bound costs no row in the factorisation.
-The blocks of A_R D̃² A_Rᵀ (independent row/column groups, from
-:func:`.bordered_ls.block_groups`) are factorised by :mod:`.block_cholesky`: small equal-shape
-blocks by one batched dense Cholesky, a large block by the sparse Cholesky of
-:mod:`.sparse_cholesky` (minimum-degree ordering and symbolic analysis once, dependent rows'
-pivots replaced) while its factor stays sparse, else by LAPACK. Safeguard for the
-near-singular pivots of a degenerate vertex or of dependent rows: every block is scaled to unit
-diagonal (Jacobi) and gets a regularisation 1e-14·I (raised ×10³ while the factorisation fails),
-and the solution is refined on the exact operator (iterative refinement, at most ``_REFINE``
-passes, while ‖Ã D r‖ falls). :attr:`NormalProjector.accuracy` reports what the refined
-projection achieved, so that the caller can fall back to QR (:mod:`.bordered_ls`) where it is
-not enough. The symbolic structure (box rows, blocks, index arrays, sparse patterns) is
-computed once per problem (:class:`NormalStructure`); each iterate refactors the numbers only.
+A_R D̃² A_Rᵀ is factorised by the sparse Cholesky of :mod:`.sparse_cholesky` (minimum-degree
+ordering and symbolic analysis once; independent blocks of rows stay independent in it,
+dependent rows' pivots replaced) while its factor stays sparse (at most
+``block_cholesky.SPARSE_FILL`` of a dense one), else by LAPACK (Jacobi-scaled, regularised
+1e-14·I, raised ×10³ while it fails: :func:`.block_cholesky.jacobi_cholesky`). Every solve is
+refined on the exact operator (iterative refinement, at most ``_REFINE`` passes, while ‖Ã D r‖
+falls), all of it in one compiled call (:func:`.normal_kernels.project`).
+:attr:`NormalProjector.accuracy` reports what the refined projection achieved, so that the
+caller can fall back to QR (:mod:`.bordered_ls`) where it is not enough. The symbolic structure
+(box rows, index arrays, sparse patterns) is computed once per problem
+(:class:`NormalStructure`); each iterate refactors the numbers only.
 """
 
 from __future__ import annotations
 
 import numpy as np
-import scipy.linalg as sla
 import scipy.sparse as sp
 
-from .block_cholesky import BlockCholesky
-from .bordered_ls import block_groups
+from . import normal_kernels as nk
+from .block_cholesky import SPARSE_FILL, jacobi_cholesky
+from .sparse_cholesky import NormalCholesky
 
 _REFINE = 3         # iterative-refinement passes per solve
 _QR_FLOPS = 1e6     # "auto": block QR for LPs whose dense QR costs at most n·m² = this
@@ -81,21 +80,50 @@ def _box_rows(A: sp.csr_matrix) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.
     return rows[first], j[first], k[first], alpha[first], gamma[first]
 
 
+def _int(a) -> np.ndarray:
+    return np.ascontiguousarray(a, dtype=np.int64)
+
+
 class NormalStructure:
     """The symbolic part of the factorisation of A (m, n) CSR, computed once: the box rows
-    (:func:`_box_rows`, eliminated by their diagonal Schur complement) and the blocks of the
-    other rows R (their A_R D̃² A_Rᵀ factorised by :class:`.block_cholesky.BlockCholesky`)."""
+    (:func:`_box_rows`, eliminated by their diagonal Schur complement), the other rows R and
+    the factor pattern of A_R D̃² A_Rᵀ (``chol``: the sparse symbolic Cholesky, or ``None`` for
+    a dense factor), as the arrays the compiled kernels take."""
 
     def __init__(self, A: sp.csr_matrix) -> None:
-        self.A = sp.csr_matrix(A)
-        self.AT = self.A.T.tocsr()
+        self.A = sp.csr_matrix(A, dtype=float)
+        self.A.sum_duplicates()
         self.absA = abs(self.A)
         self.m, self.n = self.A.shape
         self.box, self.bj, self.bk, self.alpha, self.gamma = _box_rows(self.A)
         self.rest = np.setdiff1d(np.arange(self.m), self.box)
         self.A_R = self.A[self.rest].tocsr()
-        self.AT_R = self.A_R.T.tocsr()
-        self.blocks = BlockCholesky(block_groups(self.A_R), self.rest.size, self.n)
+        self.csr = (_int(self.A.indptr), _int(self.A.indices), np.ascontiguousarray(self.A.data))
+        self.rows = (_int(self.rest), _int(self.box), _int(self.bj))
+        mR = self.rest.size
+        chol = NormalCholesky(self.A_R) if mR > 1 else None
+        if chol is not None and chol.fill > SPARSE_FILL * mR * (mR + 1) / 2:
+            chol = None
+        self.chol = chol
+        if chol is not None:
+            self.Lp, self.Li, self.perm = chol.Lp, chol.Li, chol.perm
+        else:                        # dense: the lower triangle by columns, diagonal first
+            cols, rows = np.triu_indices(mR)
+            self._lower = (rows, cols)
+            self.Lp = _int(np.concatenate([[0], np.cumsum(np.arange(mR, 0, -1))]))
+            self.Li, self.perm = _int(rows), _int(np.arange(mR))
+
+    def factor(self, d: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(Lx, scale) of A_R diag(d) A_Rᵀ for the weights d (n,) ≥ 0 (the pattern
+        ``Lp``, ``Li``, ``perm``)."""
+        if self.chol is not None:
+            f = self.chol.factor(d)
+            return f.Lx, f.scale
+        if not self.rest.size:
+            return np.zeros(0), np.zeros(0)
+        K = (self.A_R.multiply(d) @ self.A_R.T).toarray()
+        s, L = jacobi_cholesky(K[None])
+        return np.ascontiguousarray(L[0][self._lower]), s[0]
 
 
 class NormalProjector:
@@ -110,30 +138,32 @@ class NormalProjector:
 
     def __init__(self, st: NormalStructure, beta: np.ndarray, rho: np.ndarray, eta: float,
                  rho_sigma: float, w: np.ndarray) -> None:
-        self.st, self.w = st, w
+        self.st, self.w = st, np.ascontiguousarray(w, dtype=float)
         n, m = st.n, st.m
-        self.beta, self.rho, self.eta, self.rho_sigma = beta, rho, eta, rho_sigma
-        wy2 = w[:n] ** 2
+        self.beta, self.rho = np.ascontiguousarray(beta, float), np.ascontiguousarray(rho, float)
+        self.eta, self.rho_sigma = float(eta), float(rho_sigma)
+        wy2 = self.w[:n] ** 2
         # box rows B: S_BB = diag(h), S_BR = α w_j² a_Rjᵀ, S_Bσ = e (eliminated first)
         wj2, wk2, al, ga = wy2[st.bj], wy2[st.bk], st.alpha, st.gamma
-        self.h = al ** 2 * wj2 + ga ** 2 * wk2
-        self.e = al * wj2 + ga * wk2
+        h = al ** 2 * wj2 + ga ** 2 * wk2
+        e = al * wj2 + ga * wk2
         d_rr, v_rs = wy2.copy(), wy2.copy()
-        d_rr[st.bj] = wj2 * ga ** 2 * wk2 / self.h
-        v_rs[st.bj] = wj2 * ga * wk2 * (ga - al) / self.h
-        self.factor = st.blocks.factor(d_rr)
-        # σ-row border of S': k0 = A_R v, κ0 = Σ w_y² + w_s² − Σ e²/h; Schur complement s
-        self.k0 = st.A_R @ v_rs
-        self.t2 = self._block_solve(self.k0[:, None])[:, 0]
-        kappa = float(wy2.sum() + w[n] ** 2 - (self.e ** 2 / self.h).sum())
-        self.schur = max(kappa - float(self.k0 @ self.t2), w[n] ** 2)
+        d_rr[st.bj] = wj2 * ga ** 2 * wk2 / h
+        v_rs[st.bj] = wj2 * ga * wk2 * (ga - al) / h
+        Lx, scale = st.factor(d_rr)
+        factor = (st.Lp, st.Li, Lx, st.perm, scale)
+        # σ-row border of S': k0 = A_R v, κ0 = Σ w_y² + w_s² − Σ e²/h; Schur complement
+        k0 = st.A_R @ v_rs
+        t2 = nk.block_solve(*factor, k0[:, None])[:, 0]
+        kappa = float(wy2.sum() + w[n] ** 2 - (e ** 2 / h).sum())
+        schur = max(kappa - float(k0 @ t2), w[n] ** 2)
+        self._s = (*st.csr, n, *st.rows, st.alpha, wj2, h, e, k0, t2, schur, *factor)
         # dense columns y_d, y_a: V (m + 1, 2) = their columns of Ã times w
         V = np.zeros((m + 1, 2))
         V[:m, 0], V[m, 0] = -w[n + 1] * beta, -w[n + 1] * eta
         V[:m, 1], V[m, 1] = -w[n + 2] * rho, -w[n + 2] * rho_sigma
-        self.V = V
-        self.Z = self._s_solve(V)
-        self.cap = sla.cho_factor(np.eye(2) + V.T @ self.Z, lower=True, check_finite=False)
+        Z = nk.s_solve(*self._s, V)
+        self._w = (V, Z, np.linalg.cholesky(np.eye(2) + V.T @ Z))
         # ‖Ã D‖ by rows (∞-norm), the scale of the achieved accuracy
         self.opnorm = max(float((st.absA @ w[:n] + np.abs(beta) * w[n + 1]
                                  + np.abs(rho) * w[n + 2]).max(initial=0.0)),
@@ -141,74 +171,17 @@ class NormalProjector:
                                 + abs(rho_sigma) * w[n + 2]))
         self.accuracy = 0.0
 
-    def _block_solve(self, G: np.ndarray) -> np.ndarray:
-        """(A_R D̃² A_Rᵀ + δ)⁻¹ G = R⁻¹R⁻ᵀ G for G (m_R, p); rows in no block get 0."""
-        return self.factor.solve_r(self.factor.solve_rt(G))
-
-    def _s_solve(self, G: np.ndarray) -> np.ndarray:
-        """S⁻¹ G for G (m + 1, p): the box rows eliminated, then the σ row by its Schur
-        complement, then the box rows back-substituted."""
-        st, m = self.st, self.st.m
-        wj2 = self.w[st.bj] ** 2
-        gB = G[st.box] / self.h[:, None]
-        corr = np.zeros((st.n, G.shape[1]))
-        corr[st.bj] = (st.alpha * wj2)[:, None] * gB
-        gR = G[st.rest] - st.A_R @ corr
-        gs = G[m] - self.e @ gB
-        t = self._block_solve(gR)
-        xs = (gs - self.k0 @ t) / self.schur
-        xR = t - np.outer(self.t2, xs)
-        out = np.empty_like(G)
-        out[st.rest], out[m] = xR, xs
-        aRx = (st.AT_R @ xR)[st.bj]
-        out[st.box] = gB - ((st.alpha * wj2)[:, None] * aRx + self.e[:, None] * xs) \
-            / self.h[:, None]
-        return out
-
-    def _k_solve(self, G: np.ndarray) -> np.ndarray:
-        """K⁻¹ G (Woodbury over the two dense columns)."""
-        x = self._s_solve(G)
-        corr = sla.cho_solve(self.cap, self.V.T @ x, check_finite=False)
-        return x - self.Z @ corr
-
-    # -- the exact operator --------------------------------------------------------------------
-    def _times_AD(self, F: np.ndarray) -> np.ndarray:
-        """Ã D F for F (N, p) → (m + 1, p)."""
-        n = self.st.n
-        G = self.w[:, None] * F
-        top = self.st.A @ G[:n] - np.outer(self.beta, G[n + 1]) - np.outer(self.rho, G[n + 2])
-        bottom = G[:n].sum(axis=0) + G[n] - self.eta * G[n + 1] - self.rho_sigma * G[n + 2]
-        return np.vstack([top, bottom[None]])
-
-    def _times_DAt(self, U: np.ndarray) -> np.ndarray:
-        """D Ãᵀ U for U (m + 1, p) → (N, p)."""
-        m = self.st.m
-        ub, us = U[:m], U[m]
-        out = np.vstack([self.st.AT @ ub + us[None], us[None],
-                         (-self.beta @ ub - self.eta * us)[None],
-                         (-self.rho @ ub - self.rho_sigma * us)[None]])
-        return self.w[:, None] * out
-
     def solve(self, F: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """(u (m + 1, p), residual F − D Ãᵀ u (N, p)) of min ‖D Ãᵀ u − F‖ for F (N, p).
 
         Sets ``accuracy`` = ‖Ã D r‖∞ / (‖Ã D‖∞ ‖r‖∞): 0 for an exact projection, of the order
         of the round-off when the factorisation is good (the caller falls back to QR when not).
         """
-        F = np.asarray(F, float).reshape(F.shape[0], -1)
-        u = self._k_solve(self._times_AD(F))
-        r = F - self._times_DAt(u)
-        err = np.abs(self._times_AD(r)).max(initial=0.0)
-        for _ in range(_REFINE):
-            if not err > 1e-15 * (np.abs(F).max(initial=0.0) + 1e-300):
-                break
-            du = self._k_solve(self._times_AD(r))
-            u_new = u + du
-            r_new = F - self._times_DAt(u_new)
-            err_new = np.abs(self._times_AD(r_new)).max(initial=0.0)
-            if not err_new < err:
-                break
-            u, r, err = u_new, r_new, err_new
+        F = np.ascontiguousarray(np.asarray(F, float).reshape(F.shape[0], -1))
+        st, (Ap, Aj, Ax), s = self.st, self.st.csr, self._s
+        rest, box, bj = st.rows
+        u, r, err = nk.project(Ap, Aj, Ax, self.w, self.beta, self.rho, self.eta,
+                               self.rho_sigma, rest, box, bj, *s[7:], *self._w, F, _REFINE)
         size = self.opnorm * float(np.abs(r).max(initial=0.0))
         self.accuracy = err / size if size > 0 else (0.0 if err == 0 else np.inf)
         if not np.isfinite(self.accuracy):
