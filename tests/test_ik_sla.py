@@ -73,6 +73,7 @@ def _check(robot, res, target):
     assert robot.within_limits(res.q)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("name", BUILTIN_ROBOTS)
 @pytest.mark.parametrize("pose", [False, True])
 @pytest.mark.parametrize("decoupled", [False, True])

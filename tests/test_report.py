@@ -67,6 +67,11 @@ def test_figure_configs_name_what_spec_9_lists(name):
         assert jobs_of(name, rep)[0].cfg["task"]["sides"] == [1]
 
 
+#: the tests of the rendered figures: `slow` (the fixture renders every figure, ~25 CPU s), so
+#: in `make test` and out of `make test-fast`
+FIGURES = pytest.mark.slow
+
+
 @pytest.fixture(scope="module")
 def figures(tmp_path_factory):
     """Every figure, rendered from in-process runs (the command-line path is tested below)."""
@@ -75,6 +80,7 @@ def figures(tmp_path_factory):
     return out
 
 
+@FIGURES
 @pytest.mark.parametrize("name", sorted(SPEC_FIGURES))
 def test_figure_plots_spec_quantity_and_no_curve_is_zero(figures, name):
     robot, task, quantity, joints = SPEC_FIGURES[name]
@@ -106,6 +112,7 @@ def test_figure_plots_spec_quantity_and_no_curve_is_zero(figures, name):
             assert any("static" in c for c in curves)
 
 
+@FIGURES
 def test_fig_2_20_is_signed_and_fig_2_19_fine_with_weld_points(figures):
     acc = pd.read_csv(figures / "fig_2_20.csv")
     a = acc["acceleration along the path (m/s^2)"].to_numpy(float)
@@ -121,6 +128,7 @@ def test_fig_2_20_is_signed_and_fig_2_19_fine_with_weld_points(figures):
     np.testing.assert_allclose(np.diff(at_welds), 0.4572 / 10, rtol=2e-3)
 
 
+@FIGURES
 def test_transient_figures_converge_towards_a_smaller_step(figures):
     frame = pd.read_csv(figures / "fig_3_6.csv")
     # the legends name both curves as ours (issue 22): our run at the study's step, and converged
@@ -285,11 +293,13 @@ def test_bad_experiment_is_a_clear_failure(tmp_path, capsys):
     assert "fig_9_99" in capsys.readouterr().err
 
 
+@FIGURES
 def test_render_needs_no_rerun(figures):
     path, caption = render("fig_2_22", figures)
     assert path.name == "fig_2_22.png" and "experiment=fig_2_22" in caption
 
 
+@FIGURES
 def test_converged_step_is_converged(figures):
     """Halving the 'converged' step changes the response by < 2 % of its amplitude (Newmark's
     average acceleration is second order: the study's step is far from this)."""
@@ -311,6 +321,7 @@ def test_converged_step_is_converged(figures):
     assert np.max(np.abs(np.interp(t_study, t_conv, za) - z_study)) > 0.05 * amplitude
 
 
+@FIGURES
 def test_index_lists_every_figure_once(figures):
     rows = [r for r in (figures / "index.md").read_text().splitlines() if r.startswith("| fig_")]
     assert sorted(r.split("|")[1].strip() for r in rows) == sorted(f"{n}.png" for n in SPEC_FIGURES)
