@@ -114,3 +114,30 @@ def test_karmarkar_ends_on_a_certified_vertex_of_a_degenerate_lp(seed):
     assert r.status == OPTIMAL and r.certificate.passed, r.stop_reason
     assert r.fun == pytest.approx(fun, rel=1e-7, abs=1e-9)
     assert certify(c, A, b)(r.x, r.y).passed
+
+
+def test_a_restricted_lp_the_simplex_cannot_settle_grows(monkeypatch):
+    """A restricted LP whose simplex ends with numerical_error (perold: phase 1 ends on an
+    infeasibility of 1e-10 whose Farkas ray does not certify) is treated like an infeasible one:
+    the next columns by the indicator join it, and the crossover still ends at HiGHS's optimum."""
+    import dataclasses
+
+    import flexarm.pipeline.optim.lp as lp_module
+
+    c, A, b = degenerate_lp(2)
+    x_ipm, d_ipm, fun = highs_ipm(c, A, b)
+    indicator = basic_indicator(x_ipm, d_ipm)
+    real, sizes = lp_module.linprog, []
+
+    def first_unsettled(*args, **kw):
+        r = real(*args, **kw)
+        sizes.append(kw["A_eq"].shape[1])
+        return dataclasses.replace(r, status=lp_module.NUMERICAL) if len(sizes) == 1 else r
+
+    monkeypatch.setattr(lp_module, "linprog", first_unsettled)
+    check = certify(c, A, b)
+    out = crossover(c, A, b, indicator, lambda x, y: check(x, y).passed)
+    assert out is not None and out.solves >= 2
+    assert sizes[1] > sizes[0] == first_columns(indicator, A.shape[0]).size
+    assert check(out.x, out.y).passed
+    assert c @ out.x == pytest.approx(fun, rel=1e-9, abs=1e-9)

@@ -42,20 +42,10 @@ MEASURED = set(CORPUS[:CORPUS.index("stair") + 1]) | {
     "fffff800", "shell", "gfrd-pnc", "perold", "fit1p", "scfxm2", "modszk1", "ship08s",
     "maros", "bnl1", "pilotnov", "pilot4"}
 #: corpus problems Karmarkar does not certify yet, with the measured reason (strict xfail)
-#: (since the crossover degen2, scrs8, finnis, fffff800, bnl1 — duals off before —, wood1p — gap
-#: 2.4e-7 — and boeing1 — 438 steps — are certified within the bound)
-UNCERTIFIED: dict[str, str] = {
-    "standmps": "certified (crossover), but after 82 long steps (93 with the QR-only "
-                "projection): the gap falls slowly, 1e-1 to 1e-4 in 40 steps, the objective "
-                "rising on some of them",
-    # measured at e9ca9cb (the LSQR projection of large blocks and factorization='auto'), one
-    # BLAS thread; certified within the bound with 90ed690's block QR. (d6cube, numerical_error
-    # there after 118 steps — the crossover's 20 column generation rounds ran out —, is
-    # certified in 64 since each round also grows the restricted LP, crossover.GROWTH)
-    "d6cube": "certified (crossover, d87436f), but after 124 long steps with one BLAS thread "
-              "(the test processes' setting; 64 with multithreaded OpenBLAS): round-off decides",
-    "perold": "certified (crossover), but after 83 long steps with 'auto' (76 with 'qr')",
-}
+#: (none: standmps 82 → 76 since the crossover at a gap of 1e-4; perold 83 → 70 since a
+#: restricted LP the simplex cannot settle grows; d6cube 124 → 61 with one BLAS thread since the
+#: direction is projected again when Ã D p is visible — its step off Ã w = 0 had moved b by 61 %)
+UNCERTIFIED: dict[str, str] = {}
 
 
 def highs_solution(lp: LPArrays) -> tuple[float, np.ndarray]:

@@ -102,8 +102,10 @@ def crossover(c: np.ndarray, A: sp.csr_matrix, b: np.ndarray, indicator: np.ndar
         r = linprog(c[cols], A_eq=A[:, cols], b_eq=b, bounds=(0, None), method="simplex")
         solves += 1
         pivots += int(r.iterations)
-        if r.status_name == "infeasible" and cols.size < n:
-            # the support of the optimum is not inside: the next columns by the indicator
+        if r.status_name in ("infeasible", "numerical_error") and cols.size < n:
+            # the support of the optimum is not inside (or so nearly not that phase 1 ends
+            # on an infeasibility of round-off size, its ray not certified: perold): the next
+            # columns by the indicator
             cols = np.union1d(cols, order[:min(n, 2 * cols.size)])
             continue
         if r.status_name != "optimal" or r.y_eq is None:

@@ -34,9 +34,13 @@ centre along the negative projection p:
   round-off — so the safeguards are the ones below and the certificate-gated stop.)
 
 Either way the new point stays strictly positive (a step that would leave the orthant is
-refused) and is mapped back by w ← D y'/eᵀD y'. Round-off: the new point is projected once more
-(same factorisation), and what is left of Ãw is taken up by the artificial column
-(:meth:`_Canonical.absorb_drift`) — so it shows in the primal residual of x, not in the method.
+refused) and is mapped back by w ← D y'/eᵀD y'. Round-off: the projection is accurate relative
+to ‖D(c̃ − z e)‖, but near the optimum p is far shorter, so what it leaves of ÃDp can be a large
+part of p (d6cube, one BLAS thread: a step off Ãw = 0 by 1.6 moved b by 61 % and cost 50
+steps); p is projected again (same factorisation) when ÃDp is above ``_DIRECTION`` of its
+scale. The new point is projected once more too, and what is left of Ãw is taken up by the
+artificial column (:meth:`_Canonical.absorb_drift`) — so it shows in the primal residual of x,
+not in the method.
 
 The optimal value need not be known: z is Todd and Burrell's lower bound (1986). The least-
 squares multipliers u(z) are dual estimates; z ← min_j (c̃ − Ãᵀu(z))_j whenever that is larger
@@ -58,15 +62,19 @@ its vertex when the same check passes on it and it is no worse (an exact answer
 instead of an interior point; ``polished`` says so).
 
 Crossover (:mod:`.crossover`, with ``polish``): each time the relative gap falls below the next
-of ``_CROSS_GAPS`` (1e-6, 1e-8) with the artificial gone, or stops falling (below 1e-4 and not
-halved in 5 steps: the projection's round-off, not the method, then decides the steps), at most
-``_CROSSINGS`` times, and once more after the iteration when nothing certified, the columns
-with a large basic indicator form a restricted LP that the own simplex solves; columns that price out against its duals join it, and its vertex, checked by
-the same ``certify``, ends the method (``polished``; the stop reason says "crossed over" with
-the simplex solves and pivots). This is the scalable end game: the dual recovery of the
-purification is dense (BVLS up to m·n = ``_BVLS_SIZE``), the restricted LP's duals are exact
-B⁻ᵀc_B of a sparse basis factorisation. A point whose certificate fails on all of these is
-returned as ``numerical_error`` with its measured residuals (``certificate``).
+of ``_CROSS_GAPS`` (1e-4, 1e-6, 1e-8) with the artificial gone, or stops falling (below 1e-4 and
+not halved in 5 steps: the projection's round-off, not the method, then decides the steps), at
+most ``_CROSSINGS`` times, and once more after the iteration when nothing certified, the columns
+with a large basic indicator form a restricted LP that the own simplex solves; columns that
+price out against its duals join it, and its vertex, checked by the same ``certify``, ends the
+method (``polished``; the stop reason says "crossed over" with the simplex solves and pivots).
+At a gap of 1e-4 the indicator already separates most columns (standmps: certified 6 steps
+earlier, in 76); where it does not, the column generation grows the restricted LP, and a
+crossover that fails costs a simplex solve, not a wrong answer. This is the scalable end game:
+the dual recovery of the purification is dense (BVLS up to m·n = ``_BVLS_SIZE``), the
+restricted LP's duals are exact B⁻ᵀc_B of a sparse basis factorisation. A point whose
+certificate fails on all of these is returned as ``numerical_error`` with its measured
+residuals (``certificate``).
 
 Infeasible: the bound rises above every point without the artificial, also after σ and M grow
 ×100 (``restarts``); unbounded: the σ row keeps binding while the objective keeps falling as σ
@@ -100,9 +108,10 @@ _ACCURACY = 1e-10   # relative accuracy of a normal-equations projection before 
 _BVLS_SIZE = 250_000  # m·n up to which purification tries the complementary (BVLS) duals
 _QR_GAP = 1e-6      # normal equations: the last iterations (relative gap below this) by QR
 _STALL = 3          # steps after the gap test passed while the certificate still fails
-_CROSS_GAPS = (1e-6, 1e-8)   # relative gaps at which a crossover is tried during the iteration
+_CROSS_GAPS = (1e-4, 1e-6, 1e-8)   # relative gaps at which a crossover is tried
 _STAGNANT = (5, 0.5, 1e-4)   # a crossover also when the gap (≤ 1e-4) has not halved in 5 steps
 _CROSSINGS = 4               # crossovers tried during one run of the iteration at most
+_DIRECTION = 1e-13           # |Ã D p| relative to max|Ã|·max|D p| above which p is projected again
 
 #: certify(x (n,), y (m,)) → Certificate of a standard-form point and its row duals
 Certify = Callable[[np.ndarray, np.ndarray], Certificate]
@@ -486,6 +495,14 @@ def _iterate(can: _Canonical, alpha: float, step: str, tol: float, max_iter: int
                 return out(it - 1, f"certificate fails ({best.certificate.detail})", True)
         p = rc - z * re
         p -= p.mean()
+        # the projection is accurate to round-off relative to D(c̃ − z e), but p is much shorter
+        # near the optimum: what is left of Ã D p would move the step off Ã w = 0 (d6cube: β
+        # moved by 61 % in one step) — project p once more when that is visible
+        r1, r2 = can.residual(w * p)
+        if max(np.abs(r1).max(initial=0.0), abs(r2)) \
+                > _DIRECTION * can.scale * np.abs(w * p).max():
+            p = ls.solve(p[:, None])[1][:, 0]
+            p -= p.mean()
         pmax = p.max()
         if not np.isfinite(pmax) or pmax <= 0.0:
             return out(it - 1, "projected direction vanished", gap <= tol)
