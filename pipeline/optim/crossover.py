@@ -18,7 +18,8 @@ uses the interior point only to guess which columns matter and lets a simplex fi
    out 30–60 columns per round, 20 rounds did not reach a certified vertex).
 
 The restricted LP is feasible when it holds the support of x (a subset of the feasible set
-otherwise: more columns are added by the indicator's order), and bounded because the LP is.
+otherwise: more columns are added by the indicator's order, as when its simplex ends with
+``numerical_error``), and bounded because the LP is.
 Its vertex, extended by zeros, is optimal for the whole LP once no column prices out — which
 the caller's certificate then checks on its own problem.
 """
