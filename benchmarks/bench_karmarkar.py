@@ -97,6 +97,8 @@ def main(argv: list[str] | None = None) -> None:
     for name in names:
         res = problem(name, min(repeats, 3))
         results[name] = res
+        print(f"{name}: {res['iterations']} iterations, {res['status']}, "
+              f"{res['ratio']:.1f}× HiGHS IPM (load {os.getloadavg()[0]:.1f})", flush=True)
         rows.append([name, res["rows"], res["iterations"], res["status"]
                      + (" (polished)" if res["polished"] else ""), f"{res['relerr']:.0e}",
                      f"{res['worst_over_tol']:.0e}", fmt_time(res["karmarkar_s"]),

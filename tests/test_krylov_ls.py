@@ -11,7 +11,8 @@ import pytest
 import scipy.sparse as sp
 
 from flexarm.pipeline.optim import bordered_ls
-from flexarm.pipeline.optim.block_cholesky import BlockCholesky
+from flexarm.pipeline.optim import normal_kernels as nk
+from flexarm.pipeline.optim.block_cholesky import RowsCholesky
 from flexarm.pipeline.optim.bordered_ls import BorderedLS, block_groups
 from flexarm.pipeline.optim.krylov_ls import lsqr_columns
 from flexarm.pipeline.optim.sparse_cholesky import NormalCholesky
@@ -45,25 +46,35 @@ def test_cholesky_halves_compose_to_the_solve():
     np.testing.assert_allclose(f.solve_r(f.solve_rt(B)), f.solve(B), rtol=1e-12, atol=1e-12)
 
 
-@pytest.mark.parametrize("kind", ["small blocks", "sparse block", "dense block"])
-def test_block_factors_whiten_the_normal_matrix(kind):
-    """R⁻ᵀ (A D² Aᵀ) R⁻¹ = I for every kind of block (batched, sparse, LAPACK)."""
+@pytest.mark.parametrize("kind", ["small blocks", "sparse block", "dense block",
+                                  "empty row"])
+def test_factor_halves_whiten_the_normal_matrix(kind):
+    """R⁻ᵀ (A D² Aᵀ) R⁻¹ = I for the sparse and the dense (LAPACK) factor, and
+    half_r(half_rt(G)) = K⁻¹ G; a row without entries gets the component 0."""
     rng = np.random.default_rng(2)
     if kind == "small blocks":
-        A = sp.block_diag([rng.normal(size=(3, 6)) for _ in range(4)]).toarray()
-    elif kind == "sparse block":
+        A = sp.block_diag([rng.normal(size=(3, 6)) for _ in range(10)]).toarray()
+    elif kind in ("sparse block", "empty row"):
         A = _staircase(60, rng)
     else:
         A = rng.normal(size=(60, 90))
+    if kind == "empty row":
+        A[17] = 0.0
     m, n = A.shape
-    sym = BlockCholesky(block_groups(sp.csr_matrix(A)), m, n)
-    assert (sym.sparse[0] is not None) == (kind != "small blocks")
-    assert (sym.chol[0] is not None) == (kind == "sparse block")
+    chol = RowsCholesky(sp.csr_matrix(A))
+    assert (chol.sparse is not None) == (kind != "dense block")
     d = 10.0 ** rng.uniform(-4, 0, n)
     K = (A * d) @ A.T
-    f = sym.factor(d)
-    W = f.solve_rt(f.solve_rt(K).T)              # R⁻ᵀ (R⁻ᵀ K)ᵀ = R⁻ᵀ K R⁻¹
-    np.testing.assert_allclose(W, np.eye(m), atol=1e-8)
+    f = (chol.Lp, chol.Li, *chol.factor(d))
+    f = (*f[:3], chol.perm, f[3])
+    live = np.flatnonzero(np.abs(A).sum(axis=1) > 0)
+    W = nk.half_rt(*f, np.ascontiguousarray(nk.half_rt(*f, K).T))     # R⁻ᵀ K R⁻¹
+    at = np.flatnonzero(np.isin(chol.perm, live))     # R⁻ᵀ's rows are in the factor's order
+    np.testing.assert_allclose(W[np.ix_(at, at)], np.eye(live.size), atol=1e-8)
+    G = rng.normal(size=(m, 2))
+    X = nk.half_r(*f, nk.half_rt(*f, G))
+    np.testing.assert_allclose(K[np.ix_(live, live)] @ X[live], G[live], rtol=1e-8, atol=1e-8)
+    assert np.all(X[np.setdiff1d(np.arange(m), live)] == 0.0)
 
 
 def _bordered(A: np.ndarray, w: np.ndarray, rng):

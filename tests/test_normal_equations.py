@@ -53,7 +53,7 @@ def test_projection_matches_lapack(name, spread):
     if name == "box rows":
         assert st.box.size == 25
     if name.startswith("sparse block"):       # the sparse Cholesky path is the one tested
-        assert st.chol is not None
+        assert st.chol.sparse is not None
     # as in Karmarkar's canonical form: β = A x₀ (b of a feasible LP), ρ = A e − β, so that a
     # dependent row of A stays dependent in Ã
     beta = A @ rng.uniform(0.0, 2.0, n)

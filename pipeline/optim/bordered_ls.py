@@ -24,9 +24,10 @@ of Mᵀ — without forming MᵀM:
 When a block is large (a single block of more than ``block_cholesky.LARGE_ROWS`` rows and
 n_k m_k² above ``_KRYLOV_FLOPS``), dense Householder QR of it costs O(n_k m_k²) per iterate;
 instead the whole M is solved by LSQR
-(:mod:`.krylov_ls`) preconditioned on the right by P = diag(R_k, ‖column‖), R_kᵀR_k the blocks'
-normal matrices (:mod:`.block_cholesky`: sparse Cholesky, ordering and symbolic analysis once
-per list of groups). M P⁻¹ is orthonormal up to the rank-k dense rows and the dense column, so
+(:mod:`.krylov_ls`) preconditioned on the right by P = diag(R, ‖column‖), RᵀR = A D² Aᵀ the
+blocks' normal matrix (:class:`.block_cholesky.RowsCholesky`: sparse Cholesky, ordering and symbolic
+analysis once per list of groups; the operator and the preconditioner are compiled kernels of
+:mod:`.normal_kernels`). M P⁻¹ is orthonormal up to the rank-k dense rows and the dense column, so
 LSQR needs a handful of iterations (5–12 measured on NETLIB). The answer is checked on M:
 passes restart on the residual until it meets ``_KRYLOV_TOL``; the best pass is still kept
 when it meets ``_KRYLOV_ACCEPT`` (near the end Householder QR itself measures 1e-8–1e-2 there on
@@ -40,8 +41,10 @@ from dataclasses import dataclass, field
 
 import numpy as np
 import scipy.linalg as sla
+import scipy.sparse as sp
 
-from .block_cholesky import LARGE_ROWS, BlockCholesky, BlockFactor
+from . import normal_kernels as nk
+from .block_cholesky import LARGE_ROWS, RowsCholesky, index_array
 from .krylov_ls import lsqr_columns
 
 _RANK_TOL = 1e-12
@@ -63,7 +66,7 @@ class BlockGroup:
     var: np.ndarray
     con: np.ndarray
     A: np.ndarray
-    #: symbolic work on the list of groups this one heads (:func:`_block_cholesky`)
+    #: symbolic work on the list of groups this one heads (:func:`_krylov_structure`)
     cache: dict = field(default_factory=dict, init=False, repr=False, compare=False)
 
     def __post_init__(self) -> None:
@@ -85,13 +88,17 @@ class BorderedLS:
         self.groups, self.m, self.w = groups, m, w_blocks
         self.M_db, self.m_bc, self.m_dc = M_db, m_bc, m_dc
         self.dense = None
-        self.krylov: BlockFactor | None = None
+        #: the preconditioner's factor (Lp, Li, Lx, perm, scale) when solved by LSQR
+        self.krylov: tuple | None = None
         #: LSQR iterations of the last solve (0: solved by the QR factors)
         self.iterations = 0
-        sym = _block_cholesky(groups, m, w_blocks.size)
+        sym = _krylov_structure(groups, m, w_blocks.size)
         if sym is not None:
             self.sym = sym
-            self.krylov = sym.factor(w_blocks ** 2)
+            Lx, scale = sym.chol.factor(w_blocks ** 2)
+            self.krylov = (sym.chol.Lp, sym.chol.Li, Lx, sym.chol.perm, scale)
+            self._border = (np.ascontiguousarray(w_blocks, float), np.ascontiguousarray(M_db),
+                            np.ascontiguousarray(m_bc, float), np.ascontiguousarray(m_dc, float))
             return
         self._factor_qr()
 
@@ -188,30 +195,19 @@ class BorderedLS:
     # -- preconditioned LSQR (a large block) ---------------------------------------------------
     def _times(self, u: np.ndarray) -> np.ndarray:
         """M u for u (m + 1, p) → (n + k, p)."""
-        m = self.m
-        top = self.w[:, None] * (self.sym.AT @ u[:m]) + np.outer(self.m_bc, u[m])
-        return np.vstack([top, self.M_db @ u[:m] + np.outer(self.m_dc, u[m])])
+        return nk.bordered_times(*self.sym.csr, *self._border, u)
 
     def _times_t(self, r: np.ndarray) -> np.ndarray:
         """Mᵀ r for r (n + k, p) → (m + 1, p)."""
-        n = self.w.size
-        top = self.sym.A @ (self.w[:, None] * r[:n]) + self.M_db.T @ r[n:]
-        return np.vstack([top, (self.m_bc @ r[:n] + self.m_dc @ r[n:])[None]])
+        return nk.bordered_times_t(*self.sym.csr, *self._border, r)
 
     def _solve_krylov(self, F: np.ndarray) -> tuple[np.ndarray | None, np.ndarray | None]:
-        """(u, r) by LSQR on M P⁻¹ (P: the blocks' Cholesky factors R, and the dense column's
+        """(u, r) by LSQR on M P⁻¹ (P: the blocks' Cholesky factor R, and the dense column's
         norm), or (None, None) when the best pass misses ``_KRYLOV_ACCEPT`` (checked on M:
         |m_iᵀr| ≤ tol·‖m_i‖‖f‖ for every column m_i of M and f of F; measured on NETLIB
         iterates: 1e-16–1e-10, as Householder QR's, which near the end reaches 1e-8–1e-2)."""
-        m, fac = self.m, self.krylov
+        m, fac, F = self.m, self.krylov, np.ascontiguousarray(F)
         c_norm = float(np.sqrt(self.m_bc @ self.m_bc + self.m_dc @ self.m_dc)) or 1.0
-
-        def pre(z: np.ndarray) -> np.ndarray:           # P⁻¹ z
-            return np.vstack([fac.solve_r(z[:m]), z[m:] / c_norm])
-
-        def pre_t(v: np.ndarray) -> np.ndarray:         # P⁻ᵀ v
-            return np.vstack([fac.solve_rt(v[:m]), v[m:] / c_norm])
-
         col = np.sqrt(np.concatenate([self.sym.A2 @ self.w ** 2
                                       + np.einsum("ij,ij->j", self.M_db, self.M_db),
                                       [c_norm ** 2]]))
@@ -219,11 +215,12 @@ class BorderedLS:
                            1e-300)
         u, r, worst, self.iterations = np.zeros((m + 1, F.shape[1])), F, np.inf, 0
         for _ in range(_KRYLOV_PASSES):     # restarted on the residual while it improves
-            z, it = lsqr_columns(lambda z: self._times(pre(z)),
-                                 lambda v: pre_t(self._times_t(v)), r, atol=1e-15,
-                                 max_iter=_KRYLOV_ITER)
+            z, it = lsqr_columns(
+                lambda z: self._times(nk.precondition(*fac, c_norm, z, False)),
+                lambda v: nk.precondition(*fac, c_norm, self._times_t(v), True), r,
+                atol=1e-15, max_iter=_KRYLOV_ITER)
             self.iterations += it
-            u_new = u + pre(z)
+            u_new = u + nk.precondition(*fac, c_norm, z, False)
             r_new = F - self._times(u_new)
             excess = float(np.max(np.abs(self._times_t(r_new)) / bound, initial=0.0))
             if not excess < worst:           # no better (or not finite)
@@ -236,19 +233,47 @@ class BorderedLS:
         return None, None
 
 
-def _block_cholesky(groups: list[BlockGroup], m: int, n: int) -> BlockCholesky | None:
-    """The symbolic block Cholesky of the groups, computed once per list of groups (kept on
+@dataclass
+class KrylovStructure:
+    """The whole block-diagonal matrix A (m, n) of a list of groups (CSR, also as the arrays
+    ``csr`` the kernels take), its squared entries ``A2`` (column norms of D Aᵀ) and the
+    symbolic Cholesky ``chol`` of A D² Aᵀ (the LSQR preconditioner)."""
+
+    A: sp.csr_matrix
+
+    def __post_init__(self) -> None:
+        self.csr = (index_array(self.A.indptr), index_array(self.A.indices),
+                    np.ascontiguousarray(self.A.data, float))
+        self.A2 = self.A.multiply(self.A).tocsr()
+        self.chol = RowsCholesky(self.A)
+
+
+def _whole(groups: list[BlockGroup], m: int, n: int) -> sp.csr_matrix:
+    """The (m, n) CSR matrix of the groups' blocks."""
+    rows, cols, vals = [], [], []
+    for g in groups:
+        i, j, k = np.nonzero(g.A)
+        rows.append(g.con[i, j])
+        cols.append(g.var[i, k])
+        vals.append(g.A[i, j, k])
+    return sp.csr_matrix((np.concatenate(vals), (np.concatenate(rows).astype(int),
+                                                 np.concatenate(cols).astype(int))),
+                         shape=(m, n))
+
+
+def _krylov_structure(groups: list[BlockGroup], m: int, n: int) -> KrylovStructure | None:
+    """The :class:`KrylovStructure` of the groups, computed once per list of groups (kept on
     its first group), or None when no block is large or its dense QR is cheap
     (n_k·m_k² ≤ ``_KRYLOV_FLOPS``)."""
     if not groups:
         return None
     key = (tuple(id(g) for g in groups), m, n)
-    hit = groups[0].cache.get("block_cholesky")
+    hit = groups[0].cache.get("krylov")
     if hit is None or hit[0] != key:
         costly = any(g.con.shape[0] == 1 and g.con.shape[1] > LARGE_ROWS
                      and g.var.shape[1] * g.con.shape[1] ** 2 > _KRYLOV_FLOPS for g in groups)
-        hit = (key, BlockCholesky(groups, m, n) if costly else None)
-        groups[0].cache["block_cholesky"] = hit
+        hit = (key, KrylovStructure(_whole(groups, m, n)) if costly else None)
+        groups[0].cache["krylov"] = hit
     return hit[1]
 
 
@@ -259,7 +284,6 @@ def block_groups(A) -> list[BlockGroup]:
     entries is its own (0-row) block and is left out (its rows of M are zero), and so is a row
     without entries (its multiplier is left at 0).
     """
-    import scipy.sparse as sp
     from scipy.sparse.csgraph import connected_components
 
     A = sp.csr_matrix(A)
