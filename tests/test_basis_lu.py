@@ -7,7 +7,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from flexarm.pipeline.optim.basis_lu import btran, factor, ftran, n_updates, new_factor, update
+from flexarm.pipeline.optim.basis_lu import (btran, factor, ftran, kept_inverse, n_updates,
+                                             new_factor, unit_inverse, update)
 from flexarm.pipeline.optim.simplex import _csc
 
 
@@ -76,3 +77,28 @@ def test_singular_basis_reports_dependent_columns(dense_inverse):
     basis[drop_pos[0]] = m + drop_row[0]
     assert factor(fac, start, row, val, basis, 1e-10, drop_pos, drop_row) == 0
     _check_solves(fac, start, row, val, full[:, basis], np.random.default_rng(0))
+
+
+def test_unit_inverse_is_the_factor_of_a_unit_basis():
+    """The simplex's start basis (slacks +e_i, artificials −e_i, position i on row i) set up
+    without the LU: the same explicit inverse as factor's, solves as NumPy's, updates on top."""
+    m = 7
+    full = _columns(m, 3)
+    start, row, val = _csc(full)
+    basis = np.array([m + i if i % 3 else 2 * m + i for i in range(m)], dtype=np.int64)
+    fac = new_factor(m, 20, True)
+    assert not kept_inverse(fac)
+    unit_inverse(fac, start, val, basis)
+    assert kept_inverse(fac) and n_updates(fac) == 0
+    ref = new_factor(m, 20, True)
+    drop_pos, drop_row = np.empty(m, np.int64), np.empty(m, np.int64)
+    assert factor(ref, start, row, val, basis, 1e-10, drop_pos, drop_row) == 0
+    assert np.array_equal(fac[1], ref[1])
+    rng = np.random.default_rng(1)
+    _check_solves(fac, start, row, val, full[:, basis], rng)
+    alpha = np.empty(m)
+    ftran(fac, start, row, val, full[:, 0].copy(), alpha)   # a structural enters
+    r = int(np.argmax(np.abs(alpha)))
+    update(fac, alpha, r)
+    basis[r] = 0
+    _check_solves(fac, start, row, val, full[:, basis], rng)

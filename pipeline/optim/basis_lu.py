@@ -12,7 +12,8 @@ Two update forms, chosen by :func:`new_factor`: a pivot of the simplex appends a
 eta E (the entering column's B⁻¹a and its position) to the LU (large bases), or — for small
 bases, where the fixed cost of the LU and eta passes dominates — the same product-form step is
 applied to an explicit B⁻¹ formed from the LU at each factorization (cost m·nnz(B⁻¹a)). The
-caller refactors after ``max_eta`` updates or when its accuracy checks fail.
+caller refactors after ``max_eta`` updates or when its accuracy checks fail. A basis of unit
+columns, one per row, gets its explicit inverse without the LU (:func:`unit_inverse`).
 
 The state ``fac`` made by :func:`new_factor` is four arrays (a call passes each array's
 descriptor, so fewer arrays make every call cheaper — it matters for the 6-row LPs the IK
@@ -71,20 +72,33 @@ def _parts(fac):
             iw[5 * m:6 * m])
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
+def unit_inverse(fac, start, val, basis):
+    """Factor a basis of unit columns, position i covering row i (the slack/artificial start
+    basis of the simplex) without the LU: invT = diag(1/a_i). ``fac`` must keep an explicit
+    B⁻¹ (:func:`new_factor` with ``dense_inverse``); the result equals :func:`factor`'s."""
+    invT, iw = fac[1], fac[3]
+    m = invT.shape[0]
+    for i in range(m):
+        invT[i, i] = 1.0 / val[start[basis[i]]]
+    iw[6 * m] = 0   # factored, no kernel columns
+    iw[6 * m + 1] = 0
+
+
+@njit(cache=True, inline='always')
 def kept_inverse(fac):
     """True when ``fac`` holds an explicit B⁻¹ of a factored basis (a caller may keep it across
     phases instead of refactoring; with etas, a fresh LU is cheap against the solves)."""
     return fac[1].shape[0] > 0 and fac[3][6 * fac[0].shape[0]] >= 0
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def n_updates(fac):
     """Updates since the last factorization."""
     return fac[3][6 * fac[0].shape[0] + 1]
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def set_updates(fac, k):
     """Record that the explicit B⁻¹ of ``fac`` had k updates since its factorization (a caller
     that applies :func:`inverse_update` to ``fac[1]`` itself, without :func:`update`'s call)."""
@@ -242,7 +256,7 @@ def _lu_solve(fac, start, row, val, rhs, x):
                 x[s, p] = r2[unit_row[p]] / unit_val[p]
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def ftran(fac, start, row, val, rhs, x):
     """x ← B⁻¹ rhs: rhs (m,) indexed by row, x (m,) by basis position (rhs is kept)."""
     if fac[1].shape[0] > 0:
@@ -277,7 +291,7 @@ def inverse_column(invT, start, row, val, j, x):
             x[k] += invT[i, k] * a
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def _inverse_apply(invT, rhs, out, transpose):
     """out ← B⁻¹ rhs (rhs by row, out by position) or with ``transpose`` B⁻ᵀ rhs (rhs by
     position, out by row), from the explicit inverse; zero entries of rhs are skipped (a pivot
@@ -312,7 +326,7 @@ def _eta_ftran(fac, start, row, val, rhs, x):
                 x[eta_idx[q]] += eta_val[q] * xr
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def btran(fac, start, row, val, rhs, y):
     """y ← B⁻ᵀ rhs: rhs (m,) indexed by basis position (overwritten), y (m,) by row."""
     if fac[1].shape[0] > 0:
@@ -371,7 +385,7 @@ def update(fac, alpha, r):
         _eta_update(fac, alpha, r)
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def inverse_update(invT, alpha, r):
     """B⁻¹ ← E B⁻¹: row r divided by α_r, α_k × (new row r) taken from the rows k with α_k ≠ 0."""
     m = alpha.shape[0]

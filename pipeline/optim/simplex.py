@@ -15,9 +15,12 @@ product-form eta updates, refactored every ``_REFACTOR`` updates and whenever th
 B⁻¹a_q disagrees with the pivot row (B⁻ᵀe_r)ᵀa_q or is small against max|α|; a numerically
 dependent basis column is replaced by the artificial of an uncovered row (rank-safe). Bases of
 up to ``_DENSE_INVERSE`` rows (the SLA and rate LPs) keep an explicit B⁻¹ formed from the same
-LU and updated in product form instead, kept across the phases; :func:`_phase` applies it
-inline (a call with array arguments costs reference counting per array — the fixed cost of
-the 6-row IK LPs) and the vectors of a solve share two allocations. Reduced costs are updated from
+LU and updated in product form instead, kept across the phases; the start basis (a slack or
+an artificial per row) gets it as a diagonal without the LU (:func:`~.basis_lu.unit_inverse`).
+A kernel call costs reference counting per array argument — the fixed cost of the 6-row IK
+LPs — so :func:`_phase` applies B⁻¹ inline, the small helpers on a solve's path are inlined
+(``inline='always'``), no tuples of arrays are passed and the vectors of a solve share two
+allocations. Reduced costs are updated from
 the pivot row (in phase 1 too, while the phase-1 costs of the basic variables stay the same)
 and recomputed before optimality is declared. Pricing is
 Dantzig's (largest |d_j|) on small LPs (rows + columns ≤ ``_DEVEX_SIZE``, the SLA and rate LPs)
@@ -44,7 +47,7 @@ from numba import njit
 
 from .certificate import certify_lp_status
 from .basis_lu import (btran, factor, ftran, ftran_column, inverse_column, inverse_update,
-                       kept_inverse, n_updates, new_factor, set_updates, update)
+                       kept_inverse, n_updates, new_factor, set_updates, unit_inverse, update)
 from .common import SolverStatus
 from .standard_form import LPArrays
 
@@ -143,7 +146,7 @@ def _refactor(start, row, val, basis, is_basic, fac, x, b, n_art0, scratch, drop
     _basic_values(start, row, val, basis, is_basic, fac, x, b, scratch)
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def _residual(start, row, val, skip_basic, is_basic, x, b, r):
     """r ← b − Σ_j a_j x_j over all columns (nonbasic ones only when ``skip_basic``)."""
     r[:] = b
@@ -153,7 +156,7 @@ def _residual(start, row, val, skip_basic, is_basic, x, b, r):
                 r[row[p]] -= val[p] * x[j]
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def _basic_values(start, row, val, basis, is_basic, fac, x, b, scratch):
     """x_B = B⁻¹(b − N x_N) with the current factors (``scratch`` (2, m) work array)."""
     m = basis.shape[0]
@@ -177,7 +180,7 @@ def _infeasibility(xv, lov, hiv, tol):
     return 0.0
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def _restore_bounds(lo, hi, lo0, hi0, x, is_basic):
     """Undo the bound shifts of :func:`_phase` (nonbasic variables at a shifted bound move to the
     original one). Returns True when a bound had been shifted."""
@@ -219,7 +222,7 @@ def _refine(start, row, val, basis, is_basic, fac, x, b, cost, y, rounds):
             y[i] += dx[i]
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def _row_duals(start, row, val, cost, basis, fac, y, cb):
     """y ← B⁻ᵀ c_B (m,) of the current basis (``cb`` (m,) work array)."""
     m = basis.shape[0]
@@ -228,7 +231,7 @@ def _row_duals(start, row, val, cost, basis, fac, y, cb):
     btran(fac, start, row, val, cb, y)
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def _reduced_costs(start, row, val, cost, basis, is_basic, fac, d, scratch):
     """d_j = c_j − yᵀa_j for the nonbasic j (0 for basic ones), y = B⁻ᵀc_B (``scratch``
     (2, m) work array)."""
@@ -246,7 +249,7 @@ def _reduced_costs(start, row, val, cost, basis, is_basic, fac, d, scratch):
 
 @njit(cache=True)
 def _phase(start, row, val, b, cost, lo, hi, basis, is_basic, fac, x, max_iter, it0, n_art0,
-           phase1, shift, devex, work, drop, info):
+           phase1, shift, devex, alpha, rho, d, w, dense, erow, scratch, drop, info):
     """Run simplex iterations on A x = b from the current basis (factored afresh first).
 
     ``phase1`` (np.int64 flag) 1: minimise the sum of the bound violations of the basic
@@ -267,8 +270,9 @@ def _phase(start, row, val, b, cost, lo, hi, basis, is_basic, fac, x, max_iter, 
     degenerate pivots in a row, ``shift`` (np.int64 flag) 1 moves the bounds that the basic
     variables sit on outward by a small random amount (bound shifting; the caller undoes it
     with :func:`_restore_bounds`), 0 switches to Bland's rule until the objective moves.
-    ``work`` = (alpha (m,), rho (m,), d (ntot,), w (ntot,), dense (m,) zeros, erow (m,),
-    scratch (2, m)); ``drop`` (2, m) int work array of :func:`_refactor`.
+    Work arrays (separate arguments, not a tuple: unpacking one costs reference counting per
+    array): alpha, rho, dense (zeros), erow (m,), d, w (ntot,), scratch (2, m), ``drop`` (2, m)
+    int of :func:`_refactor`.
 
     Returns (status, iterations so far): OPTIMAL (phase 1: feasible), INFEASIBLE (phase 1:
     no feasible point found; phase 2: the basis is infeasible), UNBOUNDED or ITERATION_LIMIT.
@@ -280,8 +284,8 @@ def _phase(start, row, val, b, cost, lo, hi, basis, is_basic, fac, x, max_iter, 
     it = it0
     degenerate_run = 0
     bland = False
-    alpha, rho, d, w, dense, erow, scratch = work
-    w[:] = 1.0
+    for j in range(ntot):
+        w[j] = 1.0
     invT = fac[1]   # the explicit (B⁻¹)ᵀ of a small basis (else (0, 0)): used inline below
     explicit = invT.shape[0] > 0
     updates = n_updates(fac)
@@ -582,16 +586,22 @@ def _two_phase(c, A_ub, b_ub, A_eq, b_eq, lb, ub, max_iter, with_duals):
     vn = np.zeros((9, ntot))
     vm = np.zeros((7, m))
     b = vm[0]
-    A[:p, :n] = A_ub
-    A[p:, :n] = A_eq
-    b[:p] = b_ub
-    b[p:] = b_eq
     lo = vn[0]
     hi = vn[1]
     x = vn[2]
-    lo[:n] = lb
-    hi[:n] = ub
+    cost = vn[3]
+    for i in range(p):   # loops, not slice copies: a tiny LP's solve is mostly fixed cost
+        b[i] = b_ub[i]
+        for j in range(n):
+            A[i, j] = A_ub[i, j]
+    for i in range(q):
+        b[p + i] = b_eq[i]
+        for j in range(n):
+            A[p + i, j] = A_eq[i, j]
     for j in range(n):
+        lo[j] = lb[j]
+        hi[j] = ub[j]
+        cost[j] = c[j]
         if lb[j] > -np.inf:
             x[j] = lb[j]
         elif ub[j] < np.inf:
@@ -601,8 +611,8 @@ def _two_phase(c, A_ub, b_ub, A_eq, b_eq, lb, ub, max_iter, with_duals):
         lo[n + i] = 0.0
         hi[n + i] = np.inf
     r = vm[1]   # b − A x (alpha's storage before the phases)
-    r[:] = b
     for i in range(m):
+        r[i] = b[i]
         s = 0.0
         for j in range(n):
             s += A[i, j] * x[j]
@@ -629,37 +639,40 @@ def _two_phase(c, A_ub, b_ub, A_eq, b_eq, lb, ub, max_iter, with_duals):
     devex = np.int64(m + n > _DEVEX_SIZE)
     start, row, val = _csc(A)
     fac = new_factor(m, _REFACTOR, m <= _DENSE_INVERSE)
-    work = (vm[1], vm[2], vn[7], vn[8], vm[3], vm[4], vm[5:7])
+    if m <= _DENSE_INVERSE:
+        unit_inverse(fac, start, val, basis)   # the start basis: no LU needed
+    alpha, rho, dense, erow, scratch = vm[1], vm[2], vm[3], vm[4], vm[5:7]
+    d, w = vn[7], vn[8]
     drop = iw[1:3]
     info = np.zeros(2, dtype=np.int64)
     y = np.zeros(m if with_duals else 0)
     ray = np.zeros(n) if with_duals else y
     it = 0
-    cost = vn[3]
-    cost[:n] = c
     phase1_cost = vn[4]
     lo0 = vn[5]
     hi0 = vn[6]
-    lo0[:] = lo
-    hi0[:] = hi
+    for j in range(ntot):
+        lo0[j] = lo[j]
+        hi0[j] = hi[j]
     status = OPTIMAL
     for attempt in range(_ROUNDS):
         shift = np.int64(attempt < _ROUNDS - 2)   # the last rounds: Bland's rule, no shifts
         if need_phase1:
             status, it = _phase(start, row, val, b, phase1_cost, lo, hi, basis, is_basic, fac,
-                                x, max_iter, it, n + p, np.int64(1), shift, devex, work, drop,
-                                info)
+                                x, max_iter, it, n + p, np.int64(1), shift, devex, alpha, rho,
+                                d, w, dense, erow, scratch, drop, info)
             if _restore_bounds(lo, hi, lo0, hi0, x, is_basic) and status != ITERATION_LIMIT:
                 continue   # phase 1 again on the true bounds (its basis is kept)
             if status != OPTIMAL:
                 if status == UNBOUNDED:
                     status = NUMERICAL   # the phase-1 objective is bounded: round-off
                 if with_duals:
-                    _row_duals(start, row, val, phase1_cost, basis, fac, y, work[5])
+                    _row_duals(start, row, val, phase1_cost, basis, fac, y, erow)
                 xs = x[:n].copy()
                 return status, xs, _dot(c, xs), it, y, ray
         status, it = _phase(start, row, val, b, cost, lo, hi, basis, is_basic, fac, x,
-                            max_iter, it, n + p, np.int64(0), shift, devex, work, drop, info)
+                            max_iter, it, n + p, np.int64(0), shift, devex, alpha, rho, d,
+                            w, dense, erow, scratch, drop, info)
         shifted = _restore_bounds(lo, hi, lo0, hi0, x, is_basic)
         need_phase1 = status == INFEASIBLE
         if status == ITERATION_LIMIT or not (shifted or need_phase1):
@@ -667,9 +680,8 @@ def _two_phase(c, A_ub, b_ub, A_eq, b_eq, lb, ub, max_iter, with_duals):
     if status == INFEASIBLE:
         status = NUMERICAL   # phase 2 kept losing feasibility
     if with_duals:
-        _row_duals(start, row, val, cost, basis, fac, y, work[5])
+        _row_duals(start, row, val, cost, basis, fac, y, erow)
         if status == UNBOUNDED:
-            alpha = work[0]
             if info[0] < n:
                 ray[info[0]] = info[1]
             amax = 0.0
@@ -680,7 +692,7 @@ def _two_phase(c, A_ub, b_ub, A_eq, b_eq, lb, ub, max_iter, with_duals):
                     ray[basis[k]] = -info[1] * alpha[k]
     if it > 0:
         # basic values that satisfy the rows to round-off
-        _basic_values(start, row, val, basis, is_basic, fac, x, b, work[6])
+        _basic_values(start, row, val, basis, is_basic, fac, x, b, scratch)
         if with_duals:
             _refine(start, row, val, basis, is_basic, fac, x, b, cost, y, 2)
     xs = x[:n].copy()
