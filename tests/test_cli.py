@@ -1,4 +1,6 @@
-"""End-to-end runs of the ``flexarm`` command and its error handling (subprocesses: the real CLI)."""
+"""End-to-end runs of the ``flexarm`` command and its error handling: the real entry point in a
+process of its own (forked from one that imported flexarm once: tests/_forked_cli.py), and the
+installed console script in a subprocess."""
 
 from __future__ import annotations
 
@@ -12,16 +14,29 @@ import numpy as np
 import pytest
 
 from flexarm.pipeline.compare import main as compare_main
+from ._forked_cli import FORKED
 from .conftest import HANG_GUARD_S
 
 BIN = Path(sys.executable).parent
 
 
+def _arguments(tmp_path: Path, overrides: tuple[str, ...]) -> list[str]:
+    return [f"hydra.run.dir={tmp_path / 'run'}", "progress=false", *overrides]
+
+
 def flexarm(tmp_path: Path, *overrides: str, env: dict | None = None) -> subprocess.CompletedProcess:
-    """Run ``flexarm`` into ``tmp_path/run`` from ``tmp_path`` (so nothing lands in the repo)."""
-    args = [str(BIN / "flexarm"), f"hydra.run.dir={tmp_path / 'run'}", "progress=false", *overrides]
-    return subprocess.run(args, cwd=tmp_path, capture_output=True, text=True, timeout=HANG_GUARD_S,
-                          env={**os.environ, **(env or {})})
+    """Run the ``flexarm`` entry point into ``tmp_path/run`` from ``tmp_path`` (so nothing lands
+    in the repo), in a forked process; ``env`` is added to its environment (a ``PYTHONPATH``
+    also goes first on its ``sys.path``, as an interpreter start would put it)."""
+    path = (env or {}).get("PYTHONPATH")
+    return FORKED.run(_arguments(tmp_path, overrides), tmp_path, env=env,
+                      pythonpath=path.split(os.pathsep) if path else None)
+
+
+def console_script(tmp_path: Path, *overrides: str) -> subprocess.CompletedProcess:
+    """Run the installed ``flexarm`` console script as :func:`flexarm` runs the entry point."""
+    return subprocess.run([str(BIN / "flexarm"), *_arguments(tmp_path, overrides)], cwd=tmp_path,
+                          capture_output=True, text=True, timeout=HANG_GUARD_S)
 
 
 def test_task_stage_run_writes_complete_files_and_compare_reads_them(tmp_path, capsys):
@@ -51,7 +66,7 @@ def test_task_stage_run_writes_complete_files_and_compare_reads_them(tmp_path, c
 ])
 def test_console_script_refuses_mistakes_with_exit_2_and_no_run_folder(tmp_path, overrides, fragment):
     """The installed console script (the full table of mistakes is tests/test_mistakes.py)."""
-    res = flexarm(tmp_path, *overrides)
+    res = console_script(tmp_path, *overrides)
     assert res.returncode == 2, res.stderr
     assert fragment in res.stderr, res.stderr
     assert res.stderr.count("flexarm: error:") == 1 and "Traceback" not in res.stderr

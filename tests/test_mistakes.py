@@ -2,17 +2,13 @@
 naming the key and the bad value (and what is accepted), no traceback, no run folder — and a bug
 inside a stage exits 1 with ``status=failed`` and the full traceback in the run's log.
 
-The real ``flexarm`` entry point (:func:`flexarm.pipeline.cli.main`) runs every case: one driver
-process imports flexarm once and forks a child per case (own working directory, argv, stdout and
-stderr files, exit code), so the table of mistakes costs seconds, not a Python start-up each.
+The real ``flexarm`` entry point (:func:`flexarm.pipeline.cli.main`) runs every case, each in a
+process of its own (working directory, argv, stdout and stderr files, exit code) forked from one
+that imported flexarm once (tests/_forked_cli.py).
 """
 
 from __future__ import annotations
 
-import json
-import os
-import subprocess
-import sys
 import textwrap
 from pathlib import Path
 
@@ -20,7 +16,7 @@ import h5py
 import numpy as np
 import pytest
 
-from .conftest import HANG_GUARD_S
+from ._forked_cli import FORKED
 
 ROOT = Path(__file__).resolve().parents[1]
 SCHEMAS = pytest.mark.xfail(reason="needs strict schemas (lead)", strict=False)
@@ -138,68 +134,37 @@ class Buggy:
         return [][0]  # IndexError: a bug, not a user mistake
 '''
 
-DRIVER = r'''
-import json, os, sys, traceback
-from pathlib import Path
-from flexarm.pipeline import cli, stages
-import flexarm.pipeline.plan, flexarm.pipeline.runner  # noqa: F401  (import once, fork many)
+#: a stage replaced by one that raises (run in the case's process before the entry point)
+BREAK_STAGE = """
+import dataclasses
+from flexarm.pipeline import stages
 
 def broken(ctx, plan, data):
     raise ZeroDivisionError("deliberately broken stage")
 
-cases = json.loads(sys.stdin.read())
-results = {}
-for name, case in cases.items():
-    work = Path(case["cwd"])
-    work.mkdir(parents=True, exist_ok=True)
-    pid = os.fork()
-    if pid == 0:
-        os.chdir(work)
-        out = os.open(work / "stdout.txt", os.O_WRONLY | os.O_CREAT)
-        err = os.open(work / "stderr.txt", os.O_WRONLY | os.O_CREAT)
-        os.dup2(out, 1); os.dup2(err, 2)
-        if case.get("break_stage"):
-            import dataclasses
-            s = stages.STAGES[case["break_stage"]]
-            stages.STAGES[case["break_stage"]] = dataclasses.replace(s, run=broken)
-        sys.argv = ["flexarm", *case["argv"]]
-        code = 0
-        try:
-            cli.main()
-        except SystemExit as exc:
-            code = exc.code if isinstance(exc.code, int) else (0 if exc.code is None else 1)
-        except BaseException:
-            traceback.print_exc()
-            code = 99
-        sys.stdout.flush(); sys.stderr.flush()
-        os._exit(code)
-    _, status = os.waitpid(pid, 0)
-    results[name] = os.waitstatus_to_exitcode(status)
-print(json.dumps(results))
-'''
+stages.STAGES[{stage!r}] = dataclasses.replace(stages.STAGES[{stage!r}], run=broken)
+"""
 
 
-def run_cases(tmp: Path, cases: dict[str, dict], env: dict | None = None) -> dict[str, dict]:
-    """Run each case (``argv``, optional ``break_stage``) through the real entry point."""
-    payload = {}
+def run_cases(tmp: Path, cases: dict[str, dict], env: dict[str, str] | None = None
+              ) -> dict[str, dict]:
+    """Run each case (``argv``, optional ``break_stage``) through the real entry point, each in
+    a process of its own forked from one that imported flexarm once (tests/_forked_cli.py), so
+    the table of mistakes costs seconds, not a Python start-up each; ``tmp/site`` holds the
+    installed plugin packages of a case, ``env`` is added to every case's environment."""
+    out = {}
     for name, case in cases.items():
         cwd = tmp / name
+        cwd.mkdir(parents=True, exist_ok=True)
         argv = [a.replace("{conf}", str(tmp / "conf")) for a in case["argv"]]
         argv = [f"hydra.run.dir={cwd / 'run'}", f"hydra.sweep.dir={cwd / 'sweep'}",
                 "progress=false", *argv]
-        payload[name] = {**case, "cwd": str(cwd), "argv": argv}
-    full_env = {**os.environ, "PYTHONPATH": os.pathsep.join(
-        filter(None, [str(ROOT), str(tmp / "site"), os.environ.get("PYTHONPATH", "")])),
-        **(env or {})}
-    res = subprocess.run([sys.executable, "-c", DRIVER], input=json.dumps(payload), text=True,
-                         capture_output=True, timeout=HANG_GUARD_S, env=full_env, cwd=tmp)
-    assert res.returncode == 0, res.stderr[-3000:]
-    codes = json.loads(res.stdout.strip().splitlines()[-1])
-    out = {}
-    for name in cases:
-        cwd = tmp / name
-        out[name] = {"code": codes[name], "stdout": (cwd / "stdout.txt").read_text(),
-                     "stderr": (cwd / "stderr.txt").read_text(), "cwd": cwd}
+        stage = case.get("break_stage")
+        res = FORKED.run(argv, cwd, stdout=cwd / "stdout.txt", stderr=cwd / "stderr.txt",
+                         env=env, pythonpath=[str(tmp / "site")],
+                         setup=BREAK_STAGE.format(stage=stage) if stage else None)
+        out[name] = {"code": res.returncode, "stdout": res.stdout, "stderr": res.stderr,
+                     "cwd": cwd}
     return out
 
 
