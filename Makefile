@@ -61,10 +61,12 @@ run: install
 	$(BIN)/flexarm $(ARGS)
 
 # pytest-xdist: one worker process per core (TEST_JOBS=0: no workers, the suite in one process);
-# a test file's tests stay on one worker, so a module fixture (a built wheel, the documented
-# commands) is made once (not --dist loadgroup: it groups nothing under pytest 9.2, xdist #1386)
+# --dist-shared-state (tests/_schedule.py): a file's tests stay on one worker only where they
+# share a module/session fixture (a built wheel, the documented commands) or an xdist_group
+# mark, every other test is handed out on its own, so no long file is a tail on one worker
+# (not --dist loadgroup: it groups nothing under pytest 9.2, xdist #1386)
 TEST_JOBS ?= auto
-PYTEST := $(BIN)/python -m pytest -n $(TEST_JOBS) --dist loadfile
+PYTEST := $(BIN)/python -m pytest -n $(TEST_JOBS) --dist-shared-state
 
 test: install
 	$(PYTEST) $(ARGS)

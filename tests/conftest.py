@@ -1,5 +1,6 @@
-"""Shared fixtures: built-in robots from their configs; the ``e2e`` lane (tests that start the
-``flexarm`` CLI in subprocesses) and its one warm numba cache."""
+"""Shared fixtures: built-in robots from their configs; the ``e2e`` lane (tests that run the
+``flexarm`` CLI in processes of their own) and its one warm numba cache; the xdist scheduling of
+``--dist-shared-state`` (tests/_schedule.py)."""
 
 from __future__ import annotations
 
@@ -62,17 +63,37 @@ def random_q(robot, rng: np.random.Generator) -> np.ndarray:
 
 
 def _starts_processes(module) -> bool:
-    """Whether a test module starts subprocesses (imports :mod:`subprocess`, or the CLI helper
-    of ``test_cli``)."""
+    """Whether a test module starts processes (imports :mod:`subprocess`, the CLI helper of
+    ``test_cli`` or the forked entry point of ``_forked_cli``)."""
     from . import test_cli
+    from ._forked_cli import FORKED
 
-    return any(v is subprocess or v is test_cli.flexarm for v in vars(module).values())
+    return any(v is subprocess or v is test_cli.flexarm or v is FORKED
+               for v in vars(module).values())
+
+
+def pytest_addoption(parser):
+    parser.addoption(
+        "--dist-shared-state", action="store_true",
+        help="with -n: a module's tests on one worker only where they share a module/session "
+             "fixture or an xdist_group mark, every other test on its own (tests/_schedule.py)")
+
+
+@pytest.hookimpl(optionalhook=True)
+def pytest_xdist_make_scheduler(config, log):
+    """``--dist-shared-state``: :class:`tests._schedule.SharedStateScheduling`."""
+    if config.getoption("dist_shared_state"):
+        from ._schedule import SharedStateScheduling
+
+        return SharedStateScheduling(config, log)
+    return None
 
 
 def pytest_configure(config):
     config.addinivalue_line(
-        "markers", "e2e: starts the flexarm CLI in subprocesses (given to every test of a module "
-        "that imports subprocess or test_cli.flexarm; `make test-fast` leaves them out)")
+        "markers", "e2e: runs the flexarm CLI in processes of its own (given to every test of a "
+        "module that imports subprocess, test_cli.flexarm or _forked_cli.FORKED; `make test-fast` "
+        "leaves them out)")
 
 
 def pytest_collection_modifyitems(config, items):
