@@ -1,6 +1,7 @@
 """The prepared call of the IK restart loop: the one-array record of its arguments
-(pipeline.ik.record, evaluators.prepared_record) and the restart loop's single evaluation per
-point (global_search.global_loop, through its plain-Python copy on Pinocchio)."""
+(pipeline.ik.record, evaluators.prepared_record), the restart loop's single evaluation per
+point (global_search.global_loop, through its plain-Python copy on Pinocchio) and, tracking,
+the start of each target from the previous target's last evaluation (evaluators.track)."""
 
 from __future__ import annotations
 
@@ -10,11 +11,12 @@ from numba import njit, typeof
 
 from flexarm.pipeline.ik import record
 from flexarm.pipeline.ik.constraints import empty_constraints
-from flexarm.pipeline.ik.evaluators import (PythonParams, _bind_global, prepared_record,
-                                            python_evaluate)
-from flexarm.pipeline.ik.global_search import search_options
+from flexarm.pipeline.ik.evaluators import (PythonParams, _bind_global, _dh_kin, dh_evaluate,
+                                            prepared_record, python_evaluate,
+                                            retarget_position, track, unpack_record)
+from flexarm.pipeline.ik.global_search import search_options, unpack_search
 from flexarm.pipeline.protocols import PoseTarget
-from flexarm.pipeline.ik.sla_core import CONVERGED, bind_loop, sla_options
+from flexarm.pipeline.ik.sla_core import CONVERGED, bind, bind_loop, sla_options
 from flexarm.pipeline.robot import kinematics
 from flexarm.pipeline.robot.build import robot_from_config
 from flexarm.plugins.ik.sla import SLA
@@ -77,7 +79,7 @@ def _counting_loop(robot):
         return python_evaluate(params, q)
 
     _, sla_from = bind_loop(evaluate, "sla_counting")
-    _, loop = _bind_global(evaluate, sla_from, "counting", False)
+    _, loop, _ = _bind_global(evaluate, sla_from, "counting", False)
     return loop, points
 
 
@@ -135,3 +137,78 @@ def test_one_call_solve_follows_limits_changed_in_place():
     assert blocked.q[2] >= 0.52 - 1e-12 and not blocked.success
     robot.lower[2] = -np.pi
     assert sla.solve(robot, target, start).success
+
+
+def test_retarget_position_is_the_residual_of_the_new_target_bitwise():
+    """F = T − p_old rewritten as T − p_new equals the subtraction done afresh, bit for bit:
+    for Sterbenz-exact residuals (|F| ≤ |p_old|/4), for p_old = 0 (the sign of a zero kept);
+    a residual that may be inexact is refused and left as it was."""
+    rng = np.random.default_rng(5)
+    for _ in range(2000):
+        T = rng.uniform(-1.0, 1.0, 3) * 10.0 ** rng.integers(-3, 2, 3)
+        p_old = T + rng.normal(size=3) * 10.0 ** rng.integers(-14, -4, 3)
+        p_new = p_old + rng.normal(size=3) * 1e-3
+        F = T - p_old
+        if not np.all(np.abs(F) <= 0.25 * np.abs(p_old)):
+            continue
+        assert retarget_position(F, p_old, p_new)
+        assert (T - p_new).tobytes() == F.tobytes()
+    T = np.array([-0.0, 0.3, -0.2])
+    p_old = np.array([0.0, 0.3 + 1e-11, -0.2])
+    F = T - p_old
+    assert retarget_position(F, p_old, np.array([0.0, 0.31, -0.2]))
+    assert F.tobytes() == (T - np.array([0.0, 0.31, -0.2])).tobytes()  # −0.0 − 0.0 = −0.0
+    F = np.array([0.1, 0.0, 0.0])  # |F| > |p_old|/4: T − p_old need not have been exact
+    assert not retarget_position(F, np.array([0.3, 1.0, 1.0]), np.zeros(3))
+    assert F.tolist() == [0.1, 0.0, 0.0]
+
+
+def _python_track(evaluate):
+    """The compiled tracking loop (evaluators.track) in plain Python on ``evaluate`` (DH),
+    recording the start of every target: a list of (start, number of evaluations so far)."""
+    starts = []
+    _, sla_from = bind_loop(evaluate, "sla_counting_track")
+    _, _, search_from = _bind_global(evaluate, sla_from, "counting_track", False)
+
+    def search(params, q_start, *args):
+        starts.append((q_start.copy(), len(evaluate.points)))
+        return search_from(params, q_start, *args)
+
+    unpack = bind(unpack_record, "unpack_record_py", read_kin=_dh_kin.py_func)
+    loop = bind(track, "track_py", search=search, unpack_record=unpack,
+                unpack_search=unpack_search.py_func)
+    return loop, starts
+
+
+def test_tracked_targets_start_from_the_previous_evaluation(robots):
+    """Tracking (position only, PUMA-560, a 2 cm line): every target after the first starts
+    from the kinematics the previous solve evaluated at its solution, retargeted — no
+    evaluation at the start — and the solutions are those of the compiled loop."""
+    robot = robots["puma560"]
+    seed = robot.from_display_units(np.array(robot_config("puma560")["seed"], float))
+    seed = seed + np.radians([5.0, -5.0, 5.0, 15.0, 15.0, 15.0])
+    tip = kinematics.tool_pose(robot, kinematics.make_data(robot), seed)[:3, 3]
+    positions = tip + np.linspace(0.0, 0.02, 15)[:, None] * np.array([1.0, -0.5, 0.3])
+    rotations = np.broadcast_to(np.eye(3), (15, 3, 3))
+    prepared = SLA().prepare(robot, pose=False, local_first=True, tracking=True)
+
+    def evaluate(params, q):
+        evaluate.points.append(q.copy())
+        return dh_evaluate(params, q)
+
+    evaluate.points = []
+    loop, starts = _python_track(evaluate)
+    out = prepared.results(15)
+    loop(prepared.record, positions, rotations, seed[None], seed[None], 0, prepared.count,
+         out.q, out.codes, out.values)
+    assert (out.codes[:, 0] == CONVERGED).all()
+    bounds = [s[1] for s in starts] + [len(evaluate.points)]
+    assert evaluate.points[0].tobytes() == seed.tobytes()  # the first target: evaluated
+    for k in range(1, 15):
+        start = starts[k][0]
+        assert start.tobytes() == out.q[k - 1].tobytes()
+        evaluated = evaluate.points[bounds[k]:bounds[k + 1]]
+        assert all(p.tobytes() != start.tobytes() for p in evaluated), k
+    compiled = prepared.track(positions, rotations, seed)
+    np.testing.assert_allclose(out.q, compiled.q, rtol=0.0, atol=1e-12)
+    np.testing.assert_array_equal(out.codes, compiled.codes)

@@ -33,7 +33,8 @@ from .chain import ChainArrays, chain_frames, chain_point_jacobian
 from .constraints import (LINEAR, ConstraintSet, PackedConstraints, evaluate_python,
                           geometric_value)
 from .data import DHArrays
-from .global_search import global_loop, limit_repair, lm_descent, lm_phase, unpack_search
+from .global_search import (global_loop, global_loop_from, limit_repair, lm_descent, lm_phase,
+                            unpack_search)
 from .sla_core import bind, bind_loop
 from .so3 import task_residual
 
@@ -145,22 +146,43 @@ sla_solve_dh, sla_from_dh = bind_loop(dh_evaluate, "sla_solve_dh", njit(cache=Tr
 
 
 def _bind_global(evaluator, sla_from, suffix: str, compile_: bool):
-    """(lm_phase, global_loop) of :mod:`pipeline.ik.global_search` bound to ``evaluator``
-    (``sla_from``: its :func:`~pipeline.ik.sla_core.sla_loop_from`)."""
+    """(lm_phase, global_loop, global_loop_from) of :mod:`pipeline.ik.global_search` bound to
+    ``evaluator`` (``sla_from``: its :func:`~pipeline.ik.sla_core.sla_loop_from`)."""
     # inlined into their one caller at numba IR level: each compiled function of its own would
     # re-optimise the SLA loop and the simplex linked into it (tens of seconds per first run)
     wrap = njit(cache=True, inline="always") if compile_ else (lambda f: f)
     descent = wrap(bind(lm_descent, f"lm_descent_{suffix}", evaluate=evaluator))
     lm = wrap(bind(lm_phase, f"lm_phase_{suffix}", evaluate=evaluator, lm_descent=descent))
     repair = wrap(bind(limit_repair, f"limit_repair_{suffix}", evaluate=evaluator))
-    glob = wrap(bind(global_loop, f"global_solve_{suffix}", evaluate=evaluator,
-                     sla_solve_from=sla_from, lm_descent=descent, limit_repair=repair))
-    return lm, glob
+    glob_from = wrap(bind(global_loop_from, f"global_solve_from_{suffix}", evaluate=evaluator,
+                          sla_solve_from=sla_from, lm_descent=descent, limit_repair=repair))
+    glob = wrap(bind(global_loop, f"global_solve_{suffix}", search_from=glob_from))
+    return lm, glob, glob_from
 
 
-#: LM first phase and the restart loop (cold-start SLA), compiled per evaluator
-lm_phase_dh, global_solve_dh = _bind_global(dh_evaluate, sla_from_dh, "dh", True)
-lm_phase_chain, global_solve_chain = _bind_global(chain_evaluate, sla_from_chain, "chain", True)
+#: LM first phase, the restart loop (cold-start SLA) and the same from an evaluated start,
+#: compiled per evaluator
+lm_phase_dh, global_solve_dh, global_from_dh = _bind_global(dh_evaluate, sla_from_dh, "dh", True)
+lm_phase_chain, global_solve_chain, global_from_chain = _bind_global(chain_evaluate,
+                                                                     sla_from_chain, "chain",
+                                                                     True)
+
+
+@njit(cache=True)
+def retarget_position(F, p_old, p_new):
+    """Rewrite in place the position residual F = T − p_old (3,) of a tool point T (m) as
+    T − p_new: bitwise what an evaluation at the same configuration gives for the target
+    p_new, since T = F + p_old is recovered exactly where F is exact — |F_i| ≤ |p_old_i|/4
+    (Sterbenz: T_i and p_old_i within a factor 2 of each other) or p_old_i = 0 (F_i = T_i).
+    At a converged solution |F| ≤ 1e-10 m, so every coordinate of a target not at the origin
+    qualifies. Returns false, F unchanged, when a coordinate does not."""
+    for i in range(3):
+        if p_old[i] != 0.0 and not abs(F[i]) <= 0.25 * abs(p_old[i]) < np.inf:
+            return False
+    for i in range(3):
+        T = F[i] + p_old[i] if p_old[i] != 0.0 else F[i]  # F[i] + 0.0 would lose a −0.0
+        F[i] = T - p_new[i]
+    return True
 
 
 def track(rec, positions, rotations, q_start, q_prev, first, count, Q, codes, values):
@@ -168,7 +190,7 @@ def track(rec, positions, rotations, q_start, q_prev, first, count, Q, codes, va
     from the last converged solution), a batch of independent solves, or one solve; results
     written into the caller's arrays.
 
-    ``search`` (the restart loop of :mod:`pipeline.ik.global_search`) and ``unpack_record``
+    ``search`` (:func:`pipeline.ik.global_search.global_loop_from`) and ``unpack_record``
     are globals of the function: use a copy bound to one evaluator (:func:`track_entry_dh`,
     :func:`track_entry_chain`). One compiled entry serves every case: every entry numba
     compiles re-optimises the whole restart loop linked into it, so a second one would double
@@ -191,17 +213,25 @@ def track(rec, positions, rotations, q_start, q_prev, first, count, Q, codes, va
      gopts) = unpack_record(rec)
     search_opts = unpack_search(gopts)
     N = positions.shape[0]
+    n = lower.shape[0]
     chained = q_start.shape[0] == 1
     qs = np.minimum(np.maximum(q_start[0], lower), upper)  # starts inside the limits
     qp = q_prev[0].copy()
+    # tracking: the kinematics at qs, the last solution, where the search evaluated it there
+    # (position rows: retargeted for the next target instead of evaluated again)
+    F, C, ceq = np.empty(0), np.empty(0), cons.equality
+    JF, JC = np.empty((0, n)), np.empty((0, n))
+    known = False
     for k in range(N):
         if not chained:
             qs = np.minimum(np.maximum(q_start[k], lower), upper)
             qp = q_prev[k].copy()
         pk = EvalParams(kin, tool, np.ascontiguousarray(positions[k]),
                         np.ascontiguousarray(rotations[k]), rows, cons)
-        q, st, it, th, vi, r = search(pk, qs, qp, lower, upper, period, active, weights, rows,
-                                      opts, search_opts, first, count)
+        known = known and rows == 1 and retarget_position(F, positions[k - 1], positions[k])
+        q, st, it, th, vi, r, F, JF, C, JC, ceq, known = search(
+            pk, qs, F, JF, C, JC, ceq, known, qp, lower, upper, period, active, weights, rows,
+            opts, search_opts, first, count)
         Q[k] = q
         codes[k, 0] = st
         codes[k, 1] = it
@@ -211,6 +241,8 @@ def track(rec, positions, rotations, q_start, q_prev, first, count, Q, codes, va
         if chained and st == 0:
             qs = q.copy()
             qp = q.copy()
+        else:
+            known = False
 
 
 #: :func:`record.pack` kinds of the fields after the kinematics: tool, the 7 packed
@@ -267,7 +299,7 @@ def _chain_kin(rec):
 read_kin = None  # the kinematics reader of unpack_record; bound per copy
 
 
-search = None  # the restart loop of track; bound per copy
+search = None  # the restart loop of track (global_loop_from); bound per copy
 
 
 def unpack(flat):
@@ -344,13 +376,14 @@ def _search_through(track_entry):
     return search_entry
 
 
-def _compiled_kernels(evaluate, sla, lm, search, kin_type, suffix: str) -> Kernels:
+def _compiled_kernels(evaluate, sla, lm, search, search_from, kin_type,
+                      suffix: str) -> Kernels:
     unpack_ = njit(cache=True, inline="always")(bind(unpack, f"unpack_{suffix}", KIN=kin_type))
     read = _dh_kin if kin_type is DHArrays else _chain_kin
     unpack_rec = njit(cache=True, inline="always")(bind(unpack_record, f"unpack_record_{suffix}",
                                                         read_kin=read))
     sla_entry = njit(cache=True)(bind(entry, f"sla_entry_{suffix}", kernel=sla, unpack=unpack_))
-    track_entry = njit(cache=True)(bind(track, f"track_entry_{suffix}", search=search,
+    track_entry = njit(cache=True)(bind(track, f"track_entry_{suffix}", search=search_from,
                                         unpack_record=unpack_rec))
     return Kernels(evaluate, sla, lm, search, EvalParams.flat, sla_entry,
                    _search_through(track_entry), track_entry)
@@ -415,8 +448,8 @@ def python_evaluate(params: PythonParams, q: np.ndarray):
 
 #: the SLA loop in plain Python on :func:`python_evaluate` (Pinocchio, constraint hooks)
 sla_solve_python, sla_from_python = bind_loop(python_evaluate, "sla_solve_python")
-lm_phase_python, global_solve_python = _bind_global(python_evaluate, sla_from_python, "python",
-                                                    False)
+lm_phase_python, global_solve_python, _ = _bind_global(python_evaluate, sla_from_python,
+                                                       "python", False)
 
 
 def _search_python(params, q_start, q_prev, lower, upper, period, active, weights, rows, opts,
@@ -433,9 +466,9 @@ PYTHON_KERNELS = Kernels(python_evaluate, sla_solve_python, lm_phase_python, glo
 
 def _kernels_of_compiled():
     return (_compiled_kernels(dh_evaluate, sla_solve_dh, lm_phase_dh, global_solve_dh,
-                              DHArrays, "dh"),
+                              global_from_dh, DHArrays, "dh"),
             _compiled_kernels(chain_evaluate, sla_solve_chain, lm_phase_chain,
-                              global_solve_chain, ChainArrays, "chain"))
+                              global_solve_chain, global_from_chain, ChainArrays, "chain"))
 
 
 DH_KERNELS, CHAIN_KERNELS = _kernels_of_compiled()

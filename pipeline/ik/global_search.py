@@ -340,6 +340,27 @@ def global_loop(params, q_start, q_prev, lower, upper, period, active, weights, 
     options vector, :func:`~pipeline.ik.sla_core.sla_options`; ``gopts``: the
     :class:`SearchOptions`).
 
+    ``search_from`` (:func:`global_loop_from` bound to the same evaluator) is a global of the
+    function: use a copy made by :func:`~pipeline.ik.sla_core.bind`.
+
+    Returns:
+        (q (n,), status, iterations (LM + SLA, all starts), θ, violation, index of the start of
+        ``q`` (−1 when none ran)).
+    """
+    n = q_start.shape[0]
+    none = np.empty(0)
+    return search_from(params, q_start, none, np.empty((0, n)), none, np.empty((0, n)), none,
+                       False, q_prev, lower, upper, period, active, weights, rows, opts, gopts,
+                       first, count)[:6]
+
+
+def global_loop_from(params, q_start, F_start, JF_start, C_start, JC_start, ceq_start, known,
+                     q_prev, lower, upper, period, active, weights, rows, opts, gopts, first,
+                     count):
+    """:func:`global_loop`, given the kinematics ``evaluate(params, q_start)`` = (F_start,
+    JF_start, C_start, JC_start, ceq_start) when ``known`` (else they are not read): a tracked
+    target whose start, the previous solution, was evaluated by the previous solve.
+
     Each point's kinematics are evaluated once: the start's serve its distance test, local
     solve, LM phase and fold escapes; an LM solution's serve the SLA loop that finishes it.
 
@@ -348,8 +369,9 @@ def global_loop(params, q_start, q_prev, lower, upper, period, active, weights, 
     by :func:`~pipeline.ik.sla_core.bind`.
 
     Returns:
-        (q (n,), status, iterations (LM + SLA, all starts), θ, violation, index of the start of
-        ``q`` (−1 when none ran)).
+        global_loop's six values, the kinematics (F, JF, C, JC, ceq) at the returned q, and
+        whether they are those (true for a converged q the loop evaluated as it is; else the
+        start's are returned, not valid for q).
     """
     n = q_start.shape[0]
     far = gopts.far
@@ -384,7 +406,9 @@ def global_loop(params, q_start, q_prev, lower, upper, period, active, weights, 
         lm_starts = 1
         # (F, JF, C, JC, ceq): the kinematics at start, evaluated once for whichever of the
         # distance test, the local solve, the LM phase and the fold escapes needs it first
-        at_start = False
+        at_start = known and r == 0
+        if at_start:
+            F, JF, C, JC, ceq = F_start, JF_start, C_start, JC_start, ceq_start
         near = False
         if r == 0:  # far = inf: every caller's start is near, no evaluation needed to know it
             near = far == np.inf
@@ -397,12 +421,12 @@ def global_loop(params, q_start, q_prev, lower, upper, period, active, weights, 
             if not at_start:
                 F, JF, C, JC, ceq = evaluate(params, start)
                 at_start = True
-            q, status, it, theta, viol, _ = sla_solve_from(params, start.copy(), F, JF, C, JC,
-                                                           ceq, q_prev, lower, upper, active,
-                                                           weights, rows, local)
+            q, status, it, theta, viol, _, F1, JF1, C1, JC1, ceq1 = sla_solve_from(
+                params, start.copy(), F, JF, C, JC, ceq, q_prev, lower, upper, active, weights,
+                rows, local)
             total += it
             if status == CONVERGED:
-                return q, status, total, theta, viol, r
+                return q, status, total, theta, viol, r, F1, JF1, C1, JC1, ceq1, True
             if theta + viol < best_merit:
                 best_q, best_status, best_theta, best_viol = q, status, theta, viol
                 best_merit = theta + viol
@@ -446,20 +470,23 @@ def global_loop(params, q_start, q_prev, lower, upper, period, active, weights, 
             if moved:
                 F0, JF0, C0, JC0, ceq0 = evaluate(params, q0)
             ref = q_prev if gopts.move_from_start else q0
-            q, status, it, theta, viol, _ = sla_solve_from(params, q0, F0, JF0, C0, JC0, ceq0,
-                                                           ref, lower, upper, active, weights,
-                                                           rows, finish)
+            q, status, it, theta, viol, _, F1, JF1, C1, JC1, ceq1 = sla_solve_from(
+                params, q0, F0, JF0, C0, JC0, ceq0, ref, lower, upper, active, weights, rows,
+                finish)
             total += it
             if status == CONVERGED:
                 # the same pose without a needless full turn away from the reference
-                q = wrap_into_limits(q, lower, upper, period, q_prev, np.bool_(True))[0]
-                return q, status, total, theta, viol, r
+                q_w = wrap_into_limits(q, lower, upper, period, q_prev, np.bool_(True))[0]
+                return (q_w, status, total, theta, viol, r, F1, JF1, C1, JC1, ceq1,
+                        same_point(q_w, q))
             if theta + viol < best_merit:
                 best_q, best_status, best_theta, best_viol = q, status, theta, viol
                 best_merit = theta + viol
                 best_start = r
-    return best_q, best_status, total, best_theta, best_viol, best_start
+    return (best_q, best_status, total, best_theta, best_viol, best_start, F_start, JF_start,
+            C_start, JC_start, ceq_start, False)
 
 
 evaluate = None  # the kinematics evaluator; bound per copy by bind
 sla_solve_from = None  # sla_core.sla_loop_from bound to the same evaluator
+search_from = None  # global_loop_from bound to the same evaluator (global_loop's)

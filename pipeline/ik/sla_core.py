@@ -226,7 +226,10 @@ def task_norm(F, rows):
     if rows == 3:
         return max(np.sqrt(F[0] ** 2 + F[1] ** 2 + F[2] ** 2),
                    np.sqrt(F[3] ** 2 + F[4] ** 2 + F[5] ** 2))
-    return np.sqrt(np.sum(F * F))
+    acc = 0.0  # np.sum(F * F) in its order, without the temporary
+    for i in range(F.shape[0]):
+        acc += F[i] * F[i]
+    return np.sqrt(acc)
 
 
 @njit(cache=True)
@@ -565,14 +568,19 @@ def sla_loop(params, q_start, q_prev, lower, upper, active, weights, rows, opts)
     q = q_start.copy()
     F, JF, C, JC, ceq = evaluate(params, q)
     return sla_loop_from(params, q, F, JF, C, JC, ceq, q_prev, lower, upper, active, weights,
-                         rows, opts)
+                         rows, opts)[:6]
 
 
 def sla_loop_from(params, q, F, JF, C, JC, ceq, q_prev, lower, upper, active, weights, rows,
                   opts):
     """:func:`sla_loop` from ``q`` (n,; not modified) whose kinematics ``evaluate(params, q)``
     = (F, JF, C, JC, ceq) the caller has already evaluated (the restart loop after its LM phase:
-    no second evaluation at the same point). ``evaluate`` is a global, as in sla_loop."""
+    no second evaluation at the same point). ``evaluate`` is a global, as in sla_loop.
+
+    Returns:
+        sla_loop's (q, status, iterations, θ, violation, perturbations) and the kinematics
+        (F, JF, C, JC, ceq) at that q (a tracked next target starts from them).
+    """
     tol = opts[TOL]
     step_tol = opts[STEP_TOL]
     delta = opts[DELTA0]
@@ -614,9 +622,9 @@ def sla_loop_from(params, q, F, JF, C, JC, ceq, q_prev, lower, upper, active, we
             crawl = 0
         feasible = theta < tol and viol < tol
         if feasible and (not redundant or last_step < step_tol):
-            return q, CONVERGED, it, theta, viol, perturbs
+            return q, CONVERGED, it, theta, viol, perturbs, F, JF, C, JC, ceq
         if it >= max_iter:
-            return q, MAX_ITER, it, theta, viol, perturbs
+            return q, MAX_ITER, it, theta, viol, perturbs, F, JF, C, JC, ceq
         it += 1
         for j in range(n):
             dlo[j] = max(lower[j] - q[j], -delta)
@@ -627,14 +635,14 @@ def sla_loop_from(params, q, F, JF, C, JC, ceq, q_prev, lower, upper, active, we
         if newton:
             if feasible and _max_abs(d) < step_tol:
                 # the task is met and the minimum-movement step is below its tolerance
-                return q, CONVERGED, it, theta, viol, perturbs
+                return q, CONVERGED, it, theta, viol, perturbs, F, JF, C, JC, ceq
             status, s = OPTIMAL, 1.0
         else:
             status, d, s = sla_lp_step(2.0 * weights * e, F, JF, C, JC, ceq, dlo, dhi, active)
         if status != OPTIMAL:
             delta *= 0.25
             if delta < delta_min:
-                return q, CONSTRAINTS, it, theta, viol, perturbs
+                return q, CONSTRAINTS, it, theta, viol, perturbs, F, JF, C, JC, ceq
             continue
         full = s >= 1.0 - 1e-9
         if full and redundant and not newton:
@@ -653,12 +661,13 @@ def sla_loop_from(params, q, F, JF, C, JC, ceq, q_prev, lower, upper, active, we
         step = _max_abs(d)
         if step == 0.0:
             if feasible:
-                return q, CONVERGED, it, theta, viol, perturbs
+                return q, CONVERGED, it, theta, viol, perturbs, F, JF, C, JC, ceq
             if s < 1e-12 and perturbs < max_perturb:
                 # singular start or a constraint blocking every move: step aside and retry
                 restart = max(1e-3, delta)
                 continue
-            return q, (CONSTRAINTS if viol >= tol else STALLED), it, theta, viol, perturbs
+            return (q, (CONSTRAINTS if viol >= tol else STALLED), it, theta, viol, perturbs, F, JF,
+                    C, JC, ceq)
         q_new = q + d
         for j in range(n):
             q_new[j] = min(upper[j], max(lower[j], q_new[j]))
@@ -726,7 +735,7 @@ def sla_loop_from(params, q, F, JF, C, JC, ceq, q_prev, lower, upper, active, we
                     # accepted steps that hardly reduce the residual: a saddle of the
                     # linearisation (singular fold); step aside like a stall
                     if perturbs >= max_perturb:
-                        return q, STALLED, it, theta, viol, perturbs
+                        return q, STALLED, it, theta, viol, perturbs, F, JF, C, JC, ceq
                     restart = 0.05 * 2.0 ** perturbs
                     off_fold = True
                     delta = opts[DELTA0]
@@ -739,11 +748,11 @@ def sla_loop_from(params, q, F, JF, C, JC, ceq, q_prev, lower, upper, active, we
         else:
             if feasible:
                 # the task is met and no movement step improves U2 any further
-                return q, CONVERGED, it, theta, viol, perturbs
+                return q, CONVERGED, it, theta, viol, perturbs, F, JF, C, JC, ceq
             delta *= 0.25
             if delta < delta_min:
                 if perturbs >= max_perturb:
-                    return q, STALLED, it, theta, viol, perturbs
+                    return q, STALLED, it, theta, viol, perturbs, F, JF, C, JC, ceq
                 # stalled at a local minimum of the residual (typically on a singular fold):
                 # step aside by 3°, 6°, 12°… and restart the move limit
                 restart = 0.05 * 2.0 ** perturbs
