@@ -24,6 +24,7 @@ Figures go to runs/bench/ik.json (medians, ratios against rtb ik_LM (C++) and sl
 
 from __future__ import annotations
 
+import os
 import statistics
 import time
 from pathlib import Path
@@ -235,9 +236,13 @@ def warm_vs_rtb(results: dict, quick: bool, rng) -> None:
     sla = configured_sla()
     repeats = 3 if quick else 7
     header = ["case", "method", "n", "CPU µs", "wall µs", "iters", "success", "× rtb (CPU)"]
+    load = os.getloadavg()[0]
     results["tracking_vs_rtb"] = {f"{name}/{task}": tracking_vs_rtb(name, task, sla, repeats)
                                   for name, task in TRACKING_TASKS}
-    print_table("Tracking per point, each from its previous solution (position only)", header,
+    # the machine's load over the timed rounds (thread-CPU medians still feel a loaded machine)
+    results["tracking_vs_rtb_load"] = [load, os.getloadavg()[0]]
+    print_table("Tracking per point, each from its previous solution (position only; load "
+                f"{load:.1f}–{os.getloadavg()[0]:.1f})", header,
                 _vs_rtb_rows(results["tracking_vs_rtb"],
                              ("sla_prepared", "sla_track", "rtb_ik_LM_cpp")))
     results["warm_full_pose"] = {}
