@@ -23,7 +23,7 @@ MEDIUM = sorted((n for n in ROWS if 500 < ROWS[n] <= 2000), key=ROWS.get)
 #: problems on which the own simplex does not yet return a certified optimum (strict xfails)
 KNOWN_WEAK: dict[str, str] = {}
 #: problems whose single solve takes more than 20 s on the 2-core test machine
-SLOW = {"d6cube", "fit1d"}
+SLOW = {"d6cube"}
 
 
 def highs_objective(name: str) -> float:
