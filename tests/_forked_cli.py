@@ -7,8 +7,8 @@ state), without paying the interpreter start and the imports (~2.3 CPU s of a 3.
 Not for tests about the process itself (signals, start-up, the console script, environment
 variables read at import time such as numba's or BLAS's, ``PYTHONPATH``): those start a real
 ``flexarm`` process. Run as a script, this file is the server: one JSON request per line on
-stdin, one JSON line per event on stdout (``{"pid": …}`` after the fork, ``{"code": …}`` when
-the child has ended).
+stdin, one JSON line per event on stdout (``{"pid": …}`` after the fork, ``{"code": …,
+"cpu_s": …}`` when the child has ended: its exit code and CPU seconds, with its own children).
 """
 
 from __future__ import annotations
@@ -71,8 +71,9 @@ def serve() -> None:
         if pid == 0:
             _child(case)
         print(json.dumps({"pid": pid}), flush=True)
-        _, status = os.waitpid(pid, 0)
-        print(json.dumps({"code": os.waitstatus_to_exitcode(status)}), flush=True)
+        _, status, usage = os.wait4(pid, 0)
+        print(json.dumps({"code": os.waitstatus_to_exitcode(status),
+                          "cpu_s": usage.ru_utime + usage.ru_stime}), flush=True)
 
 
 class ForkedCli:
@@ -82,6 +83,9 @@ class ForkedCli:
         self._proc: subprocess.Popen | None = None
         self._tmp: Path | None = None
         self._runs = 0
+        #: CPU seconds of every finished run (the server's children: not in this process's
+        #: RUSAGE_CHILDREN until the server ends; tests/conftest.py's CPU records add it)
+        self.cpu_s = 0.0
 
     def _server(self) -> subprocess.Popen:
         if self._tmp is None:
@@ -93,14 +97,14 @@ class ForkedCli:
                 stderr=open(self._tmp / "server.log", "ab"), text=True)
         return self._proc
 
-    def _event(self, proc: subprocess.Popen, key: str, timeout: float) -> int:
+    def _event(self, proc: subprocess.Popen, key: str, timeout: float) -> dict:
         ready, _, _ = select.select([proc.stdout], [], [], timeout)
         line = proc.stdout.readline() if ready else ""
         if not line:
             log = (self._tmp / "server.log").read_text(errors="replace")[-3000:]
             raise RuntimeError(f"the forked-CLI server gave no {key!r} "
                                f"({'hang guard' if not ready else 'it ended'}): {log}")
-        return json.loads(line)[key]
+        return json.loads(line)
 
     def run(self, argv: list[str], cwd: Path, *, stdout: Path | None = None,
             stderr: Path | None = None, env: dict[str, str] | None = None,
@@ -122,9 +126,9 @@ class ForkedCli:
                                      "stderr": str(err), "env": env, "pythonpath": pythonpath,
                                      "setup": setup}) + "\n")
         proc.stdin.flush()
-        pid = self._event(proc, "pid", timeout)
+        pid = self._event(proc, "pid", timeout)["pid"]
         try:
-            code = self._event(proc, "code", timeout)
+            ended = self._event(proc, "code", timeout)
         except RuntimeError:
             for victim in (pid, proc.pid):
                 try:
@@ -132,7 +136,8 @@ class ForkedCli:
                 except ProcessLookupError:
                     pass
             raise
-        result = subprocess.CompletedProcess(["flexarm", *argv], code, out.read_text(),
+        self.cpu_s += ended["cpu_s"]
+        result = subprocess.CompletedProcess(["flexarm", *argv], ended["code"], out.read_text(),
                                              err.read_text())
         if stdout is None:
             out.unlink()

@@ -145,9 +145,12 @@ _CPU_LOG = os.environ.get("FLEXARM_TEST_CPU")
 
 
 def _cpu_s() -> tuple[float, float]:
+    """CPU seconds of this process and of its finished children (the forked CLI runs too)."""
+    from ._forked_cli import FORKED
+
     own = resource.getrusage(resource.RUSAGE_SELF)
     kids = resource.getrusage(resource.RUSAGE_CHILDREN)
-    return own.ru_utime + own.ru_stime, kids.ru_utime + kids.ru_stime
+    return own.ru_utime + own.ru_stime, kids.ru_utime + kids.ru_stime + FORKED.cpu_s
 
 
 @pytest.hookimpl(hookwrapper=True)

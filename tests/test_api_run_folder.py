@@ -6,14 +6,14 @@ and logs into ``flexarm.log`` (issue 22)."""
 
 from __future__ import annotations
 
-import subprocess
-import sys
 from pathlib import Path
 
 import pytest
 import yaml
 
 import flexarm
+
+from ._forked_cli import FORKED
 
 JOB = ["robot=puma560", "task=pose", "task.position=[0.5,0.1,0.3]", "stages=[task,kinematics]"]
 
@@ -26,8 +26,7 @@ def _contents(run_dir: Path) -> set[str]:
 def test_api_run_folder_matches_the_cli_run_folder(tmp_path):
     api_dir = Path(flexarm.run(JOB, tmp_path / "api")).parent
     cli_dir = tmp_path / "cli"
-    res = subprocess.run([sys.executable, "-m", "flexarm.pipeline.cli", *JOB, "progress=false",
-                          f"hydra.run.dir={cli_dir}"], capture_output=True, text=True)
+    res = FORKED.run([*JOB, "progress=false", f"hydra.run.dir={cli_dir}"], tmp_path)
     assert res.returncode == 0, res.stderr[-2000:]
     assert {"result.h5", "result.mcap", ".hydra/overrides.yaml", "flexarm.log"} <= _contents(cli_dir)
     assert _contents(api_dir) == _contents(cli_dir)

@@ -8,7 +8,6 @@ from pathlib import Path
 from flexarm.pipeline.help_text import COMMON_KEYS, DOCS, GROUPS, help_text
 from flexarm.pipeline.registry import CONFIG_DIR
 from flexarm.pipeline.reporting.runs import compose_config
-from .conftest import HANG_GUARD_S
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -46,18 +45,13 @@ def test_usage_groups_keys_and_docs():
         assert (ROOT / path).is_file() and path in text
 
 
-def test_flexarm_help_is_ours_and_hydra_help_is_hydras():
-    import subprocess
-    import sys
-
-    def cli(*args: str) -> subprocess.CompletedProcess:
-        return subprocess.run([sys.executable, "-m", "flexarm.pipeline.cli", *args],
-                              capture_output=True, text=True, timeout=HANG_GUARD_S)
+def test_flexarm_help_is_ours_and_hydra_help_is_hydras(tmp_path):
+    from ._forked_cli import FORKED
 
     for flag in ("--help", "-h"):
-        res = cli(flag)
+        res = FORKED.run([flag], tmp_path)
         assert res.returncode == 0 and res.stdout == help_text(), res.stderr[-500:]
-    res = cli("--hydra-help")
+    res = FORKED.run(["--hydra-help"], tmp_path)
     assert res.returncode == 0 and "Hydra" in res.stdout and "usage: flexarm" not in res.stdout
 
 

@@ -11,6 +11,8 @@ from pathlib import Path
 
 import h5py
 import pytest
+
+from ._forked_cli import FORKED
 from .conftest import HANG_GUARD_S
 
 BIN = Path(sys.executable).parent
@@ -20,9 +22,8 @@ BIN = Path(sys.executable).parent
                          ids=["basic", "joblib"])
 def test_sweep_writes_one_complete_run_per_job(tmp_path, launcher):
     sweep = tmp_path / "sweep"
-    args = [str(BIN / "flexarm"), "-m", f"hydra.sweep.dir={sweep}", "progress=false",
-            "robot=t3r3,puma560", "task=stepped_shaft", "stages=[task]", *launcher]
-    res = subprocess.run(args, cwd=tmp_path, capture_output=True, text=True, timeout=HANG_GUARD_S)
+    res = FORKED.run(["-m", f"hydra.sweep.dir={sweep}", "progress=false", "robot=t3r3,puma560",
+                      "task=stepped_shaft", "stages=[task]", *launcher], tmp_path)
     assert res.returncode == 0, res.stderr
     results = sorted(sweep.glob("*/result.h5"))
     assert [p.parent.name for p in results] == ["0", "1"]

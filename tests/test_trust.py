@@ -1,5 +1,6 @@
 """Results that can be trusted: no wrong "complete", interruptions keep finished stages, sweeps
-survive bad jobs, run directories never lose a result (the real CLI in subprocesses)."""
+survive bad jobs, run directories never lose a result (the real entry point, each run in a
+process of its own: the console script where signals matter, else forked, tests/_forked_cli.py)."""
 
 from __future__ import annotations
 
@@ -13,6 +14,7 @@ from pathlib import Path
 import h5py
 import pytest
 
+from ._forked_cli import FORKED
 from .conftest import HANG_GUARD_S
 from .test_cli import BIN, flexarm
 
@@ -100,10 +102,9 @@ def test_sweep_with_bad_jobs_completes_the_others_and_summarises(tmp_path):
     sweep = tmp_path / "sweep"
     good = [f"[{x},0.25,0.5]" for x in (1.2, 1.4, 1.6, 1.8, 2.0, 2.1, 2.2, 2.3)]
     positions = good[:3] + ["[5,0,0]"] + good[3:6] + ["[0,0,9]"] + good[6:]
-    args = [str(BIN / "flexarm"), "-m", f"hydra.sweep.dir={sweep}", "progress=false",
-            "robot=t3r3", "task=pose", "stages=[task,kinematics]",
-            "task.position=" + ",".join(positions)]
-    res = subprocess.run(args, cwd=tmp_path, capture_output=True, text=True, timeout=HANG_GUARD_S)
+    res = FORKED.run(["-m", f"hydra.sweep.dir={sweep}", "progress=false", "robot=t3r3",
+                      "task=pose", "stages=[task,kinematics]",
+                      "task.position=" + ",".join(positions)], tmp_path)
     assert res.returncode == 1, res.stderr  # some jobs did not complete
     records = {p.parent.name: json.loads(p.read_text()) for p in sweep.glob("*/job_status.json")}
     assert len(records) == 10
@@ -155,9 +156,8 @@ def test_a_run_dir_that_is_a_file_is_a_one_line_error(tmp_path):
 def test_an_unwritable_run_dir_is_a_one_line_error(tmp_path):
     ro = tmp_path / "ro"
     ro.mkdir(mode=0o500)
-    res = subprocess.run([str(BIN / "flexarm"), f"hydra.run.dir={ro / 'run'}", "progress=false",
-                          "robot=puma560", "task=stepped_shaft", "stages=[task]"],
-                         cwd=tmp_path, capture_output=True, text=True, timeout=HANG_GUARD_S)
+    res = FORKED.run([f"hydra.run.dir={ro / 'run'}", "progress=false", "robot=puma560",
+                      "task=stepped_shaft", "stages=[task]"], tmp_path)
     assert res.returncode != 0 and "Traceback" not in res.stderr, res.stderr
 
 
