@@ -10,29 +10,31 @@ from typing import Any
 
 
 def paired_median_times(fns: dict[str, Callable[[], Any]], repeats: int = 7,
-                        min_time: float = 0.02) -> dict[str, float]:
+                        min_time: float = 0.02,
+                        clock: Callable[[], float] = time.perf_counter) -> dict[str, float]:
     """Median seconds per call of each function, timed in alternating rounds.
 
     Each function is warmed up and its calls per round calibrated to last ≥ ``min_time`` s; then
-    ``repeats`` rounds time every function once in turn.
+    ``repeats`` rounds time every function once in turn. ``clock``: wall time by default;
+    ``time.process_time`` (CPU of all the process's threads) on a shared machine.
     """
     number = {}
     for name, fn in fns.items():
         fn()
         k = 1
         while True:
-            t0 = time.perf_counter()
+            t0 = clock()
             for _ in range(k):
                 fn()
-            if time.perf_counter() - t0 >= min_time or k >= 1 << 16:
+            if clock() - t0 >= min_time or k >= 1 << 16:
                 break
             k *= 2
         number[name] = k
     rounds: dict[str, list[float]] = {name: [] for name in fns}
     for _ in range(repeats):
         for name, fn in fns.items():
-            t0 = time.perf_counter()
+            t0 = clock()
             for _ in range(number[name]):
                 fn()
-            rounds[name].append((time.perf_counter() - t0) / number[name])
+            rounds[name].append((clock() - t0) / number[name])
     return {name: statistics.median(r) for name, r in rounds.items()}

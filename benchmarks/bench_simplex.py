@@ -17,10 +17,17 @@ Run: ``.venv/bin/python -m benchmarks.bench_simplex [--quick]``.
    the presolved LP's dense arrays: no presolve, postsolve or certificate, whose cost is not the
    simplex's). Goal of issue 18: ours within 5× of HiGHS.
 
-Figures go to runs/bench/simplex.json (medians, ratios against HiGHS, machine facts).
+Times are process CPU (``time.process_time``: every thread of the process, so HiGHS's own
+threads count), not wall — on the shared 2-core machine wall time measures the neighbours — with
+OpenBLAS on one thread; ours and HiGHS alternate round by round (medians of the rounds).
+Figures go to runs/bench/simplex.json (medians, ratios against HiGHS, machine facts, load).
 """
 
 from __future__ import annotations
+
+import os
+
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")   # before NumPy loads
 
 import time
 from pathlib import Path
@@ -34,7 +41,7 @@ from benchmarks._cli import bench_settings
 from benchmarks._netlib import DATA as NETLIB
 from benchmarks._netlib import ROWS, TARGET
 from benchmarks._paired import paired_median_times
-from benchmarks._util import fmt_time, machine, median_time, print_table, write_results
+from benchmarks._util import fmt_time, machine, print_table, write_results
 from flexarm.pipeline.optim import linprog as lp_linprog
 from flexarm.pipeline.optim import read_lp
 from flexarm.pipeline.optim.certificate import certify_lp_status
@@ -89,32 +96,34 @@ def highspy_solve(c, A_ub, b_ub, A_eq, b_eq, lb, ub) -> float:
     return h.getInfo().objective_function_value
 
 
+_SOLVES = 2000   # compiled solves per timed call (one solve is a few µs)
+
+
 def tiny(repeats: int) -> dict:
+    """The SLA-size LPs: ours compiled, through ``linprog`` and its certificate, and HiGHS (scipy's
+    ``linprog`` and highspy), timed in alternating rounds (process CPU per solve)."""
     cases = {"puma_pose (12 vars, 6 eq)": sla_like_lp(6, 6, 0, 1),
              "cesar7_pose (14 vars, 6 eq)": sla_like_lp(7, 6, 0, 2),
              "cesar7_pose+10 ineq (14 vars, 16 rows)": sla_like_lp(7, 6, 10, 3)}
     out = {}
     for name, lp in cases.items():
         c, A_ub, b_ub, A_eq, b_eq, lb, ub = lp
-        ours = linprog(c, A_ub if len(b_ub) else None, b_ub if len(b_ub) else None, A_eq, b_eq, lb, ub)
-        ref = scipy_linprog(c, A_ub if len(b_ub) else None, b_ub if len(b_ub) else None, A_eq, b_eq,
-                            bounds=list(zip(lb, ub)), method="highs")
+        kw_ub = (A_ub, b_ub) if len(b_ub) else (None, None)
+        ours = linprog(c, *kw_ub, A_eq, b_eq, lb, ub)
+        ref = scipy_linprog(c, *kw_ub, A_eq, b_eq, bounds=list(zip(lb, ub)), method="highs")
         assert ours.status == 0 and abs(ours.fun - ref.fun) <= 1e-9 * (1 + abs(ref.fun))
-        k = 2000
-        t_compiled = median_time(lambda: _repeat(k, c, A_ub, b_ub, A_eq, b_eq, lb, ub),
-                                 repeats=repeats) / k
-        t_py = median_time(lambda: linprog(c, A_ub if len(b_ub) else None,
-                                           b_ub if len(b_ub) else None, A_eq, b_eq, lb, ub),
-                           repeats=repeats)
-        t_scipy = median_time(lambda: scipy_linprog(c, A_ub if len(b_ub) else None,
-                                                    b_ub if len(b_ub) else None, A_eq, b_eq,
-                                                    bounds=list(zip(lb, ub)), method="highs"),
-                              repeats=repeats)
-        t_highspy = median_time(lambda: highspy_solve(c, A_ub, b_ub, A_eq, b_eq, lb, ub),
-                                repeats=repeats)
         arrays = lp_arrays(c, A_ub, b_ub, A_eq, b_eq, list(zip(lb, ub)))
-        t_cert = median_time(lambda: certify_lp_status("optimal", arrays, ours.x, ours.y_ub,
-                                                       ours.y_eq), repeats=repeats)
+        t = paired_median_times(
+            {"compiled": lambda: _repeat(_SOLVES, c, A_ub, b_ub, A_eq, b_eq, lb, ub),
+             "linprog": lambda: linprog(c, *kw_ub, A_eq, b_eq, lb, ub),
+             "certificate": lambda: certify_lp_status("optimal", arrays, ours.x, ours.y_ub,
+                                                      ours.y_eq),
+             "scipy_highs": lambda: scipy_linprog(c, *kw_ub, A_eq, b_eq,
+                                                  bounds=list(zip(lb, ub)), method="highs"),
+             "highspy": lambda: highspy_solve(c, A_ub, b_ub, A_eq, b_eq, lb, ub)},
+            repeats, min_time=0.05, clock=time.process_time)
+        t_compiled, t_py, t_cert = t["compiled"] / _SOLVES, t["linprog"], t["certificate"]
+        t_scipy, t_highspy = t["scipy_highs"], t["highspy"]
         out[name] = {"compiled_s": t_compiled, "linprog_s": t_py, "scipy_highs_s": t_scipy,
                      "certificate_s": t_cert,
                      "highspy_s": t_highspy, "iterations": ours.iterations,
@@ -128,9 +137,9 @@ def netlib(names: list[str], repeats: int) -> dict:
     for name in names:
         path = NETLIB / f"{name}.mps"
         kw, offset = read_lp(path)
-        t0 = time.perf_counter()
+        t0 = time.process_time()
         res = lp_linprog(**kw, method="simplex")
-        first = time.perf_counter() - t0
+        first = time.process_time() - t0
         arrays = lp_arrays(**kw)
         reader = highspy.Highs()
         reader.setOptionValue("output_flag", False)
@@ -147,12 +156,14 @@ def netlib(names: list[str], repeats: int) -> dict:
 
         ref = highs()
         core_args = _core_arguments(arrays)
-        t = paired_median_times({"ours": lambda: lp_linprog(**kw, method="simplex"),
-                                 "core": lambda: simplex_solve_full(*core_args),
-                                 "highs": highs}, 1 if first > 5.0 else repeats, min_time=0.02)
-        t_cert = median_time(lambda: certify_lp_status("optimal", arrays, res.x, res.y_ub,
-                                                       res.y_eq), repeats=repeats) \
-            if res.success else float("nan")
+        fns = {"ours": lambda: lp_linprog(**kw, method="simplex"),
+               "core": lambda: simplex_solve_full(*core_args), "highs": highs}
+        if res.success:
+            fns["certificate"] = lambda: certify_lp_status("optimal", arrays, res.x, res.y_ub,
+                                                           res.y_eq)
+        t = paired_median_times(fns, 1 if first > 5.0 else repeats, min_time=0.02,
+                                clock=time.process_time)
+        t_cert = t.get("certificate", float("nan"))
         obj = res.fun + offset
         ref_obj = ref.getInfo().objective_function_value
         out[name] = {"rows": ROWS[name], "cols": kw["c"].size,
@@ -184,11 +195,15 @@ def main() -> None:
     repeats = 3 if quick else 7
     names = ["afiro", "sc50a", "adlittle"] if quick else \
         sorted((n for n in ROWS if ROWS[n] <= 500), key=ROWS.get)
-    results = {"tiny_sla_lps": tiny(repeats), "netlib": netlib(names, repeats)}
+    load0 = os.getloadavg()[0]
+    results = {"tiny_sla_lps": tiny(repeats), "netlib": netlib(names, repeats),
+               "clock": "process CPU (time.process_time)",
+               "openblas_threads": os.environ.get("OPENBLAS_NUM_THREADS")}
+    results["load_average"] = [load0, os.getloadavg()[0]]
     rows = [[k, fmt_time(v["compiled_s"]), fmt_time(v["linprog_s"]), fmt_time(v["certificate_s"]),
              fmt_time(v["scipy_highs_s"]), fmt_time(v["highspy_s"]), v["iterations"],
              f"{v['speedup_vs_scipy_highs']:.0f}×"] for k, v in results["tiny_sla_lps"].items()]
-    print_table("Tiny SLA-iteration LPs (median per solve)",
+    print_table("Tiny SLA-iteration LPs (process-CPU median per solve, interleaved rounds)",
                 ["LP", "ours compiled", "ours linprog", "certificate", "scipy HiGHS", "highspy",
                  "pivots", "HiGHS/ours"], rows)
     rows = [[k, f"{v['rows']}×{v['cols']}", v["status"], fmt_time(v["ours_s"]),
@@ -198,7 +213,7 @@ def main() -> None:
              f"{v['rel_error_target']:.1e}", f"{v['rel_diff']:.1e}"]
             for k, v in results["netlib"].items()]
     print_table("NETLIB ≤ 500 rows (ours: linprog simplex with presolve and certificate, vs HiGHS "
-                "simplex on the model passed in; interleaved medians)",
+                "simplex on the model passed in; process-CPU medians of interleaved rounds)",
                 ["problem", "rows×cols", "status", "ours", "core", "HiGHS", "ours/HiGHS",
                  "core/HiGHS", "certificate",
                  "pivots ours/HiGHS", "err vs target", "Δ vs HiGHS"], rows)
@@ -207,6 +222,8 @@ def main() -> None:
         results[f"netlib_{key}_median"] = float(np.median(r))
         results[f"netlib_{key}_max"] = float(np.max(r))
         print(f"{key}: median {np.median(r):.2f}, worst {np.max(r):.2f}")
+    print(f"load average {results['load_average'][0]:.1f} at the start, "
+          f"{results['load_average'][1]:.1f} at the end")
     results["machine"] = machine()
     print("\nwritten", write_results("simplex", results))
 
