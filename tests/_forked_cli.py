@@ -46,8 +46,13 @@ def _child(case: dict) -> None:
         except SystemExit as exc:
             code = exc.code if isinstance(exc.code, int) else (0 if exc.code is None else 1)
         import atexit as _atexit
+        import threading
 
-        _atexit._run_exitfuncs()   # what a normal interpreter exit runs (log handlers, …)
+        # what a normal interpreter exit runs, in its order: first the threading hooks and the
+        # join of non-daemon threads (concurrent.futures / loky shut their executors down
+        # there: without it a joblib sweep's workers never end), then atexit (log handlers, …)
+        threading._shutdown()
+        _atexit._run_exitfuncs()
     except BaseException:
         import traceback
 
